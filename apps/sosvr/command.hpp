@@ -1,0 +1,21 @@
+#pragma once
+// How a subcommand plugs into the `sosvr` tool: it registers its options on a CLI11 subcommand and leaves the work to
+// `run`, which returns the exit code (0 success, 1 failure). Usage errors (exit 2) are CLI11's job.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace sosvr::app {
+
+using CommandRun = std::function<int()>;
+
+/// A registered subcommand and what runs when it is chosen.
+struct Command {
+  CLI::App* options = nullptr;
+  CommandRun run;
+};
+
+/// Adds `sosvr probe`.
+Command addProbeCommand(CLI::App& parent);
+
+}  // namespace sosvr::app

@@ -1,0 +1,42 @@
+// The `sosvr` command-line tool: parses options and hands the work to the libraries.
+// Exit codes: 0 success, 1 a failure (one line on stderr saying what and where), 2 bad usage.
+#include <cstdio>
+#include <exception>
+#include <vector>
+#include <string>
+
+#include "command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sosvr: six-degrees-of-freedom rendering from Stacked OmniStereo captures (GLES 3.0)", "sosvr"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sosvr 0.1.0");
+
+  const std::vector<sosvr::app::Command> commands = {
+      sosvr::app::addProbeCommand(app),
+  };
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "sosvr: %s (see sosvr --help)\n", e.what());
+    return 2;
+  }
+
+  for (const auto& command : commands) {
+    if (!command.options->parsed()) continue;
+    try {
+      return command.run();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sosvr %s: %s\n", command.options->get_name().c_str(), e.what());
+      return 1;
+    }
+  }
+  return 2;
+}

@@ -1,0 +1,2 @@
+add_executable(bench_geometry bench_geometry.cpp)
+target_link_libraries(bench_geometry PRIVATE sos_core benchmark::benchmark sosvr_warnings)

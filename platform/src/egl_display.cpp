@@ -1,0 +1,165 @@
+#include "sosvr/platform/egl_display.hpp"
+
+#include <map>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include <EGL/eglext.h>
+
+#include "sosvr/platform/egl_error.hpp"
+
+namespace sosvr::platform {
+
+namespace {
+
+struct Attempt {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  std::string failure;
+};
+
+Attempt initialize(EGLDisplay display, const char* how, int& major, int& minor) {
+  if (display == EGL_NO_DISPLAY) return {EGL_NO_DISPLAY, std::string(how) + ": no display (" + eglErrorName(eglGetError()) + ")"};
+  EGLint ma = 0, mi = 0;
+  if (!eglInitialize(display, &ma, &mi))
+    return {EGL_NO_DISPLAY, std::string(how) + ": eglInitialize failed: " + eglErrorName(eglGetError())};
+  major = ma;
+  minor = mi;
+  return {display, {}};
+}
+
+// eglGetPlatformDisplayEXT returns the same EGLDisplay for the same arguments, and eglTerminate is not reference counted:
+// without this count, destroying one EglDisplay would kill every other context on that display.
+std::mutex gDisplayMutex;
+std::map<EGLDisplay, int> gDisplayOwners;
+
+void acquireDisplay(EGLDisplay display) {
+  std::lock_guard lock(gDisplayMutex);
+  ++gDisplayOwners[display];
+}
+
+bool releaseDisplay(EGLDisplay display) {
+  std::lock_guard lock(gDisplayMutex);
+  auto it = gDisplayOwners.find(display);
+  if (it == gDisplayOwners.end() || --it->second > 0) return false;
+  gDisplayOwners.erase(it);
+  return true;
+}
+
+}  // namespace
+
+std::string_view displayKindName(DisplayKind kind) {
+  switch (kind) {
+    case DisplayKind::None: return "none";
+    case DisplayKind::MesaSurfaceless: return "EGL_MESA_platform_surfaceless";
+    case DisplayKind::Device: return "EGL_EXT_platform_device";
+    case DisplayKind::DefaultWithPbuffer: return "default display with pbuffer";
+  }
+  return "unknown";
+}
+
+bool extensionListHas(std::string_view list, std::string_view name) {
+  size_t pos = 0;
+  while (pos < list.size()) {
+    const size_t end = std::min(list.find(' ', pos), list.size());
+    if (list.substr(pos, end - pos) == name) return true;
+    pos = end + 1;
+  }
+  return false;
+}
+
+bool hasClientExtension(std::string_view name) {
+  const char* list = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!list) {
+    eglGetError();  // EGL_BAD_DISPLAY when client extensions are unsupported: not an error for us
+    return false;
+  }
+  return extensionListHas(list, name);
+}
+
+EglDisplay EglDisplay::openHeadless() {
+  std::vector<std::string> failures;
+  int major = 0, minor = 0;
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+
+  if (getPlatformDisplay && hasClientExtension("EGL_MESA_platform_surfaceless")) {
+    Attempt a = initialize(getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
+                           "EGL_MESA_platform_surfaceless", major, minor);
+    if (a.display != EGL_NO_DISPLAY) return EglDisplay(a.display, DisplayKind::MesaSurfaceless, major, minor);
+    failures.push_back(a.failure);
+  } else {
+    failures.emplace_back("EGL_MESA_platform_surfaceless: not offered");
+  }
+
+  auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  if (getPlatformDisplay && queryDevices && hasClientExtension("EGL_EXT_platform_device")) {
+    EGLDeviceEXT devices[16];
+    EGLint count = 0;
+    if (!queryDevices(16, devices, &count)) {
+      failures.push_back("eglQueryDevicesEXT failed: " + eglErrorName(eglGetError()));
+    }
+    for (EGLint i = 0; i < count; ++i) {
+      Attempt a = initialize(getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr),
+                             "EGL_EXT_platform_device", major, minor);
+      if (a.display != EGL_NO_DISPLAY) return EglDisplay(a.display, DisplayKind::Device, major, minor);
+      failures.push_back(a.failure);
+    }
+    if (count == 0) failures.emplace_back("EGL_EXT_platform_device: no devices");
+  } else {
+    failures.emplace_back("EGL_EXT_platform_device: not offered");
+  }
+
+  Attempt a = initialize(eglGetDisplay(EGL_DEFAULT_DISPLAY), "eglGetDisplay(EGL_DEFAULT_DISPLAY)", major, minor);
+  if (a.display != EGL_NO_DISPLAY) return EglDisplay(a.display, DisplayKind::DefaultWithPbuffer, major, minor);
+  failures.push_back(a.failure);
+
+  std::string message = "no headless EGL display could be opened";
+  for (const auto& f : failures) message += "; " + f;
+  message += " (on Debian, is libgl1-mesa-dri installed?)";
+  throw EglError(message);
+}
+
+EglDisplay::EglDisplay(EGLDisplay display, DisplayKind kind, int major, int minor)
+    : display_(display), kind_(kind), major_(major), minor_(minor) {
+  acquireDisplay(display_);
+}
+
+EglDisplay::EglDisplay(EglDisplay&& other) noexcept
+    : display_(std::exchange(other.display_, EGL_NO_DISPLAY)),
+      kind_(std::exchange(other.kind_, DisplayKind::None)),
+      major_(other.major_),
+      minor_(other.minor_) {}
+
+EglDisplay& EglDisplay::operator=(EglDisplay&& other) noexcept {
+  if (this != &other) {
+    reset();
+    display_ = std::exchange(other.display_, EGL_NO_DISPLAY);
+    kind_ = std::exchange(other.kind_, DisplayKind::None);
+    major_ = other.major_;
+    minor_ = other.minor_;
+  }
+  return *this;
+}
+
+EglDisplay::~EglDisplay() { reset(); }
+
+void EglDisplay::reset() noexcept {
+  if (display_ != EGL_NO_DISPLAY && releaseDisplay(display_)) eglTerminate(display_);
+  display_ = EGL_NO_DISPLAY;
+  kind_ = DisplayKind::None;
+}
+
+std::string EglDisplay::vendor() const {
+  const char* v = eglQueryString(display_, EGL_VENDOR);
+  return v ? v : "";
+}
+
+std::string EglDisplay::extensions() const {
+  const char* v = eglQueryString(display_, EGL_EXTENSIONS);
+  return v ? v : "";
+}
+
+bool EglDisplay::hasExtension(std::string_view name) const { return extensionListHas(extensions(), name); }
+
+}  // namespace sosvr::platform

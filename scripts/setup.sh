@@ -1,0 +1,31 @@
+#!/bin/sh
+# Installs exactly the Debian packages sosvr needs to build and test. Idempotent; runs as root or through sudo.
+set -eu
+
+PACKAGES="
+  cmake ninja-build pkg-config g++
+  libegl-dev libgles-dev libgl1-mesa-dri
+  libglm-dev libopenimageio-dev nlohmann-json3-dev
+  libhidapi-dev libusb-1.0-0-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev
+  glslang-tools
+"
+
+missing=""
+for p in $PACKAGES; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing="$missing $p"
+  fi
+done
+
+if [ -z "$missing" ]; then
+  echo "setup: all packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+echo "setup: installing$missing"
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
+# shellcheck disable=SC2086
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing

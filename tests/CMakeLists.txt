@@ -1,0 +1,60 @@
+include(GoogleTest)
+
+# sosvr_add_test(NAME LABEL cpu|gl SOURCES ...): one GoogleTest program; each test case becomes a CTest test with LABEL.
+# GL programs share one headless EGL context per process (gl_test_main.cpp).
+function(sosvr_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE sos_core sos_platform sos_gles sos_hmd GTest::gtest sosvr_warnings)
+  if(ARG_LABEL STREQUAL "gl")
+    target_sources(${name} PRIVATE gl_test_main.cpp)
+  else()
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${ARG_LABEL} TIMEOUT 300)
+endfunction()
+
+sosvr_add_test(core_geometry_test LABEL cpu SOURCES
+  core/eye_camera_test.cpp
+  core/panorama_grid_test.cpp
+  core/pose_test.cpp
+  core/render_mode_test.cpp
+  core/sos_mapping_test.cpp
+  core/sos_params_test.cpp)
+
+sosvr_add_test(gles_cpu_test LABEL cpu SOURCES
+  gles/handle_test.cpp
+  gles/shader_sources_test.cpp)
+
+sosvr_add_test(platform_gl_test LABEL gl SOURCES
+  platform/egl_context_gltest.cpp)
+
+sosvr_add_test(gles_gl_test LABEL gl SOURCES
+  gles/capabilities_gltest.cpp
+  gles/objects_gltest.cpp
+  gles/sos_geometry_gltest.cpp)
+
+# The command-line contract: exit codes and the one-line messages.
+function(sosvr_add_cli_test name label expected_code regex)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DARGS=${ARGN}" -DEXPECTED_CODE=${expected_code}
+            "-DEXPECTED_REGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT 120)
+endfunction()
+
+sosvr_add_cli_test(help cpu 0 "probe" --help)
+sosvr_add_cli_test(probe_help cpu 0 "--no-extensions" probe --help)
+sosvr_add_cli_test(no_subcommand cpu 2 "sosvr: .*subcommand")
+sosvr_add_cli_test(unknown_subcommand cpu 2 "sosvr: .*" frobnicate)
+sosvr_add_cli_test(unknown_option cpu 2 "sosvr: .*--bogus" probe --bogus)
+sosvr_add_cli_test(probe gl 0 "GL_RENDERER: llvmpipe.*OpenGL ES 3\\.[0-9].*All required capabilities present" probe)
+
+# Offline validation of every shader as GLSL ES 3.00 (Debian's glslang-tools).
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+add_executable(compose_shaders gles/compose_shaders.cpp)
+target_link_libraries(compose_shaders PRIVATE sos_gles sosvr_warnings)
+add_test(NAME gles.shaders_are_glsl_es_300
+  COMMAND ${CMAKE_COMMAND} -DCOMPOSER=$<TARGET_FILE:compose_shaders> -DVALIDATOR=${GLSLANG_VALIDATOR}
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/composed_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/gles/validate_shaders.cmake)
+set_tests_properties(gles.shaders_are_glsl_es_300 PROPERTIES LABELS cpu TIMEOUT 120)

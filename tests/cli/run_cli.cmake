@@ -1,0 +1,10 @@
+# Runs COMMAND with ARGS (a ;-list), checks the exit code is EXPECTED_CODE and stdout+stderr match EXPECTED_REGEX.
+execute_process(COMMAND ${COMMAND} ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
+set(all "${out}${err}")
+if(NOT "${code}" STREQUAL "${EXPECTED_CODE}")
+  message(FATAL_ERROR "exit code ${code}, expected ${EXPECTED_CODE}\n--- output ---\n${all}")
+endif()
+string(REGEX REPLACE "\n" " " flat "${all}")
+if(NOT flat MATCHES "${EXPECTED_REGEX}")
+  message(FATAL_ERROR "output does not match '${EXPECTED_REGEX}'\n--- output ---\n${all}")
+endif()

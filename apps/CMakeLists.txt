@@ -1,4 +1,7 @@
 add_executable(sosvr
+  sosvr/cli_values.cpp
   sosvr/main.cpp
-  sosvr/probe_command.cpp)
+  sosvr/make_scene_command.cpp
+  sosvr/probe_command.cpp
+  sosvr/progress_bar.cpp)
 target_link_libraries(sosvr PRIVATE sos_core sos_platform sos_gles sos_hmd CLI11::CLI11 sosvr_warnings)

@@ -1,10 +1,25 @@
 add_library(sos_core STATIC
+  src/builtin_scenes.cpp
+  src/depth_encoding.cpp
   src/eye_camera.cpp
+  src/ground_truth.cpp
+  src/image_io.cpp
   src/panorama_grid.cpp
+  src/parallel_rows.cpp
   src/pose.cpp
+  src/procedural.cpp
+  src/ray_tracer.cpp
   src/render_mode.cpp
+  src/scene.cpp
+  src/scene_shading.cpp
+  src/sos_dataset.cpp
+  src/sos_manifest.cpp
   src/sos_mapping.cpp
-  src/sos_params.cpp)
+  src/sos_params.cpp
+  src/srgb.cpp
+  src/staging_directory.cpp
+  src/trajectory.cpp
+  src/viewpoints.cpp)
 add_library(sosvr::core ALIAS sos_core)
 target_include_directories(sos_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sos_core

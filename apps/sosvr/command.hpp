@@ -15,7 +15,7 @@ struct Command {
   CommandRun run;
 };
 
-/// Adds `sosvr probe`.
-Command addProbeCommand(CLI::App& parent);
+Command addMakeSceneCommand(CLI::App& parent);  ///< `sosvr make-scene`
+Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`
 
 }  // namespace sosvr::app

@@ -1,0 +1,35 @@
+#pragma once
+// Parsers for option values shared by the subcommands (sizes, angle lists) and CLI11 validators built on them, so a
+// malformed value is a usage error (exit 2) with one line naming the option.
+#include <string>
+#include <utility>
+
+#include <CLI/CLI.hpp>
+
+#include "sosvr/core/eye_camera.hpp"
+
+namespace sosvr::app {
+
+/// "WxH" with 1 ≤ W, H ≤ 65536; throws sosvr::Error otherwise.
+std::pair<int, int> parseSize(const std::string& text);
+/// "L,R,U,D" in degrees (XrFovf order, left and down negative) → a validated Fov; throws sosvr::Error otherwise.
+Fov parseFovDegrees(const std::string& text);
+/// A positive length in meters or "inf".
+double parseDistanceOrInf(const std::string& text);
+
+/// CLI11 validator wrapping a parser: the parser's message becomes the usage error.
+template <typename Parser>
+CLI::Validator validatorFrom(Parser parser, const std::string& description) {
+  return CLI::Validator(
+      [parser](std::string& value) -> std::string {
+        try {
+          parser(value);
+          return {};
+        } catch (const std::exception& e) {
+          return e.what();
+        }
+      },
+      description);
+}
+
+}  // namespace sosvr::app

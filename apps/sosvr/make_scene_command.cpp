@@ -1,0 +1,152 @@
+// `sosvr make-scene`: a built-in analytic scene → an SOS dataset (and, on request, ground-truth eye views).
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "cli_values.hpp"
+#include "command.hpp"
+#include "progress_bar.hpp"
+#include "sosvr/core/builtin_scenes.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/ground_truth.hpp"
+#include "sosvr/core/image_io.hpp"
+#include "sosvr/core/ray_tracer.hpp"
+#include "sosvr/core/staging_directory.hpp"
+#include "sosvr/core/viewpoints.hpp"
+
+namespace sosvr::app {
+
+namespace {
+
+struct MakeSceneOptions {
+  bool list = false;
+  std::string scene{kDefaultScene};
+  std::string out;
+  std::string size = "4096x2048";
+  double radius = 0.20;
+  double halfHeight = 0.10;
+  std::string profile = "cosine";
+  std::string depthEncoding = "distance";
+  double near = 0.1;
+  std::string far = "inf";
+  std::string colorFormat = "png";
+  int samples = 2;
+  int threads = 0;
+  std::uint64_t sceneSeed = 1;
+  int gtRandom = 0;
+  std::uint64_t seed = 1;
+  std::string gtRegion = "volume";
+  std::string gtPoses;
+  std::string gtSize = "1344x1600";
+  std::string gtFov = "-50,50,55,-55";
+};
+
+int listScenes() {
+  for (const auto& s : builtinScenes())
+    std::printf("%-10s %s%s\n", std::string(s.name).c_str(), std::string(s.description).c_str(),
+                s.name == kDefaultScene ? " (default)" : "");
+  return 0;
+}
+
+int runMakeScene(const MakeSceneOptions& o) {
+  if (o.list) return listScenes();
+  if (o.out.empty()) throw Error("--out DIR is required");
+  const auto [width, height] = parseSize(o.size);
+  SosParams params;
+  params.radius = o.radius;
+  params.halfHeight = o.halfHeight;
+  params.profile = parseRadiusProfile(o.profile);
+  params.validate();
+  DepthEncoding encoding;
+  encoding.type = parseDepthEncodingType(o.depthEncoding);
+  if (encoding.type == DepthEncodingType::InverseU16) {
+    encoding.near = o.near;
+    encoding.far = parseDistanceOrInf(o.far);
+  }
+  encoding.validate();
+
+  // Everything that can fail on input is checked before the first ray.
+  const Scene scene = makeBuiltinScene(o.scene, o.sceneSeed);
+  std::vector<TrajectorySample> views;
+  if (!o.gtPoses.empty()) {
+    views = parseTrajectoryCsv(readFileBytes(o.gtPoses), o.gtPoses);
+    if (views.empty()) throw Error(o.gtPoses + ": no poses");
+    std::vector<Pose> poses;
+    for (const auto& v : views) poses.push_back(v.pose);
+    auto named = nameViews(poses);
+    for (size_t k = 0; k < views.size(); ++k)
+      if (views[k].name.empty()) views[k].name = named[k].name;
+  } else if (o.gtRandom > 0) {
+    views = nameViews(randomViewpoints(o.gtRandom, o.seed, params, parseViewpointRegion(o.gtRegion)));
+  }
+  GroundTruthCamera camera;
+  std::tie(camera.width, camera.height) = parseSize(o.gtSize);
+  camera.fov = parseFovDegrees(o.gtFov);
+
+  StagingDirectory staging(o.out);
+  TraceOptions trace;
+  trace.samplesPerAxis = o.samples;
+  trace.threads = o.threads;
+  const auto start = std::chrono::steady_clock::now();
+  SosDataset dataset;
+  {
+    ProgressBar bar("tracing " + o.scene + " panoramas");
+    trace.progress = [&](double f) { bar.update(f); };
+    dataset = traceSos(scene, params, width, height, trace);
+  }
+  dataset.manifest.depthEncoding = encoding;
+  writeSosDatasetFiles(staging.path(), dataset, {"." + o.colorFormat});
+  const double panoramaSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!views.empty()) {
+    ProgressBar bar("tracing ground truth");
+    trace.progress = [&](double f) { bar.update(f); };
+    writeGroundTruth(staging.path() / "ground_truth", scene, views, camera, trace);
+  }
+  staging.commit();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("wrote %s: scene %s, 4 panoramas %dx%d (%s, %s depth) in %.1f s", o.out.c_str(), o.scene.c_str(), width,
+              height, o.profile.c_str(), o.depthEncoding.c_str(), panoramaSeconds);
+  if (!views.empty()) std::printf(", %zu ground-truth views %dx%d", views.size(), camera.width, camera.height);
+  std::printf(" (%.1f s total)\n", seconds);
+  return 0;
+}
+
+}  // namespace
+
+Command addMakeSceneCommand(CLI::App& parent) {
+  auto o = std::make_shared<MakeSceneOptions>();
+  CLI::App* sub = parent.add_subcommand("make-scene", "Ray-trace a built-in scene into an SOS dataset (+ ground truth)");
+  sub->add_flag("--list", o->list, "List the built-in scenes and exit");
+  sub->add_option("--scene", o->scene, "Built-in scene (see --list)")->capture_default_str();
+  sub->add_option("--out", o->out, "Dataset folder to write (replaced only when complete)");
+  sub->add_option("--size", o->size, "Panorama size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--radius", o->radius, "SOS radius rho in meters")->capture_default_str();
+  sub->add_option("--half-height", o->halfHeight, "SOS half height lambda in meters")->capture_default_str();
+  sub->add_option("--profile", o->profile, "Ray-origin radius profile")->capture_default_str()
+      ->check(CLI::IsMember({"cosine", "constant", "pole_merge"}));
+  sub->add_option("--depth-encoding", o->depthEncoding, "Depth files")->capture_default_str()
+      ->check(CLI::IsMember({"distance", "inverse_u16"}));
+  sub->add_option("--near", o->near, "inverse_u16: nearest distance (m)")->capture_default_str();
+  sub->add_option("--far", o->far, "inverse_u16: farthest distance (m) or inf")->capture_default_str()
+      ->check(validatorFrom(parseDistanceOrInf, "M|inf"));
+  sub->add_option("--color-format", o->colorFormat, "Colour file type")->capture_default_str()
+      ->check(CLI::IsMember({"png", "exr", "tif", "jpg"}));
+  sub->add_option("--samples", o->samples, "N: NxN colour samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
+  sub->add_option("--threads", o->threads, "Tracing threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 256));
+  sub->add_option("--scene-seed", o->sceneSeed, "Seed of the scene's random layout")->capture_default_str();
+  auto* random = sub->add_option("--gt-random", o->gtRandom, "Also trace N ground-truth views at random poses")
+                     ->check(CLI::Range(0, 100000));
+  sub->add_option("--seed", o->seed, "Seed of the random ground-truth poses")->capture_default_str();
+  sub->add_option("--gt-region", o->gtRegion, "Where random poses lie")->capture_default_str()
+      ->check(CLI::IsMember({"volume", "head90"}));
+  sub->add_option("--gt-poses", o->gtPoses, "Also trace ground-truth views at the eye poses of a CSV")
+      ->check(CLI::ExistingFile)->excludes(random);
+  sub->add_option("--gt-size", o->gtSize, "Ground-truth view size WxH")->capture_default_str()
+      ->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--gt-fov", o->gtFov, "Ground-truth field of view L,R,U,D (degrees)")->capture_default_str()
+      ->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
+  return {sub, [o] { return runMakeScene(*o); }};
+}
+
+}  // namespace sosvr::app

@@ -1,0 +1,49 @@
+#pragma once
+// Image files through OpenImageIO. Decoding works on bytes in memory (easy to fuzz; no file is touched), checks the
+// header before allocating, and reports problems as one line naming the file.
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sosvr/core/image.hpp"
+
+namespace sosvr {
+
+/// Largest image accepted, checked from the header before any pixel is allocated: 16384 per side (GL's usual maximum)
+/// and 2^28 pixels in all.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr long long kMaxImagePixels = 1LL << 28;
+
+/// A decoded image: float samples in file order, `channels` per pixel, plus what the file stored.
+struct DecodedImage {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  bool storedAsFloat = false;  ///< half/float/double samples (linear); otherwise integer codes (sRGB for colour)
+  int bitsPerSample = 0;
+  std::vector<float> samples;  ///< integer formats normalized to [0, 1]
+};
+
+/// Reads a whole file; throws sosvr::Error("<path>: …") when it is missing or unreadable.
+std::vector<std::byte> readFileBytes(const std::filesystem::path& path);
+
+/// Decodes an image held in memory; `name` (a file name) picks the format and appears in every message.
+/// Throws sosvr::Error for an unknown format, a bad or truncated file, or an oversized header.
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name);
+
+/// Colour from a decoded image with 3 or 4 channels (alpha ignored): integer formats are sRGB-decoded to linear,
+/// float formats are taken as linear already.
+ColorImage toColorImage(const DecodedImage& image, const std::string& name);
+
+/// Writes linear colour: 8-bit sRGB for PNG/JPEG/TIFF, 32-bit float linear for EXR. Throws sosvr::Error on failure.
+void writeColorImage(const std::filesystem::path& path, const ColorImage& image);
+
+/// Writes one float channel (EXR or TIFF), infinities preserved. Throws sosvr::Error on failure.
+void writeFloatImage(const std::filesystem::path& path, const DepthImage& image);
+
+/// Writes one 16-bit channel (PNG). Throws sosvr::Error on failure.
+void writeU16Image(const std::filesystem::path& path, int width, int height, const std::vector<std::uint16_t>& values);
+
+}  // namespace sosvr

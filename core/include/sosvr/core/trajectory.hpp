@@ -1,0 +1,27 @@
+#pragma once
+// Head (or eye) trajectories as CSV (DESIGN.md "Files"): header `t,px,py,pz,qx,qy,qz,qw`, optionally with a `name`
+// column (ground-truth pose lists). Parsing is a pure function over bytes with line-numbered errors.
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sosvr/core/pose.hpp"
+
+namespace sosvr {
+
+/// One timed pose; `name` is empty unless the file has a name column.
+struct TrajectorySample {
+  std::string name;
+  double t = 0.0;
+  Pose pose;
+};
+
+/// Parses the CSV. Throws sosvr::Error("<source>:<line>: …") for a missing or unknown header column, a wrong field
+/// count, a non-numeric or non-finite value, a bad quaternion (see makePose), or time going backwards.
+std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> text, const std::string& source);
+
+/// Writes the CSV with full double precision; the name column comes first when `withNames`.
+std::string formatTrajectoryCsv(const std::vector<TrajectorySample>& samples, bool withNames);
+
+}  // namespace sosvr

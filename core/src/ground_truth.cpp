@@ -1,0 +1,77 @@
+#include "sosvr/core/ground_truth.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/image_io.hpp"
+
+namespace sosvr {
+
+namespace fs = std::filesystem;
+
+std::vector<TrajectorySample> nameViews(const std::vector<Pose>& poses) {
+  std::vector<TrajectorySample> views;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "view_%04zu", k);
+    views.push_back({name, static_cast<double>(k) / 90.0, poses[k]});
+  }
+  return views;
+}
+
+void writeGroundTruth(const fs::path& folder, const Scene& scene, const std::vector<TrajectorySample>& views,
+                      const GroundTruthCamera& camera, const TraceOptions& options) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw Error(folder.string() + ": cannot create folder: " + ec.message());
+  for (const auto& v : views)
+    if (v.name.empty() || v.name.find_first_of("/\\") != std::string::npos || v.name[0] == '.')
+      throw Error("ground truth: view name '" + v.name + "' is not a plain file name");
+  const double radToDeg = 180.0 / 3.14159265358979323846;
+  const nlohmann::json cameraJson = {{"width", camera.width},
+                                     {"height", camera.height},
+                                     {"fov_deg",
+                                      {camera.fov.angleLeft * radToDeg, camera.fov.angleRight * radToDeg,
+                                       camera.fov.angleUp * radToDeg, camera.fov.angleDown * radToDeg}},
+                                     {"scene", scene.name}};
+  std::ofstream(folder / "camera.json") << cameraJson.dump(2) << "\n";
+  std::ofstream poses(folder / "poses.csv");
+  poses << formatTrajectoryCsv(views, true);
+  if (!poses) throw Error((folder / "poses.csv").string() + ": write failed");
+  for (size_t k = 0; k < views.size(); ++k) {
+    EyeCamera eye{views[k].pose, camera.fov, camera.width, camera.height};
+    TraceOptions part = options;
+    if (options.progress)
+      part.progress = [&, k](double f) { options.progress((static_cast<double>(k) + f) / static_cast<double>(views.size())); };
+    const EyeView view = traceEyeView(scene, eye, part);
+    writeColorImage(folder / (views[k].name + ".png"), view.color);
+    writeFloatImage(folder / (views[k].name + "_distance.exr"), view.distance);
+  }
+}
+
+GroundTruthCamera readGroundTruthCamera(const fs::path& file) {
+  const auto bytes = readFileBytes(file);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(reinterpret_cast<const char*>(bytes.data()),
+                              reinterpret_cast<const char*>(bytes.data()) + bytes.size());
+    GroundTruthCamera c;
+    c.width = j.at("width").get<int>();
+    c.height = j.at("height").get<int>();
+    const auto fov = j.at("fov_deg").get<std::vector<double>>();
+    if (fov.size() != 4) throw Error("fov_deg needs 4 angles");
+    const double degToRad = 3.14159265358979323846 / 180.0;
+    c.fov = {fov[0] * degToRad, fov[1] * degToRad, fov[2] * degToRad, fov[3] * degToRad};
+    c.fov.validate();
+    if (c.width <= 0 || c.height <= 0) throw Error("size must be positive");
+    return c;
+  } catch (const std::exception& e) {
+    throw Error(file.string() + ": " + e.what());
+  }
+}
+
+}  // namespace sosvr

@@ -1,0 +1,129 @@
+#include "sosvr/core/image_io.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/srgb.hpp"
+
+namespace sosvr {
+
+namespace {
+
+std::string lastLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  const size_t nl = text.rfind('\n');
+  return nl == std::string::npos ? text : text.substr(nl + 1);
+}
+
+void writeWith(const std::filesystem::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type, const void* data) {
+  auto out = OIIO::ImageOutput::create(path.string());
+  if (!out) throw Error(path.string() + ": cannot write this format (" + lastLine(OIIO::geterror()) + ")");
+  if (!out->open(path.string(), spec)) throw Error(path.string() + ": cannot open for writing: " + lastLine(out->geterror()));
+  if (!out->write_image(type, data)) throw Error(path.string() + ": write failed: " + lastLine(out->geterror()));
+  if (!out->close()) throw Error(path.string() + ": write failed: " + lastLine(out->geterror()));
+}
+
+}  // namespace
+
+std::vector<std::byte> readFileBytes(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error(path.string() + ": file not found");
+  if (std::filesystem::is_directory(path, ec)) throw Error(path.string() + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw Error(path.string() + ": cannot open for reading");
+  const std::streamsize size = in.tellg();
+  std::vector<std::byte> bytes(static_cast<size_t>(std::max<std::streamsize>(size, 0)));
+  in.seekg(0);
+  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) throw Error(path.string() + ": read failed");
+  return bytes;
+}
+
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name) {
+  if (bytes.empty()) throw Error(name + ": empty file");
+  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // keep stored colour, not premultiplied
+  auto in = OIIO::ImageInput::create(name, false, &config);
+  if (!in) throw Error(name + ": unsupported image format (" + lastLine(OIIO::geterror()) + ")");
+  if (!in->supports("ioproxy")) throw Error(name + ": format cannot be read from memory");
+  OIIO::ImageSpec opened;
+  if (!in->set_ioproxy(&reader) || !in->open(name, opened, config)) {
+    std::string why = lastLine(in->geterror());
+    throw Error(name + ": not a readable image" + (why.empty() ? "" : " (" + why + ")"));
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1 || spec.nchannels <= 0)
+    throw Error(name + ": invalid image dimensions");
+  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
+      static_cast<long long>(spec.width) * spec.height > kMaxImagePixels)
+    throw Error(name + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                " pixels exceeds the limit of " + std::to_string(kMaxImageSide) + " per side");
+  if (spec.nchannels > 4) throw Error(name + ": " + std::to_string(spec.nchannels) + " channels (at most 4 supported)");
+  DecodedImage image;
+  image.width = spec.width;
+  image.height = spec.height;
+  image.channels = spec.nchannels;
+  image.storedAsFloat = spec.format.is_floating_point();
+  image.bitsPerSample = static_cast<int>(spec.format.size() * 8);
+  image.samples.resize(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.samples.data())) {
+    std::string why = lastLine(in->geterror());
+    throw Error(name + ": truncated or corrupt image data" + (why.empty() ? "" : " (" + why + ")"));
+  }
+  in->close();
+  return image;
+}
+
+ColorImage toColorImage(const DecodedImage& image, const std::string& name) {
+  if (image.channels != 3 && image.channels != 4)
+    throw Error(name + ": colour needs 3 or 4 channels (RGB or RGBA), found " + std::to_string(image.channels));
+  ColorImage out(image.width, image.height);
+  const size_t n = static_cast<size_t>(image.width) * image.height;
+  for (size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const float v = image.samples[i * static_cast<size_t>(image.channels) + static_cast<size_t>(c)];
+      if (!std::isfinite(v)) throw Error(name + ": non-finite colour at pixel " + std::to_string(i % image.width) + "," +
+                                         std::to_string(i / image.width));
+      out.rgb[i * 3 + static_cast<size_t>(c)] =
+          image.storedAsFloat ? v
+          : image.bitsPerSample == 8 ? srgb8ToLinear(static_cast<std::uint8_t>(std::lround(v * 255.0f)))
+                                     : srgbToLinear(v);
+    }
+  }
+  return out;
+}
+
+void writeColorImage(const std::filesystem::path& path, const ColorImage& image) {
+  const std::string ext = path.extension().string();
+  if (ext == ".exr") {
+    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
+    spec.attribute("compression", "zip");
+    writeWith(path, spec, OIIO::TypeDesc::FLOAT, image.rgb.data());
+    return;
+  }
+  std::vector<std::uint8_t> codes(image.rgb.size());
+  for (size_t i = 0; i < codes.size(); ++i) codes[i] = linearToSrgb8(image.rgb[i]);
+  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+  if (ext == ".jpg" || ext == ".jpeg") spec.attribute("Compression", "jpeg:95");
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  writeWith(path, spec, OIIO::TypeDesc::UINT8, codes.data());
+}
+
+void writeFloatImage(const std::filesystem::path& path, const DepthImage& image) {
+  OIIO::ImageSpec spec(image.width, image.height, 1, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"Z"};
+  if (path.extension() == ".exr") spec.attribute("compression", "zip");
+  writeWith(path, spec, OIIO::TypeDesc::FLOAT, image.values.data());
+}
+
+void writeU16Image(const std::filesystem::path& path, int width, int height, const std::vector<std::uint16_t>& values) {
+  OIIO::ImageSpec spec(width, height, 1, OIIO::TypeDesc::UINT16);
+  writeWith(path, spec, OIIO::TypeDesc::UINT16, values.data());
+}
+
+}  // namespace sosvr

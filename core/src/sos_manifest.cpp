@@ -1,0 +1,152 @@
+#include "sosvr/core/sos_manifest.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/sos_mapping.hpp"
+
+namespace sosvr {
+
+namespace {
+
+using nlohmann::json;
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+int lineOf(std::string_view text, size_t byte) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(std::min(byte, text.size())), '\n'));
+}
+
+const json& field(const json& object, const char* key, const std::string& where) {
+  const auto it = object.find(key);
+  if (it == object.end()) throw Error(where + ": missing \"" + key + "\"");
+  return *it;
+}
+
+double number(const json& object, const char* key, const std::string& where) {
+  const json& v = field(object, key, where);
+  if (!v.is_number()) throw Error(where + ": \"" + key + "\" must be a number");
+  return v.get<double>();
+}
+
+std::string text(const json& object, const char* key, const std::string& where) {
+  const json& v = field(object, key, where);
+  if (!v.is_string() || v.get<std::string>().empty()) throw Error(where + ": \"" + key + "\" must be a non-empty string");
+  return v.get<std::string>();
+}
+
+// A distance that may be written "inf" (JSON has no infinity).
+double distanceOrInf(const json& object, const char* key, const std::string& where) {
+  const json& v = field(object, key, where);
+  if (v.is_string() && (v == "inf" || v == "infinity")) return std::numeric_limits<double>::infinity();
+  if (!v.is_number()) throw Error(where + ": \"" + key + "\" must be a number or \"inf\"");
+  return v.get<double>();
+}
+
+// File names stay inside the dataset folder.
+std::string relativeFile(const json& object, const char* key, const std::string& where) {
+  std::string name = text(object, key, where);
+  if (name.front() == '/' || name.find("..") != std::string::npos)
+    throw Error(where + ": \"" + key + "\" must be a file name inside the dataset folder, not '" + name + "'");
+  return name;
+}
+
+}  // namespace
+
+SosManifest parseSosManifest(std::span<const std::byte> bytes, const std::string& source) {
+  const std::string_view input(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  json doc;
+  try {
+    doc = json::parse(input.begin(), input.end());
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const size_t colon = what.find("syntax error");
+    throw Error(source + ":" + std::to_string(lineOf(input, e.byte == 0 ? 0 : e.byte - 1)) + ": invalid JSON (" +
+                (colon == std::string::npos ? what : what.substr(colon)) + ")");
+  }
+  if (!doc.is_object()) throw Error(source + ": top level must be a JSON object");
+  if (text(doc, "format", source) != "sos") throw Error(source + ": \"format\" must be \"sos\"");
+  const json& version = field(doc, "version", source);
+  if (!version.is_number_integer()) throw Error(source + ": \"version\" must be an integer");
+  SosManifest m;
+  m.version = version.get<int>();
+  if (m.version != kSosFormatVersion)
+    throw Error(source + ": unsupported version " + std::to_string(m.version) + " (this sosvr reads version " +
+                std::to_string(kSosFormatVersion) + ")");
+
+  m.params.radius = number(doc, "radius", source);
+  m.params.halfHeight = number(doc, "half_height", source);
+  if (doc.contains("radius_profile")) {
+    try {
+      m.params.profile = parseRadiusProfile(text(doc, "radius_profile", source));
+    } catch (const Error& e) {
+      throw Error(source + ": " + e.what());
+    }
+  }
+  if (doc.contains("pole_merge")) {
+    const json& pm = doc["pole_merge"];
+    if (!pm.is_object()) throw Error(source + ": \"pole_merge\" must be an object");
+    m.params.poleMergeFrom = number(pm, "from_deg", source + ": pole_merge") * kDegree;
+    m.params.poleMergeTo = number(pm, "to_deg", source + ": pole_merge") * kDegree;
+  }
+  try {
+    m.params.validate();
+  } catch (const Error& e) {
+    throw Error(source + ": " + e.what());
+  }
+
+  const json& panoramas = field(doc, "panoramas", source);
+  if (!panoramas.is_object()) throw Error(source + ": \"panoramas\" must be an object");
+  for (size_t i = 0; i < 4; ++i) {
+    const std::string name(panoramaName(kPanoramas[i]));
+    const auto it = panoramas.find(name);
+    if (it == panoramas.end() || !it->is_object()) throw Error(source + ": panoramas: missing \"" + name + "\"");
+    m.panoramas[i].color = relativeFile(*it, "color", source + ": " + name);
+    m.panoramas[i].depth = relativeFile(*it, "depth", source + ": " + name);
+  }
+
+  const json& encoding = field(doc, "depth_encoding", source);
+  if (!encoding.is_object()) throw Error(source + ": \"depth_encoding\" must be an object");
+  try {
+    m.depthEncoding.type = parseDepthEncodingType(text(encoding, "type", source + ": depth_encoding"));
+    if (m.depthEncoding.type == DepthEncodingType::InverseU16) {
+      m.depthEncoding.near = number(encoding, "near", source + ": depth_encoding");
+      m.depthEncoding.far = distanceOrInf(encoding, "far", source + ": depth_encoding");
+    }
+    m.depthEncoding.validate();
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    throw Error(what.rfind(source, 0) == 0 ? what : source + ": " + what);
+  }
+  if (doc.contains("scene")) m.scene = text(doc, "scene", source);
+  return m;
+}
+
+std::string serializeSosManifest(const SosManifest& m) {
+  json doc;
+  doc["format"] = "sos";
+  doc["version"] = m.version;
+  doc["radius"] = m.params.radius;
+  doc["half_height"] = m.params.halfHeight;
+  doc["radius_profile"] = std::string(radiusProfileName(m.params.profile));
+  if (m.params.profile == RadiusProfile::PoleMerge)
+    doc["pole_merge"] = {{"from_deg", m.params.poleMergeFrom / kDegree}, {"to_deg", m.params.poleMergeTo / kDegree}};
+  json panoramas = json::object();
+  for (size_t i = 0; i < 4; ++i)
+    panoramas[std::string(panoramaName(kPanoramas[i]))] = {{"color", m.panoramas[i].color}, {"depth", m.panoramas[i].depth}};
+  doc["panoramas"] = panoramas;
+  json encoding = {{"type", std::string(depthEncodingName(m.depthEncoding.type))}};
+  if (m.depthEncoding.type == DepthEncodingType::InverseU16) {
+    encoding["near"] = m.depthEncoding.near;
+    if (std::isinf(m.depthEncoding.far)) encoding["far"] = "inf";
+    else encoding["far"] = m.depthEncoding.far;
+  }
+  doc["depth_encoding"] = encoding;
+  if (!m.scene.empty()) doc["scene"] = m.scene;
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace sosvr

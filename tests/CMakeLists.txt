@@ -23,6 +23,13 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/sos_mapping_test.cpp
   core/sos_params_test.cpp)
 
+sosvr_add_test(core_dataset_test LABEL cpu SOURCES
+  core/depth_encoding_test.cpp
+  core/ray_tracer_test.cpp
+  core/sos_dataset_test.cpp
+  core/trajectory_test.cpp
+  core/viewpoints_test.cpp)
+
 sosvr_add_test(gles_cpu_test LABEL cpu SOURCES
   gles/handle_test.cpp
   gles/shader_sources_test.cpp)
@@ -35,11 +42,12 @@ sosvr_add_test(gles_gl_test LABEL gl SOURCES
   gles/objects_gltest.cpp
   gles/sos_geometry_gltest.cpp)
 
-# The command-line contract: exit codes and the one-line messages.
+# The command-line contract: exit codes and the one-line messages. CLI_ABSENT, when set, names a path that must not
+# exist after the command.
 function(sosvr_add_cli_test name label expected_code regex)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DARGS=${ARGN}" -DEXPECTED_CODE=${expected_code}
-            "-DEXPECTED_REGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+            "-DEXPECTED_REGEX=${regex}" "-DABSENT=${CLI_ABSENT}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT 120)
 endfunction()
 
@@ -58,3 +66,21 @@ add_test(NAME gles.shaders_are_glsl_es_300
   COMMAND ${CMAKE_COMMAND} -DCOMPOSER=$<TARGET_FILE:compose_shaders> -DVALIDATOR=${GLSLANG_VALIDATOR}
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/composed_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/gles/validate_shaders.cmake)
 set_tests_properties(gles.shaders_are_glsl_es_300 PROPERTIES LABELS cpu TIMEOUT 120)
+
+# sosvr make-scene
+set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+file(MAKE_DIRECTORY ${CLI_OUT})
+file(WRITE ${CLI_OUT}/bad_poses.csv "t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,0\n")
+sosvr_add_cli_test(make_scene_list cpu 0 "study .*default.*specular.*room.*outdoor.*corridor.*thin" make-scene --list)
+sosvr_add_cli_test(make_scene_writes_dataset_and_ground_truth cpu 0 "wrote .*2 ground-truth views 32x24"
+  make-scene --scene room --out ${CLI_OUT}/room --size 64x32 --samples 1 --gt-random 2 --gt-size 32x24)
+set(CLI_ABSENT ${CLI_OUT}/none)
+sosvr_add_cli_test(make_scene_unknown_scene cpu 1 "sosvr make-scene: unknown scene 'moon'" make-scene --scene moon --out ${CLI_OUT}/none)
+sosvr_add_cli_test(make_scene_bad_size cpu 2 "--size: size '64by32' is not WxH" make-scene --out ${CLI_OUT}/none --size 64by32)
+sosvr_add_cli_test(make_scene_bad_profile cpu 2 "--profile" make-scene --out ${CLI_OUT}/none --profile spiral)
+sosvr_add_cli_test(make_scene_negative_radius cpu 1 "invalid SOS radius" make-scene --out ${CLI_OUT}/none --radius -1)
+sosvr_add_cli_test(make_scene_bad_poses cpu 1 "bad_poses.csv:2: invalid pose: quaternion is zero"
+  make-scene --out ${CLI_OUT}/none --size 16x8 --gt-poses ${CLI_OUT}/bad_poses.csv)
+sosvr_add_cli_test(make_scene_bad_far cpu 2 "--far" make-scene --out ${CLI_OUT}/none --depth-encoding inverse_u16 --far -3)
+sosvr_add_cli_test(make_scene_needs_out cpu 1 "--out DIR is required" make-scene --size 16x8)
+unset(CLI_ABSENT)

@@ -49,7 +49,11 @@ DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& na
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep stored colour, not premultiplied
   auto in = OIIO::ImageInput::create(name, false, &config);
-  if (!in) throw Error(name + ": unsupported image format (" + lastLine(OIIO::geterror()) + ")");
+  if (!in) {
+    // OIIO probes the content too: "Not a PNG file" and the like arrive here, as does an unknown extension.
+    const std::string why = lastLine(OIIO::geterror());
+    throw Error(name + ": not a readable image" + (why.empty() ? "" : " (" + why + ")"));
+  }
   if (!in->supports("ioproxy")) throw Error(name + ": format cannot be read from memory");
   OIIO::ImageSpec opened;
   if (!in->set_ioproxy(&reader) || !in->open(name, opened, config)) {

@@ -4,12 +4,17 @@ add_library(sos_core STATIC
   src/eye_camera.cpp
   src/ground_truth.cpp
   src/image_io.cpp
+  src/metrics.cpp
   src/panorama_grid.cpp
+  src/panorama_sampling.cpp
   src/parallel_rows.cpp
   src/pose.cpp
   src/procedural.cpp
   src/ray_tracer.cpp
+  src/reference_renderer.cpp
+  src/render_geometry.cpp
   src/render_mode.cpp
+  src/render_settings.cpp
   src/scene.cpp
   src/scene_shading.cpp
   src/sos_dataset.cpp

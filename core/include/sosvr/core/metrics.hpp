@@ -1,0 +1,19 @@
+#pragma once
+// Image quality against ground truth. Both metrics are computed on display values: linear colour clamped to [0, 1]
+// and sRGB-encoded, as a viewer sees it (an error in the shadows counts as much as one in the highlights).
+#include <cstdint>
+#include <vector>
+
+#include "sosvr/core/image.hpp"
+
+namespace sosvr {
+
+/// PSNR in dB over all RGB samples of the sRGB-encoded images (peak 1), through OpenImageIO's ImageBufAlgo::compare.
+/// +∞ for identical images. `mask`, when given, excludes pixels where it is non-zero.
+double psnr(const ColorImage& a, const ColorImage& b, const std::vector<std::uint8_t>* mask = nullptr);
+
+/// Mean SSIM (Wang et al. 2004: 11×11 Gaussian window, σ = 1.5, K1 = 0.01, K2 = 0.03) on the sRGB-encoded luma
+/// (Rec. 709 weights).
+double ssim(const ColorImage& a, const ColorImage& b);
+
+}  // namespace sosvr

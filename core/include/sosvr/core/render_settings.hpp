@@ -1,0 +1,37 @@
+#pragma once
+// The renderer's knobs (DESIGN.md "The rendering pipeline"). Every one that trades speed for accuracy is here, shared
+// by the GLES renderer and the CPU reference so that both run the same algorithm.
+#include <string_view>
+
+namespace sosvr {
+
+/// Half-pixel binning splats into a 2× target per axis (the paper's); integer binning into a 1× target.
+enum class Binning { Half, Integer };
+/// How colour is read from a panorama in the lookup pass.
+enum class LookupFilter { Nearest, Bilinear, Bicubic };
+
+struct RenderSettings {
+  int depthDownsample = 1;       ///< 1, 2 or 4: splat every n-th depth sample per axis (fewer, larger points)
+  Binning binning = Binning::Half;
+  int closingRadius = 2;         ///< morphological closing radius in binned pixels (0: none)
+  LookupFilter filter = LookupFilter::Bicubic;
+  int hypotheses = 4;            ///< 4, or the 2 or 1 panoramas whose vantage is nearest the eye
+  double eyeScale = 1.0;         ///< internal resolution relative to the output, (0, 1]
+  double beta = 25.0;            ///< softmax sharpness (1/m) of the view-dependent blend
+  double depthTolerance = 0.05;  ///< relative: hypotheses nearer than (1 + tol)·nearest blend, farther ones lose
+  bool holeFill = true;          ///< push-pull inpainting of pixels no hypothesis covers
+  bool cullTiles = true;         ///< skip panorama tiles outside the eye's frustum (exact: no pixel changes)
+  bool skipFarField = true;      ///< resolve tiles whose parallax is below half an eye pixel by direction alone
+  int maxPointSize = 16;         ///< largest splat, in binned pixels
+
+  int binFactor() const { return binning == Binning::Half ? 2 : 1; }
+  /// Throws sosvr::Error naming the knob when a value is out of range.
+  void validate() const;
+};
+
+std::string_view binningName(Binning binning);
+Binning parseBinning(std::string_view name);             ///< "half" or "integer"
+std::string_view lookupFilterName(LookupFilter filter);
+LookupFilter parseLookupFilter(std::string_view name);   ///< "nearest", "bilinear" or "bicubic"
+
+}  // namespace sosvr

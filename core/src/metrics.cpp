@@ -1,0 +1,95 @@
+#include "sosvr/core/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/srgb.hpp"
+
+namespace sosvr {
+
+namespace {
+
+std::vector<float> displayValues(const ColorImage& img) {
+  std::vector<float> out(img.rgb.size());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = linearToSrgb(std::clamp(img.rgb[i], 0.0f, 1.0f));
+  return out;
+}
+
+void requireSameSize(const ColorImage& a, const ColorImage& b) {
+  if (a.width != b.width || a.height != b.height)
+    throw Error("images to compare differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " and " +
+                std::to_string(b.width) + "x" + std::to_string(b.height));
+}
+
+}  // namespace
+
+double psnr(const ColorImage& a, const ColorImage& b, const std::vector<std::uint8_t>* mask) {
+  requireSameSize(a, b);
+  std::vector<float> va = displayValues(a), vb = displayValues(b);
+  if (mask) {
+    for (size_t i = 0; i < mask->size(); ++i)
+      if ((*mask)[i]) va[i * 3] = vb[i * 3], va[i * 3 + 1] = vb[i * 3 + 1], va[i * 3 + 2] = vb[i * 3 + 2];
+  }
+  const OIIO::ImageSpec spec(a.width, a.height, 3, OIIO::TypeDesc::FLOAT);
+  const OIIO::ImageBuf ia(spec, va.data()), ib(spec, vb.data());
+  const auto result = OIIO::ImageBufAlgo::compare(ia, ib, 1.0f, 1.0f);
+  if (result.error) throw Error("PSNR: OpenImageIO compare failed");
+  if (result.rms_error == 0.0) return std::numeric_limits<double>::infinity();
+  double rms = result.rms_error;
+  if (mask) {  // compare averaged over all pixels; rescale to the unmasked ones
+    const size_t kept = static_cast<size_t>(std::count(mask->begin(), mask->end(), 0));
+    if (kept == 0) return std::numeric_limits<double>::infinity();
+    rms *= std::sqrt(static_cast<double>(mask->size()) / static_cast<double>(kept));
+  }
+  return 20.0 * std::log10(1.0 / rms);
+}
+
+double ssim(const ColorImage& a, const ColorImage& b) {
+  requireSameSize(a, b);
+  const int w = a.width, h = a.height;
+  auto luma = [&](const ColorImage& img) {
+    const std::vector<float> v = displayValues(img);
+    std::vector<double> y(static_cast<size_t>(w) * h);
+    for (size_t i = 0; i < y.size(); ++i) y[i] = 0.2126 * v[i * 3] + 0.7152 * v[i * 3 + 1] + 0.0722 * v[i * 3 + 2];
+    return y;
+  };
+  const std::vector<double> x = luma(a), y = luma(b);
+  constexpr int kRadius = 5;
+  double kernel[2 * kRadius + 1], total = 0.0;
+  for (int i = -kRadius; i <= kRadius; ++i) total += kernel[i + kRadius] = std::exp(-i * i / (2.0 * 1.5 * 1.5));
+  for (double& k : kernel) k /= total;
+  // Separable Gaussian blur of a field, clamping at the borders.
+  auto blur = [&](const std::vector<double>& in) {
+    std::vector<double> tmp(in.size()), out(in.size());
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c) {
+        double s = 0.0;
+        for (int i = -kRadius; i <= kRadius; ++i) s += kernel[i + kRadius] * in[static_cast<size_t>(r) * w + std::clamp(c + i, 0, w - 1)];
+        tmp[static_cast<size_t>(r) * w + c] = s;
+      }
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c) {
+        double s = 0.0;
+        for (int i = -kRadius; i <= kRadius; ++i) s += kernel[i + kRadius] * tmp[static_cast<size_t>(std::clamp(r + i, 0, h - 1)) * w + c];
+        out[static_cast<size_t>(r) * w + c] = s;
+      }
+    return out;
+  };
+  std::vector<double> xx(x.size()), yy(x.size()), xy(x.size());
+  for (size_t i = 0; i < x.size(); ++i) xx[i] = x[i] * x[i], yy[i] = y[i] * y[i], xy[i] = x[i] * y[i];
+  const auto mx = blur(x), my = blur(y), sxx = blur(xx), syy = blur(yy), sxy = blur(xy);
+  constexpr double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+  double sum = 0.0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double vx = sxx[i] - mx[i] * mx[i], vy = syy[i] - my[i] * my[i], cxy = sxy[i] - mx[i] * my[i];
+    sum += ((2 * mx[i] * my[i] + c1) * (2 * cxy + c2)) / ((mx[i] * mx[i] + my[i] * my[i] + c1) * (vx + vy + c2));
+  }
+  return sum / static_cast<double>(x.size());
+}
+
+}  // namespace sosvr

@@ -4,12 +4,16 @@ add_library(sos_gles STATIC
   src/debug.cpp
   src/extensions.cpp
   src/framebuffer.cpp
+  src/gpu_dataset.cpp
   src/gl_error.cpp
   src/program.cpp
   src/query.cpp
   src/shader_sources.cpp
+  src/sos_renderer.cpp
   src/sos_uniforms.cpp
+  src/stage_timer.cpp
   src/texture.cpp
+  src/tile_culling.cpp
   src/vertex_array.cpp)
 add_library(sosvr::gles ALIAS sos_gles)
 target_include_directories(sos_gles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -17,8 +21,21 @@ target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 gl
 
 # Every file here is also validated offline as GLSL ES 3.00 (see tests/).
 set(SOSVR_SHADER_FILES
+  shaders/closing.frag
+  shaders/composite.frag
+  shaders/eye_projection.glsl
   shaders/fullscreen.vert
   shaders/geometry_check.frag
+  shaders/hole_count.frag
+  shaders/hole_premultiply.frag
+  shaders/hole_pull.frag
+  shaders/hole_push.frag
+  shaders/lookup_merge.frag
+  shaders/panorama_sampling.glsl
+  shaders/reduce_min.frag
+  shaders/resolve.frag
   shaders/sos_geometry.glsl
+  shaders/splat.frag
+  shaders/splat.vert
   CACHE INTERNAL "GLSL files of gles/shaders")
 sosvr_embed_shaders(sos_gles FILES ${SOSVR_SHADER_FILES})

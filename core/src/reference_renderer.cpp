@@ -26,8 +26,10 @@ struct Buffer {
   double at(int x, int y) const { return v[static_cast<size_t>(y) * width + x]; }
 };
 
-// 1a: forward depth warp of one panorama into the binned target, nearest distance kept.
-Buffer splat(const SosDataset& dataset, int k, const EyeCamera& binned, const RenderSettings& s, double farDistance) {
+// 1a: forward depth warp of one panorama into the binned target, nearest distance kept. The target has a guard band
+// of `guard` pixels on every side, so splats centred just outside the image still reach it (as on the GPU, where a
+// point whose centre leaves the viewport is dropped whole).
+Buffer splat(const SosDataset& dataset, int k, const EyeCamera& binned, const RenderSettings& s, double farDistance, int guard) {
   const SosParams& params = dataset.manifest.params;
   const PanoramaId id = kPanoramas[static_cast<size_t>(k)];
   const DepthImage& depth = dataset.panoramas[static_cast<size_t>(k)].depth;
@@ -35,7 +37,7 @@ Buffer splat(const SosDataset& dataset, int k, const EyeCamera& binned, const Re
   const int factor = s.depthDownsample;
   const double tl = std::tan(binned.fov.angleLeft), tr = std::tan(binned.fov.angleRight);
   const double pixelsPerTangent = binned.width / (tr - tl);
-  Buffer out(binned.width, binned.height, kInf);
+  Buffer out(binned.width + 2 * guard, binned.height + 2 * guard, kInf);
   for (int i = 0; i * factor < depth.height; ++i) {
     for (int j = 0; j * factor < depth.width; ++j) {
       const int x = std::min(j * factor + factor / 2, depth.width - 1), y = std::min(i * factor + factor / 2, depth.height - 1);
@@ -49,7 +51,9 @@ Buffer splat(const SosDataset& dataset, int k, const EyeCamera& binned, const Re
       const int size = splatPointSize(depthSampleAngle(depth.width, depth.height, el, factor), d, p->distance, xn, yn,
                                       pixelsPerTangent, s.maxPointSize);
       // GL point rasterization: the pixels whose centres lie inside the size×size square around the point.
-      const int x0 = static_cast<int>(std::ceil(p->x - 0.5 * size - 0.5)), y0 = static_cast<int>(std::ceil(p->y - 0.5 * size - 0.5));
+      const double gx = p->x + guard, gy = p->y + guard;
+      if (gx < 0.0 || gy < 0.0 || gx > out.width || gy > out.height) continue;  // centre outside the target: dropped
+      const int x0 = static_cast<int>(std::ceil(gx - 0.5 * size - 0.5)), y0 = static_cast<int>(std::ceil(gy - 0.5 * size - 0.5));
       for (int py = std::max(y0, 0); py < std::min(y0 + size, out.height); ++py)
         for (int px = std::max(x0, 0); px < std::min(x0 + size, out.width); ++px)
           out.at(px, py) = std::min(out.at(px, py), p->distance);
@@ -80,13 +84,13 @@ Buffer closing(const Buffer& in, int r) {
   return filter1d(filter1d(filter1d(filter1d(in, r, true, true), r, false, true), r, true, false), r, false, false);
 }
 
-// From the binned target to eye pixels: the nearest of each b×b block.
-Buffer reduceMin(const Buffer& in, int b, int w, int h) {
+// From the binned target (past its guard band) to eye pixels: the nearest of each b×b block.
+Buffer reduceMin(const Buffer& in, int b, int w, int h, int guard) {
   Buffer out(w, h, kInf);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int dy = 0; dy < b; ++dy)
-        for (int dx = 0; dx < b; ++dx) out.at(x, y) = std::min(out.at(x, y), in.at(x * b + dx, y * b + dy));
+        for (int dx = 0; dx < b; ++dx) out.at(x, y) = std::min(out.at(x, y), in.at(x * b + dx + guard, y * b + dy + guard));
   return out;
 }
 
@@ -157,9 +161,12 @@ RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& outputEy
   binned.height *= b;
   const double farDistance = farFieldDistance(params, eye);
   const std::vector<int> chosen = selectHypotheses(params, eye.pose, s.hypotheses);
+  const int guard = s.maxPointSize / 2 + s.closingRadius + 1;  // as the GLES renderer
 
   std::vector<Buffer> hypotheses;
-  for (int k : chosen) hypotheses.push_back(reduceMin(closing(splat(dataset, k, binned, s, farDistance), s.closingRadius), b, eye.width, eye.height));
+  for (int k : chosen)
+    hypotheses.push_back(reduceMin(closing(splat(dataset, k, binned, s, farDistance, guard), s.closingRadius), b, eye.width,
+                                   eye.height, guard));
 
   RenderedEye out{ColorImage(eye.width, eye.height), DepthImage(eye.width, eye.height),
                   std::vector<std::uint8_t>(static_cast<size_t>(eye.width) * eye.height, 0), 0.0};
@@ -181,7 +188,7 @@ RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& outputEy
                             rayOrigin(params, id, sample->azimuth, sample->elevation)});
         } else {
           // Empty here: far field only where this panorama's own depth in that direction is far too.
-          const double az = std::atan2(ray.x, -ray.z), el = std::asin(std::clamp(ray.y, -1.0, 1.0));
+          const double az = std::atan2(ray.x, -ray.z), el = std::atan2(ray.y, std::hypot(ray.x, ray.z));
           const PanoramaGrid depthGrid{pano.depth.width, pano.depth.height};
           const double d = nearestDepth(pano.depth, depthGrid.columnOf(az), depthGrid.rowOf(el));
           if (std::isinf(d) || (s.skipFarField && d > farDistance))
@@ -199,11 +206,16 @@ RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& outputEy
       }
       double nearest = kInf;
       for (const auto& c : pool) nearest = std::min(nearest, c.t);
+      auto blends = [&](const Candidate& c) { return !std::isfinite(nearest) || c.t <= nearest * (1.0 + s.depthTolerance); };
+      // Softmax of −β·|eye − A_k|, shifted by the smallest distance so no weight underflows.
+      double closest = kInf;
+      for (const auto& c : pool)
+        if (blends(c)) closest = std::min(closest, glm::length(eye.pose.position - c.origin));
       glm::dvec3 sum(0.0);
       double weights = 0.0;
       for (const auto& c : pool) {
-        if (std::isfinite(nearest) && c.t > nearest * (1.0 + s.depthTolerance)) continue;
-        const double w = std::exp(-s.beta * glm::length(eye.pose.position - c.origin));
+        if (!blends(c)) continue;
+        const double w = std::exp(-s.beta * (glm::length(eye.pose.position - c.origin) - closest));
         sum += w * c.color;
         weights += w;
       }

@@ -1,0 +1,67 @@
+#pragma once
+// An SOS dataset on the GPU: sRGB colour textures (decoded to linear by the sampler), depth as 16-bit inverse distance
+// (R16UI, the default: parallax error independent of distance) or float distance (R32F), and per-tile depth bounds
+// for culling. Reports the GPU memory it holds.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "sosvr/core/depth_encoding.hpp"
+#include "sosvr/core/sos_dataset.hpp"
+#include "sosvr/gles/texture.hpp"
+
+namespace sosvr::gles {
+
+enum class GpuDepthFormat { InverseU16, Float };
+
+/// Depth bounds of one tile of (downsampled) depth samples.
+struct DepthTile {
+  float nearest = 0.0f;  ///< smallest finite depth; +∞ when the tile holds none
+  float farthest = 0.0f; ///< largest finite depth
+};
+
+/// Tiles of kTileSize² samples over a panorama's depth grid at one downsampling factor, row-major.
+struct TileGrid {
+  int factor = 1;
+  int samplesX = 0, samplesY = 0;  ///< downsampled samples per axis
+  int tilesX = 0, tilesY = 0;
+  std::vector<DepthTile> tiles;
+};
+
+inline constexpr int kTileSize = 32;
+inline constexpr std::array<int, 3> kDepthFactors = {1, 2, 4};
+
+/// One panorama's textures and tile grids (for factors 1, 2, 4).
+struct GpuPanorama {
+  Texture2D color{NoCreate};
+  Texture2D depth{NoCreate};
+  std::array<TileGrid, 3> tiles;
+  const TileGrid& tilesFor(int factor) const;
+};
+
+class GpuSosDataset {
+ public:
+  /// Uploads every panorama; throws GlError when the driver refuses a texture (out of memory, too large).
+  GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat = GpuDepthFormat::InverseU16);
+
+  const SosParams& params() const { return params_; }
+  const GpuPanorama& panorama(int k) const { return panoramas_[static_cast<size_t>(k)]; }
+  GpuDepthFormat depthFormat() const { return depthFormat_; }
+  /// inverse_u16 on the GPU: 1/d = code·scale + offset.
+  double inverseScale() const { return inverseScale_; }
+  double inverseOffset() const { return inverseOffset_; }
+  /// The depth the GPU sees, as a CPU dataset: the same quantization, for comparing with the CPU reference.
+  const SosDataset& quantizedReference() const { return quantized_; }
+  /// Bytes of texture memory held (colour + depth).
+  std::size_t memoryBytes() const { return memoryBytes_; }
+
+ private:
+  SosParams params_;
+  GpuDepthFormat depthFormat_;
+  std::array<GpuPanorama, 4> panoramas_;
+  double inverseScale_ = 0.0, inverseOffset_ = 0.0;
+  SosDataset quantized_;
+  std::size_t memoryBytes_ = 0;
+};
+
+}  // namespace sosvr::gles

@@ -1,0 +1,131 @@
+// 2. Backward lookup and merge, fused: for each eye pixel and hypothesis, P = eye + t * ray is inverted into that
+// panorama and its colour read; beyond a relative depth tolerance the nearest wins, within it the candidates blend with
+// softmax(-beta * |eye - A_k|) weights. An empty hypothesis is far field only where the panorama's own depth in that
+// direction is far; otherwise it is a hole of that hypothesis (sampling it would paint a ghost of the occluder).
+#include "sos_geometry.glsl"
+#include "panorama_sampling.glsl"
+
+uniform SosGeometry uSos;
+uniform mat3 uEyeToWorld;
+uniform vec3 uEyePosition;
+uniform vec4 uTangents;  // tan(left), tan(right), tan(up), tan(down)
+uniform vec2 uSize;
+uniform int uCount;       // hypotheses in use, slots 0 .. uCount-1
+uniform vec2 uPanorama[4];
+uniform highp sampler2D uHypothesis0;
+uniform highp sampler2D uHypothesis1;
+uniform highp sampler2D uHypothesis2;
+uniform highp sampler2D uHypothesis3;
+uniform highp sampler2D uColor0;
+uniform highp sampler2D uColor1;
+uniform highp sampler2D uColor2;
+uniform highp sampler2D uColor3;
+#ifdef DEPTH_U16
+#define DEPTH_SAMPLER highp usampler2D
+uniform vec2 uInverseDepth;
+#else
+#define DEPTH_SAMPLER highp sampler2D
+#endif
+uniform DEPTH_SAMPLER uDepth0;
+uniform DEPTH_SAMPLER uDepth1;
+uniform DEPTH_SAMPLER uDepth2;
+uniform DEPTH_SAMPLER uDepth3;
+uniform int uFilter;
+uniform float uBeta;
+uniform float uTolerance;
+uniform float uFarDistance;
+uniform int uSkipFar;
+
+layout(location = 0) out vec4 oColor;     // linear rgb, a = 1 covered / 0 hole
+layout(location = 1) out float oDistance; // merged distance, 3e38 for far field and holes
+
+const float kEmpty = 1.0e30;
+
+struct Candidate {
+  vec3 color;
+  float t;       // kEmpty and above: far field
+  vec3 origin;   // A_k
+  bool valid;
+};
+
+float depthAt(DEPTH_SAMPLER depth, float azimuth, float elevation) {
+  ivec2 size = textureSize(depth, 0);
+  vec2 xy = sosPixelOf(vec2(size), azimuth, elevation);
+  ivec2 texel = panoramaTexel(size, int(floor(xy.x)), int(floor(xy.y)));
+#ifdef DEPTH_U16
+  float inverse = float(texelFetch(depth, texel, 0).r) * uInverseDepth.x + uInverseDepth.y;
+  return inverse > 0.0 ? 1.0 / inverse : 3.0e38;
+#else
+  return texelFetch(depth, texel, 0).r;
+#endif
+}
+
+Candidate evaluate(highp sampler2D hypothesis, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray,
+                   vec2 direction) {
+  Candidate c;
+  c.valid = false;
+  c.t = 3.0e38;
+  c.color = vec3(0.0);
+  c.origin = vec3(0.0);
+  float t = texelFetch(hypothesis, ivec2(gl_FragCoord.xy), 0).r;
+  vec2 colorSize = vec2(textureSize(color, 0));
+  if (t < kEmpty) {
+    vec4 s = sosInverseMap(uSos, panorama, vec4(uEyePosition + t * ray, 1.0));
+    if (s.w == 0.0) return c;
+    c.color = samplePanorama(color, sosPixelOf(colorSize, s.x, s.y), uFilter);
+    c.t = t;
+    c.origin = sosRayOrigin(uSos, panorama, s.x, s.y);
+    c.valid = true;
+    return c;
+  }
+  float d = depthAt(depth, direction.x, direction.y);
+  if (d >= kEmpty || (uSkipFar == 1 && d > uFarDistance)) {
+    c.color = samplePanorama(color, sosPixelOf(colorSize, direction.x, direction.y), uFilter);
+    c.origin = sosRayOrigin(uSos, panorama, direction.x, direction.y);
+    c.valid = true;
+  }
+  return c;
+}
+
+void main() {
+  vec2 tangent = vec2(uTangents.x + gl_FragCoord.x / uSize.x * (uTangents.y - uTangents.x),
+                      uTangents.z - gl_FragCoord.y / uSize.y * (uTangents.z - uTangents.w));
+  vec3 ray = normalize(uEyeToWorld * normalize(vec3(tangent, -1.0)));
+  // Elevation through atan, not asin: llvmpipe's asin is good to only ~1e-4 rad.
+  vec2 direction = vec2(atan(ray.x, -ray.z), atan(ray.y, length(ray.xz)));
+  Candidate c[4];
+  c[0] = evaluate(uHypothesis0, uColor0, uDepth0, uPanorama[0], ray, direction);
+  c[1] = uCount > 1 ? evaluate(uHypothesis1, uColor1, uDepth1, uPanorama[1], ray, direction) : c[0];
+  c[2] = uCount > 2 ? evaluate(uHypothesis2, uColor2, uDepth2, uPanorama[2], ray, direction) : c[0];
+  c[3] = uCount > 3 ? evaluate(uHypothesis3, uColor3, uDepth3, uPanorama[3], ray, direction) : c[0];
+  float nearest = 3.0e38;
+  bool any = false;
+  for (int k = 0; k < 4; ++k) {
+    if (k >= uCount || !c[k].valid) continue;
+    any = true;
+    nearest = min(nearest, c[k].t);
+  }
+  if (!any) {
+    oColor = vec4(0.0);
+    oDistance = 3.0e38;
+    return;
+  }
+  // Finite candidates compete by depth; far-field ones blend only when no finite one exists.
+  float limit = nearest < kEmpty ? nearest * (1.0 + uTolerance) : 3.0e38;
+  // Softmax shifted by the smallest distance, as the CPU reference, so no weight underflows.
+  float closest = 3.0e38;
+  for (int k = 0; k < 4; ++k) {
+    if (k >= uCount || !c[k].valid || c[k].t > limit) continue;
+    closest = min(closest, length(uEyePosition - c[k].origin));
+  }
+  vec3 sum = vec3(0.0);
+  float weights = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    if (k >= uCount || !c[k].valid || c[k].t > limit) continue;
+    float w = exp(-uBeta * (length(uEyePosition - c[k].origin) - closest));
+    sum += w * c[k].color;
+    weights += w;
+  }
+  oColor = vec4(sum / weights, 1.0);
+  oDistance = nearest;
+}

@@ -1,0 +1,63 @@
+// 1a. Forward depth warp: one GL_POINT per (downsampled) depth sample, attribute-less. gl_VertexID walks the panorama
+// tile by tile so that a draw of consecutive ids covers whole tiles (culled tiles are simply not drawn).
+#include "sos_geometry.glsl"
+#include "eye_projection.glsl"
+
+uniform SosGeometry uSos;
+uniform vec2 uPanorama;
+#ifdef DEPTH_U16
+uniform highp usampler2D uDepth;
+uniform vec2 uInverseDepth;  // 1/d = code * x + y
+#else
+uniform highp sampler2D uDepth;
+#endif
+uniform ivec2 uDepthSize;
+uniform int uFactor;       // depth downsampling
+uniform ivec2 uSampleGrid; // samples per axis after downsampling
+uniform int uTileSize;
+uniform int uTilesX;
+uniform EyeProjection uEye;
+uniform float uFarDistance;  // samples beyond it are far field (when uSkipFar = 1)
+uniform int uSkipFar;
+uniform float uMaxPointSize;
+
+out float vDistance;
+
+float sampleDepth(ivec2 texel) {
+#ifdef DEPTH_U16
+  float inverse = float(texelFetch(uDepth, texel, 0).r) * uInverseDepth.x + uInverseDepth.y;
+  return inverse > 0.0 ? 1.0 / inverse : 3.0e38;
+#else
+  return texelFetch(uDepth, texel, 0).r;
+#endif
+}
+
+void main() {
+  gl_PointSize = 1.0;
+  gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume: dropped
+  vDistance = 0.0;
+  int perTile = uTileSize * uTileSize;
+  int tile = gl_VertexID / perTile;
+  int within = gl_VertexID - tile * perTile;
+  int j = (tile % uTilesX) * uTileSize + within % uTileSize;
+  int i = (tile / uTilesX) * uTileSize + within / uTileSize;
+  if (j >= uSampleGrid.x || i >= uSampleGrid.y) return;
+  ivec2 texel = min(ivec2(j, i) * uFactor + uFactor / 2, uDepthSize - 1);
+  float d = sampleDepth(texel);
+  if (!(d < 1.0e30)) return;  // infinity: resolved by direction in the lookup pass
+  if (uSkipFar == 1 && d > uFarDistance) return;
+  vec2 angles = sosAnglesOf(vec2(uDepthSize), vec2(texel) + 0.5);
+  vec3 point = sosRayOrigin(uSos, uPanorama, angles.x, angles.y) + d * sosRayDirection(angles.x, angles.y);
+  vec4 p = eyeProject(uEye, point);
+  if (p.w == 0.0) return;
+  // Splat size: as core's splatPointSize.
+  vec2 inner = uEye.size - 2.0 * uEye.offset;
+  float xn = uEye.tangents.x + (p.x - uEye.offset.x) / inner.x * (uEye.tangents.y - uEye.tangents.x);
+  float yn = uEye.tangents.z - (p.y - uEye.offset.y) / inner.y * (uEye.tangents.z - uEye.tangents.w);
+  float sampleAngle = float(uFactor) * max(2.0 * kSosPi / float(uDepthSize.x) * cos(angles.y), kSosPi / float(uDepthSize.y));
+  float pixels = sampleAngle * d / p.z * inner.x / (uEye.tangents.y - uEye.tangents.x) * (1.0 + xn * xn + yn * yn);
+  gl_PointSize = pixels > 1.0 ? min(uMaxPointSize, ceil(pixels)) : 1.0;
+  // Depth test on distance: t/(t+1) is monotonic and maps [0, inf) into [0, 1).
+  gl_Position = vec4(2.0 * p.xy / uEye.size - 1.0, 2.0 * (p.z / (p.z + 1.0)) - 1.0, 1.0);
+  vDistance = p.z;
+}

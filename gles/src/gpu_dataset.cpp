@@ -1,0 +1,92 @@
+#include "sosvr/gles/gpu_dataset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sosvr/core/srgb.hpp"
+#include "sosvr/gles/gl_error.hpp"
+
+namespace sosvr::gles {
+
+namespace {
+
+TileGrid buildTiles(const DepthImage& depth, int factor) {
+  TileGrid g;
+  g.factor = factor;
+  g.samplesX = (depth.width + factor - 1) / factor;
+  g.samplesY = (depth.height + factor - 1) / factor;
+  g.tilesX = (g.samplesX + kTileSize - 1) / kTileSize;
+  g.tilesY = (g.samplesY + kTileSize - 1) / kTileSize;
+  g.tiles.assign(static_cast<size_t>(g.tilesX) * g.tilesY,
+                 DepthTile{std::numeric_limits<float>::infinity(), 0.0f});
+  for (int i = 0; i < g.samplesY; ++i)
+    for (int j = 0; j < g.samplesX; ++j) {
+      // The same texel the splat shader reads for sample (i, j).
+      const float d = depth.at(std::min(j * factor + factor / 2, depth.width - 1), std::min(i * factor + factor / 2, depth.height - 1));
+      if (!std::isfinite(d)) continue;
+      DepthTile& t = g.tiles[static_cast<size_t>(i / kTileSize) * g.tilesX + j / kTileSize];
+      t.nearest = std::min(t.nearest, d);
+      t.farthest = std::max(t.farthest, d);
+    }
+  return g;
+}
+
+}  // namespace
+
+const TileGrid& GpuPanorama::tilesFor(int factor) const {
+  for (const auto& t : tiles)
+    if (t.factor == factor) return t;
+  return tiles[0];
+}
+
+GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat)
+    : params_(dataset.manifest.params), depthFormat_(depthFormat), quantized_(dataset) {
+  takeGlErrors();
+  // 16-bit inverse depth over [nearest finite depth, ∞): the step in 1/d is uniform, so the parallax error a code
+  // step causes is the same at every distance.
+  float nearest = std::numeric_limits<float>::infinity();
+  for (const auto& p : dataset.panoramas)
+    for (float d : p.depth.values) nearest = std::min(nearest, d);
+  const DepthEncoding encoding = DepthEncoding::inverseU16(std::isfinite(nearest) ? nearest * 0.999 : 1.0, INFINITY);
+  inverseScale_ = 1.0 / encoding.near / 65535.0;
+  inverseOffset_ = 0.0;
+
+  for (size_t k = 0; k < 4; ++k) {
+    const PanoramaImages& src = dataset.panoramas[k];
+    GpuPanorama& gpu = panoramas_[k];
+    std::vector<std::uint8_t> rgba(static_cast<size_t>(src.color.width) * src.color.height * 4, 255);
+    for (size_t i = 0; i < rgba.size() / 4; ++i)
+      for (int c = 0; c < 3; ++c) rgba[i * 4 + static_cast<size_t>(c)] = linearToSrgb8(src.color.rgb[i * 3 + static_cast<size_t>(c)]);
+    gpu.color = Texture2D();
+    gpu.color.allocate(GL_SRGB8_ALPHA8, src.color.width, src.color.height)
+        .setImage(0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data())
+        .setFilter(GL_NEAREST, GL_NEAREST)
+        .setLabel("sos colour");
+    memoryBytes_ += rgba.size();
+    // What the GPU holds, as CPU images: sRGB-quantized colour and (for u16) quantized depth.
+    for (size_t i = 0; i < rgba.size() / 4; ++i)
+      for (int c = 0; c < 3; ++c) quantized_.panoramas[k].color.rgb[i * 3 + static_cast<size_t>(c)] = srgb8ToLinear(rgba[i * 4 + static_cast<size_t>(c)]);
+
+    gpu.depth = Texture2D();
+    if (depthFormat == GpuDepthFormat::InverseU16) {
+      std::vector<std::uint16_t> codes(src.depth.values.size());
+      for (size_t i = 0; i < codes.size(); ++i) {
+        codes[i] = encodeInverseU16(src.depth.values[i], encoding);
+        quantized_.panoramas[k].depth.values[i] =
+            codes[i] == 0 ? INFINITY : static_cast<float>(1.0 / (codes[i] * inverseScale_ + inverseOffset_));
+      }
+      gpu.depth.allocate(GL_R16UI, src.depth.width, src.depth.height).setImage(0, GL_RED_INTEGER, GL_UNSIGNED_SHORT, codes.data());
+      memoryBytes_ += codes.size() * 2;
+    } else {
+      gpu.depth.allocate(GL_R32F, src.depth.width, src.depth.height).setImage(0, GL_RED, GL_FLOAT, src.depth.values.data());
+      memoryBytes_ += src.depth.values.size() * 4;
+    }
+    gpu.depth.setFilter(GL_NEAREST, GL_NEAREST).setLabel("sos depth");
+    for (size_t f = 0; f < kDepthFactors.size(); ++f) gpu.tiles[f] = buildTiles(quantized_.panoramas[k].depth, kDepthFactors[f]);
+  }
+  const std::string errors = takeGlErrors();
+  if (!errors.empty()) throw GlError("uploading the SOS dataset to the GPU failed: " + errors);
+}
+
+}  // namespace sosvr::gles

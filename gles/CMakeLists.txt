@@ -7,6 +7,7 @@ add_library(sos_gles STATIC
   src/gpu_dataset.cpp
   src/gl_error.cpp
   src/program.cpp
+  src/program_cache.cpp
   src/query.cpp
   src/shader_sources.cpp
   src/sos_renderer.cpp

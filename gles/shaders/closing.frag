@@ -1,21 +1,30 @@
-// 1b. One separable pass of the morphological closing: min (uTakeMax = 0) or max over 2r+1 texels along uStep.
-// Empty pixels hold 3e38, so the min pass grows the foreground into holes and the max pass shrinks it back.
-uniform highp sampler2D uInput;
-uniform ivec2 uStep;
-uniform int uRadius;
-uniform int uTakeMax;
+// 1b. One separable pass of the morphological closing: min (TAKE_MAX undefined) or max over 2 RADIUS + 1 texels along
+// uStep. Empty pixels hold 3e38, so the min pass grows the foreground into holes and the max pass shrinks it back.
+// Each channel is one hypothesis. RADIUS is compiled in so the loop unrolls; clamp-to-edge nearest sampling repeats the
+// border texel, which leaves a min or max unchanged, so no bounds test is needed.
+#ifndef RADIUS
+#define RADIUS 2
+#endif
 
-out float oDistance;
+uniform highp sampler2D uInput;
+uniform vec2 uStep;  // one texel along the filter axis, in texture coordinates
+
+out vec4 oDistance;
 
 void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  ivec2 size = textureSize(uInput, 0);
-  float best = uTakeMax == 1 ? -3.0e38 : 3.0e38;
-  for (int o = -uRadius; o <= uRadius; ++o) {
-    ivec2 q = p + o * uStep;
-    if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
-    float v = texelFetch(uInput, q, 0).r;
-    best = uTakeMax == 1 ? max(best, v) : min(best, v);
+  vec2 centre = gl_FragCoord.xy / vec2(textureSize(uInput, 0));
+#ifdef TAKE_MAX
+  vec4 best = vec4(-3.0e38);
+#else
+  vec4 best = vec4(3.0e38);
+#endif
+  for (int o = -RADIUS; o <= RADIUS; ++o) {
+    vec4 v = texture(uInput, centre + float(o) * uStep);
+#ifdef TAKE_MAX
+    best = max(best, v);
+#else
+    best = min(best, v);
+#endif
   }
   oDistance = best;
 }

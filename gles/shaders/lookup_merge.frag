@@ -10,12 +10,16 @@ uniform mat3 uEyeToWorld;
 uniform vec3 uEyePosition;
 uniform vec4 uTangents;  // tan(left), tan(right), tan(up), tan(down)
 uniform vec2 uSize;
-uniform int uCount;       // hypotheses in use, slots 0 .. uCount-1
+// Compiled-in variants (a software rasterizer runs both sides of a branch, so unused work must not exist):
+// HYPOTHESES = slots in use (1, 2 or 4), FILTER = kFilterNearest / kFilterBilinear / kFilterBicubic.
+#ifndef HYPOTHESES
+#define HYPOTHESES 4
+#endif
+#ifndef FILTER
+#define FILTER kFilterBicubic
+#endif
 uniform vec2 uPanorama[4];
-uniform highp sampler2D uHypothesis0;
-uniform highp sampler2D uHypothesis1;
-uniform highp sampler2D uHypothesis2;
-uniform highp sampler2D uHypothesis3;
+uniform highp sampler2D uHypotheses;  // RGBA32F: channel k = closed distance of hypothesis slot k
 uniform highp sampler2D uColor0;
 uniform highp sampler2D uColor1;
 uniform highp sampler2D uColor2;
@@ -30,7 +34,6 @@ uniform DEPTH_SAMPLER uDepth0;
 uniform DEPTH_SAMPLER uDepth1;
 uniform DEPTH_SAMPLER uDepth2;
 uniform DEPTH_SAMPLER uDepth3;
-uniform int uFilter;
 uniform float uBeta;
 uniform float uTolerance;
 uniform float uFarDistance;
@@ -43,7 +46,7 @@ const float kEmpty = 1.0e30;
 
 struct Candidate {
   vec3 color;
-  float t;       // kEmpty and above: far field
+  float t;       // 3e38: far field
   vec3 origin;   // A_k
   bool valid;
 };
@@ -60,30 +63,23 @@ float depthAt(DEPTH_SAMPLER depth, float azimuth, float elevation) {
 #endif
 }
 
-Candidate evaluate(highp sampler2D hypothesis, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray,
-                   vec2 direction) {
+// Where hypothesis t of a panorama reads its colour: the inverse map of eye + t * ray, or, for an empty hypothesis
+// whose panorama is also far in this direction, the direction itself. One colour read either way.
+Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray, vec2 direction) {
   Candidate c;
-  c.valid = false;
   c.t = 3.0e38;
-  c.color = vec3(0.0);
-  c.origin = vec3(0.0);
-  float t = texelFetch(hypothesis, ivec2(gl_FragCoord.xy), 0).r;
-  vec2 colorSize = vec2(textureSize(color, 0));
+  vec2 angles = direction;
   if (t < kEmpty) {
     vec4 s = sosInverseMap(uSos, panorama, vec4(uEyePosition + t * ray, 1.0));
-    if (s.w == 0.0) return c;
-    c.color = samplePanorama(color, sosPixelOf(colorSize, s.x, s.y), uFilter);
+    c.valid = s.w != 0.0;
     c.t = t;
-    c.origin = sosRayOrigin(uSos, panorama, s.x, s.y);
-    c.valid = true;
-    return c;
+    angles = s.xy;
+  } else {
+    float d = depthAt(depth, direction.x, direction.y);
+    c.valid = d >= kEmpty || (uSkipFar == 1 && d > uFarDistance);
   }
-  float d = depthAt(depth, direction.x, direction.y);
-  if (d >= kEmpty || (uSkipFar == 1 && d > uFarDistance)) {
-    c.color = samplePanorama(color, sosPixelOf(colorSize, direction.x, direction.y), uFilter);
-    c.origin = sosRayOrigin(uSos, panorama, direction.x, direction.y);
-    c.valid = true;
-  }
+  c.origin = sosRayOrigin(uSos, panorama, angles.x, angles.y);
+  c.color = samplePanorama(color, sosPixelOf(vec2(textureSize(color, 0)), angles.x, angles.y), FILTER);
   return c;
 }
 
@@ -93,15 +89,20 @@ void main() {
   vec3 ray = normalize(uEyeToWorld * normalize(vec3(tangent, -1.0)));
   // Elevation through atan, not asin: llvmpipe's asin is good to only ~1e-4 rad.
   vec2 direction = vec2(atan(ray.x, -ray.z), atan(ray.y, length(ray.xz)));
-  Candidate c[4];
-  c[0] = evaluate(uHypothesis0, uColor0, uDepth0, uPanorama[0], ray, direction);
-  c[1] = uCount > 1 ? evaluate(uHypothesis1, uColor1, uDepth1, uPanorama[1], ray, direction) : c[0];
-  c[2] = uCount > 2 ? evaluate(uHypothesis2, uColor2, uDepth2, uPanorama[2], ray, direction) : c[0];
-  c[3] = uCount > 3 ? evaluate(uHypothesis3, uColor3, uDepth3, uPanorama[3], ray, direction) : c[0];
+  vec4 t = texelFetch(uHypotheses, ivec2(gl_FragCoord.xy), 0);
+  Candidate c[HYPOTHESES];
+  c[0] = evaluate(t.x, uColor0, uDepth0, uPanorama[0], ray, direction);
+#if HYPOTHESES > 1
+  c[1] = evaluate(t.y, uColor1, uDepth1, uPanorama[1], ray, direction);
+#endif
+#if HYPOTHESES > 2
+  c[2] = evaluate(t.z, uColor2, uDepth2, uPanorama[2], ray, direction);
+  c[3] = evaluate(t.w, uColor3, uDepth3, uPanorama[3], ray, direction);
+#endif
   float nearest = 3.0e38;
   bool any = false;
-  for (int k = 0; k < 4; ++k) {
-    if (k >= uCount || !c[k].valid) continue;
+  for (int k = 0; k < HYPOTHESES; ++k) {
+    if (!c[k].valid) continue;
     any = true;
     nearest = min(nearest, c[k].t);
   }
@@ -114,14 +115,14 @@ void main() {
   float limit = nearest < kEmpty ? nearest * (1.0 + uTolerance) : 3.0e38;
   // Softmax shifted by the smallest distance, as the CPU reference, so no weight underflows.
   float closest = 3.0e38;
-  for (int k = 0; k < 4; ++k) {
-    if (k >= uCount || !c[k].valid || c[k].t > limit) continue;
+  for (int k = 0; k < HYPOTHESES; ++k) {
+    if (!c[k].valid || c[k].t > limit) continue;
     closest = min(closest, length(uEyePosition - c[k].origin));
   }
   vec3 sum = vec3(0.0);
   float weights = 0.0;
-  for (int k = 0; k < 4; ++k) {
-    if (k >= uCount || !c[k].valid || c[k].t > limit) continue;
+  for (int k = 0; k < HYPOTHESES; ++k) {
+    if (!c[k].valid || c[k].t > limit) continue;
     float w = exp(-uBeta * (length(uEyePosition - c[k].origin) - closest));
     sum += w * c[k].color;
     weights += w;

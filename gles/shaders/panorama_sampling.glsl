@@ -34,12 +34,15 @@ vec3 samplePanorama(highp sampler2D image, vec2 xy, int filterMode) {
   }
   vec4 wx = cubicWeights(f.x);
   vec4 wy = cubicWeights(f.y);
+  // Wrap the four columns once (the seam), clamp the four rows once (the poles); then 16 plain fetches.
+  int x0 = panoramaTexel(size, base.x - 1, 0).x;
+  ivec4 columns = ivec4(x0, x0 + 1, x0 + 2, x0 + 3);
+  columns -= size.x * ivec4(greaterThanEqual(columns, ivec4(size.x)));
   vec3 sum = vec3(0.0);
   for (int j = 0; j < 4; ++j) {
-    vec3 row = wx.x * fetchPanorama(image, size, base.x - 1, base.y - 1 + j) +
-               wx.y * fetchPanorama(image, size, base.x, base.y - 1 + j) +
-               wx.z * fetchPanorama(image, size, base.x + 1, base.y - 1 + j) +
-               wx.w * fetchPanorama(image, size, base.x + 2, base.y - 1 + j);
+    int y = clamp(base.y - 1 + j, 0, size.y - 1);
+    vec3 row = wx.x * texelFetch(image, ivec2(columns.x, y), 0).rgb + wx.y * texelFetch(image, ivec2(columns.y, y), 0).rgb +
+               wx.z * texelFetch(image, ivec2(columns.z, y), 0).rgb + wx.w * texelFetch(image, ivec2(columns.w, y), 0).rgb;
     sum += wy[j] * row;
   }
   return max(sum, vec3(0.0));

@@ -102,7 +102,7 @@ CapabilityReport probeCapabilities() {
   const bool r16f = colourAttachmentWorks(GL_R16F);
   add(r, "R16F colour attachment", yesNo(r16f), false, r16f);
   const bool rgba32f = colourAttachmentWorks(GL_RGBA32F);
-  add(r, "RGBA32F colour attachment", yesNo(rgba32f), false, rgba32f);
+  add(r, "RGBA32F colour attachment", yesNo(rgba32f), true, rgba32f);
   const bool depth24 = depthAttachmentWorks(GL_DEPTH_COMPONENT24);
   add(r, "DEPTH_COMPONENT24 depth texture", yesNo(depth24), true, depth24);
   const bool depth32f = depthAttachmentWorks(GL_DEPTH_COMPONENT32F);

@@ -55,18 +55,17 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
   for (size_t k = 0; k < 4; ++k) {
     const PanoramaImages& src = dataset.panoramas[k];
     GpuPanorama& gpu = panoramas_[k];
-    std::vector<std::uint8_t> rgba(static_cast<size_t>(src.color.width) * src.color.height * 4, 255);
-    for (size_t i = 0; i < rgba.size() / 4; ++i)
-      for (int c = 0; c < 3; ++c) rgba[i * 4 + static_cast<size_t>(c)] = linearToSrgb8(src.color.rgb[i * 3 + static_cast<size_t>(c)]);
+    // Three bytes per texel (GL_SRGB8): the sampler decodes to linear, and a 4096×2048 SOS fits the memory budget.
+    std::vector<std::uint8_t> rgb(src.color.rgb.size());
+    for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = linearToSrgb8(src.color.rgb[i]);
     gpu.color = Texture2D();
-    gpu.color.allocate(GL_SRGB8_ALPHA8, src.color.width, src.color.height)
-        .setImage(0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data())
+    gpu.color.allocate(GL_SRGB8, src.color.width, src.color.height)
+        .setImage(0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data())
         .setFilter(GL_NEAREST, GL_NEAREST)
         .setLabel("sos colour");
-    memoryBytes_ += rgba.size();
+    memoryBytes_ += rgb.size();
     // What the GPU holds, as CPU images: sRGB-quantized colour and (for u16) quantized depth.
-    for (size_t i = 0; i < rgba.size() / 4; ++i)
-      for (int c = 0; c < 3; ++c) quantized_.panoramas[k].color.rgb[i * 3 + static_cast<size_t>(c)] = srgb8ToLinear(rgba[i * 4 + static_cast<size_t>(c)]);
+    for (size_t i = 0; i < rgb.size(); ++i) quantized_.panoramas[k].color.rgb[i] = srgb8ToLinear(rgb[i]);
 
     gpu.depth = Texture2D();
     if (depthFormat == GpuDepthFormat::InverseU16) {

@@ -36,6 +36,7 @@ std::size_t bytesPerPixel(GLenum format) {
   switch (format) {
     case GL_R32F: return 4;
     case GL_RGBA16F: return 8;
+    case GL_RGBA32F: return 16;
     case GL_SRGB8_ALPHA8: return 4;
     default: return 4;
   }
@@ -48,6 +49,15 @@ glm::vec4 tangents(const Fov& fov) {
 
 }  // namespace
 
+std::vector<std::string> SosRenderer::mergeDefines(const RenderSettings& s) const {
+  std::vector<std::string> defines = depthDefines_;
+  defines.push_back("HYPOTHESES " + std::to_string(s.hypotheses));
+  defines.push_back(std::string("FILTER ") + (s.filter == LookupFilter::Nearest    ? "kFilterNearest"
+                                              : s.filter == LookupFilter::Bilinear ? "kFilterBilinear"
+                                                                                   : "kFilterBicubic"));
+  return defines;
+}
+
 double EyeStats::totalMs() const {
   double total = 0.0;
   for (const auto& [stage, ms] : stageMs) total += ms;
@@ -55,12 +65,11 @@ double EyeStats::totalMs() const {
 }
 
 SosRenderer::SosRenderer(const GpuSosDataset& dataset) : dataset_(dataset) {
-  std::vector<std::string> depthDefines;
-  if (dataset.depthFormat() == GpuDepthFormat::InverseU16) depthDefines.emplace_back("DEPTH_U16");
-  splat_ = buildProgram("splat.vert", "splat.frag", depthDefines);
-  closing_ = buildProgram("fullscreen.vert", "closing.frag");
+  if (dataset.depthFormat() == GpuDepthFormat::InverseU16) depthDefines_.emplace_back("DEPTH_U16");
+  splat_ = buildProgram("splat.vert", "splat.frag", depthDefines_);
   reduce_ = buildProgram("fullscreen.vert", "reduce_min.frag");
-  merge_ = buildProgram("fullscreen.vert", "lookup_merge.frag", depthDefines);
+  // The default variants now, so that a broken driver fails at construction rather than mid-frame.
+  programs_.get("fullscreen.vert", "lookup_merge.frag", mergeDefines(RenderSettings{}));
   premultiply_ = buildProgram("fullscreen.vert", "hole_premultiply.frag");
   push_ = buildProgram("fullscreen.vert", "hole_push.frag");
   pull_ = buildProgram("fullscreen.vert", "hole_pull.frag");
@@ -74,16 +83,15 @@ SosRenderer::SosRenderer(const GpuSosDataset& dataset) : dataset_(dataset) {
 void SosRenderer::ensureTargets(int eyeWidth, int eyeHeight, int binnedWidth, int binnedHeight, int outputWidth,
                                 int outputHeight) {
   if (splatA_.width != binnedWidth || splatA_.height != binnedHeight) {
-    splatA_ = makeTarget(GL_R32F, binnedWidth, binnedHeight, "splat A");
-    splatB_ = makeTarget(GL_R32F, binnedWidth, binnedHeight, "splat B");
+    splatA_ = makeTarget(GL_RGBA32F, binnedWidth, binnedHeight, "splat A");
+    splatB_ = makeTarget(GL_RGBA32F, binnedWidth, binnedHeight, "splat B");
     splatDepth_ = Renderbuffer();
     splatDepth_.allocate(GL_DEPTH_COMPONENT24, binnedWidth, binnedHeight).setLabel("splat depth");
     splatA_.framebuffer.attach(GL_DEPTH_ATTACHMENT, splatDepth_);
     splatA_.framebuffer.requireComplete("splat target");
   }
-  if (mergeColor_.width != eyeWidth || mergeColor_.height != eyeHeight) {
-    hypotheses_.clear();
-    for (int k = 0; k < 4; ++k) hypotheses_.push_back(makeTarget(GL_R32F, eyeWidth, eyeHeight, "hypothesis"));
+  if (mergeColor_.width != eyeWidth || mergeColor_.height != eyeHeight || !hypotheses_.texture) {
+    hypotheses_ = makeTarget(GL_RGBA32F, eyeWidth, eyeHeight, "hypotheses");
     mergeColor_ = makeTarget(GL_RGBA16F, eyeWidth, eyeHeight, "merge colour");
     mergeDistance_ = Texture2D();
     mergeDistance_.allocate(GL_R32F, eyeWidth, eyeHeight).setFilter(GL_NEAREST, GL_NEAREST).setLabel("merge distance");
@@ -145,6 +153,15 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
   vao_.bind();
   glDisable(GL_BLEND);
 
+  // All hypotheses splat into one RGBA32F target, hypothesis slot k into channel k; the depth buffer is cleared for
+  // each, so each channel keeps its own nearest.
+  timer_->begin("splat");
+  splatA_.framebuffer.bind();
+  glViewport(0, 0, binnedWidth, binnedHeight);
+  const GLfloat empty[4] = {kEmptyDistance, kEmptyDistance, kEmptyDistance, kEmptyDistance};
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClearBufferfv(GL_COLOR, 0, empty);
+  timer_->end();
   for (size_t slot = 0; slot < chosen.size(); ++slot) {
     const int k = chosen[slot];
     const PanoramaId id = kPanoramas[static_cast<size_t>(k)];
@@ -159,8 +176,7 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
     timer_->begin("splat");
     splatA_.framebuffer.bind();
     glViewport(0, 0, binnedWidth, binnedHeight);
-    const GLfloat empty[4] = {kEmptyDistance, 0, 0, 0};
-    glClearBufferfv(GL_COLOR, 0, empty);
+    glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);
     glDepthMask(GL_TRUE);
     glClearDepthf(1.0f);
     glClear(GL_DEPTH_BUFFER_BIT);
@@ -187,23 +203,28 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
     splat_.set("uMaxPointSize", static_cast<float>(s.maxPointSize));
     for (const TileRun& run : tiles.runs) glDrawArrays(GL_POINTS, run.first * kTileSize * kTileSize, run.count * kTileSize * kTileSize);
     glDisable(GL_DEPTH_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     timer_->end();
+  }
 
+  {
     timer_->begin("closing");
     const RenderTarget* current = &splatA_;
     if (s.closingRadius > 0) {
-      closing_.use();
-      closing_.set("uInput", 0);
-      closing_.set("uRadius", s.closingRadius);
+      const std::string radius = "RADIUS " + std::to_string(s.closingRadius);
+      const Program& minPass = programs_.get("fullscreen.vert", "closing.frag", {radius});
+      const Program& maxPass = programs_.get("fullscreen.vert", "closing.frag", {radius, "TAKE_MAX"});
+      const glm::vec2 across(1.0f / static_cast<float>(binnedWidth), 0.0f), down(0.0f, 1.0f / static_cast<float>(binnedHeight));
       const struct {
-        glm::ivec2 step;
-        int takeMax;
-      } passes[4] = {{{1, 0}, 0}, {{0, 1}, 0}, {{1, 0}, 1}, {{0, 1}, 1}};
+        const Program* program;
+        glm::vec2 step;
+      } passes[4] = {{&minPass, across}, {&minPass, down}, {&maxPass, across}, {&maxPass, down}};
       for (const auto& pass : passes) {
         const RenderTarget& into = current == &splatA_ ? splatB_ : splatA_;
+        pass.program->use();
         current->texture.bind(0);
-        closing_.set("uStep", pass.step);
-        closing_.set("uTakeMax", pass.takeMax);
+        pass.program->set("uInput", 0);
+        pass.program->set("uStep", pass.step);
         drawFullscreen(into);
         current = &into;
       }
@@ -213,31 +234,30 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
     reduce_.set("uInput", 0);
     reduce_.set("uBin", bin);
     reduce_.set("uOffset", guard);
-    drawFullscreen(hypotheses_[slot]);
+    drawFullscreen(hypotheses_);
     timer_->end();
   }
 
   timer_->begin("merge");
+  const Program& merge_ = programs_.get("fullscreen.vert", "lookup_merge.frag", mergeDefines(s));
   merge_.use();
   setSosGeometry(merge_, "uSos", params);
   merge_.set("uEyeToWorld", glm::mat3(glm::mat3_cast(glm::quat(eye.pose.orientation))));
   merge_.set("uEyePosition", eyePosition);
   merge_.set("uTangents", tangents(eye.fov));
   merge_.set("uSize", glm::vec2(eye.width, eye.height));
-  merge_.set("uCount", static_cast<int>(chosen.size()));
   for (int slot = 0; slot < 4; ++slot) {
     const int k = chosen[static_cast<size_t>(std::min<int>(slot, static_cast<int>(chosen.size()) - 1))];
     const std::string n = std::to_string(slot);
     merge_.set("uPanorama[" + n + "]", panoramaVector(kPanoramas[static_cast<size_t>(k)]));
-    hypotheses_[static_cast<size_t>(std::min<int>(slot, static_cast<int>(chosen.size()) - 1))].texture.bind(slot);
     dataset_.panorama(k).color.bind(4 + slot);
     dataset_.panorama(k).depth.bind(8 + slot);
-    merge_.set("uHypothesis" + n, slot);
     merge_.set("uColor" + n, 4 + slot);
     merge_.set("uDepth" + n, 8 + slot);
   }
+  hypotheses_.texture.bind(0);
+  merge_.set("uHypotheses", 0);
   merge_.set("uInverseDepth", glm::vec2(static_cast<float>(dataset_.inverseScale()), static_cast<float>(dataset_.inverseOffset())));
-  merge_.set("uFilter", static_cast<int>(s.filter));
   merge_.set("uBeta", static_cast<float>(s.beta));
   merge_.set("uTolerance", static_cast<float>(s.depthTolerance));
   merge_.set("uFarDistance", static_cast<float>(std::min(farDistance, 1e30)));
@@ -353,7 +373,7 @@ std::size_t SosRenderer::targetMemoryBytes() const {
   add(splatA_);
   add(splatB_);
   bytes += static_cast<size_t>(splatA_.width) * splatA_.height * 4;  // depth renderbuffer
-  for (const auto& t : hypotheses_) add(t);
+  add(hypotheses_);
   add(mergeColor_);
   bytes += static_cast<size_t>(mergeColor_.width) * mergeColor_.height * 4;
   for (const auto& t : pyramid_) add(t);

@@ -14,6 +14,7 @@
 #include "sosvr/gles/framebuffer.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/program.hpp"
+#include "sosvr/gles/program_cache.hpp"
 #include "sosvr/gles/stage_timer.hpp"
 #include "sosvr/gles/texture.hpp"
 #include "sosvr/gles/vertex_array.hpp"
@@ -54,17 +55,20 @@ class SosRenderer {
   std::size_t targetMemoryBytes() const;
 
  private:
+  std::vector<std::string> mergeDefines(const RenderSettings& settings) const;
   void ensureTargets(int eyeWidth, int eyeHeight, int binnedWidth, int binnedHeight, int outputWidth, int outputHeight);
   void drawFullscreen(const RenderTarget& target) const;
   double countHoles();
 
   const GpuSosDataset& dataset_;
-  Program splat_{NoCreate}, closing_{NoCreate}, reduce_{NoCreate}, merge_{NoCreate};
+  std::vector<std::string> depthDefines_;
+  ProgramCache programs_;  // closing and merge variants
+  Program splat_{NoCreate}, reduce_{NoCreate};
   Program premultiply_{NoCreate}, push_{NoCreate}, pull_{NoCreate}, composite_{NoCreate}, resolve_{NoCreate}, count_{NoCreate};
   VertexArray vao_{NoCreate};
   Renderbuffer splatDepth_{NoCreate};
-  RenderTarget splatA_, splatB_;                   // binned distance, ping-pong for the closing
-  std::vector<RenderTarget> hypotheses_;           // four eye-resolution distances
+  RenderTarget splatA_, splatB_;                   // binned distances (RGBA32F, a hypothesis per channel), ping-pong
+  RenderTarget hypotheses_;                        // the four closed distances at eye resolution
   RenderTarget mergeColor_;                        // RGBA16F, a = covered; shares a framebuffer with mergeDistance_
   Texture2D mergeDistance_{NoCreate};
   std::vector<RenderTarget> pyramid_, pulled_;     // push-pull levels

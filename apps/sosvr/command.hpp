@@ -17,5 +17,6 @@ struct Command {
 
 Command addMakeSceneCommand(CLI::App& parent);  ///< `sosvr make-scene`
 Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`
+Command addRenderCommand(CLI::App& parent);     ///< `sosvr render`
 
 }  // namespace sosvr::app

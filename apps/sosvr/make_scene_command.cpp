@@ -96,6 +96,7 @@ int runMakeScene(const MakeSceneOptions& o) {
     dataset = traceSos(scene, params, width, height, trace);
   }
   dataset.manifest.depthEncoding = encoding;
+  dataset.manifest.sceneSeed = o.sceneSeed;
   writeSosDatasetFiles(staging.path(), dataset, {"." + o.colorFormat});
   const double panoramaSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!views.empty()) {

@@ -9,6 +9,7 @@
 
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/srgb.hpp"
+#include "sosvr/core/staging_directory.hpp"
 
 namespace sosvr {
 
@@ -123,6 +124,22 @@ void writeFloatImage(const std::filesystem::path& path, const DepthImage& image)
   spec.channelnames = {"Z"};
   if (path.extension() == ".exr") spec.attribute("compression", "zip");
   writeWith(path, spec, OIIO::TypeDesc::FLOAT, image.values.data());
+}
+
+void writeFileAtomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write) {
+  const std::filesystem::path temporary = hiddenSibling(path, ".partial-", path.extension().string());
+  try {
+    write(temporary);
+    std::filesystem::rename(temporary, path);
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::error_code ec;
+    std::filesystem::remove(temporary, ec);
+    throw Error(path.string() + ": cannot write: " + e.code().message());
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(temporary, ec);
+    throw;
+  }
 }
 
 void writeU16Image(const std::filesystem::path& path, int width, int height, const std::vector<std::uint16_t>& values) {

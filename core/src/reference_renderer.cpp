@@ -98,6 +98,7 @@ struct Candidate {
   double t;
   glm::dvec3 color;
   glm::dvec3 origin;
+  bool clean = false;  // far field whose whole 2×2 depth footprint is far: no occluder edge in its colour
 };
 
 // 3: push-pull, each valid pixel weighted by its distance so the fill leans on the background.
@@ -130,8 +131,13 @@ void fillHoles(ColorImage& color, const std::vector<std::uint8_t>& holes, const 
       for (int x = 0; x < f.w; ++x) {
         glm::dvec4& v = f.v[static_cast<size_t>(y) * f.w + x];
         if (v.w > 0.0) continue;
-        const glm::dvec4& p = c.v[static_cast<size_t>(y / 2) * c.w + x / 2];
-        if (p.w > 0.0) v = p / p.w * 1e-6;  // keep it a (tiny-weight) fill: coarser levels never override real data
+        // Bilinear in premultiplied form: the fine centre (x + 0.5) is at (x + 0.5)/2 in coarse texels.
+        const double cx = (x + 0.5) / 2.0 - 0.5, cy = (y + 0.5) / 2.0 - 0.5;
+        const int x0 = static_cast<int>(std::floor(cx)), y0 = static_cast<int>(std::floor(cy));
+        const double fx = cx - x0, fy = cy - y0;
+        auto at = [&](int px, int py) { return c.v[static_cast<size_t>(std::clamp(py, 0, c.h - 1)) * c.w + std::clamp(px, 0, c.w - 1)]; };
+        const glm::dvec4 p = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+        if (p.w > 0.0) v = p / p.w * 1e-3;  // a small weight: coarser levels never override real data
       }
   }
   const Level& top = levels[0];
@@ -190,12 +196,20 @@ RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& outputEy
           // Empty here: far field only where this panorama's own depth in that direction is far too.
           const double az = std::atan2(ray.x, -ray.z), el = std::atan2(ray.y, std::hypot(ray.x, ray.z));
           const PanoramaGrid depthGrid{pano.depth.width, pano.depth.height};
-          const double d = nearestDepth(pano.depth, depthGrid.columnOf(az), depthGrid.rowOf(el));
-          if (std::isinf(d) || (s.skipFarField && d > farDistance))
+          auto isFar = [&](double d) { return std::isinf(d) || (s.skipFarField && d > farDistance); };
+          const double dx = depthGrid.columnOf(az), dy = depthGrid.rowOf(el);
+          if (isFar(nearestDepth(pano.depth, dx, dy))) {
+            bool clean = true;
+            for (int oy = 0; oy < 2; ++oy)
+              for (int ox = 0; ox < 2; ++ox) clean = clean && isFar(nearestDepth(pano.depth, std::floor(dx - 0.5) + ox + 0.5, std::floor(dy - 0.5) + oy + 0.5));
             far.push_back({kInf, sampleColor(pano.color, colorGrid.columnOf(az), colorGrid.rowOf(el), s.filter),
-                           rayOrigin(params, id, az, el)});
+                           rayOrigin(params, id, az, el), clean});
+          }
         }
       }
+      // Far-field candidates away from any occluder's edge win over those next to one.
+      if (std::any_of(far.begin(), far.end(), [](const Candidate& c) { return c.clean; }))
+        std::erase_if(far, [](const Candidate& c) { return !c.clean; });
       std::vector<Candidate>& pool = finite.empty() ? far : finite;
       const size_t i = static_cast<size_t>(v) * eye.width + u;
       if (pool.empty()) {

@@ -122,6 +122,10 @@ SosManifest parseSosManifest(std::span<const std::byte> bytes, const std::string
     throw Error(what.rfind(source, 0) == 0 ? what : source + ": " + what);
   }
   if (doc.contains("scene")) m.scene = text(doc, "scene", source);
+  if (doc.contains("scene_seed")) {
+    if (!doc["scene_seed"].is_number_unsigned()) throw Error(source + ": \"scene_seed\" must be a non-negative integer");
+    m.sceneSeed = doc["scene_seed"].get<std::uint64_t>();
+  }
   return m;
 }
 
@@ -145,7 +149,10 @@ std::string serializeSosManifest(const SosManifest& m) {
     else encoding["far"] = m.depthEncoding.far;
   }
   doc["depth_encoding"] = encoding;
-  if (!m.scene.empty()) doc["scene"] = m.scene;
+  if (!m.scene.empty()) {
+    doc["scene"] = m.scene;
+    doc["scene_seed"] = m.sceneSeed;
+  }
   return doc.dump(2) + "\n";
 }
 

@@ -16,15 +16,15 @@ std::string randomSuffix() {
   return std::to_string(std::uniform_int_distribution<unsigned long>(0, 0xFFFFFFFFul)(device));
 }
 
-fs::path sibling(const fs::path& target, const char* kind) {
+}  // namespace
+
+fs::path hiddenSibling(const fs::path& target, const char* tag, const std::string& extension) {
   const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on a chain of std::string operator+ here.
   std::string name(".");
-  name.append(target.filename().string()).append(kind).append(randomSuffix());
+  name.append((extension.empty() ? target.filename() : target.stem()).string()).append(tag).append(randomSuffix()).append(extension);
   return parent / name;
 }
-
-}  // namespace
 
 StagingDirectory::StagingDirectory(const fs::path& target) : target_(fs::absolute(target).lexically_normal()) {
   if (target_.filename().empty()) target_ = target_.parent_path();
@@ -33,7 +33,7 @@ StagingDirectory::StagingDirectory(const fs::path& target) : target_(fs::absolut
   if (ec) throw Error(target_.parent_path().string() + ": cannot create folder: " + ec.message());
   if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
     throw Error(target_.string() + ": exists and is not a folder");
-  staging_ = sibling(target_, ".tmp-");
+  staging_ = hiddenSibling(target_, ".tmp-");
   if (!fs::create_directory(staging_, ec) || ec)
     throw Error(staging_.string() + ": cannot create staging folder: " + (ec ? ec.message() : "already exists"));
 }
@@ -48,7 +48,7 @@ void StagingDirectory::commit() {
   std::error_code ec;
   fs::path old;
   if (fs::exists(target_, ec)) {
-    old = sibling(target_, ".old-");
+    old = hiddenSibling(target_, ".old-");
     fs::rename(target_, old, ec);
     if (ec) throw Error(target_.string() + ": cannot replace the existing folder: " + ec.message());
   }

@@ -102,6 +102,20 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> byte
   return samples;
 }
 
+std::vector<TrajectorySample> syntheticTrajectory(int frames, double radius, double halfHeight) {
+  std::vector<TrajectorySample> out;
+  for (int k = 0; k < frames; ++k) {
+    const double t = k / 90.0, w = 2.0 * 3.14159265358979323846 / 4.0;  // a 4 s cycle
+    TrajectorySample s;
+    s.t = t;
+    s.pose.position = {0.8 * radius * std::sin(w * t), 0.8 * halfHeight * std::sin(2.0 * w * t), -0.4 * radius * std::sin(2.0 * w * t)};
+    s.pose.orientation = glm::angleAxis(0.6 * std::sin(0.5 * w * t), glm::dvec3(0, 1, 0)) *
+                         glm::angleAxis(0.15 * std::sin(w * t), glm::dvec3(1, 0, 0));
+    out.push_back(s);
+  }
+  return out;
+}
+
 std::string formatTrajectoryCsv(const std::vector<TrajectorySample>& samples, bool withNames) {
   std::string out = withNames ? "name,t,px,py,pz,qx,qy,qz,qw\n" : "t,px,py,pz,qx,qy,qz,qw\n";
   char line[512];

@@ -1,7 +1,7 @@
-// 3. Pull: a fine texel with no weight takes its (already pulled) parent's normalized colour, with a small weight
-// so that it never outweighs real data further down.
+// 3. Pull: a fine texel with no weight takes the coarser level (already pulled), interpolated bilinearly in premultiplied
+// form so that only weighted parents contribute, with a small weight so that it never outweighs real data.
 uniform highp sampler2D uFine;
-uniform highp sampler2D uCoarse;
+uniform highp sampler2D uCoarse;  // GL_LINEAR
 
 out vec4 oValue;
 
@@ -12,6 +12,7 @@ void main() {
     oValue = fine;
     return;
   }
-  vec4 parent = texelFetch(uCoarse, p / 2, 0);
+  // Fine texel centre (p + 0.5) sits at (p + 0.5) / 2 in coarse texels.
+  vec4 parent = texture(uCoarse, (gl_FragCoord.xy * 0.5) / vec2(textureSize(uCoarse, 0)));
   oValue = parent.a > 0.0 ? vec4(parent.rgb / parent.a, 1.0) * 1.0e-3 : vec4(0.0);
 }

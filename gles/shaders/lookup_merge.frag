@@ -49,12 +49,13 @@ struct Candidate {
   float t;       // 3e38: far field
   vec3 origin;   // A_k
   bool valid;
+  bool clean;    // far field whose whole 2 x 2 depth footprint is far: its colour cannot hold an occluder's edge
 };
 
-float depthAt(DEPTH_SAMPLER depth, float azimuth, float elevation) {
-  ivec2 size = textureSize(depth, 0);
-  vec2 xy = sosPixelOf(vec2(size), azimuth, elevation);
-  ivec2 texel = panoramaTexel(size, int(floor(xy.x)), int(floor(xy.y)));
+bool isFar(float d) { return d >= kEmpty || (uSkipFar == 1 && d > uFarDistance); }
+
+float depthTexel(DEPTH_SAMPLER depth, ivec2 size, int x, int y) {
+  ivec2 texel = panoramaTexel(size, x, y);
 #ifdef DEPTH_U16
   float inverse = float(texelFetch(depth, texel, 0).r) * uInverseDepth.x + uInverseDepth.y;
   return inverse > 0.0 ? 1.0 / inverse : 3.0e38;
@@ -63,11 +64,13 @@ float depthAt(DEPTH_SAMPLER depth, float azimuth, float elevation) {
 #endif
 }
 
+
 // Where hypothesis t of a panorama reads its colour: the inverse map of eye + t * ray, or, for an empty hypothesis
 // whose panorama is also far in this direction, the direction itself. One colour read either way.
 Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray, vec2 direction) {
   Candidate c;
   c.t = 3.0e38;
+  c.clean = false;
   vec2 angles = direction;
   if (t < kEmpty) {
     vec4 s = sosInverseMap(uSos, panorama, vec4(uEyePosition + t * ray, 1.0));
@@ -75,8 +78,12 @@ Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 pan
     c.t = t;
     angles = s.xy;
   } else {
-    float d = depthAt(depth, direction.x, direction.y);
-    c.valid = d >= kEmpty || (uSkipFar == 1 && d > uFarDistance);
+    ivec2 size = textureSize(depth, 0);
+    vec2 xy = sosPixelOf(vec2(size), direction.x, direction.y);
+    c.valid = isFar(depthTexel(depth, size, int(floor(xy.x)), int(floor(xy.y))));
+    ivec2 corner = ivec2(floor(xy - 0.5));
+    c.clean = c.valid && isFar(depthTexel(depth, size, corner.x, corner.y)) && isFar(depthTexel(depth, size, corner.x + 1, corner.y)) &&
+              isFar(depthTexel(depth, size, corner.x, corner.y + 1)) && isFar(depthTexel(depth, size, corner.x + 1, corner.y + 1));
   }
   c.origin = sosRayOrigin(uSos, panorama, angles.x, angles.y);
   c.color = samplePanorama(color, sosPixelOf(vec2(textureSize(color, 0)), angles.x, angles.y), FILTER);
@@ -101,9 +108,11 @@ void main() {
 #endif
   float nearest = 3.0e38;
   bool any = false;
+  bool anyClean = false;
   for (int k = 0; k < HYPOTHESES; ++k) {
     if (!c[k].valid) continue;
     any = true;
+    anyClean = anyClean || c[k].clean;
     nearest = min(nearest, c[k].t);
   }
   if (!any) {
@@ -111,8 +120,10 @@ void main() {
     oDistance = 3.0e38;
     return;
   }
-  // Finite candidates compete by depth; far-field ones blend only when no finite one exists.
+  // Finite candidates compete by depth; far-field ones blend only when no finite one exists, and then the clean ones
+  // (away from any occluder's edge in their panorama) when there are such.
   float limit = nearest < kEmpty ? nearest * (1.0 + uTolerance) : 3.0e38;
+  for (int k = 0; k < HYPOTHESES; ++k) c[k].valid = c[k].valid && (nearest < kEmpty || c[k].clean || !anyClean);
   // Softmax shifted by the smallest distance, as the CPU reference, so no weight underflows.
   float closest = 3.0e38;
   for (int k = 0; k < HYPOTHESES; ++k) {

@@ -1,6 +1,7 @@
 #include "sosvr/gles/sos_renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -100,8 +101,8 @@ void SosRenderer::ensureTargets(int eyeWidth, int eyeHeight, int binnedWidth, in
     pyramid_.clear();
     pulled_.clear();
     for (int w = eyeWidth, h = eyeHeight;; w = (w + 1) / 2, h = (h + 1) / 2) {
-      pyramid_.push_back(makeTarget(GL_RGBA16F, w, h, "push level"));
-      pulled_.push_back(makeTarget(GL_RGBA16F, w, h, "pull level"));
+      pyramid_.push_back(makeTarget(GL_RGBA16F, w, h, "push level", GL_LINEAR));
+      pulled_.push_back(makeTarget(GL_RGBA16F, w, h, "pull level", GL_LINEAR));
       if (w == 1 && h == 1) break;
     }
     counts_.clear();
@@ -155,13 +156,7 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
 
   // All hypotheses splat into one RGBA32F target, hypothesis slot k into channel k; the depth buffer is cleared for
   // each, so each channel keeps its own nearest.
-  timer_->begin("splat");
-  splatA_.framebuffer.bind();
-  glViewport(0, 0, binnedWidth, binnedHeight);
-  const GLfloat empty[4] = {kEmptyDistance, kEmptyDistance, kEmptyDistance, kEmptyDistance};
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glClearBufferfv(GL_COLOR, 0, empty);
-  timer_->end();
+  const auto frameStart = std::chrono::steady_clock::now();
   for (size_t slot = 0; slot < chosen.size(); ++slot) {
     const int k = chosen[slot];
     const PanoramaId id = kPanoramas[static_cast<size_t>(k)];
@@ -176,6 +171,11 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
     timer_->begin("splat");
     splatA_.framebuffer.bind();
     glViewport(0, 0, binnedWidth, binnedHeight);
+    if (slot == 0) {
+      const GLfloat empty[4] = {kEmptyDistance, kEmptyDistance, kEmptyDistance, kEmptyDistance};
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glClearBufferfv(GL_COLOR, 0, empty);
+    }
     glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);
     glDepthMask(GL_TRUE);
     glClearDepthf(1.0f);
@@ -314,6 +314,12 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
   timer_->end();
 
   stats.stageMs = timer_->collect();
+  stats.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+  // A timer query can come back absurd (seen on llvmpipe for the very first one); the frame's wall time bounds it.
+  if (stats.totalMs() > 1.5 * stats.wallMs + 1.0) {
+    for (auto& [stage, ms] : stats.stageMs) ms = 0.0;
+    stats.stageMs["unattributed"] = stats.wallMs;
+  }
   stats.holeFraction = countHoles() / (static_cast<double>(eye.width) * eye.height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   SOSVR_GL_CHECK("SosRenderer::renderEye");

@@ -3,6 +3,7 @@
 // header before allocating, and reports problems as one line naming the file.
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -42,6 +43,10 @@ void writeColorImage(const std::filesystem::path& path, const ColorImage& image)
 
 /// Writes one float channel (EXR or TIFF), infinities preserved. Throws sosvr::Error on failure.
 void writeFloatImage(const std::filesystem::path& path, const DepthImage& image);
+
+/// Runs `write(temporaryPath)` for a hidden sibling of `path` with the same extension, then renames it over `path`:
+/// a failed or interrupted write never leaves a half-written file under the real name.
+void writeFileAtomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write);
 
 /// Writes one 16-bit channel (PNG). Throws sosvr::Error on failure.
 void writeU16Image(const std::filesystem::path& path, int width, int height, const std::vector<std::uint16_t>& values);

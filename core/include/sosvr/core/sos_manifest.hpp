@@ -2,6 +2,7 @@
 // sos.json, the manifest of an SOS dataset (DESIGN.md "Files"), parsed and written as pure functions over text.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 
@@ -23,6 +24,7 @@ struct SosManifest {
   std::array<PanoramaFiles, 4> panoramas;
   DepthEncoding depthEncoding;
   std::string scene;  ///< the built-in scene it was made from, if any (lets tools recompute ground truth)
+  std::uint64_t sceneSeed = 1;  ///< and that scene's layout seed
 };
 
 inline constexpr int kSosFormatVersion = 1;

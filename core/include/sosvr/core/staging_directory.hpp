@@ -2,8 +2,13 @@
 // All-or-nothing output folders: files are written into a hidden sibling folder, which replaces the target in one
 // rename on commit. A failure (or an exception) leaves the target as it was and removes the staging folder.
 #include <filesystem>
+#include <string>
 
 namespace sosvr {
+
+/// `<parent>/.<name><tag><random><extension>`: a hidden, unique sibling of `target` (same filesystem, so a rename
+/// onto `target` is atomic).
+std::filesystem::path hiddenSibling(const std::filesystem::path& target, const char* tag, const std::string& extension = "");
 
 /// A hidden folder next to `target`, removed on destruction unless commit() moved it into place.
 class StagingDirectory {

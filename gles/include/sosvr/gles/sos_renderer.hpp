@@ -25,6 +25,7 @@ namespace sosvr::gles {
 struct EyeStats {
   std::map<std::string, double> stageMs;  ///< splat, closing, merge, holefill, resolve
   double holeFraction = 0.0;              ///< of eye pixels, before filling
+  double wallMs = 0.0;                    ///< CPU wall time from the first command to the GPU finishing
   int tilesDrawn = 0, tilesCulled = 0, tilesFarField = 0;
   double totalMs() const;
 };

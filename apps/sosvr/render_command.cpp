@@ -1,0 +1,219 @@
+// `sosvr render`: one pose or a trajectory through the GLES renderer → images, per-frame stage timings, hole
+// fraction, and (with --gt) PSNR/SSIM against the analytic scene's ground truth.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "cli_values.hpp"
+#include "command.hpp"
+#include "progress_bar.hpp"
+#include "sosvr/core/builtin_scenes.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/image_io.hpp"
+#include "sosvr/core/metrics.hpp"
+#include "sosvr/core/ray_tracer.hpp"
+#include "sosvr/core/render_mode.hpp"
+#include "sosvr/core/staging_directory.hpp"
+#include "sosvr/core/trajectory.hpp"
+#include "sosvr/gles/capabilities.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/platform/egl_context.hpp"
+#include "render_knobs.hpp"
+
+namespace sosvr::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderOptions {
+  std::string sos;
+  std::string scene;
+  std::string sceneSize = "2048x1024";
+  std::string pose;
+  std::string trajectory;
+  int synthetic = 0;
+  std::string mode = "6";
+  double ipd = kDefaultIpd;
+  std::string eye = "both";
+  std::string size = "1344x1600";
+  std::string fov = "-50,50,55,-55";
+  std::string out;
+  bool depth = false;
+  bool holes = false;
+  bool gt = false;
+  int gtSamples = 2;
+  RenderKnobs knobs;
+};
+
+struct Frame {
+  std::string name;
+  Pose head;
+};
+
+std::vector<Frame> framesFrom(const RenderOptions& o) {
+  std::vector<Frame> frames;
+  auto addSamples = [&](const std::vector<TrajectorySample>& samples) {
+    for (size_t k = 0; k < samples.size(); ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05zu", k);
+      frames.push_back({name, samples[k].pose});
+    }
+  };
+  if (!o.trajectory.empty()) addSamples(parseTrajectoryCsv(readFileBytes(o.trajectory), o.trajectory));
+  else if (o.synthetic > 0) addSamples(syntheticTrajectory(o.synthetic));
+  else frames.push_back({"", o.pose.empty() ? Pose{} : parsePose(o.pose.c_str())});
+  if (frames.empty()) throw Error(o.trajectory + ": trajectory has no poses");
+  return frames;
+}
+
+fs::path withSuffix(const fs::path& path, const std::string& suffix, const std::string& extension) {
+  return path.parent_path() / (path.stem().string() + suffix + extension);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int runRender(const RenderOptions& o) {
+  // Everything the user typed is checked before any GL or tracing work.
+  const RenderSettings settings = o.knobs.settings();
+  const RenderMode mode = parseRenderMode(o.mode);
+  const auto [width, height] = parseSize(o.size);
+  const Fov fov = parseFovDegrees(o.fov);
+  eyePoses(Pose{}, mode, o.ipd);  // validates the IPD
+  if (o.sos.empty() == o.scene.empty()) throw Error("give exactly one of --sos DIR or --scene NAME");
+  const std::vector<Frame> frames = framesFrom(o);
+  const bool series = frames.size() > 1 || !o.trajectory.empty();
+
+  std::optional<Scene> scene;
+  SosDataset dataset;
+  if (!o.scene.empty()) {
+    scene = makeBuiltinScene(o.scene);
+    const auto [sw, sh] = parseSize(o.sceneSize);
+    ProgressBar bar("tracing " + o.scene);
+    TraceOptions trace;
+    trace.progress = [&](double f) { bar.update(f); };
+    dataset = traceSos(*scene, SosParams{}, sw, sh, trace);
+  } else {
+    dataset = readSosDataset(o.sos);
+    if (o.gt) {
+      if (dataset.manifest.scene.empty())
+        throw Error(o.sos + ": --gt needs a dataset made from a built-in scene (sos.json has no \"scene\")");
+      scene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
+    }
+  }
+
+  const platform::HeadlessContext context = platform::HeadlessContext::create();
+  const gles::CapabilityReport caps = gles::probeCapabilities();
+  for (const auto& c : caps.checks)
+    if (c.required && !c.ok) throw Error("this GL driver cannot run the renderer: " + c.name + " is missing (" + c.value + ")");
+  const gles::GpuSosDataset gpu(dataset, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16);
+  gles::SosRenderer renderer(gpu);
+  std::printf("%s on %s; SOS %dx%d in %.1f MiB of GPU memory; mode %s, eye %dx%d, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(),
+              caps.renderer.c_str(), dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0,
+              std::string(renderModeName(mode)).c_str(), width, height, o.knobs.describe().c_str());
+
+  std::optional<StagingDirectory> staging;
+  if (!o.out.empty() && series) staging.emplace(o.out);
+  std::vector<int> eyes;
+  if (o.eye == "left" || o.eye == "both") eyes.push_back(0);
+  if (o.eye == "right" || o.eye == "both") eyes.push_back(1);
+
+  std::vector<double> frameMs, psnrs, ssims, holeFractions;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const auto poses = eyePoses(frames[f].head, mode, o.ipd);
+    double frameTotal = 0.0;
+    for (int e : eyes) {
+      const EyeCamera eye{poses[static_cast<size_t>(e)], fov, width, height};
+      const gles::EyeStats stats = renderer.renderEye(eye, settings);
+      frameTotal += stats.totalMs();
+      holeFractions.push_back(stats.holeFraction);
+      const char* side = e == 0 ? "left" : "right";
+      std::printf("%s%s%s:", frames[f].name.c_str(), frames[f].name.empty() ? "" : " ", side);
+      for (const char* stage : {"splat", "closing", "merge", "holefill", "resolve"}) {
+        const auto it = stats.stageMs.find(stage);
+        std::printf(" %s %.1f", stage, it == stats.stageMs.end() ? 0.0 : it->second);
+      }
+      std::printf(" = %.1f ms, holes %.4f%%", stats.totalMs(), 100.0 * stats.holeFraction);
+      std::optional<ColorImage> color;
+      if (!o.out.empty() || o.gt) color = renderer.readColor();
+      if (o.gt) {
+        TraceOptions trace;
+        trace.samplesPerAxis = o.gtSamples;
+        const EyeView truth = traceEyeView(*scene, eye, trace);
+        psnrs.push_back(psnr(*color, truth.color));
+        ssims.push_back(ssim(*color, truth.color));
+        std::printf(", PSNR %.2f dB, SSIM %.4f", psnrs.back(), ssims.back());
+      }
+      std::printf("\n");
+      if (!o.out.empty()) {
+        const std::string suffix = eyes.size() > 1 || series ? std::string("_") + side : std::string();
+        const fs::path base = series ? staging->path() / frames[f].name : fs::path(o.out);
+        const std::string stem = series ? "" : "";
+        const fs::path colorPath = withSuffix(base, stem + suffix, series ? ".png" : base.extension().string().empty() ? ".png" : base.extension().string());
+        writeFileAtomically(colorPath, [&](const fs::path& p) { writeColorImage(p, *color); });
+        if (o.depth) {
+          const DepthImage distance = renderer.readDistance();
+          writeFileAtomically(withSuffix(base, suffix + "_depth", ".exr"), [&](const fs::path& p) { writeFloatImage(p, distance); });
+        }
+        if (o.holes) {
+          const auto mask = renderer.readHoles();
+          const DepthImage distance = renderer.readDistance();
+          ColorImage image(distance.width, distance.height);
+          for (size_t i = 0; i < mask.size(); ++i)
+            if (mask[i]) image.rgb[i * 3] = image.rgb[i * 3 + 1] = image.rgb[i * 3 + 2] = 1.0f;
+          writeFileAtomically(withSuffix(base, suffix + "_holes", ".png"), [&](const fs::path& p) { writeColorImage(p, image); });
+        }
+      }
+    }
+    frameMs.push_back(frameTotal);
+  }
+  if (staging) staging->commit();
+  // The first frame compiles shaders and warms caches; the median of the rest is the steady state.
+  std::vector<double> steady(frameMs.size() > 1 ? frameMs.begin() + 1 : frameMs.begin(), frameMs.end());
+  double meanHoles = 0.0;
+  for (double h : holeFractions) meanHoles += h / static_cast<double>(holeFractions.size());
+  std::printf("%zu frame(s), %zu eye(s) each: median %.1f ms per frame (after the first), mean holes %.4f%%", frames.size(),
+              eyes.size(), median(steady), 100.0 * meanHoles);
+  if (!psnrs.empty()) {
+    double meanPsnr = 0.0, meanSsim = 0.0;
+    for (size_t i = 0; i < psnrs.size(); ++i) meanPsnr += psnrs[i] / psnrs.size(), meanSsim += ssims[i] / ssims.size();
+    std::printf(", mean PSNR %.2f dB, mean SSIM %.4f against ground truth", meanPsnr, meanSsim);
+  }
+  std::printf("\n");
+  if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& parent) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* sub = parent.add_subcommand("render", "Render eye views of an SOS from a pose or a head trajectory (GLES 3.0)");
+  auto* sos = sub->add_option("--sos", o->sos, "SOS dataset folder")->check(CLI::ExistingDirectory);
+  sub->add_option("--scene", o->scene, "A built-in scene, traced in memory instead of --sos")->excludes(sos);
+  sub->add_option("--scene-size", o->sceneSize, "Panorama size WxH for --scene")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  auto* pose = sub->add_option("--pose", o->pose, "Head pose px,py,pz,qx,qy,qz,qw")->check(validatorFrom([](const std::string& v) { parsePose(v.c_str()); }, "POSE"));
+  auto* trajectory = sub->add_option("--trajectory", o->trajectory, "Head trajectory CSV (t,px,py,pz,qx,qy,qz,qw)")->check(CLI::ExistingFile)->excludes(pose);
+  sub->add_option("--synthetic", o->synthetic, "Render N frames of a built-in seated head sway instead")->check(CLI::Range(1, 100000))->excludes(pose)->excludes(trajectory);
+  sub->add_option("--mode", o->mode, "Render mode 1-6 (mono/stereo x 3/5/6-DoF)")->capture_default_str()->check(validatorFrom([](const std::string& v) { parseRenderMode(v); }, "MODE"));
+  sub->add_option("--ipd", o->ipd, "Interpupillary distance (m); 0 puts both eyes at the head")->capture_default_str();
+  sub->add_option("--eye", o->eye, "Which eyes")->capture_default_str()->check(CLI::IsMember({"left", "right", "both"}));
+  sub->add_option("--size", o->size, "Eye image size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--fov", o->fov, "Field of view L,R,U,D in degrees (XrFovf order)")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
+  sub->add_option("--out", o->out, "Output PNG (a folder of frames with --trajectory/--synthetic)");
+  sub->add_flag("--depth", o->depth, "Also write the merged distance as EXR");
+  sub->add_flag("--holes", o->holes, "Also write the hole mask as PNG");
+  sub->add_flag("--gt", o->gt, "Compare each eye with the scene's ray-traced ground truth (PSNR, SSIM)");
+  sub->add_option("--gt-samples", o->gtSamples, "Ground truth: NxN samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
+  addRenderKnobs(*sub, o->knobs);
+  return {sub, [o] { return runRender(*o); }};
+}
+
+}  // namespace sosvr::app

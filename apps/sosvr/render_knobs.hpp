@@ -1,0 +1,33 @@
+#pragma once
+// The renderer's speed/accuracy knobs as command-line options, shared by `render`, `eval` and `bench`.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "sosvr/core/render_settings.hpp"
+
+namespace sosvr::app {
+
+struct RenderKnobs {
+  int depthDownsample = 1;
+  std::string binning = "half";
+  int closingRadius = 2;
+  std::string filter = "bicubic";
+  int hypotheses = 4;
+  double eyeScale = 1.0;
+  double beta = 25.0;
+  double tolerance = 0.05;
+  bool noHoleFill = false;
+  bool noCull = false;
+  bool noFarFieldSkip = false;
+  std::string gpuDepth = "u16";
+
+  /// Throws sosvr::Error naming the knob when a value is out of range.
+  RenderSettings settings() const;
+  /// "depth/1 half r2 bicubic h4 scale 1"
+  std::string describe() const;
+};
+
+void addRenderKnobs(CLI::App& app, RenderKnobs& knobs);
+
+}  // namespace sosvr::app

@@ -26,6 +26,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
 sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/depth_encoding_test.cpp
   core/ray_tracer_test.cpp
+  core/reference_renderer_test.cpp
   core/sos_dataset_test.cpp
   core/trajectory_test.cpp
   core/viewpoints_test.cpp)
@@ -41,6 +42,9 @@ sosvr_add_test(gles_gl_test LABEL gl SOURCES
   gles/capabilities_gltest.cpp
   gles/objects_gltest.cpp
   gles/sos_geometry_gltest.cpp)
+
+sosvr_add_test(renderer_gl_test LABEL gl SOURCES
+  gles/sos_renderer_gltest.cpp)
 
 # The command-line contract: exit codes and the one-line messages. CLI_ABSENT, when set, names a path that must not
 # exist after the command.
@@ -83,4 +87,21 @@ sosvr_add_cli_test(make_scene_bad_poses cpu 1 "bad_poses.csv:2: invalid pose: qu
   make-scene --out ${CLI_OUT}/none --size 16x8 --gt-poses ${CLI_OUT}/bad_poses.csv)
 sosvr_add_cli_test(make_scene_bad_far cpu 2 "--far" make-scene --out ${CLI_OUT}/none --depth-encoding inverse_u16 --far -3)
 sosvr_add_cli_test(make_scene_needs_out cpu 1 "--out DIR is required" make-scene --size 16x8)
+unset(CLI_ABSENT)
+
+# sosvr render
+set(CLI_ABSENT ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_writes_image_with_ground_truth gl 0 "left: .* ms, holes .*PSNR .* dB, SSIM"
+  render --scene room --scene-size 128x64 --size 48x40 --eye left --gt --out ${CLI_OUT}/render_room.png)
+sosvr_add_cli_test(render_nan_pose cpu 2 "--pose: .*not finite" render --scene room --pose nan,0,0,0,0,0,1 --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_zero_quaternion cpu 2 "quaternion is zero" render --scene room --pose 0,0,0,0,0,0,0 --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_zero_size cpu 2 "--size" render --scene room --size 0x10 --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_beyond_viewport gl 1 "GL_MAX_VIEWPORT_DIMS"
+  render --scene room --scene-size 64x32 --size 16000x16000 --eye left --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_bad_dataset cpu 1 "sos.json: file not found" render --sos ${CLI_OUT} --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --scene NAME" render --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_bad_knob cpu 2 "--depth-downsample" render --scene room --depth-downsample 3)
+set(CLI_ABSENT ${CLI_OUT}/render_frames)
+sosvr_add_cli_test(render_bad_trajectory cpu 1 "bad_poses.csv:2: invalid pose"
+  render --scene room --trajectory ${CLI_OUT}/bad_poses.csv --out ${CLI_OUT}/render_frames)
 unset(CLI_ABSENT)

@@ -136,9 +136,13 @@ int runRender(const RenderOptions& o) {
       holeFractions.push_back(stats.holeFraction);
       const char* side = e == 0 ? "left" : "right";
       std::printf("%s%s%s:", frames[f].name.c_str(), frames[f].name.empty() ? "" : " ", side);
-      for (const char* stage : {"splat", "closing", "merge", "holefill", "resolve"}) {
-        const auto it = stats.stageMs.find(stage);
-        std::printf(" %s %.1f", stage, it == stats.stageMs.end() ? 0.0 : it->second);
+      if (stats.stageMs.count("unattributed")) {
+        std::printf(" (stages not separated: the driver's timer was inconsistent, as on a first frame)");
+      } else {
+        for (const char* stage : {"splat", "closing", "merge", "holefill", "resolve"}) {
+          const auto it = stats.stageMs.find(stage);
+          std::printf(" %s %.1f", stage, it == stats.stageMs.end() ? 0.0 : it->second);
+        }
       }
       std::printf(" = %.1f ms, holes %.4f%%", stats.totalMs(), 100.0 * stats.holeFraction);
       std::optional<ColorImage> color;

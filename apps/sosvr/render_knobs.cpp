@@ -14,6 +14,7 @@ RenderSettings RenderKnobs::settings() const {
   s.eyeScale = eyeScale;
   s.beta = beta;
   s.depthTolerance = tolerance;
+  s.refineIterations = refine;
   s.holeFill = !noHoleFill;
   s.cullTiles = !noCull;
   s.skipFarField = !noFarFieldSkip;
@@ -23,8 +24,8 @@ RenderSettings RenderKnobs::settings() const {
 
 std::string RenderKnobs::describe() const {
   char text[160];
-  std::snprintf(text, sizeof text, "depth/%d, %s binning, closing %d, %s, %d hypotheses, eye scale %g", depthDownsample,
-                binning.c_str(), closingRadius, filter.c_str(), hypotheses, eyeScale);
+  std::snprintf(text, sizeof text, "depth/%d, %s binning, closing %d, %s, %d hypotheses, refine %d, eye scale %g",
+                depthDownsample, binning.c_str(), closingRadius, filter.c_str(), hypotheses, refine, eyeScale);
   return text;
 }
 
@@ -37,6 +38,7 @@ void addRenderKnobs(CLI::App& app, RenderKnobs& k) {
   app.add_option("--eye-scale", k.eyeScale, "Internal resolution relative to the output (0, 1]")->capture_default_str()->check(CLI::Range(0.05, 1.0));
   app.add_option("--beta", k.beta, "Softmax sharpness of the view-dependent blend (1/m)")->capture_default_str()->check(CLI::Range(0.0, 1e4));
   app.add_option("--tolerance", k.tolerance, "Relative depth tolerance for blending hypotheses")->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  app.add_option("--refine", k.refine, "Depth refinement steps per hypothesis in the merge")->capture_default_str()->check(CLI::Range(0, 8));
   app.add_flag("--no-hole-fill", k.noHoleFill, "Leave holes black");
   app.add_flag("--no-cull", k.noCull, "Splat tiles outside the frustum too (for measuring the culling)");
   app.add_flag("--no-far-field-skip", k.noFarFieldSkip, "Splat far-field tiles too (for measuring the skip)");

@@ -17,6 +17,7 @@ struct RenderKnobs {
   double eyeScale = 1.0;
   double beta = 25.0;
   double tolerance = 0.05;
+  int refine = 0;
   bool noHoleFill = false;
   bool noCull = false;
   bool noFarFieldSkip = false;

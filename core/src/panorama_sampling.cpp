@@ -48,4 +48,15 @@ float nearestDepth(const DepthImage& depth, double x, double y) {
   return depth.at(wrapX(static_cast<int>(std::floor(x)), depth.width), clampY(static_cast<int>(std::floor(y)), depth.height));
 }
 
+double interpolatedDepth(const DepthImage& depth, double x, double y, double tolerance) {
+  const double sx = x - 0.5, sy = y - 0.5;
+  const int x0 = static_cast<int>(std::floor(sx)), y0 = static_cast<int>(std::floor(sy));
+  const double fx = sx - x0, fy = sy - y0;
+  double d[4];
+  for (int k = 0; k < 4; ++k) d[k] = depth.at(wrapX(x0 + (k & 1), depth.width), clampY(y0 + (k >> 1), depth.height));
+  const double lo = std::min({d[0], d[1], d[2], d[3]}), hi = std::max({d[0], d[1], d[2], d[3]});
+  if (!std::isfinite(hi) || hi > lo * (1.0 + tolerance)) return nearestDepth(depth, x, y);
+  return (1 - fy) * ((1 - fx) * d[0] + fx * d[1]) + fy * ((1 - fx) * d[2] + fx * d[3]);
+}
+
 }  // namespace sosvr

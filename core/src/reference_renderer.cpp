@@ -186,10 +186,24 @@ RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& outputEy
         const PanoramaId id = kPanoramas[static_cast<size_t>(k)];
         const auto& pano = dataset.panoramas[static_cast<size_t>(k)];
         const PanoramaGrid colorGrid{pano.color.width, pano.color.height};
-        const double t = hypotheses[h].at(u, v);
+        double t = hypotheses[h].at(u, v);
         if (std::isfinite(t)) {
-          const auto sample = inverseMap(params, id, HomogeneousPoint::finite(eye.pose.position + t * ray));
+          auto sample = inverseMap(params, id, HomogeneousPoint::finite(eye.pose.position + t * ray));
           if (!sample) continue;
+          // Move t onto the panorama's own depth surface: the splat carried its centre's distance across its whole
+          // footprint. Each step reads the depth where the current point maps and projects that point onto the ray.
+          const PanoramaGrid depthGrid{pano.depth.width, pano.depth.height};
+          for (int i = 0; i < s.refineIterations; ++i) {
+            const double d = interpolatedDepth(pano.depth, depthGrid.columnOf(sample->azimuth), depthGrid.rowOf(sample->elevation), s.depthTolerance);
+            if (!std::isfinite(d)) break;
+            const glm::dvec3 q = rayOrigin(params, id, sample->azimuth, sample->elevation) + d * rayDirection(sample->azimuth, sample->elevation);
+            const double refined = glm::dot(q - eye.pose.position, ray);
+            if (!(refined > 0.0) || std::abs(refined - t) > s.depthTolerance * t) break;  // another surface: keep t
+            const auto next = inverseMap(params, id, HomogeneousPoint::finite(eye.pose.position + refined * ray));
+            if (!next) break;
+            t = refined;
+            sample = next;
+          }
           finite.push_back({t, sampleColor(pano.color, colorGrid.columnOf(sample->azimuth), colorGrid.rowOf(sample->elevation), s.filter),
                             rayOrigin(params, id, sample->azimuth, sample->elevation)});
         } else {

@@ -16,6 +16,7 @@ void RenderSettings::validate() const {
   if (!std::isfinite(beta) || beta < 0.0) throw Error("beta must be a finite number >= 0");
   if (!std::isfinite(depthTolerance) || depthTolerance < 0.0) throw Error("depth tolerance must be >= 0");
   if (maxPointSize < 1 || maxPointSize > 64) throw Error("max point size must be 1..64");
+  if (refineIterations < 0 || refineIterations > 8) throw Error("refine iterations must be 0..8");
 }
 
 std::string_view binningName(Binning b) { return b == Binning::Half ? "half" : "integer"; }

@@ -38,6 +38,9 @@ uniform float uBeta;
 uniform float uTolerance;
 uniform float uFarDistance;
 uniform int uSkipFar;
+#ifndef REFINE
+#define REFINE 0
+#endif
 
 layout(location = 0) out vec4 oColor;     // linear rgb, a = 1 covered / 0 hole
 layout(location = 1) out float oDistance; // merged distance, 3e38 for far field and holes
@@ -65,6 +68,19 @@ float depthTexel(DEPTH_SAMPLER depth, ivec2 size, int x, int y) {
 }
 
 
+// Depth at continuous coordinates, as core's interpolatedDepth: bilinear where the 2 x 2 texels agree within the
+// tolerance, the nearest texel otherwise.
+float interpolatedDepth(DEPTH_SAMPLER depth, ivec2 size, vec2 xy) {
+  vec2 s = xy - 0.5;
+  ivec2 base = ivec2(floor(s));
+  vec2 f = s - vec2(base);
+  float d00 = depthTexel(depth, size, base.x, base.y), d10 = depthTexel(depth, size, base.x + 1, base.y);
+  float d01 = depthTexel(depth, size, base.x, base.y + 1), d11 = depthTexel(depth, size, base.x + 1, base.y + 1);
+  float lo = min(min(d00, d10), min(d01, d11)), hi = max(max(d00, d10), max(d01, d11));
+  if (!(hi < kEmpty) || hi > lo * (1.0 + uTolerance)) return depthTexel(depth, size, int(floor(xy.x)), int(floor(xy.y)));
+  return mix(mix(d00, d10, f.x), mix(d01, d11, f.x), f.y);
+}
+
 // Where hypothesis t of a panorama reads its colour: the inverse map of eye + t * ray, or, for an empty hypothesis
 // whose panorama is also far in this direction, the direction itself. One colour read either way.
 Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray, vec2 direction) {
@@ -75,6 +91,18 @@ Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 pan
   if (t < kEmpty) {
     vec4 s = sosInverseMap(uSos, panorama, vec4(uEyePosition + t * ray, 1.0));
     c.valid = s.w != 0.0;
+    // Move t onto the panorama's own depth surface (a splat carries its centre's distance over its footprint).
+    ivec2 size = textureSize(depth, 0);
+    for (int i = 0; i < REFINE; ++i) {
+      float d = interpolatedDepth(depth, size, sosPixelOf(vec2(size), s.x, s.y));
+      vec3 q = sosRayOrigin(uSos, panorama, s.x, s.y) + d * sosRayDirection(s.x, s.y);
+      float refined = dot(q - uEyePosition, ray);
+      if (!(d < kEmpty) || !(refined > 0.0) || abs(refined - t) > uTolerance * t) break;
+      vec4 next = sosInverseMap(uSos, panorama, vec4(uEyePosition + refined * ray, 1.0));
+      if (next.w == 0.0) break;
+      t = refined;
+      s = next;
+    }
     c.t = t;
     angles = s.xy;
   } else {

@@ -53,6 +53,7 @@ glm::vec4 tangents(const Fov& fov) {
 std::vector<std::string> SosRenderer::mergeDefines(const RenderSettings& s) const {
   std::vector<std::string> defines = depthDefines_;
   defines.push_back("HYPOTHESES " + std::to_string(s.hypotheses));
+  defines.push_back("REFINE " + std::to_string(s.refineIterations));
   defines.push_back(std::string("FILTER ") + (s.filter == LookupFilter::Nearest    ? "kFilterNearest"
                                               : s.filter == LookupFilter::Bilinear ? "kFilterBilinear"
                                                                                    : "kFilterBicubic"));

@@ -14,4 +14,8 @@ glm::dvec3 sampleColor(const ColorImage& image, double x, double y, LookupFilter
 /// The depth texel containing (x, y) (nearest), wrapping in x and clamping in y.
 float nearestDepth(const DepthImage& depth, double x, double y);
 
+/// Depth at continuous coordinates: bilinear where the 2×2 texels agree within `tolerance` (relative) and are finite,
+/// so planes stay planes; the nearest texel otherwise (a depth edge must not be smeared).
+double interpolatedDepth(const DepthImage& depth, double x, double y, double tolerance);
+
 }  // namespace sosvr

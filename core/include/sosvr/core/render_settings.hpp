@@ -19,6 +19,7 @@ struct RenderSettings {
   double eyeScale = 1.0;         ///< internal resolution relative to the output, (0, 1]
   double beta = 25.0;            ///< softmax sharpness (1/m) of the view-dependent blend
   double depthTolerance = 0.05;  ///< relative: hypotheses nearer than (1 + tol)·nearest blend, farther ones lose
+  int refineIterations = 0;      ///< fixed-point steps moving each hypothesis's distance onto its panorama's depth surface
   bool holeFill = true;          ///< push-pull inpainting of pixels no hypothesis covers
   bool cullTiles = true;         ///< skip panorama tiles outside the eye's frustum (exact: no pixel changes)
   bool skipFarField = true;      ///< resolve tiles whose parallax is below half an eye pixel by direction alone

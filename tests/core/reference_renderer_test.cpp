@@ -1,0 +1,105 @@
+// The CPU reference renderer and the per-frame decisions it shares with the GLES renderer.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sosvr/core/builtin_scenes.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/metrics.hpp"
+#include "sosvr/core/ray_tracer.hpp"
+#include "sosvr/core/reference_renderer.hpp"
+#include "sosvr/core/render_geometry.hpp"
+
+namespace sosvr {
+namespace {
+
+TEST(RenderGeometry, PicksTheHypothesesWhoseVantageIsNearest) {
+  // Looking forward (−z) from the upper right of the rig: the right panoramas' forward rays start at +ρ x̂.
+  Pose eye;
+  eye.position = {0.15, 0.1, 0.0};
+  EXPECT_EQ(selectHypotheses(SosParams{}, eye, 1), std::vector<int>({1}));     // top_right
+  EXPECT_EQ(selectHypotheses(SosParams{}, eye, 2), std::vector<int>({1, 3}));  // + bottom_right
+  EXPECT_EQ(selectHypotheses(SosParams{}, eye, 4), std::vector<int>({0, 1, 2, 3}));
+  // Turned around (+z), the right-hand vantage flips to −x: top_left becomes nearest.
+  eye.orientation = glm::angleAxis(std::numbers::pi, glm::dvec3(0, 1, 0));
+  EXPECT_EQ(selectHypotheses(SosParams{}, eye, 1), std::vector<int>({0}));
+}
+
+TEST(RenderGeometry, FarFieldIsWhereParallaxDropsBelowHalfAPixel) {
+  EyeCamera eye{Pose{}, Fov::symmetricDegrees(90, 90), 1000, 1000};
+  eye.pose.position = {0.1, 0.0, 0.0};
+  const double pixel = 2.0 / 1000.0;  // tan 45° · 2 over 1000 pixels
+  EXPECT_NEAR(pixelAngle(eye), pixel, 1e-15);
+  EXPECT_NEAR(farFieldDistance(SosParams{}, eye), (0.1 + 0.2 + 0.1) / (0.5 * pixel), 1e-9);
+}
+
+TEST(RenderGeometry, SplatSizeFollowsMagnification) {
+  // A sample 0.01 rad wide at 2 m, seen from 1 m on axis with 500 px per unit tangent: 0.02 rad → 10 px.
+  EXPECT_EQ(splatPointSize(0.01, 2.0, 1.0, 0.0, 0.0, 500.0, 64), 10);
+  // Off axis the image plane stretches by 1 + x² + y².
+  EXPECT_EQ(splatPointSize(0.01, 2.0, 1.0, 1.0, 0.0, 500.0, 64), 20);
+  EXPECT_EQ(splatPointSize(0.01, 2.0, 1.0, 0.0, 0.0, 500.0, 16 / 2), 8);  // clamped
+  EXPECT_EQ(splatPointSize(1e-5, 2.0, 1.0, 0.0, 0.0, 500.0, 16), 1);
+  EXPECT_NEAR(depthSampleAngle(4096, 2048, 0.0, 2), 2 * std::numbers::pi / 2048, 1e-15);
+}
+
+TEST(ReferenceRenderer, ReproducesAClosedRoomFromInsideTheVolume) {
+  const Scene scene = makeBuiltinScene("room");
+  TraceOptions trace;
+  trace.samplesPerAxis = 2;
+  const SosDataset dataset = traceSos(scene, SosParams{}, 256, 128, trace);
+  EyeCamera eye{Pose{glm::dvec3(0.1, -0.05, 0.05), glm::angleAxis(0.5, glm::dvec3(0, 1, 0))}, Fov::symmetricDegrees(90, 90), 64, 64};
+  const EyeView truth = traceEyeView(scene, eye, trace);
+  // Distances: a splat carries its centre's distance over its footprint (large here: 4 eye pixels per panorama
+  // texel), so grazing floors and walls stray; one refinement step puts them back on the panorama's depth surface.
+  auto medianDistanceError = [&](const RenderedEye& r) {
+    std::vector<double> errors;
+    for (size_t i = 0; i < r.distance.values.size(); ++i)
+      errors.push_back(std::abs(r.distance.values[i] / truth.distance.values[i] - 1.0));
+    std::sort(errors.begin(), errors.end());
+    return errors[errors.size() / 2];
+  };
+  RenderSettings refined;
+  refined.refineIterations = 1;
+  const RenderedEye r = renderReference(dataset, eye, RenderSettings{});
+  const RenderedEye rr = renderReference(dataset, eye, refined);
+  EXPECT_EQ(r.holeFraction, 0.0);  // a closed room seen from inside the volume: nothing unrecorded
+  EXPECT_GT(psnr(r.color, truth.color), 26.0);
+  EXPECT_LT(medianDistanceError(rr), 0.01);
+  EXPECT_LT(medianDistanceError(rr), 0.75 * medianDistanceError(r));
+}
+
+TEST(ReferenceRenderer, EyeScaleRendersSmaller) {
+  Scene stars;
+  stars.build();
+  TraceOptions trace;
+  trace.samplesPerAxis = 1;
+  const SosDataset dataset = traceSos(stars, SosParams{}, 64, 32, trace);
+  RenderSettings s;
+  s.eyeScale = 0.5;
+  const RenderedEye r = renderReference(dataset, EyeCamera{Pose{}, Fov::symmetricDegrees(90, 90), 40, 30}, s);
+  EXPECT_EQ(r.color.width, 20);
+  EXPECT_EQ(r.color.height, 15);
+  s.eyeScale = 1.5;
+  EXPECT_THROW(renderReference(dataset, EyeCamera{Pose{}, Fov::symmetricDegrees(90, 90), 40, 30}, s), Error);
+}
+
+TEST(Metrics, PsnrAndSsimOnDisplayValues) {
+  ColorImage a(32, 32), b(32, 32);
+  for (size_t i = 0; i < a.rgb.size(); ++i) a.rgb[i] = b.rgb[i] = static_cast<float>(i % 97) / 97.0f;
+  EXPECT_TRUE(std::isinf(psnr(a, b)));
+  EXPECT_NEAR(ssim(a, b), 1.0, 1e-12);
+  b.rgb[0] = 1.0f;  // one sample off by (1 − 0)… in display (sRGB) terms: a full-scale error
+  EXPECT_NEAR(psnr(a, b), 10.0 * std::log10(32.0 * 32.0 * 3.0), 1e-3);
+  std::vector<std::uint8_t> mask(32 * 32, 0);
+  mask[0] = 1;
+  EXPECT_TRUE(std::isinf(psnr(a, b, &mask)));
+  EXPECT_LT(ssim(a, b), 1.0);
+  EXPECT_THROW(psnr(a, ColorImage(8, 8)), Error);
+}
+
+}  // namespace
+}  // namespace sosvr

@@ -1,0 +1,323 @@
+// The GLES renderer against the double-precision CPU reference and against ray-traced ground truth.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "gl_test_context.hpp"
+#include "gles/render_fixture.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/metrics.hpp"
+#include "sosvr/core/panorama_grid.hpp"
+#include "sosvr/core/panorama_sampling.hpp"
+#include "sosvr/core/reference_renderer.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+
+namespace sosvr::gles {
+namespace {
+
+using test::testEye;
+constexpr double kPi = std::numbers::pi;
+
+Pose poseLooking(const glm::dvec3& position, double yaw, double pitch) {
+  return Pose{position, glm::angleAxis(yaw, glm::dvec3(0, 1, 0)) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0))};
+}
+
+struct Rendered {
+  ColorImage color;
+  DepthImage distance;
+  std::vector<std::uint8_t> holes;
+  EyeStats stats;
+};
+
+Rendered render(SosRenderer& renderer, const EyeCamera& eye, const RenderSettings& s) {
+  Rendered r;
+  r.stats = renderer.renderEye(eye, s);
+  r.color = renderer.readColor();
+  r.distance = renderer.readDistance();
+  r.holes = renderer.readHoles();
+  EXPECT_NO_GL_ERROR();
+  return r;
+}
+
+// GL and CPU run the same algorithm; they differ by float32 against double in the geometry (1e-3 px, see
+// GlslGeometry) and by GL's own point rasterization rules, which move a splat edge by a pixel where a projected
+// position lands within rounding of a pixel boundary. Measured: 45–59 dB over every scene; bound 40 dB, still far
+// above the ~25–35 dB at which the algorithm's own error against ground truth sits.
+constexpr double kGlVersusReferenceDb = 40.0;
+
+TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
+  const Scene scene = makeBuiltinScene("study");
+  const SosDataset dataset = test::traceTestDataset(scene);
+  const GpuSosDataset gpu(dataset);
+  SosRenderer renderer(gpu);
+  std::vector<std::pair<const char*, RenderSettings>> variants;
+  RenderSettings s;
+  variants.emplace_back("default", s);
+  s.binning = Binning::Integer;
+  variants.emplace_back("integer binning", s);
+  s = {};
+  s.depthDownsample = 2;
+  s.closingRadius = 3;
+  variants.emplace_back("depth/2 closing 3", s);
+  s = {};
+  s.filter = LookupFilter::Nearest;
+  s.hypotheses = 1;
+  variants.emplace_back("nearest, 1 hypothesis", s);
+  s = {};
+  s.filter = LookupFilter::Bilinear;
+  s.hypotheses = 2;
+  s.eyeScale = 0.5;
+  variants.emplace_back("bilinear, 2 hypotheses, eye scale 0.5", s);
+  const EyeCamera eye = testEye(poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2));
+  for (const auto& [name, settings] : variants) {
+    const Rendered gl = render(renderer, eye, settings);
+    const RenderedEye cpu = renderReference(gpu.quantizedReference(), eye, settings);
+    // The GL output is resampled to the output size; compare at the internal size only when equal.
+    if (settings.eyeScale == 1.0) {
+      EXPECT_GT(psnr(gl.color, cpu.color), kGlVersusReferenceDb) << name;
+    }
+    EXPECT_NEAR(gl.stats.holeFraction, cpu.holeFraction, 0.002) << name;
+    size_t agree = 0, finite = 0;
+    for (size_t i = 0; i < cpu.distance.values.size(); ++i) {
+      if (!std::isfinite(cpu.distance.values[i])) continue;
+      ++finite;
+      agree += std::abs(gl.distance.values[i] - cpu.distance.values[i]) < 1e-3f * cpu.distance.values[i];
+    }
+    EXPECT_GT(agree, finite * 0.98) << name;  // merged distances agree to 0.1% except at a few edge pixels
+  }
+}
+
+// Every built-in scene from random eye poses in the viewing volume. Bounds are per scene, measured at the test's
+// sizes (512×256 panoramas, 128×128 eyes over 90°) with 2×2-supersampled ground truth, minus 1.5 dB; scenes with
+// fine texture near the horizon (specular's checker floor, study's stars) sit lowest.
+TEST(SosRenderer, AgreesWithGroundTruthForEveryBuiltinScene) {
+  const std::map<std::string, double> minMeanPsnr = {{"study", 18.5}, {"specular", 19.0}, {"room", 30.0},
+                                                     {"outdoor", 27.0}, {"corridor", 30.0}, {"thin", 20.5}};
+  for (const auto& info : builtinScenes()) {
+    const std::string name(info.name);
+    const Scene scene = makeBuiltinScene(name);
+    const GpuSosDataset gpu(test::traceTestDataset(scene));
+    SosRenderer renderer(gpu);
+    double meanPsnr = 0.0, meanHoles = 0.0;
+    const auto poses = randomViewpoints(4, 11, SosParams{}, ViewpointRegion::Volume);
+    for (const Pose& p : poses) {
+      const EyeCamera eye = testEye(p);
+      const Rendered gl = render(renderer, eye, RenderSettings{});
+      const EyeView truth = traceEyeView(scene, eye, test::traceOptions(2));
+      meanPsnr += psnr(gl.color, truth.color) / poses.size();
+      meanHoles += gl.stats.holeFraction / poses.size();
+    }
+    std::printf("[ %s ] mean PSNR %.2f dB, mean holes %.4f%%\n", name.c_str(), meanPsnr, 100.0 * meanHoles);
+    EXPECT_GT(meanPsnr, minMeanPsnr.at(name)) << name;
+    // The paper's figure: under 0.1% of pixels need filling. The study scene's cubes, 1 m away with gaps narrower
+    // than the 40 cm rig, hide the stars behind a gap from all four panoramas' parallel rays: those holes are missing
+    // data, not a rendering fault (HolesAreOnlyWhereNoPanoramaRecordedTheScene proves it), and reach ~0.5%.
+    EXPECT_LT(meanHoles, name == "study" ? 0.012 : 0.001) << name;
+  }
+}
+
+// A hole is a pixel whose scene point (or, for the far field, direction) no panorama recorded.
+TEST(SosRenderer, HolesAreOnlyWhereNoPanoramaRecordedTheScene) {
+  const Scene scene = makeBuiltinScene("study");
+  const SosDataset dataset = test::traceTestDataset(scene);
+  const GpuSosDataset gpu(dataset);
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(Pose{}, 256);
+  RenderSettings s;
+  s.holeFill = false;
+  const Rendered gl = render(renderer, eye, s);
+  const EyeView truth = traceEyeView(scene, eye, test::traceOptions(1));
+  const PanoramaGrid grid{dataset.depthWidth(), dataset.depthHeight()};
+  int holes = 0, explained = 0;
+  for (int v = 0; v < eye.height; ++v) {
+    for (int u = 0; u < eye.width; ++u) {
+      if (!gl.holes[static_cast<size_t>(v) * eye.width + u]) continue;
+      ++holes;
+      const glm::dvec3 ray = eye.pixelRay(u, v);
+      const double d = truth.distance.at(u, v);
+      bool recorded = false;
+      for (size_t k = 0; k < 4; ++k) {
+        const auto& depth = dataset.panoramas[k].depth;
+        if (std::isinf(d)) {  // far field: recorded where the panorama's ray in this direction reaches infinity
+          const double az = std::atan2(ray.x, -ray.z), el = std::atan2(ray.y, std::hypot(ray.x, ray.z));
+          recorded = recorded || std::isinf(nearestDepth(depth, grid.columnOf(az), grid.rowOf(el)));
+        } else {
+          const auto sample = inverseMap(dataset.manifest.params, kPanoramas[k], HomogeneousPoint::finite(eye.pose.position + d * ray));
+          const double stored = nearestDepth(depth, grid.columnOf(sample->azimuth), grid.rowOf(sample->elevation));
+          recorded = recorded || std::abs(stored * sample->inverseDepth - 1.0) < 0.02;
+        }
+      }
+      explained += !recorded;
+    }
+  }
+  std::printf("[ study from the centre ] %d holes, %d of them unrecorded by every panorama\n", holes, explained);
+  EXPECT_GT(holes, 0);  // the scene does have such gaps
+  // A pixel at the edge of a gap can be recorded in a texel neighbouring the nearest one: allow 5% of boundary cases.
+  EXPECT_GE(explained, holes * 95 / 100);
+}
+
+TEST(SosRenderer, AnEyeAtTheVantagePointOfADegenerateSosSeesThatPanorama) {
+  // With ρ = 0 every ray of the top panoramas starts at (0, λ, 0): an eye there has no parallax to correct, so the
+  // render differs from ground truth only by resampling (bicubic from a panorama as dense as the eye). Measured
+  // 27.4 dB against 27.5 dB for a looking-forward eye of the full rig at its best; bound 26 dB.
+  SosParams params;
+  params.radius = 0.0;
+  const Scene scene = makeBuiltinScene("room");
+  const GpuSosDataset gpu(test::traceTestDataset(scene, params));
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(poseLooking({0.0, params.halfHeight, 0.0}, 0.4, -0.2));
+  const Rendered gl = render(renderer, eye, RenderSettings{});
+  const EyeView truth = traceEyeView(scene, eye, test::traceOptions(2));
+  EXPECT_GT(psnr(gl.color, truth.color), 26.0);
+  EXPECT_EQ(gl.stats.holeFraction, 0.0);
+}
+
+TEST(SosRenderer, ForegroundOccludesBackgroundAtDepthEdges) {
+  // Merged distance against the true distance: where the truth is a foreground cube, the render must not show the
+  // farther background (a closing that mixed depths would). Pixels within two of a depth edge are left out.
+  const Scene scene = makeBuiltinScene("study");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(poseLooking({-0.1, 0.05, 0.08}, -0.5, 0.1), 160);
+  const Rendered gl = render(renderer, eye, RenderSettings{});
+  const EyeView truth = traceEyeView(scene, eye, test::traceOptions(1));
+  int interior = 0, right = 0, behind = 0;
+  for (int v = 2; v < eye.height - 2; ++v) {
+    for (int u = 2; u < eye.width - 2; ++u) {
+      const float d = truth.distance.at(u, v);
+      if (!std::isfinite(d)) continue;
+      bool edge = false;
+      for (int dv = -2; dv <= 2; ++dv)
+        for (int du = -2; du <= 2; ++du) edge = edge || std::abs(truth.distance.at(u + du, v + dv) - d) > 0.05f * d;
+      if (edge) continue;
+      ++interior;
+      const float got = gl.distance.at(u, v);
+      right += std::abs(got - d) < 0.03f * d;
+      behind += got > 1.05f * d;
+    }
+  }
+  ASSERT_GT(interior, 2000);
+  // A splat carries its centre's distance over its whole footprint, so on faces seen obliquely the merged distance
+  // strays a few percent (measured: 98% within 2%, 99% within 3%); showing the background would be 5% or more.
+  EXPECT_GT(right, interior * 0.985);
+  EXPECT_LT(behind, interior * 0.002);
+}
+
+TEST(SosRenderer, StarsAtInfinityLandByDirectionForAnyEyePosition) {
+  Scene stars;
+  stars.name = "stars";
+  stars.build();
+  const GpuSosDataset gpu(test::traceTestDataset(stars));
+  SosRenderer renderer(gpu);
+  // Inside the volume and well outside it: infinity has no parallax, so the image must not change at all.
+  std::vector<ColorImage> images;
+  for (const glm::dvec3& position : {glm::dvec3(0.0), glm::dvec3(0.15, -0.08, 0.1), glm::dvec3(3.0, 2.0, -5.0)}) {
+    const EyeCamera eye = testEye(poseLooking(position, 2.0, 0.5));
+    const Rendered gl = render(renderer, eye, RenderSettings{});
+    EXPECT_EQ(gl.stats.holeFraction, 0.0);
+    for (float d : gl.distance.values) EXPECT_TRUE(std::isinf(d));
+    // Stars are narrower than a pixel at this density, so resampling limits the match: measured 22.7 dB.
+    EXPECT_GT(psnr(gl.color, traceEyeView(stars, eye, test::traceOptions(2)).color), 21.0);
+    images.push_back(gl.color);
+  }
+  EXPECT_EQ(images[0].rgb, images[1].rgb);
+  EXPECT_EQ(images[0].rgb, images[2].rgb);
+}
+
+TEST(SosRenderer, NoCracksOrRingingAtThePolesOrAcrossTheSeam) {
+  // The room is closed: every direction has geometry, so any hole is a crack. Straight up, straight down and looking
+  // backwards (the θ = ±π seam runs through the image centre) must be as good as looking forward.
+  const Scene scene = makeBuiltinScene("room");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  auto quality = [&](const Pose& pose) {
+    const EyeCamera eye = testEye(pose);
+    const Rendered gl = render(renderer, eye, RenderSettings{});
+    EXPECT_EQ(gl.stats.holeFraction, 0.0);
+    return psnr(gl.color, traceEyeView(scene, eye, test::traceOptions(2)).color);
+  };
+  const glm::dvec3 p(0.05, 0.02, -0.03);
+  const double forward = quality(poseLooking(p, 0.0, 0.0));
+  const double up = quality(poseLooking(p, 0.3, kPi / 2));
+  const double down = quality(poseLooking(p, -0.3, -kPi / 2));
+  const double back = quality(poseLooking(p, kPi, 0.0));
+  std::printf("[ room ] forward %.2f, up %.2f, down %.2f, back %.2f dB\n", forward, up, down, back);
+  for (double q : {up, down, back}) EXPECT_GT(q, std::min(forward, 30.0) - 3.0);
+}
+
+TEST(SosRenderer, SoftmaxBlendIsCloserToTheSpecularTruthThanNearestOnly) {
+  const Scene scene = makeBuiltinScene("specular");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  double gain = 0.0;
+  const std::vector<Pose> poses = {poseLooking({0.12, 0.05, 0.0}, 0.0, -0.2), poseLooking({-0.1, -0.05, 0.1}, 0.1, -0.25),
+                                   poseLooking({0.0, 0.08, -0.1}, -0.1, -0.2)};
+  for (const Pose& p : poses) {
+    const EyeCamera eye = testEye(p);
+    const EyeView truth = traceEyeView(scene, eye, test::traceOptions(2));
+    // Only the shiny sphere (the object within 1.6 m straight ahead) counts.
+    std::vector<std::uint8_t> outside(truth.distance.values.size());
+    for (size_t i = 0; i < outside.size(); ++i) outside[i] = !(truth.distance.values[i] < 1.6f);
+    RenderSettings softmax;
+    RenderSettings nearest;
+    nearest.beta = 1e4;  // the nearest vantage point takes all the weight
+    const double a = psnr(render(renderer, eye, softmax).color, truth.color, &outside);
+    const double b = psnr(render(renderer, eye, nearest).color, truth.color, &outside);
+    std::printf("[ specular ] softmax %.2f dB, nearest only %.2f dB\n", a, b);
+    gain += (a - b) / poses.size();
+  }
+  EXPECT_GT(gain, 0.0);
+}
+
+TEST(SosRenderer, CullingTilesChangesNoPixel) {
+  const Scene scene = makeBuiltinScene("outdoor");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(poseLooking({0.1, 0.0, 0.05}, 1.0, 0.1));
+  RenderSettings culled, everything;
+  everything.cullTiles = false;
+  const Rendered a = render(renderer, eye, culled);
+  const Rendered b = render(renderer, eye, everything);
+  EXPECT_GT(a.stats.tilesCulled, 0);
+  EXPECT_LT(a.stats.tilesDrawn, b.stats.tilesDrawn);
+  EXPECT_EQ(a.color.rgb, b.color.rgb);
+  EXPECT_EQ(a.distance.values, b.distance.values);
+}
+
+TEST(SosRenderer, RejectsSizesBeyondTheViewportAndInvalidKnobs) {
+  Scene stars;
+  stars.build();
+  const GpuSosDataset gpu(traceSos(stars, SosParams{}, 64, 32, test::traceOptions(1)));
+  SosRenderer renderer(gpu);
+  GLint maxViewport[2];
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+  EyeCamera eye = testEye(Pose{});
+  eye.width = maxViewport[0];  // half-pixel binning doubles it
+  EXPECT_THROW(renderer.renderEye(eye, RenderSettings{}), Error);
+  RenderSettings bad;
+  bad.depthDownsample = 3;
+  EXPECT_THROW(renderer.renderEye(testEye(Pose{}), bad), Error);
+  bad = {};
+  bad.eyeScale = 0.0;
+  EXPECT_THROW(renderer.renderEye(testEye(Pose{}), bad), Error);
+  EXPECT_NO_THROW(renderer.renderEye(testEye(Pose{}), RenderSettings{}));
+  EXPECT_NO_GL_ERROR();
+}
+
+TEST(GpuSosDataset, A4096By2048SosFitsTheMemoryBudget) {
+  // Texture memory is format × size: GL_SRGB8 colour (3 bytes) and R16UI inverse depth (2 bytes) per texel.
+  Scene stars;
+  stars.build();
+  SosDataset d = traceSos(stars, SosParams{}, 64, 32, test::traceOptions(1));
+  const GpuSosDataset small(d);
+  EXPECT_EQ(small.memoryBytes(), 4u * 64 * 32 * (3 + 2));
+  EXPECT_LE(4.0 * 4096 * 2048 * (3 + 2), 200e6);  // the README's figure for a 4096×2048 SOS: 168 MB
+}
+
+}  // namespace
+}  // namespace sosvr::gles

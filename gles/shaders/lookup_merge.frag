@@ -92,6 +92,7 @@ Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 pan
     vec4 s = sosInverseMap(uSos, panorama, vec4(uEyePosition + t * ray, 1.0));
     c.valid = s.w != 0.0;
     // Move t onto the panorama's own depth surface (a splat carries its centre's distance over its footprint).
+#if REFINE > 0
     ivec2 size = textureSize(depth, 0);
     for (int i = 0; i < REFINE; ++i) {
       float d = interpolatedDepth(depth, size, sosPixelOf(vec2(size), s.x, s.y));
@@ -103,6 +104,7 @@ Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 pan
       t = refined;
       s = next;
     }
+#endif
     c.t = t;
     angles = s.xy;
   } else {

@@ -1,9 +1,10 @@
 add_executable(sosvr
   sosvr/cli_values.cpp
+  sosvr/eval_command.cpp
   sosvr/main.cpp
   sosvr/make_scene_command.cpp
   sosvr/probe_command.cpp
   sosvr/progress_bar.cpp
   sosvr/render_command.cpp
   sosvr/render_knobs.cpp)
-target_link_libraries(sosvr PRIVATE sos_core sos_platform sos_gles sos_hmd CLI11::CLI11 sosvr_warnings)
+target_link_libraries(sosvr PRIVATE sos_core sos_platform sos_gles sos_hmd CLI11::CLI11 nlohmann_json::nlohmann_json sosvr_warnings)

@@ -8,8 +8,10 @@ add_library(sos_core STATIC
   src/panorama_grid.cpp
   src/panorama_sampling.cpp
   src/parallel_rows.cpp
+  src/plot.cpp
   src/pose.cpp
   src/procedural.cpp
+  src/quality_summary.cpp
   src/ray_tracer.cpp
   src/reference_renderer.cpp
   src/render_geometry.cpp

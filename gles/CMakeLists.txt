@@ -15,7 +15,8 @@ add_library(sos_gles STATIC
   src/stage_timer.cpp
   src/texture.cpp
   src/tile_culling.cpp
-  src/vertex_array.cpp)
+  src/vertex_array.cpp
+  src/view_evaluation.cpp)
 add_library(sosvr::gles ALIAS sos_gles)
 target_include_directories(sos_gles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 glm::glm PRIVATE sosvr_warnings)

@@ -10,6 +10,7 @@ PACKAGES="
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev
   glslang-tools
+  fonts-dejavu-core
 "
 
 missing=""

@@ -25,6 +25,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
 
 sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/depth_encoding_test.cpp
+  core/quality_summary_test.cpp
   core/ray_tracer_test.cpp
   core/reference_renderer_test.cpp
   core/sos_dataset_test.cpp

@@ -1,0 +1,189 @@
+// `sosvr eval`: quality against ground truth over many random viewpoints, per scene and overall, and (with --lean)
+// how quality falls off as the eye leaves the viewing cylinder.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_values.hpp"
+#include "command.hpp"
+#include "progress_bar.hpp"
+#include "render_knobs.hpp"
+#include "sosvr/core/builtin_scenes.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/image_io.hpp"
+#include "sosvr/core/plot.hpp"
+#include "sosvr/core/quality_summary.hpp"
+#include "sosvr/core/ray_tracer.hpp"
+#include "sosvr/core/viewpoints.hpp"
+#include "sosvr/gles/capabilities.hpp"
+#include "sosvr/gles/view_evaluation.hpp"
+#include "sosvr/platform/egl_context.hpp"
+
+namespace sosvr::app {
+
+namespace {
+
+struct EvalOptions {
+  std::string scene;
+  bool all = false;
+  int viewpoints = 24;
+  std::uint64_t seed = 1;
+  std::string region = "volume";
+  std::string json;
+  std::string size = "256x256";
+  std::string fov = "-45,45,45,-45";
+  std::string sosSize = "1024x512";
+  int gtSamples = 2;
+  std::string lean;
+  std::string leanJson;
+  RenderKnobs knobs;
+};
+
+nlohmann::json toJson(const QualitySummary& s) {
+  return {{"psnr_mean", s.psnrMean}, {"psnr_median", s.psnrMedian}, {"psnr_p5", s.psnrP5}, {"ssim_mean", s.ssimMean},
+          {"hole_fraction_mean", s.holeFractionMean}, {"hole_fraction_max", s.holeFractionMax}, {"viewpoints", s.viewpoints}};
+}
+
+void printRow(const std::string& name, const QualitySummary& s) {
+  std::printf("| %-9s | %6d | %8.2f | %8.2f | %8.2f | %6.4f | %8.4f%% | %8.4f%% |\n", name.c_str(), s.viewpoints, s.psnrMean,
+              s.psnrMedian, s.psnrP5, s.ssimMean, 100 * s.holeFractionMean, 100 * s.holeFractionMax);
+}
+
+void writeJson(const std::string& path, const nlohmann::json& doc) {
+  writeFileAtomically(path, [&](const std::filesystem::path& p) {
+    std::ofstream out(p);
+    out << doc.dump(2) << "\n";
+    if (!out) throw Error(path + ": write failed");
+  });
+}
+
+// Quality against the eye's horizontal distance from the SOS centre, from the centre to twice the rig radius.
+void lean(const EvalOptions& o, const std::vector<std::string>& scenes, const RenderSettings& settings, const EyeCamera& base,
+          const SosParams& params, const std::vector<SosDataset>& datasets) {
+  constexpr int kSteps = 9, kPerStep = 6;
+  // The same view directions and lean azimuths at every distance (common random numbers), so the curve shows the
+  // distance, not which views happened to be drawn.
+  std::vector<double> distances, psnr(kSteps, 0.0), holes(kSteps, 0.0);
+  for (int step = 0; step < kSteps; ++step) distances.push_back(2.0 * params.radius * step / (kSteps - 1));
+  ProgressBar bar("lean");
+  int n = 0;
+  for (size_t si = 0; si < scenes.size(); ++si) {
+    const Scene scene = makeBuiltinScene(scenes[si]);
+    const gles::GpuSosDataset gpu(datasets[si]);
+    gles::SosRenderer renderer(gpu);
+    const auto views = randomViewpoints(kPerStep, o.seed + si, params, ViewpointRegion::Volume);
+    for (const Pose& v : views) {
+      const double a = std::atan2(v.position.x, -v.position.z);
+      for (int step = 0; step < kSteps; ++step) {
+        EyeCamera eye = base;
+        eye.pose = {glm::dvec3(distances[step] * std::sin(a), 0.0, -distances[step] * std::cos(a)), v.orientation};
+        const ViewQuality q = gles::evaluateView(renderer, scene, eye, settings, o.gtSamples);
+        psnr[step] += std::min(q.psnr, 100.0);
+        holes[step] += 100.0 * q.holeFraction;
+      }
+      ++n;
+      bar.update(static_cast<double>(n) / (kPerStep * scenes.size()));
+    }
+  }
+  for (int step = 0; step < kSteps; ++step) psnr[step] /= n, holes[step] /= n;
+  Figure fig;
+  const std::vector<double> edge = {params.radius, params.radius};
+  fig.panels.push_back({"Quality as the eye leans out", "horizontal distance from the SOS centre (m)", "mean PSNR (dB)",
+                        {{"PSNR", distances, psnr, "#1f77b4", true, true},
+                         {"cylinder radius", edge, {*std::min_element(psnr.begin(), psnr.end()), *std::max_element(psnr.begin(), psnr.end())}, "#999999", true, false}},
+                        {}, "#ff7f0e", false});
+  fig.panels.push_back({"Holes as the eye leans out", "horizontal distance from the SOS centre (m)", "mean hole fraction (%)",
+                        {{"holes", distances, holes, "#d62728", true, true},
+                         {"cylinder radius", edge, {0.0, *std::max_element(holes.begin(), holes.end())}, "#999999", true, false}},
+                        {}, "#ff7f0e", false});
+  writeFigure(o.lean, fig);
+  if (!o.leanJson.empty())
+    writeJson(o.leanJson, {{"radius_m", params.radius}, {"distances_m", distances}, {"psnr_mean", psnr}, {"hole_percent_mean", holes}, {"scenes", scenes}});
+  std::printf("\nlean: ");
+  for (size_t i = 0; i < distances.size(); ++i) std::printf("%.3f m %.2f dB %.3f%%%s", distances[i], psnr[i], holes[i], i + 1 < distances.size() ? "; " : "\n");
+  std::printf("wrote %s\n", o.lean.c_str());
+}
+
+int runEval(const EvalOptions& o) {
+  if (o.all == !o.scene.empty()) throw Error("give --scene NAME or --all");
+  const RenderSettings settings = o.knobs.settings();
+  const ViewpointRegion region = parseViewpointRegion(o.region);
+  const auto [width, height] = parseSize(o.size);
+  const auto [sw, sh] = parseSize(o.sosSize);
+  const Fov fov = parseFovDegrees(o.fov);
+  std::vector<std::string> scenes;
+  if (o.all) for (const auto& s : builtinScenes()) scenes.emplace_back(s.name);
+  else scenes.push_back(o.scene);
+  for (const auto& s : scenes) makeBuiltinScene(s);  // unknown names fail before any work
+  // --all splits the viewpoints over the scenes (the paper: 1200 viewpoints over 6 scenes).
+  const int perScene = o.all ? std::max(1, o.viewpoints / static_cast<int>(scenes.size())) : o.viewpoints;
+
+  const platform::HeadlessContext context = platform::HeadlessContext::create();
+  if (!gles::probeCapabilities().meetsRequirements()) throw Error("this GL driver lacks a capability the renderer needs (see sosvr probe)");
+  const SosParams params;
+  const auto start = std::chrono::steady_clock::now();
+  nlohmann::json doc;
+  std::vector<ViewQuality> everything;
+  std::vector<std::pair<std::string, QualitySummary>> rows;
+  std::vector<SosDataset> datasets;
+  {
+    ProgressBar bar("eval");
+    for (size_t si = 0; si < scenes.size(); ++si) {
+      const Scene scene = makeBuiltinScene(scenes[si]);
+      TraceOptions trace;
+      trace.samplesPerAxis = o.gtSamples;
+      datasets.push_back(traceSos(scene, params, sw, sh, trace));
+      const gles::GpuSosDataset gpu(datasets.back());
+      gles::SosRenderer renderer(gpu);
+      std::vector<ViewQuality> views;
+      const auto poses = randomViewpoints(perScene, o.seed + si, params, region);
+      for (size_t k = 0; k < poses.size(); ++k) {
+        views.push_back(gles::evaluateView(renderer, scene, EyeCamera{poses[k], fov, width, height}, settings, o.gtSamples));
+        bar.update((si + (k + 1.0) / poses.size()) / scenes.size());
+      }
+      everything.insert(everything.end(), views.begin(), views.end());
+      rows.emplace_back(scenes[si], summarize(views));
+      doc["scenes"][scenes[si]] = toJson(rows.back().second);
+    }
+  }
+  const QualitySummary overall = summarize(everything);
+  doc["overall"] = toJson(overall);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("| scene     | views  | PSNR dB  | median   | p5       | SSIM   | holes     | max holes |\n");
+  std::printf("| --------- | ------ | -------- | -------- | -------- | ------ | --------- | --------- |\n");
+  for (const auto& [name, s] : rows) printRow(name, s);
+  printRow("overall", overall);
+  std::printf("%d viewpoints (%s region, seed %llu), eye %dx%d, SOS %dx%d, %s, in %.0f s\n", overall.viewpoints, o.region.c_str(),
+              static_cast<unsigned long long>(o.seed), width, height, sw, sh, o.knobs.describe().c_str(), seconds);
+  if (!o.json.empty()) writeJson(o.json, doc);
+  if (!o.lean.empty()) lean(o, scenes, settings, EyeCamera{Pose{}, fov, width, height}, params, datasets);
+  return 0;
+}
+
+}  // namespace
+
+Command addEvalCommand(CLI::App& parent) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* sub = parent.add_subcommand("eval", "Quality against ground truth over random viewpoints (PSNR, SSIM, holes)");
+  auto* scene = sub->add_option("--scene", o->scene, "One built-in scene");
+  sub->add_flag("--all", o->all, "Every built-in scene (viewpoints split equally)")->excludes(scene);
+  sub->add_option("--viewpoints", o->viewpoints, "Number of random viewpoints")->capture_default_str()->check(CLI::Range(1, 1000000));
+  sub->add_option("--seed", o->seed, "Seed of the viewpoints")->capture_default_str();
+  sub->add_option("--region", o->region, "volume: uniform in the viewing cylinder; head90: the paper's seated head motion")
+      ->capture_default_str()->check(CLI::IsMember({"volume", "head90"}));
+  sub->add_option("--json", o->json, "Also write the summary as JSON");
+  sub->add_option("--size", o->size, "Eye size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--fov", o->fov, "Field of view L,R,U,D (degrees)")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
+  sub->add_option("--sos-size", o->sosSize, "Panorama size WxH traced per scene")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--gt-samples", o->gtSamples, "Ground truth and SOS: NxN samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
+  sub->add_option("--lean", o->lean, "Also plot quality against the eye's distance from the centre (.svg or .png)");
+  sub->add_option("--lean-json", o->leanJson, "With --lean: the plotted numbers as JSON");
+  addRenderKnobs(*sub, o->knobs);
+  return {sub, [o] { return runEval(*o); }};
+}
+
+}  // namespace sosvr::app

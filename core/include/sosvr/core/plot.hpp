@@ -1,0 +1,43 @@
+#pragma once
+// A small plotting module for the figures the tools write (speed/accuracy, viewing-volume lean, study statistics):
+// panels of scatter/line series or bars, written as SVG (vector, for papers) or PNG (through OpenImageIO, text in
+// DejaVu Sans). Chosen by the file extension.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sosvr {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;
+  std::string color = "#1f77b4";
+  bool line = false;     ///< connect the points in order
+  bool markers = true;
+};
+
+struct PlotBar {
+  std::string label;
+  double value = 0.0;
+};
+
+/// One set of axes: series (scatter/line) or bars (when `bars` is non-empty).
+struct PlotPanel {
+  std::string title, xLabel, yLabel;
+  std::vector<PlotSeries> series;
+  std::vector<PlotBar> bars;
+  std::string barColor = "#ff7f0e";
+  bool logX = false;
+};
+
+/// Panels side by side.
+struct Figure {
+  std::vector<PlotPanel> panels;
+  int panelWidth = 520;
+  int panelHeight = 400;
+};
+
+/// Writes `.svg` or `.png`; throws sosvr::Error for another extension or a failed write.
+void writeFigure(const std::filesystem::path& path, const Figure& figure);
+
+}  // namespace sosvr

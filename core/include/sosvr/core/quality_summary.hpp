@@ -1,0 +1,35 @@
+#pragma once
+// Statistics over evaluated viewpoints (sosvr eval) and the Pareto front of speed/accuracy runs (sosvr bench).
+#include <vector>
+
+namespace sosvr {
+
+/// One evaluated eye view.
+struct ViewQuality {
+  double psnr = 0.0;          ///< dB, sRGB display values
+  double ssim = 0.0;
+  double holeFraction = 0.0;  ///< of pixels, before hole filling
+};
+
+/// Per scene or overall; the JSON keys of `sosvr eval`.
+struct QualitySummary {
+  double psnrMean = 0.0, psnrMedian = 0.0, psnrP5 = 0.0;
+  double ssimMean = 0.0;
+  double holeFractionMean = 0.0, holeFractionMax = 0.0;
+  int viewpoints = 0;
+};
+
+/// Mean, median and 5th percentile (nearest rank) of PSNR, mean SSIM, mean and max hole fraction. Infinite PSNR
+/// (a perfect view) is capped at 100 dB so that one perfect view does not make the mean infinite.
+QualitySummary summarize(const std::vector<ViewQuality>& views);
+
+/// A speed/accuracy run: lower time and higher PSNR are better.
+struct TradeoffPoint {
+  double ms = 0.0;
+  double psnr = 0.0;
+};
+
+/// For each point, whether no other point is at least as fast and at least as accurate while strictly better in one.
+std::vector<bool> paretoFront(const std::vector<TradeoffPoint>& points);
+
+}  // namespace sosvr

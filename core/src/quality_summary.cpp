@@ -1,0 +1,55 @@
+#include "sosvr/core/quality_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sosvr {
+
+namespace {
+constexpr double kPsnrCap = 100.0;
+
+double nearestRank(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+}  // namespace
+
+QualitySummary summarize(const std::vector<ViewQuality>& views) {
+  QualitySummary s;
+  s.viewpoints = static_cast<int>(views.size());
+  if (views.empty()) return s;
+  std::vector<double> psnrs;
+  for (const auto& v : views) {
+    const double p = std::min(v.psnr, kPsnrCap);
+    psnrs.push_back(p);
+    s.psnrMean += p;
+    s.ssimMean += v.ssim;
+    s.holeFractionMean += v.holeFraction;
+    s.holeFractionMax = std::max(s.holeFractionMax, v.holeFraction);
+  }
+  const double n = static_cast<double>(views.size());
+  s.psnrMean /= n;
+  s.ssimMean /= n;
+  s.holeFractionMean /= n;
+  std::vector<double> sorted = psnrs;
+  std::sort(sorted.begin(), sorted.end());
+  s.psnrMedian = sorted.size() % 2 ? sorted[sorted.size() / 2] : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+  s.psnrP5 = nearestRank(psnrs, 0.05);
+  return s;
+}
+
+std::vector<bool> paretoFront(const std::vector<TradeoffPoint>& points) {
+  std::vector<bool> front(points.size(), true);
+  for (size_t i = 0; i < points.size(); ++i)
+    for (size_t j = 0; j < points.size() && front[i]; ++j) {
+      if (i == j) continue;
+      const bool asGood = points[j].ms <= points[i].ms && points[j].psnr >= points[i].psnr;
+      const bool better = points[j].ms < points[i].ms || points[j].psnr > points[i].psnr;
+      if (asGood && better) front[i] = false;
+    }
+  return front;
+}
+
+}  // namespace sosvr

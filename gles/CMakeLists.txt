@@ -26,6 +26,7 @@ set(SOSVR_SHADER_FILES
   shaders/closing.frag
   shaders/composite.frag
   shaders/eye_projection.glsl
+  shaders/floor.frag
   shaders/fullscreen.vert
   shaders/geometry_check.frag
   shaders/hole_count.frag

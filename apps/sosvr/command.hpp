@@ -15,6 +15,7 @@ struct Command {
   CommandRun run;
 };
 
+Command addBenchCommand(CLI::App& parent);      ///< `sosvr bench`
 Command addEvalCommand(CLI::App& parent);       ///< `sosvr eval`
 Command addMakeSceneCommand(CLI::App& parent);  ///< `sosvr make-scene`
 Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`

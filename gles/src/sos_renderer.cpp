@@ -327,6 +327,27 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
   return stats;
 }
 
+double SosRenderer::renderFloor(const EyeCamera& eye) {
+  ensureTargets(eye.width, eye.height, splatA_.width > 0 ? splatA_.width : 1, splatA_.height > 0 ? splatA_.height : 1,
+                eye.width, eye.height);
+  const Program& floor = programs_.get("fullscreen.vert", "floor.frag");
+  vao_.bind();
+  timer_->begin("floor");
+  floor.use();
+  floor.set("uEyeToWorld", glm::mat3(glm::mat3_cast(glm::quat(eye.pose.orientation))));
+  floor.set("uTangents", tangents(eye.fov));
+  floor.set("uSize", glm::vec2(eye.width, eye.height));
+  floor.set("uColor", 0);
+  for (int k = 0; k < 4; ++k) {
+    dataset_.panorama(k).color.bind(0);
+    drawFullscreen(composite_target_);
+  }
+  timer_->end();
+  const auto ms = timer_->collect();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return ms.at("floor");
+}
+
 double SosRenderer::countHoles() {
   if (counts_.empty()) {
     const auto holes = readHoles();

@@ -46,6 +46,10 @@ class SosRenderer {
   /// GL_MAX_VIEWPORT_DIMS.
   EyeStats renderEye(const EyeCamera& eye, const RenderSettings& settings);
 
+  /// The speed floor for `eye`: one full-screen pass per panorama that samples it once by direction and writes the
+  /// eye buffer once. Returns its GPU time in milliseconds.
+  double renderFloor(const EyeCamera& eye);
+
   /// Readbacks of the last renderEye: output colour (linear, from the sRGB8 image), merged distance and hole mask at
   /// the internal (eye-scaled) size.
   ColorImage readColor() const;

@@ -1,0 +1,236 @@
+// `sosvr bench`: the speed/accuracy trade. Sweeps the knobs at a fixed stereo pose on a 4096×2048 SOS at 1344×1600 per
+// eye; per run the median frame and stage GPU times after warm-up and the PSNR against ground truth; marks the Pareto
+// front; measures the floor (one sampling pass per panorama) in the same run.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_values.hpp"
+#include "command.hpp"
+#include "progress_bar.hpp"
+#include "sosvr/core/builtin_scenes.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/image_io.hpp"
+#include "sosvr/core/metrics.hpp"
+#include "sosvr/core/plot.hpp"
+#include "sosvr/core/quality_summary.hpp"
+#include "sosvr/core/ray_tracer.hpp"
+#include "sosvr/core/render_mode.hpp"
+#include "sosvr/gles/capabilities.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/platform/egl_context.hpp"
+
+namespace sosvr::app {
+
+namespace {
+
+struct BenchOptions {
+  std::string sos;
+  std::string scene{kDefaultScene};
+  std::string sosSize = "4096x2048";
+  std::string size = "1344x1600";
+  int repeats = 3;
+  bool quick = false;
+  std::string json;
+  std::string plot;
+};
+
+struct Run {
+  std::string name;
+  RenderSettings settings;
+  double frameMs = 0.0, psnr = 0.0;
+  std::map<std::string, double> stagesMs;
+  bool pareto = false;
+};
+
+std::vector<Run> sweep(bool quick) {
+  std::vector<Run> runs;
+  auto add = [&](const char* name, void (*change)(RenderSettings&)) {
+    RenderSettings s;
+    change(s);
+    Run run;
+    run.name = name;
+    run.settings = s;
+    runs.push_back(run);
+  };
+  add("default", [](RenderSettings&) {});
+  add("integer binning", [](RenderSettings& s) { s.binning = Binning::Integer; });
+  add("depth/2", [](RenderSettings& s) { s.depthDownsample = 2; });
+  add("depth/4", [](RenderSettings& s) { s.depthDownsample = 4; });
+  add("hypotheses 2", [](RenderSettings& s) { s.hypotheses = 2; });
+  add("hypotheses 1", [](RenderSettings& s) { s.hypotheses = 1; });
+  add("eye scale 0.5", [](RenderSettings& s) { s.eyeScale = 0.5; });
+  add("fastest", [](RenderSettings& s) {
+    s.binning = Binning::Integer, s.depthDownsample = 4, s.closingRadius = 1, s.filter = LookupFilter::Nearest;
+    s.hypotheses = 1, s.eyeScale = 0.5;
+  });
+  if (quick) return runs;
+  add("closing 1", [](RenderSettings& s) { s.closingRadius = 1; });
+  add("closing 3", [](RenderSettings& s) { s.closingRadius = 3; });
+  add("nearest", [](RenderSettings& s) { s.filter = LookupFilter::Nearest; });
+  add("bilinear", [](RenderSettings& s) { s.filter = LookupFilter::Bilinear; });
+  add("eye scale 0.75", [](RenderSettings& s) { s.eyeScale = 0.75; });
+  add("refine 1", [](RenderSettings& s) { s.refineIterations = 1; });
+  add("fast: integer, depth/2, 2 hypotheses", [](RenderSettings& s) {
+    s.binning = Binning::Integer, s.depthDownsample = 2, s.hypotheses = 2;
+  });
+  return runs;
+}
+
+nlohmann::json knobsJson(const RenderSettings& s) {
+  return {{"depth_downsample", s.depthDownsample}, {"binning", std::string(binningName(s.binning))}, {"closing_radius", s.closingRadius},
+          {"filter", std::string(lookupFilterName(s.filter))}, {"hypotheses", s.hypotheses}, {"eye_scale", s.eyeScale},
+          {"refine", s.refineIterations}};
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+int runBench(const BenchOptions& o) {
+  const auto [width, height] = parseSize(o.size);
+  const Scene scene = makeBuiltinScene(o.sos.empty() ? o.scene : std::string(kDefaultScene));
+  const platform::HeadlessContext context = platform::HeadlessContext::create();
+  const gles::CapabilityReport caps = gles::probeCapabilities();
+  if (!caps.meetsRequirements()) throw Error("this GL driver lacks a capability the renderer needs (see sosvr probe)");
+  SosDataset dataset;
+  std::optional<Scene> truthScene;
+  if (!o.sos.empty()) {
+    dataset = readSosDataset(o.sos);
+    if (dataset.manifest.scene.empty()) throw Error(o.sos + ": bench needs a dataset made from a built-in scene (for its ground truth)");
+    truthScene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
+  } else {
+    const auto [sw, sh] = parseSize(o.sosSize);
+    ProgressBar bar("tracing " + o.scene);
+    TraceOptions trace;
+    trace.samplesPerAxis = 1;
+    trace.progress = [&](double f) { bar.update(f); };
+    dataset = traceSos(scene, SosParams{}, sw, sh, trace);
+    truthScene = scene;
+  }
+  const gles::GpuSosDataset gpu(dataset);
+  gles::SosRenderer renderer(gpu);
+  Pose head;
+  head.position = {0.05, 0.02, -0.03};
+  head.orientation = glm::angleAxis(0.3, glm::dvec3(0, 1, 0));
+  const auto poses = eyePoses(head, RenderMode::Stereo6Dof);
+  std::vector<EyeCamera> eyes;
+  std::vector<ColorImage> truth;
+  for (const Pose& p : poses) {
+    eyes.push_back(EyeCamera{p, Fov::symmetricDegrees(100, 110), width, height});
+    TraceOptions trace;
+    trace.samplesPerAxis = 2;
+    truth.push_back(traceEyeView(*truthScene, eyes.back(), trace).color);
+  }
+
+  std::vector<Run> runs = sweep(o.quick);
+  {
+    ProgressBar bar("bench");
+    for (size_t r = 0; r < runs.size(); ++r) {
+      Run& run = runs[r];
+      std::vector<double> frames;
+      std::map<std::string, std::vector<double>> stages;
+      double psnrSum = 0.0;
+      for (int rep = -1; rep < o.repeats; ++rep) {  // rep −1 warms up (compiles this run's shader variants)
+        double frame = 0.0;
+        std::map<std::string, double> perStage;
+        for (size_t e = 0; e < eyes.size(); ++e) {
+          const gles::EyeStats stats = renderer.renderEye(eyes[e], run.settings);
+          for (const auto& [name, ms] : stats.stageMs) perStage[name] += ms;
+          frame += stats.stageMs.count("unattributed") ? stats.wallMs : stats.totalMs();
+          if (rep == 0) psnrSum += psnr(renderer.readColor(), truth[e]);
+        }
+        if (rep < 0) continue;
+        frames.push_back(frame);
+        for (const auto& [name, ms] : perStage) stages[name].push_back(ms);
+      }
+      run.frameMs = median(frames);
+      for (const auto& [name, values] : stages) run.stagesMs[name] = median(values);
+      run.psnr = psnrSum / static_cast<double>(eyes.size());
+      bar.update((r + 1.0) / runs.size());
+    }
+  }
+  std::vector<double> floors;
+  for (int rep = 0; rep < o.repeats + 1; ++rep) {
+    double f = 0.0;
+    for (const auto& eye : eyes) f += renderer.renderFloor(eye);
+    if (rep > 0) floors.push_back(f);
+  }
+  const double floorMs = median(floors);
+  std::vector<TradeoffPoint> points;
+  for (const auto& run : runs) points.push_back({run.frameMs, run.psnr});
+  const std::vector<bool> front = paretoFront(points);
+  for (size_t i = 0; i < runs.size(); ++i) runs[i].pareto = front[i];
+
+  std::printf("%s; SOS %dx%d (%.0f MiB), stereo %dx%d per eye; median of %d frames after warm-up\n", caps.renderer.c_str(),
+              dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0, width, height, o.repeats);
+  std::printf("| run | frame ms | x floor | PSNR dB | splat | closing | merge | holefill | resolve | front |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (const auto& run : runs) {
+    auto stage = [&](const char* s) { const auto it = run.stagesMs.find(s); return it == run.stagesMs.end() ? 0.0 : it->second; };
+    std::printf("| %s | %.0f | %.1f | %.2f | %.0f | %.0f | %.0f | %.0f | %.0f | %s |\n", run.name.c_str(), run.frameMs, run.frameMs / floorMs,
+                run.psnr, stage("splat"), stage("closing"), stage("merge"), stage("holefill"), stage("resolve"), run.pareto ? "yes" : "");
+  }
+  std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame\n", floorMs);
+
+  if (!o.json.empty()) {
+    nlohmann::json doc;
+    doc["floor_ms"] = floorMs;
+    doc["default"] = {{"frame_ms", runs[0].frameMs}, {"frame_over_floor", runs[0].frameMs / floorMs}, {"psnr", runs[0].psnr}};
+    for (const auto& run : runs)
+      doc["runs"].push_back({{"name", run.name}, {"knobs", knobsJson(run.settings)}, {"frame_ms", run.frameMs},
+                             {"stages_ms", run.stagesMs}, {"psnr", run.psnr}, {"pareto", run.pareto}});
+    doc["renderer"] = caps.renderer;
+    writeFileAtomically(o.json, [&](const std::filesystem::path& p) {
+      std::ofstream out(p);
+      out << doc.dump(2) << "\n";
+      if (!out) throw Error(o.json + ": write failed");
+    });
+  }
+  if (!o.plot.empty()) {
+    PlotSeries all{"runs", {}, {}, "#1f77b4", false, true}, pareto{"Pareto front", {}, {}, "#d62728", true, true};
+    std::vector<std::pair<double, double>> frontPoints;
+    for (const auto& run : runs) {
+      all.x.push_back(run.frameMs);
+      all.y.push_back(run.psnr);
+      if (run.pareto) frontPoints.emplace_back(run.frameMs, run.psnr);
+    }
+    std::sort(frontPoints.begin(), frontPoints.end());
+    for (const auto& [x, y] : frontPoints) pareto.x.push_back(x), pareto.y.push_back(y);
+    PlotSeries floorLine{"floor", {floorMs, floorMs}, {*std::min_element(all.y.begin(), all.y.end()), *std::max_element(all.y.begin(), all.y.end())}, "#999999", true, false};
+    Figure fig;
+    fig.panels.push_back({"PSNR against frame time (" + caps.renderer.substr(0, caps.renderer.find(' ')) + ")", "stereo frame time (ms, log)",
+                          "PSNR vs ground truth (dB)", {all, pareto, floorLine}, {}, "#ff7f0e", true});
+    PlotPanel bars{"Default settings: time per stage", "stage", "ms per stereo frame", {}, {}, "#ff7f0e", false};
+    for (const char* s : {"splat", "closing", "merge", "holefill", "resolve"})
+      bars.bars.push_back({s, runs[0].stagesMs.count(s) ? runs[0].stagesMs.at(s) : 0.0});
+    fig.panels.push_back(bars);
+    writeFigure(o.plot, fig);
+    std::printf("wrote %s\n", o.plot.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& parent) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* sub = parent.add_subcommand("bench", "Sweep the speed/accuracy knobs: frame and stage times, PSNR, Pareto front, floor");
+  auto* sos = sub->add_option("--sos", o->sos, "Benchmark this dataset (made by make-scene) instead of tracing one")->check(CLI::ExistingDirectory);
+  sub->add_option("--scene", o->scene, "Built-in scene to trace")->capture_default_str()->excludes(sos);
+  sub->add_option("--sos-size", o->sosSize, "Panorama size WxH to trace")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--size", o->size, "Eye size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--repeats", o->repeats, "Frames per run after warm-up")->capture_default_str()->check(CLI::Range(1, 100));
+  sub->add_flag("--quick", o->quick, "Only the main knobs");
+  sub->add_option("--json", o->json, "Also write the results as JSON");
+  sub->add_option("--plot", o->plot, "Also plot them (.svg or .png)");
+  return {sub, [o] { return runBench(*o); }};
+}
+
+}  // namespace sosvr::app

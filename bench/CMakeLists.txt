@@ -6,3 +6,6 @@ target_link_libraries(bench_tracer PRIVATE sos_core benchmark::benchmark sosvr_w
 
 add_executable(bench_renderer bench_renderer.cpp)
 target_link_libraries(bench_renderer PRIVATE sos_core sos_platform sos_gles benchmark::benchmark sosvr_warnings)
+
+add_executable(bench_metrics bench_metrics.cpp)
+target_link_libraries(bench_metrics PRIVATE sos_core benchmark::benchmark sosvr_warnings)

@@ -25,6 +25,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
 
 sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/depth_encoding_test.cpp
+  core/plot_test.cpp
   core/quality_summary_test.cpp
   core/ray_tracer_test.cpp
   core/reference_renderer_test.cpp
@@ -106,3 +107,41 @@ set(CLI_ABSENT ${CLI_OUT}/render_frames)
 sosvr_add_cli_test(render_bad_trajectory cpu 1 "bad_poses.csv:2: invalid pose"
   render --scene room --trajectory ${CLI_OUT}/bad_poses.csv --out ${CLI_OUT}/render_frames)
 unset(CLI_ABSENT)
+
+# sosvr eval and bench
+sosvr_add_cli_test(eval_one_scene gl 0 "room .* overall .*viewpoints"
+  eval --scene room --viewpoints 2 --size 32x32 --sos-size 128x64 --json ${CLI_OUT}/eval.json --lean ${CLI_OUT}/lean.svg)
+sosvr_add_cli_test(eval_needs_a_scene cpu 1 "give --scene NAME or --all" eval)
+sosvr_add_cli_test(eval_unknown_scene cpu 1 "unknown scene 'moon'" eval --scene moon)
+sosvr_add_cli_test(eval_bad_region cpu 2 "--region" eval --all --region everywhere)
+sosvr_add_cli_test(bench_quick gl 0 "default .*fastest .*floor .* ms per stereo frame"
+  bench --sos-size 128x64 --size 40x48 --repeats 1 --quick --json ${CLI_OUT}/bench.json --plot ${CLI_OUT}/bench.png)
+sosvr_add_cli_test(bench_bad_plot gl 1 "plots are written as .svg or .png"
+  bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --plot ${CLI_OUT}/bench.gif)
+file(MAKE_DIRECTORY ${CLI_OUT}/twice)
+add_test(NAME cli.eval_is_deterministic_for_a_seed
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr>
+          "-DARGS=eval;--scene;thin;--viewpoints;2;--seed;7;--size;32x32;--sos-size;128x64" -DOUTPUT_FLAG=--json
+          -DOUT_DIR=${CLI_OUT}/twice -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_output_twice.cmake)
+set_tests_properties(cli.eval_is_deterministic_for_a_seed PROPERTIES LABELS gl TIMEOUT 300)
+
+# Every kind of bad dataset, through the command line: exit 1, one line naming the file, nothing written.
+file(MAKE_DIRECTORY ${CLI_OUT}/bad)
+add_test(NAME cli.bad_dataset_small_fixture COMMAND $<TARGET_FILE:sosvr> make-scene --scene room --out ${CLI_OUT}/bad/small --size 16x8 --samples 1)
+set_tests_properties(cli.bad_dataset_small_fixture PROPERTIES FIXTURES_SETUP small_dataset LABELS cpu)
+foreach(case IN ITEMS
+    "garbage_png|top_left.png: not a readable image"
+    "missing_depth|bottom_right_depth.exr: file not found"
+    "bad_json|sos.json:[0-9]+: invalid JSON"
+    "unknown_profile|unknown radius profile 'spiral'"
+    "unknown_encoding|unknown depth encoding 'log'"
+    "version|unsupported version 9"
+    "size_mismatch|top_right.png: panorama is 16x8 but top_left.png is 32x16")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 break)
+  list(GET parts 1 regex)
+  add_test(NAME cli.bad_dataset_${break}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> -DBREAK=${break} "-DEXPECTED_REGEX=${regex}"
+            -DOUT_DIR=${CLI_OUT}/bad -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_dataset.cmake)
+  set_tests_properties(cli.bad_dataset_${break} PROPERTIES LABELS cpu TIMEOUT 120 FIXTURES_REQUIRED small_dataset)
+endforeach()

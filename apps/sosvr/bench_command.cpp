@@ -37,7 +37,7 @@ struct BenchOptions {
   int repeats = 3;
   bool quick = false;
   std::string json;
-  std::string plot;
+  std::vector<std::string> plots;
 };
 
 struct Run {
@@ -177,7 +177,8 @@ int runBench(const BenchOptions& o) {
     std::printf("| %s | %.0f | %.1f | %.2f | %.0f | %.0f | %.0f | %.0f | %.0f | %s |\n", run.name.c_str(), run.frameMs, run.frameMs / floorMs,
                 run.psnr, stage("splat"), stage("closing"), stage("merge"), stage("holefill"), stage("resolve"), run.pareto ? "yes" : "");
   }
-  std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame\n", floorMs);
+  std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame; stage times %s\n", floorMs,
+              renderer.timingMethod());
 
   if (!o.json.empty()) {
     nlohmann::json doc;
@@ -193,7 +194,7 @@ int runBench(const BenchOptions& o) {
       if (!out) throw Error(o.json + ": write failed");
     });
   }
-  if (!o.plot.empty()) {
+  if (!o.plots.empty()) {
     PlotSeries all{"runs", {}, {}, "#1f77b4", false, true}, pareto{"Pareto front", {}, {}, "#d62728", true, true};
     std::vector<std::pair<double, double>> frontPoints;
     for (const auto& run : runs) {
@@ -211,8 +212,10 @@ int runBench(const BenchOptions& o) {
     for (const char* s : {"splat", "closing", "merge", "holefill", "resolve"})
       bars.bars.push_back({s, runs[0].stagesMs.count(s) ? runs[0].stagesMs.at(s) : 0.0});
     fig.panels.push_back(bars);
-    writeFigure(o.plot, fig);
-    std::printf("wrote %s\n", o.plot.c_str());
+    for (const auto& path : o.plots) {
+      writeFigure(path, fig);
+      std::printf("wrote %s\n", path.c_str());
+    }
   }
   return 0;
 }
@@ -229,7 +232,7 @@ Command addBenchCommand(CLI::App& parent) {
   sub->add_option("--repeats", o->repeats, "Frames per run after warm-up")->capture_default_str()->check(CLI::Range(1, 100));
   sub->add_flag("--quick", o->quick, "Only the main knobs");
   sub->add_option("--json", o->json, "Also write the results as JSON");
-  sub->add_option("--plot", o->plot, "Also plot them (.svg or .png)");
+  sub->add_option("--plot", o->plots, "Also plot them (.svg or .png; may repeat)");
   return {sub, [o] { return runBench(*o); }};
 }
 

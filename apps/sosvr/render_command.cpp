@@ -45,6 +45,7 @@ struct RenderOptions {
   bool depth = false;
   bool holes = false;
   bool gt = false;
+  bool errorMap = false;
   int gtSamples = 2;
   RenderKnobs knobs;
 };
@@ -126,6 +127,7 @@ int runRender(const RenderOptions& o) {
   if (o.eye == "right" || o.eye == "both") eyes.push_back(1);
 
   std::vector<double> frameMs, psnrs, ssims, holeFractions;
+  std::vector<ColorImage> errorMaps;
   for (size_t f = 0; f < frames.size(); ++f) {
     const auto poses = eyePoses(frames[f].head, mode, o.ipd);
     double frameTotal = 0.0;
@@ -152,6 +154,7 @@ int runRender(const RenderOptions& o) {
         trace.samplesPerAxis = o.gtSamples;
         const EyeView truth = traceEyeView(*scene, eye, trace);
         psnrs.push_back(psnr(*color, truth.color));
+        if (o.errorMap && !o.out.empty()) errorMaps.push_back(errorMap(*color, truth.color));
         ssims.push_back(ssim(*color, truth.color));
         std::printf(", PSNR %.2f dB, SSIM %.4f", psnrs.back(), ssims.back());
       }
@@ -165,6 +168,10 @@ int runRender(const RenderOptions& o) {
         if (o.depth) {
           const DepthImage distance = renderer.readDistance();
           writeFileAtomically(withSuffix(base, suffix + "_depth", ".exr"), [&](const fs::path& p) { writeFloatImage(p, distance); });
+        }
+        if (!errorMaps.empty()) {
+          writeFileAtomically(withSuffix(base, suffix + "_error", ".png"), [&](const fs::path& p) { writeColorImage(p, errorMaps.back()); });
+          errorMaps.clear();
         }
         if (o.holes) {
           const auto mask = renderer.readHoles();
@@ -215,6 +222,7 @@ Command addRenderCommand(CLI::App& parent) {
   sub->add_flag("--depth", o->depth, "Also write the merged distance as EXR");
   sub->add_flag("--holes", o->holes, "Also write the hole mask as PNG");
   sub->add_flag("--gt", o->gt, "Compare each eye with the scene's ray-traced ground truth (PSNR, SSIM)");
+  sub->add_flag("--error-map", o->errorMap, "With --gt and --out: also write where the render differs from the truth (PNG)");
   sub->add_option("--gt-samples", o->gtSamples, "Ground truth: NxN samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
   addRenderKnobs(*sub, o->knobs);
   return {sub, [o] { return runRender(*o); }};

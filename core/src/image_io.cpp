@@ -49,7 +49,10 @@ DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& na
   OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep stored colour, not premultiplied
-  auto in = OIIO::ImageInput::create(name, false, &config);
+  // The proxy travels in the configuration: plugins then read the bytes, never the file system.
+  void* proxy = &reader;
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  auto in = OIIO::ImageInput::create(name, false, &config, &reader);
   if (!in) {
     // OIIO probes the content too: "Not a PNG file" and the like arrive here, as does an unknown extension.
     const std::string why = lastLine(OIIO::geterror());
@@ -57,7 +60,7 @@ DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& na
   }
   if (!in->supports("ioproxy")) throw Error(name + ": format cannot be read from memory");
   OIIO::ImageSpec opened;
-  if (!in->set_ioproxy(&reader) || !in->open(name, opened, config)) {
+  if (!in->open(name, opened, config)) {
     std::string why = lastLine(in->geterror());
     throw Error(name + ": not a readable image" + (why.empty() ? "" : " (" + why + ")"));
   }

@@ -49,6 +49,18 @@ double psnr(const ColorImage& a, const ColorImage& b, const std::vector<std::uin
   return 20.0 * std::log10(1.0 / rms);
 }
 
+ColorImage errorMap(const ColorImage& a, const ColorImage& b, double gain) {
+  requireSameSize(a, b);
+  const std::vector<float> va = displayValues(a), vb = displayValues(b);
+  ColorImage out(a.width, a.height);
+  for (size_t i = 0; i < va.size() / 3; ++i) {
+    const double e = gain * (std::abs(va[i * 3] - vb[i * 3]) + std::abs(va[i * 3 + 1] - vb[i * 3 + 1]) + std::abs(va[i * 3 + 2] - vb[i * 3 + 2])) / 3.0;
+    // The ramp is defined on display values; writeColorImage sRGB-encodes, so store its linear equivalent.
+    for (int c = 0; c < 3; ++c) out.rgb[i * 3 + static_cast<size_t>(c)] = srgbToLinear(static_cast<float>(std::clamp(3.0 * e - c, 0.0, 1.0)));
+  }
+  return out;
+}
+
 double ssim(const ColorImage& a, const ColorImage& b) {
   requireSameSize(a, b);
   const int w = a.width, h = a.height;

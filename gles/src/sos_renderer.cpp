@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -332,6 +333,8 @@ double SosRenderer::renderFloor(const EyeCamera& eye) {
                 eye.width, eye.height);
   const Program& floor = programs_.get("fullscreen.vert", "floor.frag");
   vao_.bind();
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
   timer_->begin("floor");
   floor.use();
   floor.set("uEyeToWorld", glm::mat3(glm::mat3_cast(glm::quat(eye.pose.orientation))));
@@ -344,8 +347,10 @@ double SosRenderer::renderFloor(const EyeCamera& eye) {
   }
   timer_->end();
   const auto ms = timer_->collect();
+  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return ms.at("floor");
+  // A query that disagrees with the wall clock by more than half is a driver artefact, not a measurement.
+  return std::abs(ms.at("floor") - wall) > 0.5 * wall ? wall : ms.at("floor");
 }
 
 double SosRenderer::countHoles() {

@@ -1,10 +1,24 @@
 #include "sosvr/gles/stage_timer.hpp"
 
+#include <cstdlib>
+#include <string>
+
 #include "sosvr/gles/extensions.hpp"
 
 namespace sosvr::gles {
 
-StageTimer::StageTimer() : timerQueries_(hasGlExtension("GL_EXT_disjoint_timer_query")) {}
+namespace {
+
+bool trustTimerQueries() {
+  if (!hasGlExtension("GL_EXT_disjoint_timer_query")) return false;
+  if (const char* choice = std::getenv("SOSVR_TIMING")) return std::string(choice) == "queries";
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return !(renderer && std::string(renderer).find("llvmpipe") != std::string::npos);
+}
+
+}  // namespace
+
+StageTimer::StageTimer() : timerQueries_(trustTimerQueries()) {}
 
 void StageTimer::begin(const std::string& stage) {
   Interval interval{stage, Query{NoCreate}, 0.0};

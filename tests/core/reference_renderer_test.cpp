@@ -12,6 +12,7 @@
 #include "sosvr/core/ray_tracer.hpp"
 #include "sosvr/core/reference_renderer.hpp"
 #include "sosvr/core/render_geometry.hpp"
+#include "sosvr/core/srgb.hpp"
 
 namespace sosvr {
 namespace {
@@ -99,6 +100,20 @@ TEST(Metrics, PsnrAndSsimOnDisplayValues) {
   EXPECT_TRUE(std::isinf(psnr(a, b, &mask)));
   EXPECT_LT(ssim(a, b), 1.0);
   EXPECT_THROW(psnr(a, ColorImage(8, 8)), Error);
+}
+
+TEST(Metrics, SsimOfFlatImagesHasItsClosedForm) {
+  // Zero variance leaves only the luminance term: (2 μx μy + C1) / (μx² + μy² + C1), C1 = 0.01².
+  ColorImage a(24, 24), b(24, 24);
+  std::fill(a.rgb.begin(), a.rgb.end(), srgbToLinear(0.5f));
+  std::fill(b.rgb.begin(), b.rgb.end(), srgbToLinear(0.25f));
+  const double x = 0.5, y = 0.25, c1 = 1e-4;
+  EXPECT_NEAR(ssim(a, b), (2 * x * y + c1) / (x * x + y * y + c1), 1e-5);
+  // Display-value PSNR of a uniform 0.25 error: 20·log10(1/0.25).
+  EXPECT_NEAR(psnr(a, b), 20.0 * std::log10(4.0), 1e-4);
+  const ColorImage map = errorMap(a, b, 4.0);  // error 0.25 × gain 4 = full scale: white
+  EXPECT_NEAR(map.rgb[0], 1.0f, 1e-6);
+  EXPECT_NEAR(map.rgb[2], 1.0f, 1e-6);
 }
 
 }  // namespace

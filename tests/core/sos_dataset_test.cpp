@@ -99,6 +99,20 @@ TEST(SosDataset, DepthMayBeAnIntegerFactorSmallerThanColour) {
   EXPECT_EQ(back.depthHeight(), 8);
 }
 
+TEST(ImageIo, DecodesFromMemoryWithoutTouchingTheFileSystem) {
+  // The parsers are pure functions over bytes (fuzzable): the name only picks the format and labels messages.
+  ScratchFolder scratch;
+  ColorImage c(8, 4);
+  for (size_t i = 0; i < c.rgb.size(); ++i) c.rgb[i] = static_cast<float>(i % 5) / 5.0f;
+  for (const char* ext : {".png", ".exr", ".tif", ".jpg"}) {
+    const auto path = scratch.path() / (std::string("image") + ext);
+    writeColorImage(path, c);
+    const DecodedImage d = decodeImage(readFileBytes(path), std::string("/nonexistent/elsewhere") + ext);
+    EXPECT_EQ(d.width, 8) << ext;
+    EXPECT_EQ(d.channels, 3) << ext;
+  }
+}
+
 class BadDataset : public testing::Test {
  protected:
   void SetUp() override { writeSosDataset(folder(), test::syntheticDataset(16, 8)); }

@@ -16,4 +16,8 @@ double psnr(const ColorImage& a, const ColorImage& b, const std::vector<std::uin
 /// (Rec. 709 weights).
 double ssim(const ColorImage& a, const ColorImage& b);
 
+/// Where two images differ: the mean absolute difference of the sRGB-encoded channels, times `gain`, in a black →
+/// red → yellow → white ramp (so a 1/gain difference is white).
+ColorImage errorMap(const ColorImage& a, const ColorImage& b, double gain = 4.0);
+
 }  // namespace sosvr

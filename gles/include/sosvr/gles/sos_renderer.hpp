@@ -56,6 +56,9 @@ class SosRenderer {
   DepthImage readDistance() const;
   std::vector<std::uint8_t> readHoles() const;
 
+  /// How stage times are measured ("timer queries" or "glFinish-bounded").
+  const char* timingMethod() const { return timer_->method(); }
+
   /// Bytes held by render targets (besides the dataset's textures).
   std::size_t targetMemoryBytes() const;
 

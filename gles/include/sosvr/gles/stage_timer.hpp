@@ -1,6 +1,8 @@
 #pragma once
-// Per-stage GPU time: EXT_disjoint_timer_query where present (GL_TIME_ELAPSED_EXT, no stall until collect()), else
-// glFinish-bounded wall time around each stage.
+// Per-stage GPU time: EXT_disjoint_timer_query where present and trustworthy (GL_TIME_ELAPSED_EXT, no stall until
+// collect()), else glFinish-bounded wall time around each stage. llvmpipe lists the extension, but its queries miss
+// rasterization deferred past the end of the query (measured: 0.5 ms reported for a 75 ms pass), so on llvmpipe the
+// stages are bounded by glFinish instead; SOSVR_TIMING=queries or =finish overrides the choice.
 #include <chrono>
 #include <map>
 #include <string>
@@ -14,6 +16,8 @@ class StageTimer {
  public:
   StageTimer();
   bool usesTimerQueries() const { return timerQueries_; }
+  /// "timer queries" or "glFinish-bounded".
+  const char* method() const { return timerQueries_ ? "timer queries" : "glFinish-bounded"; }
   /// Starts timing `stage`; stages may repeat (their times add up) but not nest.
   void begin(const std::string& stage);
   void end();

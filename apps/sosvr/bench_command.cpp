@@ -38,6 +38,7 @@ struct BenchOptions {
   bool quick = false;
   std::string json;
   std::vector<std::string> plots;
+  std::string fromJson;
 };
 
 struct Run {
@@ -93,7 +94,35 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+void plotRuns(const std::vector<Run>& runs, double floorMs, const std::string& renderer, const std::vector<std::string>& paths);
+
+// Re-plots saved results (the JSON of an earlier run) without measuring again.
+int replot(const BenchOptions& o) {
+  if (o.plots.empty()) throw Error("--from-json needs --plot FILE");
+  const auto bytes = readFileBytes(o.fromJson);
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(reinterpret_cast<const char*>(bytes.data()), reinterpret_cast<const char*>(bytes.data()) + bytes.size());
+    std::vector<Run> runs;
+    for (const auto& r : doc.at("runs")) {
+      Run run;
+      run.name = r.at("name").get<std::string>();
+      run.frameMs = r.at("frame_ms").get<double>();
+      run.psnr = r.at("psnr").get<double>();
+      run.pareto = r.at("pareto").get<bool>();
+      run.stagesMs = r.at("stages_ms").get<std::map<std::string, double>>();
+      runs.push_back(run);
+    }
+    if (runs.empty()) throw Error("no runs");
+    plotRuns(runs, doc.at("floor_ms").get<double>(), doc.value("renderer", std::string("GL")), o.plots);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(o.fromJson + ": not a sosvr bench result (" + std::string(e.what()) + ")");
+  }
+  return 0;
+}
+
 int runBench(const BenchOptions& o) {
+  if (!o.fromJson.empty()) return replot(o);
   const auto [width, height] = parseSize(o.size);
   const Scene scene = makeBuiltinScene(o.sos.empty() ? o.scene : std::string(kDefaultScene));
   const platform::HeadlessContext context = platform::HeadlessContext::create();
@@ -188,13 +217,14 @@ int runBench(const BenchOptions& o) {
       doc["runs"].push_back({{"name", run.name}, {"knobs", knobsJson(run.settings)}, {"frame_ms", run.frameMs},
                              {"stages_ms", run.stagesMs}, {"psnr", run.psnr}, {"pareto", run.pareto}});
     doc["renderer"] = caps.renderer;
-    writeFileAtomically(o.json, [&](const std::filesystem::path& p) {
-      std::ofstream out(p);
-      out << doc.dump(2) << "\n";
-      if (!out) throw Error(o.json + ": write failed");
-    });
+    writeJsonFile(o.json, doc);
   }
-  if (!o.plots.empty()) {
+  plotRuns(runs, floorMs, caps.renderer, o.plots);
+  return 0;
+}
+
+void plotRuns(const std::vector<Run>& runs, double floorMs, const std::string& renderer, const std::vector<std::string>& paths) {
+  if (!paths.empty()) {
     PlotSeries all{"runs", {}, {}, "#1f77b4", false, true}, pareto{"Pareto front", {}, {}, "#d62728", true, true};
     std::vector<std::pair<double, double>> frontPoints;
     for (const auto& run : runs) {
@@ -206,18 +236,17 @@ int runBench(const BenchOptions& o) {
     for (const auto& [x, y] : frontPoints) pareto.x.push_back(x), pareto.y.push_back(y);
     PlotSeries floorLine{"floor", {floorMs, floorMs}, {*std::min_element(all.y.begin(), all.y.end()), *std::max_element(all.y.begin(), all.y.end())}, "#999999", true, false};
     Figure fig;
-    fig.panels.push_back({"PSNR against frame time (" + caps.renderer.substr(0, caps.renderer.find(' ')) + ")", "stereo frame time (ms, log)",
+    fig.panels.push_back({"PSNR against frame time (" + renderer.substr(0, renderer.find(' ')) + ")", "stereo frame time (ms, log)",
                           "PSNR vs ground truth (dB)", {all, pareto, floorLine}, {}, "#ff7f0e", true});
     PlotPanel bars{"Default settings: time per stage", "stage", "ms per stereo frame", {}, {}, "#ff7f0e", false};
     for (const char* s : {"splat", "closing", "merge", "holefill", "resolve"})
       bars.bars.push_back({s, runs[0].stagesMs.count(s) ? runs[0].stagesMs.at(s) : 0.0});
     fig.panels.push_back(bars);
-    for (const auto& path : o.plots) {
+    for (const auto& path : paths) {
       writeFigure(path, fig);
       std::printf("wrote %s\n", path.c_str());
     }
   }
-  return 0;
 }
 
 }  // namespace
@@ -233,6 +262,7 @@ Command addBenchCommand(CLI::App& parent) {
   sub->add_flag("--quick", o->quick, "Only the main knobs");
   sub->add_option("--json", o->json, "Also write the results as JSON");
   sub->add_option("--plot", o->plots, "Also plot them (.svg or .png; may repeat)");
+  sub->add_option("--from-json", o->fromJson, "Plot the results saved by an earlier --json instead of measuring")->check(CLI::ExistingFile);
   return {sub, [o] { return runBench(*o); }};
 }
 

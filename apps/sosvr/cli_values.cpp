@@ -3,10 +3,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <numbers>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/core/image_io.hpp"
 
 namespace sosvr::app {
 
@@ -58,6 +60,14 @@ double parseDistanceOrInf(const std::string& text) {
   if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v > 0.0))
     throw Error("distance '" + text + "' must be a positive number of meters or inf");
   return v;
+}
+
+void writeJsonFile(const std::string& path, const nlohmann::json& doc) {
+  writeFileAtomically(path, [&](const std::filesystem::path& p) {
+    std::ofstream out(p);
+    out << doc.dump(2) << "\n";
+    if (!out) throw Error(path + ": write failed");
+  });
 }
 
 }  // namespace sosvr::app

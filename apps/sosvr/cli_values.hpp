@@ -5,6 +5,7 @@
 #include <utility>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "sosvr/core/eye_camera.hpp"
 
@@ -16,6 +17,9 @@ std::pair<int, int> parseSize(const std::string& text);
 Fov parseFovDegrees(const std::string& text);
 /// A positive length in meters or "inf".
 double parseDistanceOrInf(const std::string& text);
+
+/// Writes `doc` as indented JSON, all or nothing (a hidden temporary renamed into place).
+void writeJsonFile(const std::string& path, const nlohmann::json& doc);
 
 /// CLI11 validator wrapping a parser: the parser's message becomes the usage error.
 template <typename Parser>

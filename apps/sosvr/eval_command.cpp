@@ -53,14 +53,6 @@ void printRow(const std::string& name, const QualitySummary& s) {
               s.psnrMedian, s.psnrP5, s.ssimMean, 100 * s.holeFractionMean, 100 * s.holeFractionMax);
 }
 
-void writeJson(const std::string& path, const nlohmann::json& doc) {
-  writeFileAtomically(path, [&](const std::filesystem::path& p) {
-    std::ofstream out(p);
-    out << doc.dump(2) << "\n";
-    if (!out) throw Error(path + ": write failed");
-  });
-}
-
 // Quality against the eye's horizontal distance from the SOS centre, from the centre to twice the rig radius.
 void lean(const EvalOptions& o, const std::vector<std::string>& scenes, const RenderSettings& settings, const EyeCamera& base,
           const SosParams& params, const std::vector<SosDataset>& datasets) {
@@ -102,7 +94,7 @@ void lean(const EvalOptions& o, const std::vector<std::string>& scenes, const Re
                         {}, "#ff7f0e", false});
   writeFigure(o.lean, fig);
   if (!o.leanJson.empty())
-    writeJson(o.leanJson, {{"radius_m", params.radius}, {"distances_m", distances}, {"psnr_mean", psnr}, {"hole_percent_mean", holes}, {"scenes", scenes}});
+    writeJsonFile(o.leanJson, {{"radius_m", params.radius}, {"distances_m", distances}, {"psnr_mean", psnr}, {"hole_percent_mean", holes}, {"scenes", scenes}});
   std::printf("\nlean: ");
   for (size_t i = 0; i < distances.size(); ++i) std::printf("%.3f m %.2f dB %.3f%%%s", distances[i], psnr[i], holes[i], i + 1 < distances.size() ? "; " : "\n");
   std::printf("wrote %s\n", o.lean.c_str());
@@ -159,7 +151,7 @@ int runEval(const EvalOptions& o) {
   printRow("overall", overall);
   std::printf("%d viewpoints (%s region, seed %llu), eye %dx%d, SOS %dx%d, %s, in %.0f s\n", overall.viewpoints, o.region.c_str(),
               static_cast<unsigned long long>(o.seed), width, height, sw, sh, o.knobs.describe().c_str(), seconds);
-  if (!o.json.empty()) writeJson(o.json, doc);
+  if (!o.json.empty()) writeJsonFile(o.json, doc);
   if (!o.lean.empty()) lean(o, scenes, settings, EyeCamera{Pose{}, fov, width, height}, params, datasets);
   return 0;
 }

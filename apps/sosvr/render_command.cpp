@@ -162,8 +162,8 @@ int runRender(const RenderOptions& o) {
       if (!o.out.empty()) {
         const std::string suffix = eyes.size() > 1 || series ? std::string("_") + side : std::string();
         const fs::path base = series ? staging->path() / frames[f].name : fs::path(o.out);
-        const std::string stem = series ? "" : "";
-        const fs::path colorPath = withSuffix(base, stem + suffix, series ? ".png" : base.extension().string().empty() ? ".png" : base.extension().string());
+        const std::string extension = series || base.extension().empty() ? ".png" : base.extension().string();
+        const fs::path colorPath = withSuffix(base, suffix, extension);
         writeFileAtomically(colorPath, [&](const fs::path& p) { writeColorImage(p, *color); });
         if (o.depth) {
           const DepthImage distance = renderer.readDistance();

@@ -169,17 +169,29 @@ void drawPanel(Canvas& c, const PlotPanel& p, double ox, double w, double h) {
   xlo -= padX, xhi += padX, ylo -= padY, yhi += padY;
   auto px = [&](double x) { return left + (tx(x) - xlo) / (xhi - xlo) * (right - left); };
   auto py = [&](double y) { return bottom - (y - ylo) / (yhi - ylo) * (bottom - top); };
-  for (double t : ticks(xlo, xhi)) {
+  std::vector<double> xticks;
+  if (p.logX) {  // 1, 2, 5 × 10^k
+    for (int k = static_cast<int>(std::floor(xlo)); k <= static_cast<int>(std::ceil(xhi)); ++k)
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double t = std::log10(m) + k;
+        if (t >= xlo && t <= xhi) xticks.push_back(t);
+      }
+  } else {
+    xticks = ticks(xlo, xhi);
+  }
+  for (double t : xticks) {
     const double x = left + (t - xlo) / (xhi - xlo) * (right - left);
     c.line(x, bottom, x, bottom + 4, "#000000", 1);
-    c.text(x, bottom + 17, p.logX ? number(std::pow(10.0, t)) : number(t), 11, 1);
+    c.text(x, bottom + 17, p.logX ? number(std::round(std::pow(10.0, t))) : number(t), 11, 1);
   }
   for (double t : ticks(ylo, yhi)) {
     c.line(left - 4, py(t), left, py(t), "#000000", 1);
     c.line(left, py(t), right, py(t), "#e0e0e0", 1);
     c.text(left - 7, py(t) + 4, number(t), 11, 2);
   }
-  double legendY = top + 14;
+  // Legend in the lower right, where speed/accuracy plots leave room.
+  double legendY = bottom - 10 - 16.0 * static_cast<double>(std::count_if(p.series.begin(), p.series.end(), [](const PlotSeries& s) { return !s.label.empty(); }));
+  legendY += 16;
   for (const auto& s : p.series) {
     for (size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;

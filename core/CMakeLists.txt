@@ -3,6 +3,7 @@ add_library(sos_core STATIC
   src/depth_encoding.cpp
   src/eye_camera.cpp
   src/ground_truth.cpp
+  src/head_motion.cpp
   src/image_io.cpp
   src/metrics.cpp
   src/panorama_grid.cpp
@@ -25,6 +26,7 @@ add_library(sos_core STATIC
   src/sos_params.cpp
   src/srgb.cpp
   src/staging_directory.cpp
+  src/study.cpp
   src/trajectory.cpp
   src/viewpoints.cpp)
 add_library(sosvr::core ALIAS sos_core)

@@ -30,6 +30,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/ray_tracer_test.cpp
   core/reference_renderer_test.cpp
   core/sos_dataset_test.cpp
+  core/study_test.cpp
   core/trajectory_test.cpp
   core/viewpoints_test.cpp)
 
@@ -145,3 +146,13 @@ foreach(case IN ITEMS
             -DOUT_DIR=${CLI_OUT}/bad -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_dataset.cmake)
   set_tests_properties(cli.bad_dataset_${break} PROPERTIES LABELS cpu TIMEOUT 120 FIXTURES_REQUIRED small_dataset)
 endforeach()
+
+# sosvr study
+file(WRITE ${CLI_OUT}/ratings_ok.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n2,1,1,6,2\n2,2,3,5,1\n")
+file(WRITE ${CLI_OUT}/ratings_bad.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-5\n")
+sosvr_add_cli_test(study_plan cpu 0 "subject,trial,first_mode,second_mode.*2,30," study plan --subjects 2 --seed 9)
+sosvr_add_cli_test(study_analyze cpu 0 "4 ratings from 2 subjects.*stereo-6dof.*Findings" study analyze ${CLI_OUT}/ratings_ok.csv
+  --json ${CLI_OUT}/analysis.json --plot ${CLI_OUT}/mos.svg)
+sosvr_add_cli_test(study_analyze_bad_rating cpu 1 "ratings_bad.csv:3: rating -5 is outside -3 ... \\+3" study analyze ${CLI_OUT}/ratings_bad.csv)
+sosvr_add_cli_test(study_head_synth cpu 0 "5400 samples at 90 Hz" study head-synth --seconds 60 --seed 2 --out ${CLI_OUT}/head.csv)
+sosvr_add_cli_test(study_needs_a_tool cpu 2 "sosvr: .*subcommand" study)

@@ -20,5 +20,6 @@ Command addEvalCommand(CLI::App& parent);       ///< `sosvr eval`
 Command addMakeSceneCommand(CLI::App& parent);  ///< `sosvr make-scene`
 Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`
 Command addRenderCommand(CLI::App& parent);     ///< `sosvr render`
+Command addStudyCommand(CLI::App& parent);      ///< `sosvr study …`
 
 }  // namespace sosvr::app

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       sosvr::app::addMakeSceneCommand(app),
       sosvr::app::addProbeCommand(app),
       sosvr::app::addRenderCommand(app),
+      sosvr::app::addStudyCommand(app),
   };
 
   try {

@@ -137,20 +137,30 @@ void drawPanel(Canvas& c, const PlotPanel& p, double ox, double w, double h) {
   c.line(left, bottom, right, bottom, "#000000", 1);
   c.line(left, top, left, bottom, "#000000", 1);
   if (!p.bars.empty()) {
-    double hi = 0.0;
-    for (const auto& b : p.bars) hi = std::max(hi, b.value);
-    hi = hi > 0 ? hi * 1.1 : 1.0;
-    for (double t : ticks(0.0, hi)) {
-      const double y = bottom - t / hi * (bottom - top);
-      c.line(left - 4, y, left, y, "#000000", 1);
-      c.text(left - 7, y + 4, number(t), 11, 2);
+    // Bars from zero, which may lie inside the range (negative scores).
+    double hi = 0.0, lo = 0.0;
+    for (const auto& b : p.bars) hi = std::max(hi, b.value + b.error), lo = std::min(lo, b.value - b.error);
+    if (hi - lo <= 0.0) hi = 1.0;
+    const double pad = 0.1 * (hi - lo);
+    hi = hi > 0 ? hi + pad : hi, lo = lo < 0 ? lo - pad : lo;
+    auto by = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+    for (double t : ticks(lo, hi)) {
+      c.line(left - 4, by(t), left, by(t), "#000000", 1);
+      c.text(left - 7, by(t) + 4, number(t), 11, 2);
     }
+    c.line(left, by(0.0), right, by(0.0), "#000000", 1);
     const double slot = (right - left) / p.bars.size();
     for (size_t i = 0; i < p.bars.size(); ++i) {
-      const double x0 = left + slot * (i + 0.2), x1 = left + slot * (i + 0.8);
-      c.rect(x0, bottom, x1, bottom - p.bars[i].value / hi * (bottom - top), p.barColor);
-      c.text((x0 + x1) / 2, bottom + 16, p.bars[i].label, 11, 1);
-      c.text((x0 + x1) / 2, bottom - p.bars[i].value / hi * (bottom - top) - 4, number(std::round(p.bars[i].value * 10) / 10), 10, 1);
+      const PlotBar& b = p.bars[i];
+      const double x0 = left + slot * (i + 0.2), x1 = left + slot * (i + 0.8), xm = 0.5 * (x0 + x1);
+      c.rect(x0, by(0.0), x1, by(b.value), p.barColor);
+      if (b.error > 0.0) {
+        c.line(xm, by(b.value - b.error), xm, by(b.value + b.error), "#000000", 1);
+        c.line(xm - 4, by(b.value + b.error), xm + 4, by(b.value + b.error), "#000000", 1);
+        c.line(xm - 4, by(b.value - b.error), xm + 4, by(b.value - b.error), "#000000", 1);
+      }
+      c.text(xm, bottom + 16, b.label, p.bars.size() > 12 ? 8 : 11, 1);
+      if (p.bars.size() <= 12) c.text(xm, by(std::max(b.value, 0.0) + b.error) - 4, number(std::round(b.value * 100) / 100), 10, 1);
     }
     return;
   }

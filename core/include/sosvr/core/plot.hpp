@@ -19,6 +19,7 @@ struct PlotSeries {
 struct PlotBar {
   std::string label;
   double value = 0.0;
+  double error = 0.0;  ///< half-length of an error whisker (0: none)
 };
 
 /// One set of axes: series (scatter/line) or bars (when `bars` is non-empty).

@@ -1,0 +1,124 @@
+// The study tools: plans, ratings, the analysis, head statistics and the synthetic head motion.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/head_motion.hpp"
+#include "sosvr/core/study.hpp"
+
+namespace sosvr {
+namespace {
+
+TEST(StudyPlan, EverySubjectSeesAllThirtyOrderedPairsOnce) {
+  const auto plan = makeStudyPlan(5, 42);
+  ASSERT_EQ(plan.size(), 150u);
+  for (int s = 1; s <= 5; ++s) {
+    std::set<std::pair<int, int>> pairs;
+    for (const auto& t : plan)
+      if (t.subject == s) pairs.insert({t.firstMode, t.secondMode});
+    EXPECT_EQ(pairs.size(), 30u);
+    for (const auto& [a, b] : pairs) EXPECT_NE(a, b);
+  }
+  EXPECT_EQ(formatStudyPlanCsv(makeStudyPlan(5, 42)), formatStudyPlanCsv(plan));  // reproducible from its seed
+  EXPECT_NE(formatStudyPlanCsv(makeStudyPlan(5, 43)), formatStudyPlanCsv(plan));
+  EXPECT_THROW(makeStudyPlan(0, 1), Error);
+}
+
+// Synthetic ratings from a known "true" matrix: subject noise averages out, so the analysis must recover it.
+std::vector<StudyRating> ratingsFrom(const std::array<double, kStudyModes>& quality, int subjects, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.7);
+  std::vector<StudyRating> out;
+  for (const auto& t : makeStudyPlan(subjects, seed)) {
+    const double r = std::round(quality[static_cast<size_t>(t.secondMode - 1)] - quality[static_cast<size_t>(t.firstMode - 1)] + noise(rng));
+    out.push_back({t, static_cast<int>(std::clamp(r, -3.0, 3.0))});
+  }
+  return out;
+}
+
+TEST(StudyAnalysis, RecoversAKnownMatrixAndIsAntisymmetric) {
+  const std::array<double, kStudyModes> quality = {-1.0, -1.0, 0.3, 0.4, 0.6, 1.2};
+  const StudyAnalysis a = analyzeStudy(ratingsFrom(quality, 400, 3));
+  EXPECT_EQ(a.subjects, 400);
+  EXPECT_EQ(a.ratings, 400 * 30);
+  for (int i = 0; i < kStudyModes; ++i)
+    for (int j = 0; j < kStudyModes; ++j) {
+      EXPECT_DOUBLE_EQ(a.matrix[i][j], -a.matrix[j][i]);
+      EXPECT_NEAR(a.matrix[i][j], quality[j] - quality[i], 0.08) << i << "," << j;
+    }
+  EXPECT_TRUE(a.findings[0].supported);   // horizontal parallax
+  EXPECT_TRUE(a.findings[1].supported);   // vertical parallax
+  EXPECT_TRUE(a.findings[2].supported);   // stereo with full parallax
+  EXPECT_FALSE(a.findings[3].supported);  // no stereo gain without parallax (equal qualities)
+}
+
+TEST(StudyAnalysis, StandardErrorsMatchAHandComputation) {
+  // Two subjects, one trial each: (1 → 2) rated +2 and +1. Mode 2's per-subject scores: 2, 1 → MOS 1.5,
+  // SE = sd/√n = 0.7071/1.4142 = 0.5. Mode 1's: −2, −1 → −1.5, same SE.
+  const std::vector<StudyRating> r = {{{1, 1, 1, 2}, 2}, {{2, 1, 1, 2}, 1}};
+  const StudyAnalysis a = analyzeStudy(r);
+  EXPECT_DOUBLE_EQ(a.mos[1], 1.5);
+  EXPECT_DOUBLE_EQ(a.mos[0], -1.5);
+  EXPECT_NEAR(a.mosSe[1], 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(a.matrix[0][1], 1.5);
+  EXPECT_DOUBLE_EQ(a.matrix[1][0], -1.5);
+  EXPECT_NEAR(studentT95(1), 12.706, 1e-9);
+  EXPECT_NEAR(studentT95(100), 1.984, 0.005);
+}
+
+std::string ratingError(const std::string& text) {
+  try {
+    parseStudyRatingsCsv(std::as_bytes(std::span(text.data(), text.size())), "ratings.csv");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(StudyRatings, RejectBadInputNamingFileAndLine) {
+  const std::string header = "subject,trial,first_mode,second_mode,rating\n";
+  EXPECT_EQ(ratingError(header + "1,1,2,5,3\n"), "accepted");
+  EXPECT_NE(ratingError(header + "1,1,2,5,4\n").find("ratings.csv:2: rating 4 is outside -3 ... +3"), std::string::npos);
+  EXPECT_NE(ratingError(header + "1,1,2,7,1\n").find("ratings.csv:2: unknown mode 7"), std::string::npos);
+  EXPECT_NE(ratingError(header + "1,1,3,3,1\n").find("with itself"), std::string::npos);
+  EXPECT_NE(ratingError(header + "1,1,2,5\n").find("ratings.csv:2: 4 fields"), std::string::npos);
+  EXPECT_NE(ratingError(header + "1,x,2,5,1\n").find("column trial: 'x' is not an integer"), std::string::npos);
+  EXPECT_EQ(ratingError(""), "ratings.csv: empty ratings file (no header line)");
+  EXPECT_EQ(ratingError(header), "ratings.csv: no ratings after the header");
+}
+
+TEST(HeadStats, NinetiethPercentilesOfConstructedTrajectories) {
+  // 10 samples at horizontal radii 0.01 … 0.10 and heights −0.05 … +0.04: p90 = 9th smallest.
+  std::vector<TrajectorySample> t;
+  for (int i = 1; i <= 10; ++i) {
+    TrajectorySample s;
+    s.pose.position = {0.0, (i - 6) * 0.01, -0.01 * i};
+    t.push_back(s);
+  }
+  const HeadStats s = headStats({t});
+  EXPECT_EQ(s.samples, 10);
+  EXPECT_NEAR(s.horizontalP90, 0.09, 1e-12);
+  EXPECT_NEAR(s.verticalP90, 0.04, 1e-12);  // |y| sorted: 0,.01,.01,.02,.02,.03,.03,.04,.04,.05
+  EXPECT_THROW(headStats({}), Error);
+}
+
+TEST(HeadMotion, SyntheticMotionMatchesThePapersBoundsWithinFivePercent) {
+  const auto motion = synthesizeHeadMotion(3600.0, 5);
+  ASSERT_EQ(motion.size(), 3600u * 90u);
+  const HeadStats s = headStats({motion});
+  EXPECT_NEAR(s.horizontalP90, 0.30, 0.015);
+  EXPECT_NEAR(s.verticalP90, 0.085, 0.085 * 0.05);
+  // Smooth: no jump between frames larger than a fast head moves in 11 ms (2 m/s).
+  double fastest = 0.0;
+  for (size_t i = 1; i < motion.size(); ++i) fastest = std::max(fastest, glm::length(motion[i].pose.position - motion[i - 1].pose.position));
+  EXPECT_LT(fastest * 90.0, 2.0);
+  EXPECT_EQ(motion[0].pose.position, glm::dvec3(0.0));
+  EXPECT_EQ(synthesizeHeadMotion(2.0, 5)[100].pose.position, motion[100].pose.position);  // seeded
+}
+
+}  // namespace
+}  // namespace sosvr

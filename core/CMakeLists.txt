@@ -27,6 +27,7 @@ add_library(sos_core STATIC
   src/srgb.cpp
   src/staging_directory.cpp
   src/study.cpp
+  src/study_session.cpp
   src/trajectory.cpp
   src/viewpoints.cpp)
 add_library(sosvr::core ALIAS sos_core)

@@ -156,3 +156,10 @@ sosvr_add_cli_test(study_analyze cpu 0 "4 ratings from 2 subjects.*stereo-6dof.*
 sosvr_add_cli_test(study_analyze_bad_rating cpu 1 "ratings_bad.csv:3: rating -5 is outside -3 ... \\+3" study analyze ${CLI_OUT}/ratings_bad.csv)
 sosvr_add_cli_test(study_head_synth cpu 0 "5400 samples at 90 Hz" study head-synth --seconds 60 --seed 2 --out ${CLI_OUT}/head.csv)
 sosvr_add_cli_test(study_needs_a_tool cpu 2 "sosvr: .*subcommand" study)
+file(WRITE ${CLI_OUT}/plan2.csv "subject,trial,first_mode,second_mode\n1,1,1,6\n1,2,6,1\n2,1,3,4\n")
+sosvr_add_cli_test(study_run_headless cpu 0 "subject 1: 2 trials rated, 4 trajectories of 900 samples"
+  study run --plan ${CLI_OUT}/plan2.csv --subject 1 --headless --out ${CLI_OUT}/session)
+sosvr_add_cli_test(study_run_needs_headless cpu 1 "interactive sessions need a headset display"
+  study run --plan ${CLI_OUT}/plan2.csv --subject 1 --out ${CLI_OUT}/session_none)
+sosvr_add_cli_test(study_run_unknown_subject cpu 1 "no trials for subject 5"
+  study run --plan ${CLI_OUT}/plan2.csv --subject 5 --headless --out ${CLI_OUT}/session_none)

@@ -11,6 +11,11 @@
 #include "command.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/head_motion.hpp"
+#include "sosvr/core/sos_dataset.hpp"
+#include "sosvr/core/staging_directory.hpp"
+#include "sosvr/core/study_session.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/platform/egl_context.hpp"
 #include "sosvr/core/image_io.hpp"
 #include "sosvr/core/plot.hpp"
 #include "sosvr/core/render_mode.hpp"
@@ -30,6 +35,15 @@ struct StudyOptions {
   std::string json;
   std::string plot;
   double seconds = 600.0;
+  // study run
+  std::string plan;
+  int subject = 1;
+  std::string sos;
+  std::string poseSource = "synthetic";
+  std::string rater = "scripted";
+  bool headless = false;
+  int renderEvery = 90;
+  std::string size = "336x400";
 };
 
 void writeText(const std::string& path, const std::string& text) {
@@ -111,6 +125,65 @@ int headStatsCommand(const StudyOptions& o) {
   return 0;
 }
 
+int run(const StudyOptions& o) {
+  if (!o.headless) throw Error("interactive sessions need a headset display (the HMD layer); use --headless for dry runs");
+  if (o.out.empty()) throw Error("--out DIR is required");
+  std::vector<StudyTrial> trials;
+  for (const auto& t : parseStudyPlanCsv(readFileBytes(o.plan), o.plan))
+    if (t.subject == o.subject) trials.push_back(t);
+  if (trials.empty()) throw Error(o.plan + ": no trials for subject " + std::to_string(o.subject));
+  const auto [width, height] = parseSize(o.size);
+  const double sessionSeconds = trials.size() * (2 * kStimulusSeconds + kRestSeconds) + 1.0;
+  const TrajectoryPoseSource poses(o.poseSource == "synthetic" ? synthesizeHeadMotion(sessionSeconds, o.seed)
+                                                                : parseTrajectoryCsv(readFileBytes(o.poseSource), o.poseSource));
+  ScriptedRater scripted(o.seed);
+  auto rate = [&](const StudyTrial& t) {
+    if (o.rater == "scripted") return scripted.rate(t.firstMode, t.secondMode);
+    std::printf("trial %d: mode %d then mode %d. Rate the second relative to the first (-3 ... +3): ", t.trial, t.firstMode, t.secondMode);
+    std::fflush(stdout);
+    int r = 99;
+    if (std::scanf("%d", &r) != 1) {
+      int c;
+      while ((c = std::getchar()) != '\n' && c != EOF) {}
+      if (c == EOF) throw Error("standard input ended before the rating");
+    }
+    return r;
+  };
+  // Rendering hooks in per recorded frame; a dry run renders every n-th one offscreen to exercise the modes.
+  std::unique_ptr<platform::HeadlessContext> context;
+  std::unique_ptr<gles::GpuSosDataset> gpu;
+  std::unique_ptr<gles::SosRenderer> renderer;
+  if (!o.sos.empty()) {
+    const SosDataset dataset = readSosDataset(o.sos);
+    context = std::make_unique<platform::HeadlessContext>(platform::HeadlessContext::create());
+    gpu = std::make_unique<gles::GpuSosDataset>(dataset);
+    renderer = std::make_unique<gles::SosRenderer>(*gpu);
+  }
+  int rendered = 0;
+  double renderMs = 0.0;
+  auto onFrame = [&](const StimulusRecord& record, int frame) {
+    if (!renderer || frame % o.renderEvery != 0) return;
+    for (const Pose& eye : eyePoses(record.trajectory.back().pose, static_cast<RenderMode>(record.mode)))
+      renderMs += renderer->renderEye(EyeCamera{eye, Fov::symmetricDegrees(100, 110), width, height}, RenderSettings{}).totalMs();
+    ++rendered;
+  };
+  const SessionResult result = runStudySession(trials, poses, rate, onFrame);
+  StagingDirectory staging(o.out);
+  writeText((staging.path() / "ratings.csv").string(), formatStudyRatingsCsv(result.ratings));
+  std::filesystem::create_directories(staging.path() / "trajectories");
+  for (const auto& s : result.stimuli) {
+    char name[96];
+    std::snprintf(name, sizeof name, "subject%02d_trial%02d_%s_mode%d.csv", s.trial.subject, s.trial.trial, s.first ? "first" : "second", s.mode);
+    writeText((staging.path() / "trajectories" / name).string(), formatTrajectoryCsv(s.trajectory, false));
+  }
+  staging.commit();
+  std::printf("subject %d: %zu trials rated, %zu trajectories of %zu samples at 90 Hz written to %s", o.subject, result.ratings.size(),
+              result.stimuli.size(), result.stimuli.front().trajectory.size(), o.out.c_str());
+  if (rendered > 0) std::printf("; %d frames rendered in both eyes, %.1f ms each", rendered, renderMs / rendered);
+  std::printf("\n");
+  return 0;
+}
+
 int headSynth(const StudyOptions& o) {
   if (o.out.empty()) throw Error("--out FILE is required");
   const auto motion = synthesizeHeadMotion(o.seconds, o.seed);
@@ -143,7 +216,19 @@ Command addStudyCommand(CLI::App& parent) {
   s->add_option("--seconds", o->seconds, "Length")->capture_default_str()->check(CLI::Range(0.1, 1e6));
   s->add_option("--seed", o->seed, "Seed")->capture_default_str();
   s->add_option("--out", o->out, "Trajectory CSV to write");
-  return {study, [o, p, a, h] {
+  CLI::App* r = study->add_subcommand("run", "Play a plan for one subject: stimuli, rests, ratings; record the head trajectories");
+  r->add_option("--plan", o->plan, "Plan CSV from `study plan`")->required()->check(CLI::ExistingFile);
+  r->add_option("--subject", o->subject, "Subject number")->required()->check(CLI::Range(1, 100000));
+  r->add_option("--sos", o->sos, "SOS dataset to render the stimuli from")->check(CLI::ExistingDirectory);
+  r->add_option("--pose-source", o->poseSource, "synthetic (seeded seated motion) or a trajectory CSV to replay")->capture_default_str();
+  r->add_option("--rater", o->rater, "Who rates: scripted (deterministic dry run) or stdin")->capture_default_str()->check(CLI::IsMember({"scripted", "stdin"}));
+  r->add_option("--seed", o->seed, "Seed of the synthetic motion and the scripted rater")->capture_default_str();
+  r->add_flag("--headless", o->headless, "No display: run as fast as possible, rendering offscreen");
+  r->add_option("--render-every", o->renderEvery, "Headless: render every n-th recorded frame")->capture_default_str()->check(CLI::Range(1, 100000));
+  r->add_option("--size", o->size, "Headless eye size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  r->add_option("--out", o->out, "Folder for ratings.csv and trajectories/ (replaced only when complete)");
+  return {study, [o, p, a, h, r] {
+            if (r->parsed()) return run(*o);
             if (p->parsed()) return plan(*o);
             if (a->parsed()) return analyze(*o);
             if (h->parsed()) return headStatsCommand(*o);

@@ -68,6 +68,64 @@ std::string formatStudyPlanCsv(const std::vector<StudyTrial>& plan) {
   return out;
 }
 
+std::vector<StudyTrial> parseStudyPlanCsv(std::span<const std::byte> bytes, const std::string& source) {
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  static constexpr std::array<std::string_view, 4> kColumns = {"subject", "trial", "first_mode", "second_mode"};
+  std::array<int, 4> index{};
+  size_t count = 0;
+  bool header = false;
+  std::vector<StudyTrial> out;
+  size_t pos = 0;
+  int lineNumber = 0;
+  while (pos < text.size()) {
+    const size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++lineNumber;
+    if (line.empty() || line == "\r") continue;
+    const std::string where = source + ":" + std::to_string(lineNumber);
+    const auto f = fields(line);
+    if (!header) {
+      index.fill(-1);
+      for (size_t i = 0; i < f.size(); ++i) {
+        const auto it = std::find(kColumns.begin(), kColumns.end(), f[i]);
+        if (it != kColumns.end()) index[static_cast<size_t>(it - kColumns.begin())] = static_cast<int>(i);
+      }
+      for (size_t c = 0; c < kColumns.size(); ++c)
+        if (index[c] < 0) throw Error(where + ": header lacks column " + std::string(kColumns[c]));
+      count = f.size();
+      header = true;
+      continue;
+    }
+    if (f.size() != count) throw Error(where + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(count));
+    int v[4];
+    for (size_t c = 0; c < 4; ++c) v[c] = integerField(f[static_cast<size_t>(index[c])], where, kColumns[c]);
+    if (v[2] < 1 || v[2] > kStudyModes || v[3] < 1 || v[3] > kStudyModes || v[2] == v[3])
+      throw Error(where + ": modes must be two different numbers 1-6");
+    out.push_back({v[0], v[1], v[2], v[3]});
+  }
+  if (out.empty()) throw Error(source + ": empty plan");
+  return out;
+}
+
+std::string formatStudyRatingsCsv(const std::vector<StudyRating>& ratings) {
+  std::string out = "subject,trial,first_mode,second_mode,rating\n";
+  for (const auto& r : ratings)
+    out += std::to_string(r.trial.subject) + "," + std::to_string(r.trial.trial) + "," + std::to_string(r.trial.firstMode) + "," +
+           std::to_string(r.trial.secondMode) + "," + std::to_string(r.rating) + "\n";
+  return out;
+}
+
+ScriptedRater::ScriptedRater(std::uint64_t seed) : state_(seed) {}
+
+int ScriptedRater::rate(int firstMode, int secondMode) {
+  // Fig. 3, first row: each mode's mean score relative to mode 1.
+  static constexpr double kQuality[kStudyModes] = {0.0, -0.0882, 1.2353, 1.2647, 1.1471, 2.0};
+  std::mt19937_64 engine(state_++);
+  const double r = kQuality[secondMode - 1] - kQuality[firstMode - 1] + std::normal_distribution<double>(0.0, 0.8)(engine);
+  return static_cast<int>(std::clamp(std::round(r), -3.0, 3.0));
+}
+
 std::vector<StudyRating> parseStudyRatingsCsv(std::span<const std::byte> bytes, const std::string& source) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   static constexpr std::array<std::string_view, 5> kColumns = {"subject", "trial", "first_mode", "second_mode", "rating"};

@@ -9,6 +9,7 @@
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/head_motion.hpp"
 #include "sosvr/core/study.hpp"
+#include "sosvr/core/study_session.hpp"
 
 namespace sosvr {
 namespace {
@@ -118,6 +119,49 @@ TEST(HeadMotion, SyntheticMotionMatchesThePapersBoundsWithinFivePercent) {
   EXPECT_LT(fastest * 90.0, 2.0);
   EXPECT_EQ(motion[0].pose.position, glm::dvec3(0.0));
   EXPECT_EQ(synthesizeHeadMotion(2.0, 5)[100].pose.position, motion[100].pose.position);  // seeded
+}
+
+}  // namespace
+}  // namespace sosvr
+
+namespace sosvr {
+namespace {
+
+TEST(StudySession, RecordsEachStimulusFromTheOriginAndAsksAgainOnABadRating) {
+  const auto plan = makeStudyPlan(1, 4);
+  const std::vector<StudyTrial> trials(plan.begin(), plan.begin() + 3);
+  const TrajectoryPoseSource poses(synthesizeHeadMotion(80.0, 9));
+  int asked = 0;
+  auto rate = [&](const StudyTrial&) { return ++asked % 2 == 1 ? 7 : 2; };  // every first answer is out of range
+  int frames = 0;
+  const SessionResult r = runStudySession(trials, poses, rate, [&](const StimulusRecord&, int) { ++frames; });
+  ASSERT_EQ(r.ratings.size(), 3u);
+  EXPECT_EQ(asked, 6);
+  for (const auto& rating : r.ratings) EXPECT_EQ(rating.rating, 2);
+  ASSERT_EQ(r.stimuli.size(), 6u);
+  EXPECT_EQ(frames, 6 * 900);
+  for (const auto& s : r.stimuli) {
+    ASSERT_EQ(s.trajectory.size(), 900u);  // 10 s at 90 Hz
+    EXPECT_EQ(s.trajectory[0].pose.position, glm::dvec3(0.0));  // position reset, orientation kept
+    EXPECT_EQ(s.mode, s.first ? s.trial.firstMode : s.trial.secondMode);
+  }
+  // The orientation carries over: stimulus B starts where the head was turned after the rest.
+  EXPECT_NE(r.stimuli[1].trajectory[0].pose.orientation, glm::dquat(1, 0, 0, 0));
+  auto never = [](const StudyTrial&) { return -9; };
+  EXPECT_THROW(runStudySession(trials, poses, never), Error);
+}
+
+TEST(StudySession, PlanAndRatingsRoundTripThroughCsv) {
+  const auto plan = makeStudyPlan(3, 8);
+  const std::string csv = formatStudyPlanCsv(plan);
+  const auto back = parseStudyPlanCsv(std::as_bytes(std::span(csv.data(), csv.size())), "plan.csv");
+  ASSERT_EQ(back.size(), plan.size());
+  EXPECT_EQ(back[17].firstMode, plan[17].firstMode);
+  ScriptedRater rater(3);
+  std::vector<StudyRating> ratings;
+  for (const auto& t : back) ratings.push_back({t, rater.rate(t.firstMode, t.secondMode)});
+  const std::string text = formatStudyRatingsCsv(ratings);
+  EXPECT_EQ(parseStudyRatingsCsv(std::as_bytes(std::span(text.data(), text.size())), "r.csv").size(), ratings.size());
 }
 
 }  // namespace

@@ -31,11 +31,29 @@ std::vector<StudyTrial> makeStudyPlan(int subjects, std::uint64_t seed);
 /// trial: stimulus 10 s, rest 1.5 s, stimulus 10 s, then the rating screen).
 std::string formatStudyPlanCsv(const std::vector<StudyTrial>& plan);
 
+/// Parses a plan written by formatStudyPlanCsv (subject,trial,first_mode,second_mode; timing columns are optional and
+/// ignored). Throws sosvr::Error naming `source` and the line on malformed input.
+std::vector<StudyTrial> parseStudyPlanCsv(std::span<const std::byte> text, const std::string& source);
+
+/// A rater for dry runs: rates the second stimulus by the difference of the paper's mean comparative scores (Fig. 3,
+/// first row) plus Gaussian noise (σ = 0.8), rounded and clamped to −3 … +3. Deterministic for a seed.
+class ScriptedRater {
+ public:
+  explicit ScriptedRater(std::uint64_t seed);
+  int rate(int firstMode, int secondMode);
+
+ private:
+  std::uint64_t state_;
+};
+
 /// A rating of the second stimulus relative to the first, −3 … +3.
 struct StudyRating {
   StudyTrial trial;
   int rating = 0;
 };
+
+/// The ratings as CSV: subject,trial,first_mode,second_mode,rating.
+std::string formatStudyRatingsCsv(const std::vector<StudyRating>& ratings);
 
 /// Parses `subject,trial,first_mode,second_mode,rating` (header required, columns in any order). Throws sosvr::Error
 /// naming `source` and the line for a malformed line, an unknown mode, equal modes, a rating outside −3 … +3, or an

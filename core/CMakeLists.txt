@@ -1,5 +1,6 @@
 add_library(sos_core STATIC
   src/builtin_scenes.cpp
+  src/csv.cpp
   src/depth_encoding.cpp
   src/eye_camera.cpp
   src/ground_truth.cpp

@@ -5,28 +5,32 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <random>
 #include <string_view>
 
+#include "sosvr/core/csv.hpp"
 #include "sosvr/core/error.hpp"
 
 namespace sosvr {
 
 namespace {
 
-std::vector<std::string_view> fields(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t pos = 0;
-  while (true) {
-    const size_t comma = line.find(',', pos);
-    std::string_view f = line.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
-    while (!f.empty() && (f.front() == ' ' || f.front() == '\t')) f.remove_prefix(1);
-    while (!f.empty() && (f.back() == ' ' || f.back() == '\t' || f.back() == '\r')) f.remove_suffix(1);
-    out.push_back(f);
-    if (comma == std::string_view::npos) return out;
-    pos = comma + 1;
+// Indices of `columns` in a header row; other columns are an error when `strict`, else ignored.
+template <size_t N>
+std::array<int, N> headerIndices(const std::vector<std::string_view>& header, const std::array<std::string_view, N>& columns,
+                                 bool strict, const std::string& where, const char* expected) {
+  std::array<int, N> index;
+  index.fill(-1);
+  for (size_t i = 0; i < header.size(); ++i) {
+    const auto it = std::find(columns.begin(), columns.end(), header[i]);
+    if (it != columns.end()) index[static_cast<size_t>(it - columns.begin())] = static_cast<int>(i);
+    else if (strict) throw Error(where + ": unknown column '" + std::string(header[i]) + "' (expected " + expected + ")");
   }
+  for (size_t c = 0; c < N; ++c)
+    if (index[c] < 0) throw Error(where + ": header lacks column " + std::string(columns[c]));
+  return index;
 }
 
 int integerField(std::string_view f, const std::string& where, std::string_view column) {
@@ -37,6 +41,30 @@ int integerField(std::string_view f, const std::string& where, std::string_view 
   if (text.empty() || end != text.c_str() + text.size() || errno != 0 || v < -1000000 || v > 1000000)
     throw Error(where + ": column " + std::string(column) + ": '" + text + "' is not an integer");
   return static_cast<int>(v);
+}
+
+// Reads a headed CSV of integer columns: calls row(where, values) for each data line.
+template <size_t N>
+void integerRows(std::span<const std::byte> bytes, const std::string& source, const std::array<std::string_view, N>& columns,
+                 bool strict, const char* expected, const std::function<void(const std::string&, const std::array<int, N>&)>& row,
+                 bool& sawHeader) {
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  std::array<int, N> index{};
+  size_t count = 0;
+  sawHeader = false;
+  forEachCsvRow(text, [&](int lineNumber, const std::vector<std::string_view>& f) {
+    const std::string where = source + ":" + std::to_string(lineNumber);
+    if (!sawHeader) {
+      index = headerIndices(f, columns, strict, where, expected);
+      count = f.size();
+      sawHeader = true;
+      return;
+    }
+    if (f.size() != count) throw Error(where + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(count));
+    std::array<int, N> v{};
+    for (size_t c = 0; c < N; ++c) v[c] = integerField(f[static_cast<size_t>(index[c])], where, columns[c]);
+    row(where, v);
+  });
 }
 
 }  // namespace
@@ -69,41 +97,14 @@ std::string formatStudyPlanCsv(const std::vector<StudyTrial>& plan) {
 }
 
 std::vector<StudyTrial> parseStudyPlanCsv(std::span<const std::byte> bytes, const std::string& source) {
-  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   static constexpr std::array<std::string_view, 4> kColumns = {"subject", "trial", "first_mode", "second_mode"};
-  std::array<int, 4> index{};
-  size_t count = 0;
-  bool header = false;
   std::vector<StudyTrial> out;
-  size_t pos = 0;
-  int lineNumber = 0;
-  while (pos < text.size()) {
-    const size_t end = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++lineNumber;
-    if (line.empty() || line == "\r") continue;
-    const std::string where = source + ":" + std::to_string(lineNumber);
-    const auto f = fields(line);
-    if (!header) {
-      index.fill(-1);
-      for (size_t i = 0; i < f.size(); ++i) {
-        const auto it = std::find(kColumns.begin(), kColumns.end(), f[i]);
-        if (it != kColumns.end()) index[static_cast<size_t>(it - kColumns.begin())] = static_cast<int>(i);
-      }
-      for (size_t c = 0; c < kColumns.size(); ++c)
-        if (index[c] < 0) throw Error(where + ": header lacks column " + std::string(kColumns[c]));
-      count = f.size();
-      header = true;
-      continue;
-    }
-    if (f.size() != count) throw Error(where + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(count));
-    int v[4];
-    for (size_t c = 0; c < 4; ++c) v[c] = integerField(f[static_cast<size_t>(index[c])], where, kColumns[c]);
+  bool header = false;
+  integerRows<4>(bytes, source, kColumns, false, "", [&](const std::string& where, const std::array<int, 4>& v) {
     if (v[2] < 1 || v[2] > kStudyModes || v[3] < 1 || v[3] > kStudyModes || v[2] == v[3])
       throw Error(where + ": modes must be two different numbers 1-6");
     out.push_back({v[0], v[1], v[2], v[3]});
-  }
+  }, header);
   if (out.empty()) throw Error(source + ": empty plan");
   return out;
 }
@@ -127,44 +128,17 @@ int ScriptedRater::rate(int firstMode, int secondMode) {
 }
 
 std::vector<StudyRating> parseStudyRatingsCsv(std::span<const std::byte> bytes, const std::string& source) {
-  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   static constexpr std::array<std::string_view, 5> kColumns = {"subject", "trial", "first_mode", "second_mode", "rating"};
-  std::array<int, 5> index{};
-  size_t count = 0;
-  bool header = false;
   std::vector<StudyRating> out;
-  size_t pos = 0;
-  int lineNumber = 0;
-  while (pos < text.size()) {
-    const size_t end = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++lineNumber;
-    if (line.empty() || line == "\r") continue;
-    const std::string where = source + ":" + std::to_string(lineNumber);
-    const auto f = fields(line);
-    if (!header) {
-      index.fill(-1);
-      for (size_t i = 0; i < f.size(); ++i) {
-        const auto it = std::find(kColumns.begin(), kColumns.end(), f[i]);
-        if (it == kColumns.end()) throw Error(where + ": unknown column '" + std::string(f[i]) + "' (expected subject,trial,first_mode,second_mode,rating)");
-        index[static_cast<size_t>(it - kColumns.begin())] = static_cast<int>(i);
-      }
-      for (size_t c = 0; c < kColumns.size(); ++c)
-        if (index[c] < 0) throw Error(where + ": header lacks column " + std::string(kColumns[c]));
-      count = f.size();
-      header = true;
-      continue;
-    }
-    if (f.size() != count) throw Error(where + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(count));
-    int v[5];
-    for (size_t c = 0; c < 5; ++c) v[c] = integerField(f[static_cast<size_t>(index[c])], where, kColumns[c]);
+  bool header = false;
+  integerRows<5>(bytes, source, kColumns, true, "subject,trial,first_mode,second_mode,rating",
+                 [&](const std::string& where, const std::array<int, 5>& v) {
     if (v[2] < 1 || v[2] > kStudyModes || v[3] < 1 || v[3] > kStudyModes)
       throw Error(where + ": unknown mode " + std::to_string(v[2] < 1 || v[2] > kStudyModes ? v[2] : v[3]) + " (modes are 1-6)");
     if (v[2] == v[3]) throw Error(where + ": a trial compares mode " + std::to_string(v[2]) + " with itself");
     if (v[4] < -3 || v[4] > 3) throw Error(where + ": rating " + std::to_string(v[4]) + " is outside -3 ... +3");
     out.push_back({{v[0], v[1], v[2], v[3]}, v[4]});
-  }
+  }, header);
   if (!header) throw Error(source + ": empty ratings file (no header line)");
   if (out.empty()) throw Error(source + ": no ratings after the header");
   return out;

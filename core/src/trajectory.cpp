@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "sosvr/core/csv.hpp"
 #include "sosvr/core/error.hpp"
 
 namespace sosvr {
@@ -14,21 +15,6 @@ namespace sosvr {
 namespace {
 
 constexpr std::array<std::string_view, 8> kColumns = {"t", "px", "py", "pz", "qx", "qy", "qz", "qw"};
-
-std::vector<std::string_view> splitFields(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t pos = 0;
-  while (true) {
-    const size_t comma = line.find(',', pos);
-    std::string_view f = line.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
-    while (!f.empty() && (f.front() == ' ' || f.front() == '\t')) f.remove_prefix(1);
-    while (!f.empty() && (f.back() == ' ' || f.back() == '\t' || f.back() == '\r')) f.remove_suffix(1);
-    out.push_back(f);
-    if (comma == std::string_view::npos) break;
-    pos = comma + 1;
-  }
-  return out;
-}
 
 double parseNumber(std::string_view field, const std::string& where, std::string_view column) {
   const std::string text(field);
@@ -49,17 +35,8 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> byte
   int nameIndex = -1;
   size_t fieldCount = 0;
   bool haveHeader = false;
-  size_t pos = 0;
-  int lineNumber = 0;
-  while (pos < text.size()) {
-    const size_t end = std::min(text.find('\n', pos), text.size());
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++lineNumber;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty()) continue;
+  forEachCsvRow(text, [&](int lineNumber, const std::vector<std::string_view>& fields) {
     const std::string where = source + ":" + std::to_string(lineNumber);
-    const auto fields = splitFields(line);
     if (!haveHeader) {
       index.fill(-1);
       for (size_t i = 0; i < fields.size(); ++i) {
@@ -81,7 +58,7 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> byte
         if (index[c] < 0) throw Error(where + ": header lacks column " + std::string(kColumns[c]));
       fieldCount = fields.size();
       haveHeader = true;
-      continue;
+      return;
     }
     if (fields.size() != fieldCount)
       throw Error(where + ": " + std::to_string(fields.size()) + " fields, the header has " + std::to_string(fieldCount));
@@ -97,7 +74,7 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> byte
     }
     if (!samples.empty() && s.t < samples.back().t) throw Error(where + ": time goes backwards");
     samples.push_back(std::move(s));
-  }
+  });
   if (!haveHeader) throw Error(source + ": empty trajectory (no header line)");
   return samples;
 }

@@ -113,7 +113,7 @@ void SosRenderer::ensureTargets(int eyeWidth, int eyeHeight, int binnedWidth, in
       counts_.push_back(makeTarget(GL_R32F, w, h, "hole count"));
     }
     // Bilinear: the output resamples it when eye scale < 1.
-    composite_target_ = makeTarget(GL_RGBA16F, eyeWidth, eyeHeight, "composite", GL_LINEAR);
+    compositeTarget_ = makeTarget(GL_RGBA16F, eyeWidth, eyeHeight, "composite", GL_LINEAR);
   }
   if (output_.width != outputWidth || output_.height != outputHeight)
     output_ = makeTarget(GL_SRGB8_ALPHA8, outputWidth, outputHeight, "eye output");
@@ -305,12 +305,12 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
   composite_.set("uColor", 0);
   composite_.set("uFilled", 1);
   composite_.set("uFill", s.holeFill && pyramid_.size() > 1 ? 1 : 0);
-  drawFullscreen(composite_target_);
+  drawFullscreen(compositeTarget_);
   timer_->end();
 
   timer_->begin("resolve");
   resolve_.use();
-  composite_target_.texture.bind(0);
+  compositeTarget_.texture.bind(0);
   resolve_.set("uImage", 0);
   drawFullscreen(output_);
   timer_->end();
@@ -329,8 +329,8 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
 }
 
 double SosRenderer::renderFloor(const EyeCamera& eye) {
-  ensureTargets(eye.width, eye.height, splatA_.width > 0 ? splatA_.width : 1, splatA_.height > 0 ? splatA_.height : 1,
-                eye.width, eye.height);
+  if (floorTarget_.width != eye.width || floorTarget_.height != eye.height)
+    floorTarget_ = makeTarget(GL_RGBA16F, eye.width, eye.height, "floor");
   const Program& floor = programs_.get("fullscreen.vert", "floor.frag");
   vao_.bind();
   glFinish();
@@ -343,7 +343,7 @@ double SosRenderer::renderFloor(const EyeCamera& eye) {
   floor.set("uColor", 0);
   for (int k = 0; k < 4; ++k) {
     dataset_.panorama(k).color.bind(0);
-    drawFullscreen(composite_target_);
+    drawFullscreen(floorTarget_);
   }
   timer_->end();
   const auto ms = timer_->collect();
@@ -412,7 +412,7 @@ std::size_t SosRenderer::targetMemoryBytes() const {
   for (const auto& t : pyramid_) add(t);
   for (const auto& t : pulled_) add(t);
   for (const auto& t : counts_) add(t);
-  add(composite_target_);
+  add(compositeTarget_);
   add(output_);
   return bytes;
 }

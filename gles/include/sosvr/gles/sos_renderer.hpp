@@ -80,7 +80,8 @@ class SosRenderer {
   RenderTarget mergeColor_;                        // RGBA16F, a = covered; shares a framebuffer with mergeDistance_
   Texture2D mergeDistance_{NoCreate};
   std::vector<RenderTarget> pyramid_, pulled_;     // push-pull levels
-  RenderTarget composite_target_, output_;
+  RenderTarget compositeTarget_, output_;
+  RenderTarget floorTarget_;                       // written by renderFloor only
   std::vector<RenderTarget> counts_;
   std::unique_ptr<StageTimer> timer_;
   int outputWidth_ = 0, outputHeight_ = 0;

@@ -15,6 +15,7 @@
 #include "sosvr/core/panorama_grid.hpp"
 #include "sosvr/core/panorama_sampling.hpp"
 #include "sosvr/core/reference_renderer.hpp"
+#include "sosvr/core/srgb.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
 namespace sosvr::gles {
@@ -228,8 +229,14 @@ TEST(SosRenderer, StarsAtInfinityLandByDirectionForAnyEyePosition) {
     EXPECT_GT(psnr(gl.color, traceEyeView(stars, eye, test::traceOptions(2)).color), 21.0);
     images.push_back(gl.color);
   }
-  EXPECT_EQ(images[0].rgb, images[1].rgb);
-  EXPECT_EQ(images[0].rgb, images[2].rgb);
+  // Identical up to the last bit of the 8-bit output: the softmax weights change with the eye position, but they
+  // blend four identical far-field colours, so only float rounding can move a channel across a code boundary.
+  for (size_t k = 1; k < images.size(); ++k) {
+    float worst = 0.0f;
+    for (size_t i = 0; i < images[0].rgb.size(); ++i)
+      worst = std::max(worst, std::abs(linearToSrgb(images[0].rgb[i]) - linearToSrgb(images[k].rgb[i])));
+    EXPECT_LE(worst, 1.01f / 255.0f);
+  }
 }
 
 TEST(SosRenderer, NoCracksOrRingingAtThePolesOrAcrossTheSeam) {

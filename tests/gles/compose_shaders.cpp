@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "sosvr/gles/shader_sources.hpp"
 
@@ -12,18 +13,32 @@ int main(int argc, char** argv) {
     return 2;
   }
   int written = 0;
+  auto write = [&](const std::string& name, const std::vector<std::string>& defines, const std::string& tag) {
+    const size_t dot = name.rfind('.');
+    const std::string path = std::string(argv[1]) + "/" + name.substr(0, dot) + tag + name.substr(dot);
+    std::ofstream out(path, std::ios::binary);
+    out << sosvr::gles::composeShader(name, defines);
+    if (!out) {
+      std::fprintf(stderr, "compose_shaders: cannot write %s\n", path.c_str());
+      return false;
+    }
+    ++written;
+    return true;
+  };
   for (const auto& shader : sosvr::gles::embeddedShaders()) {
     const std::string name(shader.name);
     if (!name.ends_with(".vert") && !name.ends_with(".frag")) continue;  // includes are checked through their users
-    const std::string path = std::string(argv[1]) + "/" + name;
-    std::ofstream out(path, std::ios::binary);
-    out << sosvr::gles::composeShader(name);
-    if (!out) {
-      std::fprintf(stderr, "compose_shaders: cannot write %s\n", path.c_str());
-      return 1;
-    }
-    ++written;
+    if (!write(name, {}, "")) return 1;
   }
+  // The compiled-in variants the renderer builds (SosRenderer::mergeDefines and the closing passes).
+  for (const char* hypotheses : {"1", "2", "4"})
+    for (const char* filter : {"kFilterNearest", "kFilterBilinear", "kFilterBicubic"})
+      for (const char* refine : {"0", "1"})
+        if (!write("lookup_merge.frag",
+                   {"DEPTH_U16", std::string("HYPOTHESES ") + hypotheses, std::string("FILTER ") + filter, std::string("REFINE ") + refine},
+                   std::string("_u16_h") + hypotheses + "_" + filter + "_r" + refine))
+          return 1;
+  if (!write("splat.vert", {"DEPTH_U16"}, "_u16") || !write("closing.frag", {"RADIUS 3", "TAKE_MAX"}, "_max3")) return 1;
   std::printf("%d shaders\n", written);
   return written > 0 ? 0 : 1;
 }

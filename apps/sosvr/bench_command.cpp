@@ -3,7 +3,6 @@
 // front; measures the floor (one sampling pass per panorama) in the same run.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -89,11 +88,6 @@ nlohmann::json knobsJson(const RenderSettings& s) {
           {"refine", s.refineIterations}};
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 void plotRuns(const std::vector<Run>& runs, double floorMs, const std::string& renderer, const std::vector<std::string>& paths);
 
 // Re-plots saved results (the JSON of an earlier run) without measuring again.
@@ -126,8 +120,7 @@ int runBench(const BenchOptions& o) {
   const auto [width, height] = parseSize(o.size);
   const Scene scene = makeBuiltinScene(o.sos.empty() ? o.scene : std::string(kDefaultScene));
   const platform::HeadlessContext context = platform::HeadlessContext::create();
-  const gles::CapabilityReport caps = gles::probeCapabilities();
-  if (!caps.meetsRequirements()) throw Error("this GL driver lacks a capability the renderer needs (see sosvr probe)");
+  const gles::CapabilityReport caps = gles::requireRendererCapabilities();
   SosDataset dataset;
   std::optional<Scene> truthScene;
   if (!o.sos.empty()) {

@@ -62,12 +62,14 @@ double parseDistanceOrInf(const std::string& text) {
   return v;
 }
 
-void writeJsonFile(const std::string& path, const nlohmann::json& doc) {
+void writeTextFile(const std::string& path, const std::string& text) {
   writeFileAtomically(path, [&](const std::filesystem::path& p) {
-    std::ofstream out(p);
-    out << doc.dump(2) << "\n";
+    std::ofstream out(p, std::ios::binary);
+    out << text;
     if (!out) throw Error(path + ": write failed");
   });
 }
+
+void writeJsonFile(const std::string& path, const nlohmann::json& doc) { writeTextFile(path, doc.dump(2) + "\n"); }
 
 }  // namespace sosvr::app

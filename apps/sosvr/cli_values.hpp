@@ -18,7 +18,9 @@ Fov parseFovDegrees(const std::string& text);
 /// A positive length in meters or "inf".
 double parseDistanceOrInf(const std::string& text);
 
-/// Writes `doc` as indented JSON, all or nothing (a hidden temporary renamed into place).
+/// Writes `text` all or nothing (a hidden temporary renamed into place).
+void writeTextFile(const std::string& path, const std::string& text);
+/// writeTextFile of `doc` as indented JSON.
 void writeJsonFile(const std::string& path, const nlohmann::json& doc);
 
 /// CLI11 validator wrapping a parser: the parser's message becomes the usage error.

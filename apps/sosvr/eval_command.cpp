@@ -2,7 +2,6 @@
 // how quality falls off as the eye leaves the viewing cylinder.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <numbers>
 
@@ -115,7 +114,7 @@ int runEval(const EvalOptions& o) {
   const int perScene = o.all ? std::max(1, o.viewpoints / static_cast<int>(scenes.size())) : o.viewpoints;
 
   const platform::HeadlessContext context = platform::HeadlessContext::create();
-  if (!gles::probeCapabilities().meetsRequirements()) throw Error("this GL driver lacks a capability the renderer needs (see sosvr probe)");
+  gles::requireRendererCapabilities();
   const SosParams params;
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json doc;

@@ -15,6 +15,7 @@
 #include "sosvr/core/image_io.hpp"
 #include "sosvr/core/metrics.hpp"
 #include "sosvr/core/ray_tracer.hpp"
+#include "sosvr/core/quality_summary.hpp"
 #include "sosvr/core/render_mode.hpp"
 #include "sosvr/core/staging_directory.hpp"
 #include "sosvr/core/trajectory.hpp"
@@ -75,12 +76,6 @@ fs::path withSuffix(const fs::path& path, const std::string& suffix, const std::
   return path.parent_path() / (path.stem().string() + suffix + extension);
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 int runRender(const RenderOptions& o) {
   // Everything the user typed is checked before any GL or tracing work.
   const RenderSettings settings = o.knobs.settings();
@@ -111,9 +106,7 @@ int runRender(const RenderOptions& o) {
   }
 
   const platform::HeadlessContext context = platform::HeadlessContext::create();
-  const gles::CapabilityReport caps = gles::probeCapabilities();
-  for (const auto& c : caps.checks)
-    if (c.required && !c.ok) throw Error("this GL driver cannot run the renderer: " + c.name + " is missing (" + c.value + ")");
+  const gles::CapabilityReport caps = gles::requireRendererCapabilities();
   const gles::GpuSosDataset gpu(dataset, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16);
   gles::SosRenderer renderer(gpu);
   std::printf("%s on %s; SOS %dx%d in %.1f MiB of GPU memory; mode %s, eye %dx%d, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(),
@@ -165,18 +158,17 @@ int runRender(const RenderOptions& o) {
         const std::string extension = series || base.extension().empty() ? ".png" : base.extension().string();
         const fs::path colorPath = withSuffix(base, suffix, extension);
         writeFileAtomically(colorPath, [&](const fs::path& p) { writeColorImage(p, *color); });
-        if (o.depth) {
-          const DepthImage distance = renderer.readDistance();
-          writeFileAtomically(withSuffix(base, suffix + "_depth", ".exr"), [&](const fs::path& p) { writeFloatImage(p, distance); });
-        }
+        std::optional<DepthImage> distance;
+        if (o.depth || o.holes) distance = renderer.readDistance();
+        if (o.depth)
+          writeFileAtomically(withSuffix(base, suffix + "_depth", ".exr"), [&](const fs::path& p) { writeFloatImage(p, *distance); });
         if (!errorMaps.empty()) {
           writeFileAtomically(withSuffix(base, suffix + "_error", ".png"), [&](const fs::path& p) { writeColorImage(p, errorMaps.back()); });
           errorMaps.clear();
         }
         if (o.holes) {
           const auto mask = renderer.readHoles();
-          const DepthImage distance = renderer.readDistance();
-          ColorImage image(distance.width, distance.height);
+          ColorImage image(distance->width, distance->height);
           for (size_t i = 0; i < mask.size(); ++i)
             if (mask[i]) image.rgb[i * 3] = image.rgb[i * 3 + 1] = image.rgb[i * 3 + 2] = 1.0f;
           writeFileAtomically(withSuffix(base, suffix + "_holes", ".png"), [&](const fs::path& p) { writeColorImage(p, image); });

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -46,18 +45,10 @@ struct StudyOptions {
   std::string size = "336x400";
 };
 
-void writeText(const std::string& path, const std::string& text) {
-  writeFileAtomically(path, [&](const std::filesystem::path& p) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    if (!out) throw Error(path + ": write failed");
-  });
-}
-
 int plan(const StudyOptions& o) {
   const std::string csv = formatStudyPlanCsv(makeStudyPlan(o.subjects, o.seed));
   if (o.out.empty()) std::fputs(csv.c_str(), stdout);
-  else writeText(o.out, csv), std::printf("wrote %s: %d subjects x 30 trials\n", o.out.c_str(), o.subjects);
+  else writeTextFile(o.out, csv), std::printf("wrote %s: %d subjects x 30 trials\n", o.out.c_str(), o.subjects);
   return 0;
 }
 
@@ -169,12 +160,12 @@ int run(const StudyOptions& o) {
   };
   const SessionResult result = runStudySession(trials, poses, rate, onFrame);
   StagingDirectory staging(o.out);
-  writeText((staging.path() / "ratings.csv").string(), formatStudyRatingsCsv(result.ratings));
+  writeTextFile((staging.path() / "ratings.csv").string(), formatStudyRatingsCsv(result.ratings));
   std::filesystem::create_directories(staging.path() / "trajectories");
   for (const auto& s : result.stimuli) {
     char name[96];
     std::snprintf(name, sizeof name, "subject%02d_trial%02d_%s_mode%d.csv", s.trial.subject, s.trial.trial, s.first ? "first" : "second", s.mode);
-    writeText((staging.path() / "trajectories" / name).string(), formatTrajectoryCsv(s.trajectory, false));
+    writeTextFile((staging.path() / "trajectories" / name).string(), formatTrajectoryCsv(s.trajectory, false));
   }
   staging.commit();
   std::printf("subject %d: %zu trials rated, %zu trajectories of %zu samples at 90 Hz written to %s", o.subject, result.ratings.size(),
@@ -187,7 +178,7 @@ int run(const StudyOptions& o) {
 int headSynth(const StudyOptions& o) {
   if (o.out.empty()) throw Error("--out FILE is required");
   const auto motion = synthesizeHeadMotion(o.seconds, o.seed);
-  writeText(o.out, formatTrajectoryCsv(motion, false));
+  writeTextFile(o.out, formatTrajectoryCsv(motion, false));
   const HeadStats s = headStats({motion});
   std::printf("wrote %s: %zu samples at 90 Hz; 90%% bounds %.3f m horizontal, ±%.4f m vertical\n", o.out.c_str(), motion.size(),
               s.horizontalP90, s.verticalP90);

@@ -16,6 +16,12 @@ double nearestRank(std::vector<double> v, double q) {
 }
 }  // namespace
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
 QualitySummary summarize(const std::vector<ViewQuality>& views) {
   QualitySummary s;
   s.viewpoints = static_cast<int>(views.size());
@@ -33,9 +39,7 @@ QualitySummary summarize(const std::vector<ViewQuality>& views) {
   s.psnrMean /= n;
   s.ssimMean /= n;
   s.holeFractionMean /= n;
-  std::vector<double> sorted = psnrs;
-  std::sort(sorted.begin(), sorted.end());
-  s.psnrMedian = sorted.size() % 2 ? sorted[sorted.size() / 2] : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+  s.psnrMedian = median(psnrs);
   s.psnrP5 = nearestRank(psnrs, 0.05);
   return s;
 }

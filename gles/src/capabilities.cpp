@@ -54,6 +54,13 @@ bool CapabilityReport::meetsRequirements() const {
   return true;
 }
 
+CapabilityReport requireRendererCapabilities() {
+  CapabilityReport report = probeCapabilities();
+  for (const auto& c : report.checks)
+    if (c.required && !c.ok) throw GlError("this GL driver cannot run the renderer: " + c.name + " is missing (" + c.value + ")");
+  return report;
+}
+
 CapabilityReport probeCapabilities() {
   takeGlErrors();
   CapabilityReport r;

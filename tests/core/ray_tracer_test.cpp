@@ -123,10 +123,8 @@ TEST(RayTracer, SixScenesWithStudyAsDefault) {
     EXPECT_GE(glm::length(box.centre), 1.0);
     EXPECT_LE(glm::length(box.centre), 4.0);
   }
-  EXPECT_NE(makeBuiltinScene("study", 1).objects.size() == makeBuiltinScene("study", 2).objects.size() &&
-                std::get<Box>(makeBuiltinScene("study", 1).objects[0].shape).centre ==
-                    std::get<Box>(makeBuiltinScene("study", 2).objects[0].shape).centre,
-            true);
+  // Another seed, another layout.
+  EXPECT_NE(std::get<Box>(makeBuiltinScene("study", 2).objects[0].shape).centre, std::get<Box>(study.objects[0].shape).centre);
 }
 
 TEST(RayTracer, StarsAreDirectionOnly) {

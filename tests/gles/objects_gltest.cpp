@@ -1,4 +1,5 @@
 // GL object wrappers on a real context: creation, deletion, labels, framebuffer checks, shader failures.
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -96,7 +97,13 @@ TEST(GlObjects, CompileFailureNamesTheFileAndCarriesTheDriverLog) {
 }
 
 TEST(GlObjects, ExtensionMaskHidesExtensions) {
-  ASSERT_TRUE(hasGlExtension("GL_EXT_color_buffer_float") || isExtensionMasked("GL_EXT_color_buffer_float"));
+  if (isExtensionMasked("GL_KHR_debug") || !hasGlExtension("GL_KHR_debug")) GTEST_SKIP() << "GL_KHR_debug missing or masked already";
+  ::setenv("SOSVR_DISABLE_GL_EXTENSIONS", "GL_OES_texture_float_linear,GL_KHR_debug", 1);
+  EXPECT_FALSE(hasGlExtension("GL_KHR_debug"));
+  EXPECT_FALSE(debugOutputAvailable());  // the fallback path: labels and callbacks become no-ops
+  EXPECT_FALSE(setDebugCallback([](const DebugMessage&) {}));
+  ::unsetenv("SOSVR_DISABLE_GL_EXTENSIONS");
+  EXPECT_TRUE(hasGlExtension("GL_KHR_debug"));
   EXPECT_FALSE(hasGlExtension("GL_SOSVR_not_an_extension"));
 }
 

@@ -326,7 +326,11 @@ TEST(GpuSosDataset, A4096By2048SosFitsTheMemoryBudget) {
   SosDataset d = traceSos(stars, SosParams{}, 64, 32, test::traceOptions(1));
   const GpuSosDataset small(d);
   EXPECT_EQ(small.memoryBytes(), 4u * 64 * 32 * (3 + 2));
-  EXPECT_LE(4.0 * 4096 * 2048 * (3 + 2), 200e6);  // the README's figure for a 4096×2048 SOS: 168 MB
+  // The same bytes per texel at 4096×2048 (the README's 168 MB) must stay within the 200 MB budget.
+  const double bytesPerTexel = static_cast<double>(small.memoryBytes()) / (4.0 * 64 * 32);
+  EXPECT_LE(bytesPerTexel * 4 * 4096 * 2048, 200e6);
+  const GpuSosDataset floatDepth(d, GpuDepthFormat::Float);  // float depth costs 4 bytes instead of 2
+  EXPECT_EQ(floatDepth.memoryBytes(), 4u * 64 * 32 * (3 + 4));
 }
 
 }  // namespace

@@ -23,6 +23,9 @@ struct QualitySummary {
 /// (a perfect view) is capped at 100 dB so that one perfect view does not make the mean infinite.
 QualitySummary summarize(const std::vector<ViewQuality>& views);
 
+/// The median (the mean of the two middle values for an even count); 0 for no values.
+double median(std::vector<double> values);
+
 /// A speed/accuracy run: lower time and higher PSNR are better.
 struct TradeoffPoint {
   double ms = 0.0;

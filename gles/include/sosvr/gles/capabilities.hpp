@@ -36,4 +36,8 @@ inline constexpr int kRequiredHighpFloatPrecision = 23;   // mantissa bits: IEEE
 /// Queries the current context. Attachment formats are checked by creating a framebuffer, not by extension names.
 CapabilityReport probeCapabilities();
 
+/// probeCapabilities, throwing GlError("this GL driver cannot run the renderer: <check> is missing (<value>)") for the
+/// first required capability that is not met. The gate every renderer-using command passes.
+CapabilityReport requireRendererCapabilities();
+
 }  // namespace sosvr::gles

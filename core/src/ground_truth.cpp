@@ -38,9 +38,9 @@ void writeGroundTruth(const fs::path& folder, const Scene& scene, const std::vec
                                       {camera.fov.angleLeft * radToDeg, camera.fov.angleRight * radToDeg,
                                        camera.fov.angleUp * radToDeg, camera.fov.angleDown * radToDeg}},
                                      {"scene", scene.name}};
-  std::ofstream camera(folder / "camera.json");
-  camera << cameraJson.dump(2) << "\n";
-  if (!camera) throw Error((folder / "camera.json").string() + ": write failed");
+  std::ofstream cameraFile(folder / "camera.json");
+  cameraFile << cameraJson.dump(2) << "\n";
+  if (!cameraFile) throw Error((folder / "camera.json").string() + ": write failed");
   std::ofstream poses(folder / "poses.csv");
   poses << formatTrajectoryCsv(views, true);
   if (!poses) throw Error((folder / "poses.csv").string() + ": write failed");

@@ -38,6 +38,15 @@ sosvr_add_test(gles_cpu_test LABEL cpu SOURCES
   gles/handle_test.cpp
   gles/shader_sources_test.cpp)
 
+sosvr_add_test(hmd_test LABEL cpu SOURCES
+  hmd/capture_test.cpp
+  hmd/device_session_test.cpp
+  hmd/distortion_test.cpp
+  hmd/fusion_test.cpp
+  hmd/packet_test.cpp)
+target_compile_definitions(hmd_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hmd_test PRIVATE nlohmann_json::nlohmann_json)
+
 sosvr_add_test(platform_gl_test LABEL gl SOURCES
   platform/egl_context_gltest.cpp)
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <vector>
 
+#include "sosvr/core/pose_source.hpp"
 #include "sosvr/core/study.hpp"
 #include "sosvr/core/trajectory.hpp"
 
@@ -12,11 +13,12 @@ namespace sosvr {
 
 /// Head poses over session time, interpolated from samples (position linearly, orientation by slerp); loops when
 /// the session outlasts the samples.
-class TrajectoryPoseSource {
+class TrajectoryPoseSource : public PoseSource {
  public:
   /// Throws sosvr::Error for fewer than two samples or a non-increasing time.
   explicit TrajectoryPoseSource(std::vector<TrajectorySample> samples);
   Pose poseAt(double seconds) const;
+  PoseEstimate estimate(double seconds) override { return {poseAt(seconds), false}; }
 
  private:
   std::vector<TrajectorySample> samples_;

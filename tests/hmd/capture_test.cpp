@@ -1,0 +1,188 @@
+// Capture files, the replay transport and the recorder: formats round-trip, every corruption names its byte offset.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "hmd/hmd_test_util.hpp"
+#include "sosvr/hmd/device_session.hpp"
+#include "sosvr/hmd/recording_transport.hpp"
+#include "sosvr/hmd/replay_transport.hpp"
+
+namespace sosvr::hmd {
+namespace {
+
+std::vector<uint8_t> fileBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+Capture smallCapture() {
+  Capture c;
+  c.device = test::riftDevice();
+  test::addRecord(c, CaptureRecordType::FeatureSent, 0, {0x11, 0, 0, 0x0B, 0x10, 0x27});
+  test::addRecord(c, CaptureRecordType::InputReport, 1'000'000, test::riftReport(1, 0, {{}}));
+  test::addRecord(c, CaptureRecordType::InputReport, 2'000'000, test::riftReport(2, 1000, {{}}));
+  test::addRecord(c, CaptureRecordType::Disconnect, 3'000'000);
+  CaptureRecord back;
+  back.type = CaptureRecordType::Reconnect;
+  back.time_ns = 4'000'000;
+  back.device = test::riftDevice("/dev/hidraw9");
+  c.records.push_back(back);
+  test::addRecord(c, CaptureRecordType::InputReport, 5'000'000, test::riftReport(0, 0, {{}}));
+  return c;
+}
+
+TEST(CaptureFile, RoundTripsThroughTheWriter) {
+  const auto path = test::tempPath("roundtrip.soshid");
+  test::writeCapture(smallCapture(), path);
+  const Capture back = readCaptureFile(path.string());
+  EXPECT_EQ(back.device.path, "/dev/hidraw3");
+  EXPECT_EQ(back.device.vendor_id, 0x2833);
+  EXPECT_EQ(back.device.serial, "TEST0001");
+  ASSERT_EQ(back.records.size(), 6u);
+  EXPECT_EQ(back.records[1].payload, test::riftReport(1, 0, {{}}));
+  EXPECT_EQ(back.records[3].type, CaptureRecordType::Disconnect);
+  EXPECT_EQ(back.records[4].device.path, "/dev/hidraw9");
+  EXPECT_EQ(back.records[5].time_ns, 5'000'000);
+}
+
+std::string parseError(const std::vector<uint8_t>& bytes) {
+  try {
+    parseCapture(bytes, "cap.soshid");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CaptureFile, EveryCorruptionNamesItsByteOffset) {
+  const auto path = test::tempPath("corrupt.soshid");
+  test::writeCapture(smallCapture(), path);
+  const std::vector<uint8_t> good = fileBytes(path);
+  const size_t header = 14 + (good[10] | (good[11] << 8));
+  const size_t firstRecord = header, secondRecord = header + 12 + 6;
+
+  EXPECT_EQ(parseError({}), "cap.soshid: byte 0: truncated header (0 of 14 bytes)");
+  auto bad = good;
+  bad[0] = 'X';
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte 0: not a sosvr HID capture (bad magic)");
+  bad = good;
+  bad[8] = 2;
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte 8: unsupported capture version 2");
+  bad = good;
+  bad[14] = '[';
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte 14: device description is not a JSON object");
+  bad = good;
+  bad[firstRecord] = 9;
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(firstRecord) + ": unknown record type 9");
+  bad = good;
+  bad[secondRecord + 2] = 0xFF, bad[secondRecord + 3] = 0xFF;
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(secondRecord + 2) + ": record payload of 65535 bytes is over 4096");
+  bad = good;
+  for (int k = 0; k < 8; ++k) bad[secondRecord + 4 + k] = 0;
+  bad[firstRecord + 4] = 1;  // first record at 1 ns, second at 0
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(secondRecord + 4) + ": record time goes backwards");
+  // Cut inside the last record: the offset is where that record starts.
+  const size_t lastRecord = good.size() - 12 - 64;
+  bad.assign(good.begin(), good.end() - 10);
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record (payload of 64 bytes, 54 left)");
+  bad.assign(good.begin(), good.begin() + static_cast<long>(lastRecord) + 5);
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record header (5 of 12 bytes)");
+  // Every prefix and every single-byte flip either parses or fails with a located message; none crashes.
+  for (size_t n = 0; n < good.size(); ++n) {
+    const std::string e = parseError(std::vector<uint8_t>(good.begin(), good.begin() + static_cast<long>(n)));
+    if (!e.empty()) {
+      EXPECT_EQ(e.rfind("cap.soshid: byte ", 0), 0u) << e;
+    }
+    if (n > 0 && n < header) {
+      EXPECT_FALSE(e.empty()) << n;
+    }
+  }
+  for (size_t i = 0; i < good.size(); ++i) {
+    bad = good;
+    bad[i] ^= 0xA5;
+    const std::string e = parseError(bad);
+    if (!e.empty()) {
+      EXPECT_EQ(e.rfind("cap.soshid: byte ", 0), 0u) << e;
+    }
+  }
+}
+
+TEST(ReplayTransport, PlaysReportsDisconnectsAndReconnectsAtANewPath) {
+  ReplayTransport replay(smallCapture());
+  ASSERT_EQ(replay.enumerate(0x2833, 0x0021).size(), 1u);
+  EXPECT_TRUE(replay.enumerate(0x28de, 0).empty());
+  auto device = replay.open("/dev/hidraw3");
+  std::array<uint8_t, 64> buffer{};
+  auto r = device->read(buffer, 0);
+  ASSERT_EQ(r.status, ReadStatus::Report);
+  EXPECT_EQ(r.size, 64u);
+  EXPECT_EQ(r.host_time_ns, 1'000'000);
+  EXPECT_EQ(device->read(buffer, 0).status, ReadStatus::Report);
+  EXPECT_EQ(device->read(buffer, 0).status, ReadStatus::Disconnected);
+  EXPECT_EQ(device->read(buffer, 0).status, ReadStatus::Disconnected);  // stays gone
+  EXPECT_THROW(device->sendFeatureReport(std::vector<uint8_t>{0x11}), HidError);
+  const auto back = replay.enumerate();
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].path, "/dev/hidraw9");
+  EXPECT_THROW(replay.open("/dev/hidraw3"), HidError);
+  auto again = replay.open("/dev/hidraw9");
+  EXPECT_EQ(again->read(buffer, 0).status, ReadStatus::Report);
+  EXPECT_EQ(again->read(buffer, 0).status, ReadStatus::Ended);
+  EXPECT_EQ(device->read(buffer, 0).status, ReadStatus::Disconnected);  // the old handle never comes back
+}
+
+TEST(ReplayTransport, AnswersFeatureRequestsFromTheCapture) {
+  Capture c = smallCapture();
+  test::addRecord(c, CaptureRecordType::FeatureGet, 6'000'000, {0x01, 2, 1, 0, 0});
+  ReplayTransport replay(c);
+  auto device = replay.open("/dev/hidraw3");
+  std::array<uint8_t, 64> buffer{0x01};
+  EXPECT_EQ(device->getFeatureReport(buffer), 5u);
+  EXPECT_EQ(buffer[1], 2);
+  buffer[0] = 0x07;
+  EXPECT_THROW(device->getFeatureReport(buffer), HidError);
+}
+
+TEST(RecordingTransport, RecordsWhatASessionSawSoThatItReplaysTheSame) {
+  const auto path = test::tempPath("recorded.soshid");
+  ReplayTransport source(smallCapture());
+  struct Count : SampleSink {
+    int samples = 0;
+    void onImuSample(const ImuSample&) override { ++samples; }
+  } sink;
+  {
+    RecordingTransport recorder(source, path.string());
+    DeviceSession session(recorder, {"/dev/hidraw3"}, makeDriver("rift"), sink);
+    while (session.step(0) != DeviceSession::Step::Ended) {
+    }
+    EXPECT_EQ(session.stats().opens, 2u);
+  }
+  EXPECT_EQ(sink.samples, 3);
+  const Capture recorded = readCaptureFile(path.string());
+  EXPECT_EQ(recorded.device.path, "/dev/hidraw3");
+  int inputs = 0, keepAlives = 0, disconnects = 0, reconnects = 0;
+  for (const auto& r : recorded.records) {
+    inputs += r.type == CaptureRecordType::InputReport;
+    keepAlives += r.type == CaptureRecordType::FeatureSent && r.payload[0] == kRiftKeepAliveReportId;
+    disconnects += r.type == CaptureRecordType::Disconnect;
+    if (r.type == CaptureRecordType::Reconnect) {
+      ++reconnects;
+      EXPECT_EQ(r.device.path, "/dev/hidraw9");
+    }
+  }
+  EXPECT_EQ(inputs, 3);
+  EXPECT_EQ(keepAlives, 2);  // one per open
+  EXPECT_EQ(disconnects, 1);
+  EXPECT_EQ(reconnects, 1);
+  // The recording replays through the same driver to the same samples.
+  ReplayTransport replay(recorded);
+  Count again;
+  DeviceSession session(replay, {"/dev/hidraw3"}, makeDriver("rift"), again);
+  while (session.step(0) != DeviceSession::Step::Ended) {
+  }
+  EXPECT_EQ(again.samples, 3);
+}
+
+}  // namespace
+}  // namespace sosvr::hmd

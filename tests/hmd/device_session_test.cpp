@@ -1,0 +1,217 @@
+// Drivers and device sessions over replayed captures: timestamp wrap, dropped samples, keep-alives, unplug and
+// replug at a new path without the pose jumping, and shutdown that never blocks.
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "hmd/hmd_test_util.hpp"
+#include "sosvr/hmd/device_session.hpp"
+#include "sosvr/hmd/hmd_pose_source.hpp"
+#include "sosvr/hmd/replay_transport.hpp"
+
+namespace sosvr::hmd {
+namespace {
+
+constexpr double kYawRate = 0.5;  // rad/s about the vertical
+constexpr uint32_t kWrapStartUs = 0xFFFFFFFFu - 1'500'000u;  // the µs counter wraps 1.5 s in
+
+/// A Rift turning at a constant rate for 5 s: reports of two 1 kHz samples at 500 Hz, the timestamp wrapping at
+/// 1.5 s, one report lost at 2 s, unplugged from 3.0 s to 3.5 s and back at /dev/hidraw7 with its counters restarted.
+Capture turningRift() {
+  Capture c;
+  c.device = test::riftDevice();
+  const test::RiftSampleValues turning{{0.0, 9.80665, 0.0}, {0.0, kYawRate, 0.0}};
+  uint16_t count = 0;
+  uint32_t deviceUs = kWrapStartUs;
+  for (int k = 0; k < 2500; ++k) {
+    const int64_t sampleNs = int64_t{k} * 2'000'000;
+    if (k == 1500) {
+      test::addRecord(c, CaptureRecordType::Disconnect, sampleNs);
+      continue;
+    }
+    if (k > 1500 && k < 1750) continue;
+    if (k == 1750) {
+      CaptureRecord back;
+      back.type = CaptureRecordType::Reconnect;
+      back.time_ns = sampleNs;
+      back.device = test::riftDevice("/dev/hidraw7");
+      c.records.push_back(back);
+      count = 0;
+      deviceUs = 0;
+    }
+    count = static_cast<uint16_t>(count + 2);
+    const uint32_t firstUs = deviceUs;
+    deviceUs += 2000;
+    if (k == 1000) continue;  // lost on the bus
+    test::addRecord(c, CaptureRecordType::InputReport, sampleNs + 2'000'000, test::riftReport(count, firstUs, {turning, turning}));
+  }
+  return c;
+}
+
+double yawOf(const glm::dquat& q) {
+  const glm::dvec3 forward = q * glm::dvec3(0.0, 0.0, -1.0);
+  return std::atan2(-forward.x, -forward.z);
+}
+
+struct Collect : SampleSink {
+  std::vector<ImuSample> samples;
+  void onImuSample(const ImuSample& s) override { samples.push_back(s); }
+};
+
+TEST(RiftDriver, UnwrapsTimestampsCountsDropsAndSendsKeepAlives) {
+  ReplayTransport replay(turningRift());
+  Collect sink;
+  DeviceSession session(replay, {"", 0x2833, 0x0021}, makeDriver("rift"), sink);
+  while (session.step(0) != DeviceSession::Step::Ended) {
+  }
+  const DriverStats& stats = session.driver().stats();
+  EXPECT_EQ(stats.dropped_samples, 2u);
+  EXPECT_EQ(stats.malformed, 0u);
+  EXPECT_EQ(session.stats().opens, 2u);
+  EXPECT_EQ(session.stats().disconnects, 1u);
+  // Sample times increase through the wrap, 1 ms apart except across the lost report and the unplug.
+  ASSERT_GT(sink.samples.size(), 3000u);
+  for (size_t i = 1; i < sink.samples.size(); ++i) {
+    const int64_t step = sink.samples[i].timestamp_ns - sink.samples[i - 1].timestamp_ns;
+    ASSERT_GT(step, 0) << i;
+    if (i < 1400) {
+      EXPECT_EQ(step, 1'000'000) << i;  // the first 1.4 s
+    }
+  }
+  int64_t largestBeforeUnplug = 0;
+  for (size_t i = 1; i < 2 * 1499 - 2; ++i)
+    largestBeforeUnplug = std::max(largestBeforeUnplug, sink.samples[i].timestamp_ns - sink.samples[i - 1].timestamp_ns);
+  EXPECT_EQ(largestBeforeUnplug, 3'000'000);  // the lost report's two samples
+  // Keep-alives: one at each open, then again before 3 s have passed.
+  const auto sent = replay.sentReports();
+  ASSERT_GE(sent.size(), 3u);
+  for (const auto& r : sent) EXPECT_EQ(r.payload[0], kRiftKeepAliveReportId);
+  EXPECT_LE(sent[1].time_ns - sent[0].time_ns, 3'005'000'000);
+}
+
+TEST(RiftDriver, TimestampsAcrossTheWrapAreContinuous) {
+  // Isolate the wrap: samples from 1.4 s to 1.6 s of device time.
+  ReplayTransport replay(turningRift());
+  Collect sink;
+  DeviceSession session(replay, {"/dev/hidraw3"}, makeDriver("rift"), sink);
+  while (session.step(0) != DeviceSession::Step::Ended) {
+  }
+  for (size_t i = 1400; i < 1600; ++i) EXPECT_EQ(sink.samples[i].timestamp_ns - sink.samples[i - 1].timestamp_ns, 1'000'000) << i;
+}
+
+TEST(HmdPoseSource, ReplayFollowsTheTurnAndSurvivesAnUnplugWithoutJumping) {
+  const auto path = test::tempPath("turning.soshid");
+  test::writeCapture(turningRift(), path);
+  HmdSourceOptions options;
+  options.neck_model = false;
+  auto source = HmdPoseSource::open("replay:" + path.string(), options);
+  EXPECT_NE(source->description().find("rift replay of"), std::string::npos);
+  double previousYaw = 0.0;
+  double largestStep = 0.0;
+  int staleFrames = 0;
+  for (int f = 1; f < 5 * 90; ++f) {
+    const double t = f / 90.0;
+    const PoseEstimate e = source->estimate(t);
+    const double yaw = yawOf(e.pose.orientation);
+    if (t > 0.05 && t < 2.95) {
+      EXPECT_NEAR(yaw, std::remainder(kYawRate * t, 2 * M_PI), 3e-3) << t;
+    }
+    if (f > 1) largestStep = std::max(largestStep, std::abs(std::remainder(yaw - previousYaw, 2 * M_PI)));
+    previousYaw = yaw;
+    staleFrames += e.stale;
+    if (t > 3.15 && t < 3.45) {
+      EXPECT_TRUE(e.stale) << t;
+    }
+    if (t > 3.6) {
+      EXPECT_FALSE(e.stale) << t;
+    }
+  }
+  // The turn gives 0.5/90 rad per frame; nothing larger happens, not at the wrap, the lost report, or the replug.
+  EXPECT_LT(largestStep, kYawRate / 90.0 * 1.25);
+  EXPECT_GT(staleFrames, 20);
+  EXPECT_EQ(source->driverStats().dropped_samples, 2u);
+  EXPECT_EQ(source->sessionStats().opens, 2u);
+}
+
+TEST(HmdPoseSource, BadSpecsAndCapturesSayWhat) {
+  EXPECT_THROW(HmdPoseSource::open("usb:3"), Error);
+  try {
+    HmdPoseSource::open("replay:/nonexistent/x.soshid");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/x.soshid: cannot open capture file");
+  }
+  Capture unknown;
+  unknown.device.path = "/dev/hidraw1";
+  unknown.device.vendor_id = 0x1234;
+  unknown.device.product_id = 0x5678;
+  const auto path = test::tempPath("unknown.soshid");
+  test::writeCapture(unknown, path);
+  try {
+    HmdPoseSource::open("replay:" + path.string());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "no driver knows device 1234:5678 (give --driver rift, vive or tracker)");
+  }
+  // A Vive capture without the range report the driver needs at open.
+  Capture vive;
+  vive.device.path = "/dev/hidraw2";
+  vive.device.vendor_id = 0x28de;
+  vive.device.product_id = 0x2000;
+  test::writeCapture(vive, path);
+  try {
+    HmdPoseSource::open("replay:" + path.string());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no answer to feature report 1"), std::string::npos) << e.what();
+  }
+}
+
+/// A device that never sends anything and makes every read wait its whole timeout (a stalled headset).
+class StalledTransport : public HidTransport {
+ public:
+  std::vector<HidDeviceInfo> enumerate(uint16_t, uint16_t) override { return {test::riftDevice()}; }
+  using HidTransport::open;
+  std::unique_ptr<HidDevice> open(const std::string&) override {
+    struct Stalled : HidDevice {
+      HidDeviceInfo info_ = test::riftDevice();
+      const HidDeviceInfo& info() const override { return info_; }
+      ReadResult read(std::span<uint8_t>, int timeoutMs) override {
+        std::this_thread::sleep_for(std::chrono::milliseconds(timeoutMs < 0 ? 1000 : timeoutMs));
+        return {ReadStatus::Timeout, 0, steadyNowNs()};
+      }
+      size_t getFeatureReport(std::span<uint8_t>) override { return 0; }
+      void sendFeatureReport(std::span<const uint8_t>) override {}
+    };
+    return std::make_unique<Stalled>();
+  }
+};
+
+TEST(DeviceThread, StopsPromptlyWhetherTheDeviceStallsOrIsGone) {
+  StalledTransport stalled;
+  Collect sink;
+  {
+    DeviceThread thread(std::make_unique<DeviceSession>(stalled, DeviceMatch{"", 0x2833, 0x0021}, makeDriver("rift"), sink));
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    const auto start = std::chrono::steady_clock::now();
+    thread.stop();
+    // One read timeout (100 ms) at most; a generous bound so that a loaded machine does not fail it.
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    EXPECT_TRUE(thread.stats().connected);
+  }
+  // Unplugged for good: the thread polls for the device's return and still stops at once.
+  Capture gone = turningRift();
+  gone.records.resize(1500);  // ends with the unplug (record 1499), no Reconnect
+  ReplayTransport replay(gone);
+  DeviceThread thread(std::make_unique<DeviceSession>(replay, DeviceMatch{"/dev/hidraw3"}, makeDriver("rift"), sink));
+  for (int i = 0; i < 200 && thread.stats().disconnects == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(thread.stats().disconnects, 1u);
+  const auto start = std::chrono::steady_clock::now();
+  thread.stop();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  EXPECT_TRUE(thread.fatalError().empty());
+}
+
+}  // namespace
+}  // namespace sosvr::hmd

@@ -2,6 +2,7 @@ add_library(sos_gles STATIC
   src/buffer.cpp
   src/capabilities.cpp
   src/debug.cpp
+  src/distortion_pass.cpp
   src/extensions.cpp
   src/framebuffer.cpp
   src/gpu_dataset.cpp
@@ -25,6 +26,8 @@ target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 gl
 set(SOSVR_SHADER_FILES
   shaders/closing.frag
   shaders/composite.frag
+  shaders/distortion.frag
+  shaders/distortion.vert
   shaders/eye_projection.glsl
   shaders/floor.frag
   shaders/fullscreen.vert

@@ -52,8 +52,11 @@ sosvr_add_test(platform_gl_test LABEL gl SOURCES
 
 sosvr_add_test(gles_gl_test LABEL gl SOURCES
   gles/capabilities_gltest.cpp
+  gles/distortion_pass_gltest.cpp
   gles/objects_gltest.cpp
   gles/sos_geometry_gltest.cpp)
+
+target_compile_definitions(gles_gl_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 sosvr_add_test(renderer_gl_test LABEL gl SOURCES
   gles/sos_renderer_gltest.cpp)

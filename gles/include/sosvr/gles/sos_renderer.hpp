@@ -56,6 +56,9 @@ class SosRenderer {
   DepthImage readDistance() const;
   std::vector<std::uint8_t> readHoles() const;
 
+  /// The last renderEye's output (sRGB8, row 0 at t = 0 is the image's top row), for passes that follow (distortion).
+  const Texture2D& outputTexture() const { return output_.texture; }
+
   /// How stage times are measured ("timer queries" or "glFinish-bounded").
   const char* timingMethod() const { return timer_->method(); }
 

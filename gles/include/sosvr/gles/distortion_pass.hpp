@@ -1,0 +1,34 @@
+#pragma once
+// Predistortion for a headset's lenses: draws a distortion mesh (built on the CPU by hmd/, uploaded here) into a
+// viewport of the bound framebuffer, sampling an eye texture with per-channel coordinates.
+#include <cstdint>
+#include <span>
+
+#include "sosvr/gles/buffer.hpp"
+#include "sosvr/gles/program.hpp"
+#include "sosvr/gles/texture.hpp"
+#include "sosvr/gles/vertex_array.hpp"
+
+namespace sosvr::gles {
+
+class DistortionPass {
+ public:
+  /// Builds the program; throws GlError with the driver's log on failure.
+  DistortionPass();
+
+  /// Eight floats per vertex (x, y in viewport NDC with y up; then u, v for red, green, blue with v from the eye
+  /// image's top row) and triangle indices.
+  void setMesh(std::span<const float> vertices, std::span<const uint32_t> indices);
+
+  /// Draws the mesh into the bound framebuffer's viewport (x, y, width, height), sampling `eye` bilinearly.
+  /// `rowZeroAtTop`: the target is read back as an image (row 0 = the screen's top); false for a window.
+  void draw(const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop = true) const;
+
+ private:
+  Program program_{NoCreate};
+  VertexArray vao_{NoCreate};
+  Buffer vertices_{NoCreate}, indices_{NoCreate};
+  GLsizei indexCount_ = 0;
+};
+
+}  // namespace sosvr::gles

@@ -2,6 +2,7 @@ add_executable(sosvr
   sosvr/bench_command.cpp
   sosvr/cli_values.cpp
   sosvr/eval_command.cpp
+  sosvr/hmd_command.cpp
   sosvr/main.cpp
   sosvr/make_scene_command.cpp
   sosvr/probe_command.cpp

@@ -10,6 +10,7 @@ add_library(sos_gles STATIC
   src/program.cpp
   src/program_cache.cpp
   src/query.cpp
+  src/readback.cpp
   src/shader_sources.cpp
   src/sos_renderer.cpp
   src/sos_uniforms.cpp

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const std::vector<sosvr::app::Command> commands = {
       sosvr::app::addBenchCommand(app),
       sosvr::app::addEvalCommand(app),
+      sosvr::app::addHmdCommand(app),
       sosvr::app::addMakeSceneCommand(app),
       sosvr::app::addProbeCommand(app),
       sosvr::app::addRenderCommand(app),

@@ -20,7 +20,12 @@
 #include "sosvr/core/staging_directory.hpp"
 #include "sosvr/core/trajectory.hpp"
 #include "sosvr/gles/capabilities.hpp"
+#include "sosvr/gles/distortion_pass.hpp"
+#include "sosvr/gles/framebuffer.hpp"
+#include "sosvr/gles/readback.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/hmd/distortion_mesh.hpp"
+#include "sosvr/hmd/hmd_pose_source.hpp"
 #include "sosvr/platform/egl_context.hpp"
 #include "render_knobs.hpp"
 
@@ -48,22 +53,50 @@ struct RenderOptions {
   bool gt = false;
   bool errorMap = false;
   int gtSamples = 2;
+  std::string hmd;
+  std::string hmdDriver;
+  double hmdSeconds = 0.0;
+  double hmdRate = 90.0;
+  std::string distort;
+  int distortGrid = hmd::kDefaultDistortionGrid;
   RenderKnobs knobs;
 };
 
 struct Frame {
   std::string name;
   Pose head;
+  bool stale = false;
 };
+
+std::string frameName(size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05zu", k);
+  return name;
+}
+
+// Frames from a headset or tracker: a replay is sampled at --hmd-rate over the capture (or --hmd-seconds of it),
+// deterministically; a live device is sampled as the frames are rendered (see runRender).
+std::vector<Frame> framesFromHmd(const RenderOptions& o, hmd::HmdPoseSource& source) {
+  const bool replay = o.hmd.starts_with("replay:");
+  const double seconds = replay ? (o.hmdSeconds > 0 ? std::min(o.hmdSeconds, source.durationSeconds()) : source.durationSeconds())
+                                : (o.hmdSeconds > 0 ? o.hmdSeconds : 5.0);
+  const size_t count = static_cast<size_t>(std::floor(seconds * o.hmdRate)) + 1;
+  std::vector<Frame> frames;
+  for (size_t k = 0; k < count; ++k) {
+    Frame frame{frameName(k), {}, false};
+    if (replay) {
+      const PoseEstimate e = source.estimate(static_cast<double>(k) / o.hmdRate);
+      frame.head = e.pose, frame.stale = e.stale;
+    }
+    frames.push_back(frame);
+  }
+  return frames;
+}
 
 std::vector<Frame> framesFrom(const RenderOptions& o) {
   std::vector<Frame> frames;
   auto addSamples = [&](const std::vector<TrajectorySample>& samples) {
-    for (size_t k = 0; k < samples.size(); ++k) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%05zu", k);
-      frames.push_back({name, samples[k].pose});
-    }
+    for (size_t k = 0; k < samples.size(); ++k) frames.push_back({frameName(k), samples[k].pose});
   };
   if (!o.trajectory.empty()) addSamples(parseTrajectoryCsv(readFileBytes(o.trajectory), o.trajectory));
   else if (o.synthetic > 0) addSamples(syntheticTrajectory(o.synthetic));
@@ -84,8 +117,20 @@ int runRender(const RenderOptions& o) {
   const Fov fov = parseFovDegrees(o.fov);
   eyePoses(Pose{}, mode, o.ipd);  // validates the IPD
   if (o.sos.empty() == o.scene.empty()) throw Error("give exactly one of --sos DIR or --scene NAME");
-  const std::vector<Frame> frames = framesFrom(o);
-  const bool series = frames.size() > 1 || !o.trajectory.empty();
+  std::optional<hmd::ViewerProfile> viewer;
+  if (!o.distort.empty()) {
+    viewer = hmd::readViewerProfile(o.distort);
+    if (o.eye != "both") throw Error("--distort draws both eyes onto the headset's screen: leave --eye at both");
+  }
+  std::unique_ptr<hmd::HmdPoseSource> headset;
+  if (!o.hmd.empty()) {
+    hmd::HmdSourceOptions hmdOptions;
+    hmdOptions.driver = o.hmdDriver;
+    headset = hmd::HmdPoseSource::open(o.hmd, hmdOptions);
+  }
+  const bool live = headset && !o.hmd.starts_with("replay:");
+  const std::vector<Frame> frames = headset ? framesFromHmd(o, *headset) : framesFrom(o);
+  const bool series = frames.size() > 1 || !o.trajectory.empty() || headset;
 
   std::optional<Scene> scene;
   SosDataset dataset;
@@ -109,6 +154,24 @@ int runRender(const RenderOptions& o) {
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
   const gles::GpuSosDataset gpu(dataset, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16);
   gles::SosRenderer renderer(gpu);
+  if (headset) std::printf("head poses: %s, %zu frames at %.0f Hz\n", headset->description().c_str(), frames.size(), o.hmdRate);
+  // Predistortion: one mesh per eye, each eye rendered with the FOV its lens shows, both drawn onto the screen.
+  std::optional<gles::DistortionPass> distortion;
+  std::vector<hmd::DistortionMesh> meshes;
+  gles::Texture2D screen{gles::NoCreate};
+  gles::Framebuffer screenFramebuffer{gles::NoCreate};
+  if (viewer) {
+    distortion.emplace();
+    for (hmd::Eye side : {hmd::Eye::Left, hmd::Eye::Right}) meshes.push_back(hmd::buildDistortionMesh(*viewer, side, o.distortGrid, o.distortGrid));
+    screen = gles::Texture2D();
+    screen.allocate(GL_RGBA8, viewer->screen_width_px, viewer->screen_height_px).setLabel("headset screen");
+    screenFramebuffer = gles::Framebuffer();
+    screenFramebuffer.attach(GL_COLOR_ATTACHMENT0, screen).requireComplete("headset screen");
+    std::printf("predistorting for %s: %dx%d screen, eye FOV L %.1f R %.1f U %.1f D %.1f degrees, %dx%d mesh\n",
+                viewer->name.c_str(), viewer->screen_width_px, viewer->screen_height_px, meshes[0].eye_fov.angleLeft * 180 / M_PI,
+                meshes[0].eye_fov.angleRight * 180 / M_PI, meshes[0].eye_fov.angleUp * 180 / M_PI, meshes[0].eye_fov.angleDown * 180 / M_PI,
+                o.distortGrid, o.distortGrid);
+  }
   std::printf("%s on %s; SOS %dx%d in %.1f MiB of GPU memory; mode %s, eye %dx%d, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(),
               caps.renderer.c_str(), dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0,
               std::string(renderModeName(mode)).c_str(), width, height, o.knobs.describe().c_str());
@@ -121,11 +184,25 @@ int runRender(const RenderOptions& o) {
 
   std::vector<double> frameMs, psnrs, ssims, holeFractions;
   std::vector<ColorImage> errorMaps;
+  int staleFrames = 0;
   for (size_t f = 0; f < frames.size(); ++f) {
-    const auto poses = eyePoses(frames[f].head, mode, o.ipd);
+    Pose head = frames[f].head;
+    bool stale = frames[f].stale;
+    if (live) {  // the pose at the moment this frame starts
+      const PoseEstimate e = headset->estimate(headset->elapsedSeconds());
+      head = e.pose, stale = e.stale;
+    }
+    staleFrames += stale;
+    const auto poses = eyePoses(head, mode, o.ipd);
     double frameTotal = 0.0;
+    if (distortion) {
+      screenFramebuffer.bind();
+      glViewport(0, 0, viewer->screen_width_px, viewer->screen_height_px);
+      glClearColor(0, 0, 0, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
     for (int e : eyes) {
-      const EyeCamera eye{poses[static_cast<size_t>(e)], fov, width, height};
+      const EyeCamera eye{poses[static_cast<size_t>(e)], distortion ? meshes[static_cast<size_t>(e)].eye_fov : fov, width, height};
       const gles::EyeStats stats = renderer.renderEye(eye, settings);
       frameTotal += stats.totalMs();
       holeFractions.push_back(stats.holeFraction);
@@ -139,9 +216,16 @@ int runRender(const RenderOptions& o) {
           std::printf(" %s %.1f", stage, it == stats.stageMs.end() ? 0.0 : it->second);
         }
       }
-      std::printf(" = %.1f ms, holes %.4f%%", stats.totalMs(), 100.0 * stats.holeFraction);
+      std::printf(" = %.1f ms, holes %.4f%%%s", stats.totalMs(), 100.0 * stats.holeFraction, stale ? ", stale pose" : "");
+      if (distortion) {
+        const auto& mesh = meshes[static_cast<size_t>(e)];
+        distortion->setMesh(std::span(reinterpret_cast<const float*>(mesh.vertices.data()), mesh.vertices.size() * 8), mesh.indices);
+        screenFramebuffer.bind();
+        const int half = viewer->screen_width_px / 2;
+        distortion->draw(renderer.outputTexture(), e == 0 ? 0 : half, 0, half, viewer->screen_height_px);
+      }
       std::optional<ColorImage> color;
-      if (!o.out.empty() || o.gt) color = renderer.readColor();
+      if ((!o.out.empty() && !distortion) || o.gt) color = renderer.readColor();
       if (o.gt) {
         TraceOptions trace;
         trace.samplesPerAxis = o.gtSamples;
@@ -152,7 +236,7 @@ int runRender(const RenderOptions& o) {
         std::printf(", PSNR %.2f dB, SSIM %.4f", psnrs.back(), ssims.back());
       }
       std::printf("\n");
-      if (!o.out.empty()) {
+      if (!o.out.empty() && !distortion) {
         const std::string suffix = eyes.size() > 1 || series ? std::string("_") + side : std::string();
         const fs::path base = series ? staging->path() / frames[f].name : fs::path(o.out);
         const std::string extension = series || base.extension().empty() ? ".png" : base.extension().string();
@@ -175,9 +259,16 @@ int runRender(const RenderOptions& o) {
         }
       }
     }
+    if (distortion && !o.out.empty()) {
+      const fs::path base = series ? staging->path() / frames[f].name : fs::path(o.out);
+      const fs::path path = series || base.extension().empty() ? withSuffix(base, "", ".png") : base;
+      const ColorImage image = gles::readSrgb8Color(screenFramebuffer, viewer->screen_width_px, viewer->screen_height_px);
+      writeFileAtomically(path, [&](const fs::path& p) { writeColorImage(p, image); });
+    }
     frameMs.push_back(frameTotal);
   }
   if (staging) staging->commit();
+  if (headset) std::printf("%d of %zu frames had a stale head pose (the device was silent)\n", staleFrames, frames.size());
   // The first frame compiles shaders and warms caches; the median of the rest is the steady state.
   std::vector<double> steady(frameMs.size() > 1 ? frameMs.begin() + 1 : frameMs.begin(), frameMs.end());
   double meanHoles = 0.0;
@@ -216,6 +307,13 @@ Command addRenderCommand(CLI::App& parent) {
   sub->add_flag("--gt", o->gt, "Compare each eye with the scene's ray-traced ground truth (PSNR, SSIM)");
   sub->add_flag("--error-map", o->errorMap, "With --gt and --out: also write where the render differs from the truth (PNG)");
   sub->add_option("--gt-samples", o->gtSamples, "Ground truth: NxN samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
+  sub->add_option("--hmd", o->hmd, "Head poses from a headset or tracker: replay:FILE, device or device:PATH")
+      ->excludes(pose)->excludes(trajectory);
+  sub->add_option("--hmd-driver", o->hmdDriver, "Driver for --hmd when the VID/PID is not a known one")->check(CLI::IsMember({"rift", "vive", "tracker"}));
+  sub->add_option("--hmd-rate", o->hmdRate, "Frames per second of head poses taken from --hmd")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
+  sub->add_option("--hmd-seconds", o->hmdSeconds, "How much of --hmd to render (default: a whole replay, 5 s live)")->check(CLI::Range(0.0, 86400.0));
+  sub->add_option("--distort", o->distort, "Viewer profile JSON (profiles/): write the predistorted headset screen instead of eye images")->check(CLI::ExistingFile);
+  sub->add_option("--distort-grid", o->distortGrid, "Distortion mesh quads per axis (error falls as 1/n^2)")->capture_default_str()->check(CLI::Range(1, 512));
   addRenderKnobs(*sub, o->knobs);
   return {sub, [o] { return runRender(*o); }};
 }

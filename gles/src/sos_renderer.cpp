@@ -12,6 +12,7 @@
 #include "sosvr/core/render_geometry.hpp"
 #include "sosvr/core/srgb.hpp"
 #include "sosvr/gles/gl_error.hpp"
+#include "sosvr/gles/readback.hpp"
 #include "sosvr/gles/sos_uniforms.hpp"
 #include "sosvr/gles/tile_culling.hpp"
 
@@ -363,16 +364,7 @@ double SosRenderer::countHoles() {
   return value[0];
 }
 
-ColorImage SosRenderer::readColor() const {
-  std::vector<std::uint8_t> rgba(static_cast<size_t>(outputWidth_) * outputHeight_ * 4);
-  output_.framebuffer.bind();
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, outputWidth_, outputHeight_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  ColorImage out(outputWidth_, outputHeight_);
-  for (size_t i = 0; i < rgba.size() / 4; ++i)
-    for (int c = 0; c < 3; ++c) out.rgb[i * 3 + static_cast<size_t>(c)] = srgb8ToLinear(rgba[i * 4 + static_cast<size_t>(c)]);
-  return out;
-}
+ColorImage SosRenderer::readColor() const { return readSrgb8Color(output_.framebuffer, outputWidth_, outputHeight_); }
 
 DepthImage SosRenderer::readDistance() const {
   const int w = mergeColor_.width, h = mergeColor_.height;

@@ -1,0 +1,236 @@
+// `sosvr hmd list | record | replay | pose | decode`: HID headsets and trackers — what is connected, capturing a
+// session, replaying one through its driver and the fusion, the pose stream as a trajectory, one report decoded.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_values.hpp"
+#include "command.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/image_io.hpp"
+#include "sosvr/core/trajectory.hpp"
+#include "sosvr/hmd/capture_file.hpp"
+#include "sosvr/hmd/device_session.hpp"
+#include "sosvr/hmd/hidapi_transport.hpp"
+#include "sosvr/hmd/hmd_pose_source.hpp"
+#include "sosvr/hmd/replay_transport.hpp"
+#include "sosvr/hmd/report_json.hpp"
+#include "sosvr/hmd/vive_packet.hpp"
+
+namespace sosvr::app {
+
+namespace {
+
+using namespace sosvr::hmd;
+
+struct HmdOptions {
+  bool all = false;
+  bool json = false;
+  std::string out;
+  std::string device = "device";
+  std::string driver;
+  double seconds = 10.0;
+  std::string capture;
+  std::string jsonPath;
+  std::string hmd;
+  double rate = 90.0;
+  std::string hex;
+  std::string viveRanges = "1,1";
+  bool noNeck = false;
+};
+
+std::atomic<bool> interrupted{false};
+extern "C" void onInterrupt(int) { interrupted = true; }
+
+int list(const HmdOptions& o) {
+  HidapiTransport transport;
+  nlohmann::json devices = nlohmann::json::array();
+  int shown = 0;
+  for (const HidDeviceInfo& d : transport.enumerate()) {
+    const KnownDevice* known = findKnownDevice(d.vendor_id, d.product_id);
+    if (!known && !o.all) continue;
+    ++shown;
+    if (o.json) {
+      devices.push_back({{"path", d.path}, {"vendor_id", d.vendor_id}, {"product_id", d.product_id}, {"product", d.product},
+                         {"manufacturer", d.manufacturer}, {"serial", d.serial}, {"interface", d.interface_number},
+                         {"usage_page", d.usage_page}, {"usage", d.usage}, {"driver", known ? known->driver : ""}});
+      continue;
+    }
+    std::printf("%-16s %s  %-28s %s%s%s\n", d.path.c_str(), vidPidText(d.vendor_id, d.product_id).c_str(),
+                known ? known->model : (d.product.empty() ? "(unnamed)" : d.product.c_str()),
+                known ? "driver " : "not supported", known ? known->driver : "",
+                d.serial.empty() ? "" : ("  serial " + d.serial).c_str());
+  }
+  if (o.json) std::printf("%s\n", devices.dump(2).c_str());
+  else if (shown == 0)
+    std::printf("no %sHID devices found through %s%s\n", o.all ? "" : "supported ", HidapiTransport::backendName(),
+                o.all ? "" : " (--all lists every HID device)");
+  return 0;
+}
+
+void printStats(const HmdPoseSource& source) {
+  const DriverStats d = source.driverStats();
+  const DeviceSessionStats s = source.sessionStats();
+  std::printf("  %llu reports, %llu samples, %llu dropped, %llu malformed; %llu opens, %llu disconnects%s\n",
+              static_cast<unsigned long long>(d.reports), static_cast<unsigned long long>(d.samples),
+              static_cast<unsigned long long>(d.dropped_samples), static_cast<unsigned long long>(d.malformed),
+              static_cast<unsigned long long>(s.opens), static_cast<unsigned long long>(s.disconnects), s.connected ? "" : " (not connected)");
+}
+
+int record(const HmdOptions& o) {
+  if (o.out.empty()) throw Error("--out FILE is required");
+  HmdSourceOptions options;
+  options.driver = o.driver;
+  options.record_path = o.out;
+  std::signal(SIGINT, onInterrupt);
+  auto source = HmdPoseSource::open(o.device, options);
+  std::printf("recording %s to %s for %.1f s (Ctrl-C stops early)\n", source->description().c_str(), o.out.c_str(), o.seconds);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.seconds);
+  while (!interrupted && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  printStats(*source);
+  source.reset();  // stops the device thread; every record is already flushed
+  std::printf("wrote %s\n", o.out.c_str());
+  return 0;
+}
+
+glm::dvec3 yawPitchRollDegrees(const glm::dquat& q) {
+  const glm::dvec3 forward = q * glm::dvec3(0, 0, -1), up = q * glm::dvec3(0, 1, 0);
+  const double yaw = std::atan2(-forward.x, -forward.z), pitch = std::asin(std::clamp(forward.y, -1.0, 1.0));
+  const glm::dvec3 flatRight = glm::dvec3(std::cos(yaw), 0.0, -std::sin(yaw));
+  const double roll = -std::asin(std::clamp(glm::dot(up, flatRight), -1.0, 1.0));
+  return glm::dvec3(yaw, pitch, roll) * (180.0 / M_PI);
+}
+
+int replay(const HmdOptions& o) {
+  Capture capture = readCaptureFile(o.capture);
+  const HidDeviceInfo device = capture.device;
+  const double duration = capture.records.empty() ? 0.0 : capture.records.back().time_ns * 1e-9;
+  const std::string driverName = driverFor(device, o.driver);
+  ReplayTransport transport(std::move(capture));
+  ImuPoseSource imu(0);
+  TrackerPoseSource tracker(0);
+  SampleSink& sink = driverName == "tracker" ? static_cast<SampleSink&>(tracker) : static_cast<SampleSink&>(imu);
+  DeviceSession session(transport, {device.path}, makeDriver(driverName), sink);
+  while (session.step(0) != DeviceSession::Step::Ended) {
+    if (session.stats().opens == 0 && !session.stats().last_error.empty()) throw Error(o.capture + ": " + session.stats().last_error);
+  }
+  const DriverStats& d = session.driver().stats();
+  const DeviceSessionStats& s = session.stats();
+  const PoseEstimate last = driverName == "tracker" ? tracker.estimate(duration) : imu.estimate(duration);
+  const glm::dvec3 ypr = yawPitchRollDegrees(last.pose.orientation);
+  std::printf("%s: %s driver, %s %s, %.2f s\n", o.capture.c_str(), driverName.c_str(), vidPidText(device.vendor_id, device.product_id).c_str(),
+              device.product.c_str(), duration);
+  std::printf("  %llu reports (%.0f Hz), %llu samples, %llu dropped, %llu malformed, %llu other; %llu opens, %llu disconnects\n",
+              static_cast<unsigned long long>(d.reports), duration > 0 ? d.reports / duration : 0.0,
+              static_cast<unsigned long long>(d.samples), static_cast<unsigned long long>(d.dropped_samples),
+              static_cast<unsigned long long>(d.malformed), static_cast<unsigned long long>(d.other_reports),
+              static_cast<unsigned long long>(s.opens), static_cast<unsigned long long>(s.disconnects));
+  if (!d.last_error.empty()) std::printf("  last malformed report: %s\n", d.last_error.c_str());
+  std::printf("  final orientation: yaw %.2f°, pitch %.2f°, roll %.2f°", ypr.x, ypr.y, ypr.z);
+  nlohmann::json doc = {{"capture", o.capture}, {"driver", driverName}, {"duration_s", duration}, {"reports", d.reports},
+                        {"samples", d.samples}, {"dropped_samples", d.dropped_samples}, {"malformed", d.malformed},
+                        {"opens", s.opens}, {"disconnects", s.disconnects}, {"final_yaw_pitch_roll_deg", {ypr.x, ypr.y, ypr.z}}};
+  if (driverName != "tracker") {
+    const ImuFusion fusion = imu.fusion();
+    const glm::dvec3 b = fusion.gyroBias();
+    std::printf(", gyro bias learnt at rest (%.4f, %.4f, %.4f) rad/s", b.x, b.y, b.z);
+    doc["gyro_bias_rad_s"] = {b.x, b.y, b.z};
+  }
+  std::printf("\n");
+  if (!o.jsonPath.empty()) writeJsonFile(o.jsonPath, doc);
+  return 0;
+}
+
+int pose(const HmdOptions& o) {
+  HmdSourceOptions options;
+  options.driver = o.driver;
+  options.neck_model = !o.noNeck;
+  auto source = HmdPoseSource::open(o.hmd, options);
+  const bool replay = o.hmd.starts_with("replay:");
+  const double seconds = replay ? source->durationSeconds() : o.seconds;
+  const int frames = static_cast<int>(std::floor(seconds * o.rate)) + 1;
+  std::signal(SIGINT, onInterrupt);
+  std::vector<TrajectorySample> samples;
+  int stale = 0;
+  for (int k = 0; k < frames && !interrupted; ++k) {
+    const double t = k / o.rate;
+    if (!replay) {  // live: wait for the frame's time, then ask for the pose now
+      const double wait = t - source->elapsedSeconds();
+      if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+    }
+    const PoseEstimate e = source->estimate(t);
+    stale += e.stale;
+    samples.push_back({"", t, e.pose});
+  }
+  const std::string csv = formatTrajectoryCsv(samples, false);
+  if (o.out.empty()) std::fputs(csv.c_str(), stdout);
+  else writeTextFile(o.out, csv);
+  std::fprintf(o.out.empty() ? stderr : stdout, "%s: %zu poses at %.0f Hz, %d stale%s%s\n", source->description().c_str(),
+               samples.size(), o.rate, stale, o.out.empty() ? "" : ", wrote ", o.out.c_str());
+  return 0;
+}
+
+int decode(const HmdOptions& o) {
+  const std::vector<uint8_t> bytes = parseHexBytes(o.hex);
+  ViveImuRanges ranges;
+  int gyro = 0, accel = 0;
+  if (std::sscanf(o.viveRanges.c_str(), "%d,%d", &gyro, &accel) != 2) throw Error("--vive-ranges: expected G,A");
+  const auto parsed = parseViveRangeModes(std::vector<uint8_t>{kViveRangeModesReportId, static_cast<uint8_t>(gyro), static_cast<uint8_t>(accel)});
+  if (!parsed || gyro < 0 || accel < 0) throw Error("--vive-ranges: " + (parsed ? std::string("modes are 0 ... 4") : parsed.error()));
+  ranges = parsed.value();
+  std::printf("%s\n", decodeReportJson(o.driver, bytes, ranges).c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addHmdCommand(CLI::App& parent) {
+  auto o = std::make_shared<HmdOptions>();
+  CLI::App* sub = parent.add_subcommand("hmd", "HID headsets and trackers: list, record, replay, pose, decode");
+  sub->require_subcommand(1);
+  const auto drivers = CLI::IsMember({"rift", "vive", "tracker"});
+
+  CLI::App* listCmd = sub->add_subcommand("list", "List connected headsets and trackers (hidapi)");
+  listCmd->add_flag("--all", o->all, "Every HID device, supported or not");
+  listCmd->add_flag("--json", o->json, "Print JSON");
+
+  CLI::App* recordCmd = sub->add_subcommand("record", "Capture a live device's reports (and what was sent to it) to a file");
+  recordCmd->add_option("--out", o->out, "Capture file to write (flushed per report)")->required();
+  recordCmd->add_option("--device", o->device, "device (the first supported one) or device:PATH")->capture_default_str();
+  recordCmd->add_option("--driver", o->driver, "Driver, when the VID/PID is not a known one")->check(drivers);
+  recordCmd->add_option("--seconds", o->seconds, "How long")->capture_default_str()->check(CLI::Range(0.1, 86400.0));
+
+  CLI::App* replayCmd = sub->add_subcommand("replay", "Run a capture through its driver and the fusion; print what it held");
+  replayCmd->add_option("capture", o->capture, "Capture file")->required()->check(CLI::ExistingFile);
+  replayCmd->add_option("--driver", o->driver, "Driver, when the VID/PID is not a known one")->check(drivers);
+  replayCmd->add_option("--json", o->jsonPath, "Also write the summary as JSON");
+
+  CLI::App* poseCmd = sub->add_subcommand("pose", "The head pose stream as a trajectory CSV (t,px,py,pz,qx,qy,qz,qw)");
+  poseCmd->add_option("--hmd", o->hmd, "replay:FILE, device or device:PATH")->required();
+  poseCmd->add_option("--driver", o->driver, "Driver, when the VID/PID is not a known one")->check(drivers);
+  poseCmd->add_option("--rate", o->rate, "Poses per second")->capture_default_str()->check(CLI::Range(1.0, 2000.0));
+  poseCmd->add_option("--seconds", o->seconds, "Live devices: how long (a replay runs to its end)")->capture_default_str()->check(CLI::Range(0.1, 86400.0));
+  poseCmd->add_option("--out", o->out, "CSV file (default: standard output)");
+  poseCmd->add_flag("--no-neck-model", o->noNeck, "IMU sources: rotation only, no eye translation from the neck model");
+
+  CLI::App* decodeCmd = sub->add_subcommand("decode", "Decode one input report given as hex into JSON in SI units");
+  decodeCmd->add_option("--driver", o->driver, "rift, vive or tracker")->required()->check(drivers);
+  decodeCmd->add_option("report", o->hex, "The report's bytes in hex, report id first (spaces, commas and 0x allowed)")->required();
+  decodeCmd->add_option("--vive-ranges", o->viveRanges, "Vive gyro,accel range modes 0-4 (from feature report 1)")->capture_default_str();
+
+  return {sub, [o, listCmd, recordCmd, replayCmd, poseCmd, decodeCmd] {
+            if (listCmd->parsed()) return list(*o);
+            if (recordCmd->parsed()) return record(*o);
+            if (replayCmd->parsed()) return replay(*o);
+            if (poseCmd->parsed()) return pose(*o);
+            return decode(*o);
+          }};
+}
+
+}  // namespace sosvr::app

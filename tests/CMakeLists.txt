@@ -175,3 +175,30 @@ sosvr_add_cli_test(study_run_needs_headless cpu 1 "interactive sessions need a h
   study run --plan ${CLI_OUT}/plan2.csv --subject 1 --out ${CLI_OUT}/session_none)
 sosvr_add_cli_test(study_run_unknown_subject cpu 1 "no trials for subject 5"
   study run --plan ${CLI_OUT}/plan2.csv --subject 5 --headless --out ${CLI_OUT}/session_none)
+
+# sosvr hmd (fixtures: tests/data/make_rift_capture.py writes them from the documented format)
+set(HMD_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(RIFT_REPORT "0b00000102002409e80300000000005fb4000000009c4000003fec78000000000000000000000000000000000000000000000000000000000000000000000000")
+sosvr_add_cli_test(hmd_decode_rift cpu 0 "\"report_id\":11.*\"samples\":\\[\\{\"accel\":\\[0\\.0,9\\.8,0\\.0\\],\"gyro\":\\[0\\.5,0\\.0,-0\\.25\\]"
+  hmd decode --driver rift ${RIFT_REPORT})
+sosvr_add_cli_test(hmd_decode_short_report cpu 1 "sosvr hmd: Rift sensor report is 2 bytes, expected 64" hmd decode --driver rift 0b00)
+sosvr_add_cli_test(hmd_decode_bad_hex cpu 1 "sosvr hmd: hex bytes: 'g' at position 1 is not a hex digit" hmd decode --driver vive 0g)
+sosvr_add_cli_test(hmd_decode_unknown_driver cpu 2 "--driver" hmd decode --driver psvr 0b00)
+sosvr_add_cli_test(hmd_list cpu 0 "HID devices found through hidapi|driver" hmd list)
+sosvr_add_cli_test(hmd_needs_a_tool cpu 2 "sosvr: .*subcommand" hmd)
+sosvr_add_cli_test(hmd_replay cpu 0 "rift driver, 2833:0021 Rift DK2, 2.00 s.*1000 reports \\(500 Hz\\), 2000 samples, 0 dropped.*yaw 28\\.6"
+  hmd replay ${HMD_DATA}/rift_turn.soshid --json ${CLI_OUT}/replay.json)
+sosvr_add_cli_test(hmd_replay_truncated cpu 1 "rift_truncated.soshid: byte 76147: truncated record \\(payload of 64 bytes, 34 left\\)"
+  hmd replay ${HMD_DATA}/rift_truncated.soshid)
+set(CLI_ABSENT ${CLI_OUT}/pose_none.csv)
+sosvr_add_cli_test(hmd_pose_bad_spec cpu 1 "--hmd 'usb:1': expected replay:FILE, device or device:PATH" hmd pose --hmd usb:1 --out ${CLI_OUT}/pose_none.csv)
+unset(CLI_ABSENT)
+sosvr_add_cli_test(hmd_pose_replay cpu 0 "181 poses at 90 Hz, 1 stale, wrote"
+  hmd pose --hmd replay:${HMD_DATA}/rift_turn.soshid --out ${CLI_OUT}/rift_pose.csv)
+set(CLI_ABSENT ${CLI_OUT}/hmd_frames)
+sosvr_add_cli_test(render_hmd_bad_profile cpu 1 "rift_turn.soshid: invalid JSON"
+  render --scene room --hmd replay:${HMD_DATA}/rift_turn.soshid --distort ${HMD_DATA}/rift_turn.soshid --out ${CLI_OUT}/hmd_frames)
+unset(CLI_ABSENT)
+sosvr_add_cli_test(render_hmd_replay_distorted gl 0 "head poses: rift replay.*predistorting for Oculus Rift DK2: 1920x1080 screen.*3 frame\\(s\\), 2 eye\\(s\\)"
+  render --scene room --scene-size 128x64 --size 96x112 --hmd replay:${HMD_DATA}/rift_turn.soshid --hmd-rate 10 --hmd-seconds 0.2
+  --distort ${PROJECT_SOURCE_DIR}/profiles/rift_dk2.json --distort-grid 32 --out ${CLI_OUT}/hmd_frames)

@@ -59,9 +59,13 @@ void ImuFusion::update(const ImuSample& s) {
   accelMean_ += (s.accel_m_s2 - accelMean_) * std::min(1.0, dt / 0.2);
   const bool still = glm::length(angularVelocity_) < settings_.rest_gyro_rad_s && gravityOnly &&
                      glm::length(s.accel_m_s2 - accelMean_) < settings_.rest_accel_m_s2;
+  if (!still && atRest()) learnedSeconds_ += restSeconds_ - settings_.rest_seconds;
   restSeconds_ = still ? restSeconds_ + dt : 0.0;
   if (atRest()) {
-    bias_ += (s.gyro_rad_s - bias_) * std::min(1.0, dt / settings_.bias_time_constant_s);
+    // A running mean over the rest so far, then a low-pass of time constant τ: the first rest after start-up
+    // learns the bias within a fraction of a second, and later rests refine it without forgetting.
+    const double learning = restSeconds_ - settings_.rest_seconds + dt;
+    bias_ += (s.gyro_rad_s - bias_) * std::min(1.0, dt / std::min(settings_.bias_time_constant_s, learning + learnedSeconds_));
     angularVelocity_ = s.gyro_rad_s - bias_;
   }
 

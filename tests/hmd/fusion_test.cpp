@@ -53,6 +53,7 @@ TEST(ImuFusion, StartsLevelFromTheFirstGravitySample) {
 
 struct DriftRun {
   double worstTiltAtRest = 0.0;
+  double worstHeading = 0.0;  ///< the largest heading error at any time of the run
   double finalHeading = 0.0;
   glm::dvec3 bias{0.0};
 };
@@ -98,6 +99,7 @@ DriftRun runTenMinutes(const ImuFusionSettings& settings) {
     s.gyro_rad_s += glm::dvec3(gauss(random), gauss(random), gauss(random)) * 0.004;
     s.accel_m_s2 += glm::dvec3(gauss(random), gauss(random), gauss(random)) * 0.03 + linear;
     fusion.update(s);
+    run.worstHeading = std::max(run.worstHeading, headingError(fusion.orientation(), truth));
     if (!moving && t - segmentStart > 1.5) run.worstTiltAtRest = std::max(run.worstTiltAtRest, tiltError(fusion.orientation(), truth));
   }
   run.finalHeading = headingError(fusion.orientation(), truth);
@@ -107,19 +109,21 @@ DriftRun runTenMinutes(const ImuFusionSettings& settings) {
 
 TEST(ImuFusion, HoldsDriftUnderBoundsOverTenMinutesWithGyroBias) {
   const DriftRun run = runTenMinutes({});
-  // Heading is unobservable from gravity: only the bias learnt at rest keeps it. Bound: 2° after 10 minutes
-  // (uncorrected, the bias alone would turn it by 6 rad).
-  EXPECT_LT(run.finalHeading, 2.0 * M_PI / 180.0);
-  EXPECT_LT(run.worstTiltAtRest, 0.5 * M_PI / 180.0);
-  EXPECT_NEAR(run.bias.x, 0.02, 1e-3);
-  EXPECT_NEAR(run.bias.y, -0.015, 1e-3);
-  EXPECT_NEAR(run.bias.z, 0.01, 1e-3);
+  // Heading is unobservable from gravity: only the bias learnt at rest holds it. Measured: worst 1.06° at any time
+  // (most of it in the first half second, before the first rest is recognised), 0.28° at the end, tilt 0.09° at
+  // rest, bias within 1e-4 rad/s. Uncorrected, the bias alone would turn the heading by 6 rad in the 10 minutes.
+  EXPECT_LT(run.worstHeading, 1.5 * M_PI / 180.0);
+  EXPECT_LT(run.finalHeading, 1.0 * M_PI / 180.0);
+  EXPECT_LT(run.worstTiltAtRest, 0.25 * M_PI / 180.0);
+  EXPECT_NEAR(run.bias.x, 0.02, 3e-4);
+  EXPECT_NEAR(run.bias.y, -0.015, 3e-4);
+  EXPECT_NEAR(run.bias.z, 0.01, 3e-4);
 
   // The same run without bias learning drifts by far more: the bound above is the estimator's doing.
   ImuFusionSettings noLearning;
   noLearning.rest_seconds = 1e9;
   const DriftRun drifting = runTenMinutes(noLearning);
-  EXPECT_GT(drifting.finalHeading, 10.0 * M_PI / 180.0);
+  EXPECT_GT(drifting.worstHeading, 10.0 * M_PI / 180.0);
 }
 
 TEST(Prediction, IsExactForAConstantRate) {

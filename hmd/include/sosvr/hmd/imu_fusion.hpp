@@ -57,6 +57,7 @@ class ImuFusion {
   glm::dvec3 bias_{0.0};
   glm::dvec3 accelMean_{0.0};
   double restSeconds_ = 0.0;
+  double learnedSeconds_ = 0.0;  ///< time spent learning the bias so far (sets how fast a new rest may move it)
   double tiltError_ = 0.0;
 };
 

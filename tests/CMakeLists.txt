@@ -202,3 +202,18 @@ unset(CLI_ABSENT)
 sosvr_add_cli_test(render_hmd_replay_distorted gl 0 "head poses: rift replay.*predistorting for Oculus Rift DK2: 1920x1080 screen.*3 frame\\(s\\), 2 eye\\(s\\)"
   render --scene room --scene-size 128x64 --size 96x112 --hmd replay:${HMD_DATA}/rift_turn.soshid --hmd-rate 10 --hmd-seconds 0.2
   --distort ${PROJECT_SOURCE_DIR}/profiles/rift_dk2.json --distort-grid 32 --out ${CLI_OUT}/hmd_frames)
+
+# hidapi against a fake hidraw device (umockdev): run under umockdev-run where Debian's umockdev is installed;
+# elsewhere the program runs bare and each test skips, saying why.
+add_executable(hmd_umockdev_test hmd/hidapi_umockdev_test.cpp)
+target_link_libraries(hmd_umockdev_test PRIVATE sos_hmd GTest::gtest_main sosvr_warnings)
+find_program(UMOCKDEV_RUN umockdev-run)
+set(UMOCKDEV_FILES ${CMAKE_CURRENT_SOURCE_DIR}/hmd/umockdev)
+if(UMOCKDEV_RUN)
+  add_test(NAME hmd.hidapi_under_umockdev
+    COMMAND ${UMOCKDEV_RUN} -d ${UMOCKDEV_FILES}/rift_dk2.umockdev -i /dev/hidraw0=${UMOCKDEV_FILES}/rift_dk2.ioctl
+            -s /dev/hidraw0=${UMOCKDEV_FILES}/rift_dk2.script -- $<TARGET_FILE:hmd_umockdev_test>)
+else()
+  add_test(NAME hmd.hidapi_under_umockdev COMMAND hmd_umockdev_test)
+endif()
+set_tests_properties(hmd.hidapi_under_umockdev PROPERTIES LABELS cpu TIMEOUT 60 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

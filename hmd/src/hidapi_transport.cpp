@@ -88,9 +88,12 @@ HidapiTransport::~HidapiTransport() {
 const char* HidapiTransport::backendName() { return SOSVR_HIDAPI_BACKEND_NAME; }
 
 std::vector<HidDeviceInfo> HidapiTransport::enumerate(uint16_t vendorId, uint16_t productId) {
+  // Enumerate everything and filter here: hidapi's own VID/PID filter compares ids parsed from the hid parent's
+  // uevent, which misses devices whose ids it does read correctly from the USB parent (seen under umockdev).
   std::vector<HidDeviceInfo> found;
-  hid_device_info* list = hid_enumerate(vendorId, productId);
-  for (const hid_device_info* d = list; d; d = d->next) found.push_back(toInfo(*d));
+  hid_device_info* list = hid_enumerate(0, 0);
+  for (const hid_device_info* d = list; d; d = d->next)
+    if ((vendorId == 0 || d->vendor_id == vendorId) && (productId == 0 || d->product_id == productId)) found.push_back(toInfo(*d));
   hid_free_enumeration(list);
   return found;
 }

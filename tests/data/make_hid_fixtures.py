@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Writes the HID capture fixtures of the CLI tests from the format in docs/hid-capture.md, independently of the C++
-writer: rift_turn.soshid (a Rift DK2 at rest for 1 s, then turning at 0.5 rad/s about the vertical for 1 s; two
-1 kHz samples per 0x0B report at 500 Hz) and rift_truncated.soshid (the same, cut inside its last record)."""
+"""Writes the HID test fixtures from the formats alone, independently of the C++ code:
+  tests/data/rift_turn.soshid       a capture (docs/hid-capture.md) of a Rift DK2 at rest for 1 s, then turning at
+                                    0.5 rad/s about the vertical for 1 s; two 1 kHz samples per 0x0B report at 500 Hz
+  tests/data/rift_truncated.soshid  the same, cut inside its last record
+  tests/hmd/umockdev/rift_dk2.script  what umockdev's fake /dev/hidraw0 answers to reads: three 0x0B reports
+Run from the repository root: python3 tests/data/make_hid_fixtures.py"""
 import json
 import struct
-import sys
 
 def pack21(values):
     bits = 0
@@ -37,7 +39,21 @@ def capture():
         out += record(1, (2 * k + 2) * 1_000_000, rift_report(2 * k + 2, 1000 + 2000 * k, [sample, sample]))
     return bytes(out)
 
+def umockdev_escape(data):
+    # umockdev's script format: bytes below 32 as '^' + (b + 64), '^' itself as "^`", everything else verbatim.
+    out = bytearray()
+    for b in data:
+        out += b"^`" if b == 94 else bytes([94, b + 64]) if b < 32 else bytes([b])
+    return bytes(out)
+
+def umockdev_script():
+    lines = []
+    for k in range(3):
+        sample = ((0.0, 9.80665, 0.0), (0.0, 0.5, -0.25))
+        lines.append(b"r %d " % (0 if k == 0 else 2) + umockdev_escape(rift_report(2 * k + 2, 1000 + 2000 * k, [sample, sample])))
+    return b"\n".join(lines) + b"\n"
+
 data = capture()
-folder = sys.argv[1] if len(sys.argv) > 1 else "."
-open(f"{folder}/rift_turn.soshid", "wb").write(data)
-open(f"{folder}/rift_truncated.soshid", "wb").write(data[:-30])
+open("tests/data/rift_turn.soshid", "wb").write(data)
+open("tests/data/rift_truncated.soshid", "wb").write(data[:-30])
+open("tests/hmd/umockdev/rift_dk2.script", "wb").write(umockdev_script())

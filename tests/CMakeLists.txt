@@ -209,11 +209,15 @@ add_executable(hmd_umockdev_test hmd/hidapi_umockdev_test.cpp)
 target_link_libraries(hmd_umockdev_test PRIVATE sos_hmd GTest::gtest_main sosvr_warnings)
 find_program(UMOCKDEV_RUN umockdev-run)
 set(UMOCKDEV_FILES ${CMAKE_CURRENT_SOURCE_DIR}/hmd/umockdev)
-if(UMOCKDEV_RUN)
-  add_test(NAME hmd.hidapi_under_umockdev
-    COMMAND ${UMOCKDEV_RUN} -d ${UMOCKDEV_FILES}/rift_dk2.umockdev -i /dev/hidraw0=${UMOCKDEV_FILES}/rift_dk2.ioctl
-            -s /dev/hidraw0=${UMOCKDEV_FILES}/rift_dk2.script -- $<TARGET_FILE:hmd_umockdev_test>)
-else()
-  add_test(NAME hmd.hidapi_under_umockdev COMMAND hmd_umockdev_test)
-endif()
-set_tests_properties(hmd.hidapi_under_umockdev PROPERTIES LABELS cpu TIMEOUT 60 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+# One umockdev-run per test: the fake device's read script is consumed across opens within a process.
+foreach(case IN ITEMS HidapiEnumeratesTheFakeRiftWithItsStrings OpensReadsReportsAndExchangesFeatureReports
+                      TheRiftDriverRunsOnTheRealTransport)
+  if(UMOCKDEV_RUN)
+    add_test(NAME hmd.umockdev.${case}
+      COMMAND ${UMOCKDEV_RUN} -d ${UMOCKDEV_FILES}/rift_dk2.umockdev -i /dev/hidraw0=${UMOCKDEV_FILES}/rift_dk2.ioctl
+              -s /dev/hidraw0=${UMOCKDEV_FILES}/rift_dk2.script -- $<TARGET_FILE:hmd_umockdev_test> --gtest_filter=UnderUmockdev.${case})
+  else()
+    add_test(NAME hmd.umockdev.${case} COMMAND hmd_umockdev_test --gtest_filter=UnderUmockdev.${case})
+  endif()
+  set_tests_properties(hmd.umockdev.${case} PROPERTIES LABELS cpu TIMEOUT 60 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()

@@ -47,10 +47,12 @@ def umockdev_escape(data):
     return bytes(out)
 
 def umockdev_script():
+    # 100 ms between reports: umockdev hands a large read buffer every scripted byte already due, so reports must
+    # not be due together (a real hidraw read returns one report, whatever the buffer).
     lines = []
     for k in range(3):
         sample = ((0.0, 9.80665, 0.0), (0.0, 0.5, -0.25))
-        lines.append(b"r %d " % (0 if k == 0 else 2) + umockdev_escape(rift_report(2 * k + 2, 1000 + 2000 * k, [sample, sample])))
+        lines.append(b"r %d " % (0 if k == 0 else 100) + umockdev_escape(rift_report(2 * k + 2, 1000 + 2000 * k, [sample, sample])))
     return b"\n".join(lines) + b"\n"
 
 data = capture()

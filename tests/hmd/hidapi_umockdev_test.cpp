@@ -66,7 +66,17 @@ TEST_F(UnderUmockdev, TheRiftDriverRunsOnTheRealTransport) {
   EXPECT_EQ(session.stats().opens, 1u);  // opening sent the keep-alive (HIDIOCSFEATURE) successfully
   ASSERT_EQ(sink.samples.size(), 6u);
   EXPECT_EQ(session.driver().stats().dropped_samples, 0u);
-  for (size_t i = 1; i < sink.samples.size(); ++i) EXPECT_EQ(sink.samples[i].timestamp_ns - sink.samples[i - 1].timestamp_ns, 1'000'000);
+  // Device time sets the spacing (1 ms); the script delivers reports 100 ms apart while their device clock says 2 ms,
+  // so between reports the host-clock mapping may add its 100 ppm of elapsed host time (10 µs), never more.
+  for (size_t i = 1; i < sink.samples.size(); ++i) {
+    const int64_t step = sink.samples[i].timestamp_ns - sink.samples[i - 1].timestamp_ns;
+    if (i % 2 == 1) {
+      EXPECT_EQ(step, 1'000'000) << i;
+    } else {
+      EXPECT_GE(step, 1'000'000) << i;
+      EXPECT_LE(step, 1'030'000) << i;
+    }
+  }
   EXPECT_NEAR(sink.samples.back().gyro_rad_s.y, 0.5, 1e-4);
 }
 

@@ -9,7 +9,7 @@ PACKAGES="
   libhidapi-dev libusb-1.0-0-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev
-  glslang-tools
+  glslang-tools umockdev
   fonts-dejavu-core
 "
 

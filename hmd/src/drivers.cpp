@@ -1,4 +1,6 @@
 #include <array>
+#include <optional>
+#include <type_traits>
 
 #include "sosvr/hmd/device_clock.hpp"
 #include "sosvr/hmd/driver.hpp"
@@ -9,6 +11,24 @@
 namespace sosvr::hmd {
 
 namespace {
+
+// The report if it is this driver's kind and parses; otherwise counted as another kind or as malformed.
+template <class Parse>
+auto decodeOwnReport(std::span<const uint8_t> report, uint8_t id, Parse parse, DriverStats& stats)
+    -> std::optional<std::decay_t<decltype(parse(report).value())>> {
+  if (report.empty() || report[0] != id) {
+    ++stats.other_reports;
+    return std::nullopt;
+  }
+  const auto parsed = parse(report);
+  if (!parsed) {
+    ++stats.malformed;
+    stats.last_error = parsed.error();
+    return std::nullopt;
+  }
+  ++stats.reports;
+  return parsed.value();
+}
 
 constexpr int64_t kRiftKeepAlivePeriodNs = 3'000'000'000;  // well inside the 10 s watchdog, survives a lost report
 
@@ -28,18 +48,9 @@ class RiftDriver : public Driver {
   }
 
   void onReport(std::span<const uint8_t> report, int64_t receivedNs, SampleSink& sink) override {
-    if (report.empty() || report[0] != kRiftSensorReportId) {
-      ++stats_.other_reports;
-      return;
-    }
-    const auto parsed = parseRiftSensorReport(report);
-    if (!parsed) {
-      ++stats_.malformed;
-      stats_.last_error = parsed.error();
-      return;
-    }
-    const RiftSensorReport& r = parsed.value();
-    ++stats_.reports;
+    const auto parsed = decodeOwnReport(report, kRiftSensorReportId, parseRiftSensorReport, stats_);
+    if (!parsed) return;
+    const RiftSensorReport& r = *parsed;
     if (haveCount_) {
       const auto advanced = static_cast<uint16_t>(r.total_sample_count - lastCount_);
       if (advanced > r.sample_count) stats_.dropped_samples += advanced - static_cast<uint64_t>(r.sample_count);
@@ -85,19 +96,10 @@ class ViveDriver : public Driver {
   }
 
   void onReport(std::span<const uint8_t> report, int64_t receivedNs, SampleSink& sink) override {
-    if (report.empty() || report[0] != kViveImuReportId) {
-      ++stats_.other_reports;
-      return;
-    }
-    const auto parsed = parseViveImuReport(report);
-    if (!parsed) {
-      ++stats_.malformed;
-      stats_.last_error = parsed.error();
-      return;
-    }
-    ++stats_.reports;
+    const auto parsed = decodeOwnReport(report, kViveImuReportId, parseViveImuReport, stats_);
+    if (!parsed) return;
     std::array<int, 3> order{};
-    const int fresh = viveNewSamples(parsed.value(), haveSequence_, lastSequence_, order);
+    const int fresh = viveNewSamples(*parsed, haveSequence_, lastSequence_, order);
     for (int k = 0; k < fresh; ++k) {
       const auto& s = parsed->samples[order[k]];
       if (haveSequence_) stats_.dropped_samples += static_cast<uint8_t>(s.sequence - lastSequence_ - 1);
@@ -129,18 +131,9 @@ class TrackerDriver : public Driver {
   }
 
   void onReport(std::span<const uint8_t> report, int64_t receivedNs, SampleSink& sink) override {
-    if (report.empty() || report[0] != kTrackerReportId) {
-      ++stats_.other_reports;
-      return;
-    }
-    const auto parsed = parseTrackerReport(report);
-    if (!parsed) {
-      ++stats_.malformed;
-      stats_.last_error = parsed.error();
-      return;
-    }
-    const TrackerReport& r = parsed.value();
-    ++stats_.reports;
+    const auto parsed = decodeOwnReport(report, kTrackerReportId, parseTrackerReport, stats_);
+    if (!parsed) return;
+    const TrackerReport& r = *parsed;
     if (haveSequence_) {
       const auto advanced = static_cast<uint16_t>(r.sequence - lastSequence_);
       if (advanced == 0 || advanced > 0x8000) return;  // a repeat or a late report: nothing new

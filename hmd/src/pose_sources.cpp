@@ -7,6 +7,19 @@ namespace sosvr::hmd {
 
 namespace {
 int64_t toNs(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e9)); }
+
+// Lets a feeder (a replay) deliver samples until one lies beyond the asked time, or it has no more.
+template <class Sample>
+void readAhead(const std::function<bool(int64_t)>& feeder, std::mutex& mutex, const std::deque<Sample>& pending, int64_t atNs) {
+  if (!feeder) return;
+  while (true) {
+    {
+      std::lock_guard lock(mutex);
+      if (!pending.empty() && pending.back().timestamp_ns > atNs) return;
+    }
+    if (!feeder(atNs)) return;
+  }
+}
 }  // namespace
 
 ImuPoseSource::ImuPoseSource(int64_t originNs, ImuFusionSettings fusion, PredictionSettings prediction, std::optional<NeckModel> neck)
@@ -24,14 +37,7 @@ ImuFusion ImuPoseSource::fusion() const {
 
 PoseEstimate ImuPoseSource::estimate(double seconds) {
   const int64_t atNs = originNs_ + toNs(seconds);
-  if (feeder_)
-    while (true) {
-      {
-        std::lock_guard lock(mutex_);
-        if (!pending_.empty() && pending_.back().timestamp_ns > atNs) break;
-      }
-      if (!feeder_(atNs)) break;
-    }
+  readAhead(feeder_, mutex_, pending_, atNs);
   std::lock_guard lock(mutex_);
   while (!pending_.empty() && pending_.front().timestamp_ns <= atNs) {
     const ImuSample& s = pending_.front();
@@ -66,14 +72,7 @@ void TrackerPoseSource::onTrackerSample(const TrackerSample& sample) {
 
 PoseEstimate TrackerPoseSource::estimate(double seconds) {
   const int64_t atNs = originNs_ + toNs(seconds);
-  if (feeder_)
-    while (true) {
-      {
-        std::lock_guard lock(mutex_);
-        if (!pending_.empty() && pending_.back().timestamp_ns > atNs) break;
-      }
-      if (!feeder_(atNs)) break;
-    }
+  readAhead(feeder_, mutex_, pending_, atNs);
   std::lock_guard lock(mutex_);
   while (!pending_.empty() && pending_.front().timestamp_ns <= atNs) {
     TrackerSample s = pending_.front();

@@ -134,38 +134,33 @@ TEST(HmdPoseSource, ReplayFollowsTheTurnAndSurvivesAnUnplugWithoutJumping) {
   EXPECT_EQ(source->sessionStats().opens, 2u);
 }
 
-TEST(HmdPoseSource, BadSpecsAndCapturesSayWhat) {
-  EXPECT_THROW(HmdPoseSource::open("usb:3"), Error);
+std::string openError(const std::string& spec) {
   try {
-    HmdPoseSource::open("replay:/nonexistent/x.soshid");
-    FAIL();
+    HmdPoseSource::open(spec);
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/x.soshid: cannot open capture file");
+    return e.what();
   }
+  return "";
+}
+
+TEST(HmdPoseSource, BadSpecsAndCapturesSayWhat) {
+  EXPECT_EQ(openError("usb:3"), "--hmd 'usb:3': expected replay:FILE, device or device:PATH");
+  EXPECT_EQ(openError("replay:/nonexistent/x.soshid"), "/nonexistent/x.soshid: cannot open capture file");
   Capture unknown;
   unknown.device.path = "/dev/hidraw1";
   unknown.device.vendor_id = 0x1234;
   unknown.device.product_id = 0x5678;
   const auto path = test::tempPath("unknown.soshid");
   test::writeCapture(unknown, path);
-  try {
-    HmdPoseSource::open("replay:" + path.string());
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "no driver knows device 1234:5678 (give --driver rift, vive or tracker)");
-  }
+  EXPECT_EQ(openError("replay:" + path.string()), "no driver knows device 1234:5678 (give --driver rift, vive or tracker)");
   // A Vive capture without the range report the driver needs at open.
   Capture vive;
   vive.device.path = "/dev/hidraw2";
   vive.device.vendor_id = 0x28de;
   vive.device.product_id = 0x2000;
   test::writeCapture(vive, path);
-  try {
-    HmdPoseSource::open("replay:" + path.string());
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no answer to feature report 1"), std::string::npos) << e.what();
-  }
+  const std::string noRanges = openError("replay:" + path.string());
+  EXPECT_NE(noRanges.find("no answer to feature report 1"), std::string::npos) << noRanges;
 }
 
 /// A device that never sends anything and makes every read wait its whole timeout (a stalled headset).

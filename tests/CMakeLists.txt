@@ -171,6 +171,9 @@ sosvr_add_cli_test(study_needs_a_tool cpu 2 "sosvr: .*subcommand" study)
 file(WRITE ${CLI_OUT}/plan2.csv "subject,trial,first_mode,second_mode\n1,1,1,6\n1,2,6,1\n2,1,3,4\n")
 sosvr_add_cli_test(study_run_headless cpu 0 "subject 1: 2 trials rated, 4 trajectories of 900 samples"
   study run --plan ${CLI_OUT}/plan2.csv --subject 1 --headless --out ${CLI_OUT}/session)
+sosvr_add_cli_test(study_run_headless_from_a_headset_capture cpu 0 "subject 1: 2 trials rated, 4 trajectories of 900 samples"
+  study run --plan ${CLI_OUT}/plan2.csv --subject 1 --headless --pose-source replay:${CMAKE_CURRENT_SOURCE_DIR}/data/rift_turn.soshid
+  --out ${CLI_OUT}/session_hmd)
 sosvr_add_cli_test(study_run_needs_headless cpu 1 "interactive sessions need a headset display"
   study run --plan ${CLI_OUT}/plan2.csv --subject 1 --out ${CLI_OUT}/session_none)
 sosvr_add_cli_test(study_run_unknown_subject cpu 1 "no trials for subject 5"

@@ -2,7 +2,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <chrono>
 #include <memory>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +16,7 @@
 #include "sosvr/core/staging_directory.hpp"
 #include "sosvr/core/study_session.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/hmd/hmd_pose_source.hpp"
 #include "sosvr/platform/egl_context.hpp"
 #include "sosvr/core/image_io.hpp"
 #include "sosvr/core/plot.hpp"
@@ -117,7 +120,9 @@ int headStatsCommand(const StudyOptions& o) {
 }
 
 int run(const StudyOptions& o) {
-  if (!o.headless) throw Error("interactive sessions need a headset display (the HMD layer); use --headless for dry runs");
+  if (!o.headless)
+    throw Error("interactive sessions need a headset display, which sosvr cannot open yet (EGL here is headless only); "
+                "use --headless (a live --pose-source device runs in real time)");
   if (o.out.empty()) throw Error("--out DIR is required");
   std::vector<StudyTrial> trials;
   for (const auto& t : parseStudyPlanCsv(readFileBytes(o.plan), o.plan))
@@ -125,8 +130,24 @@ int run(const StudyOptions& o) {
   if (trials.empty()) throw Error(o.plan + ": no trials for subject " + std::to_string(o.subject));
   const auto [width, height] = parseSize(o.size);
   const double sessionSeconds = trials.size() * (2 * kStimulusSeconds + kRestSeconds) + 1.0;
-  const TrajectoryPoseSource poses(o.poseSource == "synthetic" ? synthesizeHeadMotion(sessionSeconds, o.seed)
-                                                                : parseTrajectoryCsv(readFileBytes(o.poseSource), o.poseSource));
+  // Head poses: the seeded synthetic motion, a trajectory CSV, a HID capture or a live headset (HMD layer).
+  std::unique_ptr<PoseSource> poses;
+  hmd::HmdPoseSource* headset = nullptr;
+  if (o.poseSource == "synthetic") {
+    poses = std::make_unique<TrajectoryPoseSource>(synthesizeHeadMotion(sessionSeconds, o.seed));
+  } else if (o.poseSource.starts_with("replay:") || o.poseSource == "device" || o.poseSource.starts_with("device:")) {
+    auto source = hmd::HmdPoseSource::open(o.poseSource);
+    headset = source.get();
+    poses = std::move(source);
+  } else {
+    poses = std::make_unique<TrajectoryPoseSource>(parseTrajectoryCsv(readFileBytes(o.poseSource), o.poseSource));
+  }
+  std::function<void(double)> waitUntil;
+  if (headset && !o.poseSource.starts_with("replay:"))
+    waitUntil = [headset](double seconds) {
+      const double wait = seconds - headset->elapsedSeconds();
+      if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+    };
   ScriptedRater scripted(o.seed);
   auto rate = [&](const StudyTrial& t) {
     if (o.rater == "scripted") return scripted.rate(t.firstMode, t.secondMode);
@@ -158,7 +179,7 @@ int run(const StudyOptions& o) {
       renderMs += renderer->renderEye(EyeCamera{eye, Fov::symmetricDegrees(100, 110), width, height}, RenderSettings{}).totalMs();
     ++rendered;
   };
-  const SessionResult result = runStudySession(trials, poses, rate, onFrame);
+  const SessionResult result = runStudySession(trials, *poses, rate, onFrame, waitUntil);
   StagingDirectory staging(o.out);
   writeTextFile((staging.path() / "ratings.csv").string(), formatStudyRatingsCsv(result.ratings));
   std::filesystem::create_directories(staging.path() / "trajectories");
@@ -211,7 +232,9 @@ Command addStudyCommand(CLI::App& parent) {
   r->add_option("--plan", o->plan, "Plan CSV from `study plan`")->required()->check(CLI::ExistingFile);
   r->add_option("--subject", o->subject, "Subject number")->required()->check(CLI::Range(1, 100000));
   r->add_option("--sos", o->sos, "SOS dataset to render the stimuli from")->check(CLI::ExistingDirectory);
-  r->add_option("--pose-source", o->poseSource, "synthetic (seeded seated motion) or a trajectory CSV to replay")->capture_default_str();
+  r->add_option("--pose-source", o->poseSource,
+                "synthetic (seeded seated motion), a trajectory CSV, replay:CAPTURE (a recorded headset) or device[:PATH] (a live one)")
+      ->capture_default_str();
   r->add_option("--rater", o->rater, "Who rates: scripted (deterministic dry run) or stdin")->capture_default_str()->check(CLI::IsMember({"scripted", "stdin"}));
   r->add_option("--seed", o->seed, "Seed of the synthetic motion and the scripted rater")->capture_default_str();
   r->add_flag("--headless", o->headless, "No display: run as fast as possible, rendering offscreen");

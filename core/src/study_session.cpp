@@ -27,18 +27,21 @@ Pose TrajectoryPoseSource::poseAt(double seconds) const {
   return Pose{glm::mix(a.pose.position, b.pose.position, w), glm::slerp(a.pose.orientation, b.pose.orientation, w)};
 }
 
-SessionResult runStudySession(const std::vector<StudyTrial>& trials, const TrajectoryPoseSource& poses,
+SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses,
                               const std::function<int(const StudyTrial&)>& rate,
-                              const std::function<void(const StimulusRecord&, int)>& onFrame) {
+                              const std::function<void(const StimulusRecord&, int)>& onFrame,
+                              const std::function<void(double)>& waitUntil) {
   SessionResult result;
   const int frames = static_cast<int>(std::lround(kStimulusSeconds * kTrajectoryRate));
   double clock = 0.0;
   for (const StudyTrial& trial : trials) {
     for (int part = 0; part < 2; ++part) {
       StimulusRecord record{trial, part == 0, part == 0 ? trial.firstMode : trial.secondMode, {}};
-      const glm::dvec3 origin = poses.poseAt(clock).position;  // reset: the viewer starts each stimulus at the origin
+      if (waitUntil) waitUntil(clock);
+      const glm::dvec3 origin = poses.estimate(clock).pose.position;  // reset: the viewer starts each stimulus at the origin
       for (int f = 0; f < frames; ++f) {
-        const Pose head = poses.poseAt(clock + f / kTrajectoryRate);
+        if (waitUntil) waitUntil(clock + f / kTrajectoryRate);
+        const Pose head = poses.estimate(clock + f / kTrajectoryRate).pose;
         record.trajectory.push_back({"", f / kTrajectoryRate, Pose{head.position - origin, head.orientation}});
         if (onFrame) onFrame(record, f);
       }

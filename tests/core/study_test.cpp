@@ -130,7 +130,7 @@ namespace {
 TEST(StudySession, RecordsEachStimulusFromTheOriginAndAsksAgainOnABadRating) {
   const auto plan = makeStudyPlan(1, 4);
   const std::vector<StudyTrial> trials(plan.begin(), plan.begin() + 3);
-  const TrajectoryPoseSource poses(synthesizeHeadMotion(80.0, 9));
+  TrajectoryPoseSource poses(synthesizeHeadMotion(80.0, 9));
   int asked = 0;
   auto rate = [&](const StudyTrial&) { return ++asked % 2 == 1 ? 7 : 2; };  // every first answer is out of range
   int frames = 0;

@@ -41,9 +41,11 @@ struct SessionResult {
 
 /// Runs `trials` (one subject's, in order). `rate` answers the rating screen (−3 … +3; anything else is asked again,
 /// up to three times, then the session stops with sosvr::Error). `onFrame(record, frameIndex)` sees every recorded
-/// frame (renderers hook in here).
-SessionResult runStudySession(const std::vector<StudyTrial>& trials, const TrajectoryPoseSource& poses,
+/// frame (renderers hook in here). `waitUntil(sessionSeconds)`, when given, is called before each frame is sampled:
+/// a live pose source (a headset) needs the session to run in real time; a recorded one does not.
+SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses,
                               const std::function<int(const StudyTrial&)>& rate,
-                              const std::function<void(const StimulusRecord&, int)>& onFrame = {});
+                              const std::function<void(const StimulusRecord&, int)>& onFrame = {},
+                              const std::function<void(double)>& waitUntil = {});
 
 }  // namespace sosvr

@@ -37,6 +37,7 @@ struct StudyOptions {
   std::string json;
   std::string plot;
   double seconds = 600.0;
+  double resetEvery = kStimulusSeconds;
   // study run
   std::string plan;
   int subject = 1;
@@ -198,10 +199,11 @@ int run(const StudyOptions& o) {
 
 int headSynth(const StudyOptions& o) {
   if (o.out.empty()) throw Error("--out FILE is required");
-  const auto motion = synthesizeHeadMotion(o.seconds, o.seed);
+  const auto motion = synthesizeHeadMotion(o.seconds, o.seed, o.resetEvery);
   writeTextFile(o.out, formatTrajectoryCsv(motion, false));
   const HeadStats s = headStats({motion});
-  std::printf("wrote %s: %zu samples at 90 Hz; 90%% bounds %.3f m horizontal, ±%.4f m vertical\n", o.out.c_str(), motion.size(),
+  std::printf("wrote %s: %zu samples at 90 Hz%s; 90%% bounds %.3f m horizontal, ±%.4f m vertical\n", o.out.c_str(), motion.size(),
+              o.resetEvery > 0 ? (", position reset every " + std::to_string(static_cast<int>(o.resetEvery)) + " s").c_str() : ", continuous",
               s.horizontalP90, s.verticalP90);
   return 0;
 }
@@ -226,6 +228,9 @@ Command addStudyCommand(CLI::App& parent) {
   h->add_option("--plot", o->plot, "Histograms (.svg or .png)");
   CLI::App* s = study->add_subcommand("head-synth", "Synthetic seated head motion at 90 Hz, calibrated to the paper's bounds");
   s->add_option("--seconds", o->seconds, "Length")->capture_default_str()->check(CLI::Range(0.1, 1e6));
+  s->add_option("--reset-every", o->resetEvery,
+                "Reset the position to the origin every S seconds, as a session records stimuli (0: one continuous motion)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
   s->add_option("--seed", o->seed, "Seed")->capture_default_str();
   s->add_option("--out", o->out, "Trajectory CSV to write");
   CLI::App* r = study->add_subcommand("run", "Play a plan for one subject: stimuli, rests, ratings; record the head trajectories");

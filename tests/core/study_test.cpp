@@ -108,17 +108,46 @@ TEST(HeadStats, NinetiethPercentilesOfConstructedTrajectories) {
 }
 
 TEST(HeadMotion, SyntheticMotionMatchesThePapersBoundsWithinFivePercent) {
-  const auto motion = synthesizeHeadMotion(3600.0, 5);
+  // Recorded as the study does (reset to the origin every 10 s stimulus), the paper's Fig. 4 bounds hold.
+  const auto motion = synthesizeHeadMotion(3600.0, 5, kStimulusSeconds);
   ASSERT_EQ(motion.size(), 3600u * 90u);
   const HeadStats s = headStats({motion});
-  EXPECT_NEAR(s.horizontalP90, 0.30, 0.015);
+  EXPECT_NEAR(s.horizontalP90, 0.30, 0.30 * 0.05);
   EXPECT_NEAR(s.verticalP90, 0.085, 0.085 * 0.05);
-  // Smooth: no jump between frames larger than a fast head moves in 11 ms (2 m/s).
+  for (size_t k = 0; k < motion.size(); k += 900) EXPECT_EQ(motion[k].pose.position, glm::dvec3(0.0)) << k;
+  EXPECT_EQ(synthesizeHeadMotion(2.0, 5, kStimulusSeconds)[100].pose.position, motion[100].pose.position);  // seeded
+}
+
+TEST(HeadMotion, AContinuousMotionPlayedThroughASessionHasThePapersBoundsPerStimulus) {
+  // The session resets each stimulus itself; its recorded trajectories are what head-stats measures.
+  const auto plan = makeStudyPlan(6, 3);
+  TrajectoryPoseSource poses(synthesizeHeadMotion(plan.size() * 21.5 + 5.0, 11));
+  const SessionResult r = runStudySession(plan, poses, [](const StudyTrial&) { return 0; });
+  std::vector<std::vector<TrajectorySample>> trajectories;
+  for (const auto& stimulus : r.stimuli) trajectories.push_back(stimulus.trajectory);
+  const HeadStats s = headStats(trajectories);
+  EXPECT_NEAR(s.horizontalP90, 0.30, 0.30 * 0.05);
+  EXPECT_NEAR(s.verticalP90, 0.085, 0.085 * 0.05);
+}
+
+TEST(HeadMotion, ContinuousMotionIsSmoothAndStartsAtTheOriginLookingForward) {
+  const auto motion = synthesizeHeadMotion(600.0, 8);
+  EXPECT_EQ(motion[0].pose.position, glm::dvec3(0.0));
+  EXPECT_NEAR(std::abs(motion[0].pose.orientation.w), 1.0, 0.03);  // some pitch and roll, no heading
+  // No jump between frames larger than a fast head moves in 11 ms (2 m/s).
   double fastest = 0.0;
   for (size_t i = 1; i < motion.size(); ++i) fastest = std::max(fastest, glm::length(motion[i].pose.position - motion[i - 1].pose.position));
   EXPECT_LT(fastest * 90.0, 2.0);
-  EXPECT_EQ(motion[0].pose.position, glm::dvec3(0.0));
-  EXPECT_EQ(synthesizeHeadMotion(2.0, 5)[100].pose.position, motion[100].pose.position);  // seeded
+}
+
+TEST(HeadMotion, CalibrationOfLongStimuliTendsToTwiceTheStationaryVariance) {
+  // Reset displacement x(τ) − x(0) has variance 2σ²(1 − ρ(τ)) → 2σ² for τ ≫ 1/ω: σ is the stationary one / √2.
+  const double stationary = 0.30 / std::sqrt(2.0 * std::log(10.0));
+  EXPECT_NEAR(calibratedHeadSigma(0.30, 0.9, 5000.0, 1.0 / 1.5, true), stationary / std::sqrt(2.0), stationary * 0.01);
+  const double vertical = 0.085 / 1.6448536269514722;
+  EXPECT_NEAR(calibratedHeadSigma(0.085, 0.9, 5000.0, 1.0 / 1.5, false), vertical / std::sqrt(2.0), vertical * 0.01);
+  // Short stimuli need more motion for the same bounds (the head has less time to wander).
+  EXPECT_GT(calibratedHeadSigma(0.30, 0.9, 10.0, 1.0 / 1.5, true), stationary / std::sqrt(2.0));
 }
 
 }  // namespace

@@ -13,9 +13,12 @@ PACKAGES="
   fonts-dejavu-core
 "
 
+# Installed for this machine's architecture (or architecture-independent): an arm64 copy from the cross build
+# (scripts/cross-arm64.sh) does not count, and where the two cannot coexist (OpenImageIO) apt swaps them back.
+native=$(dpkg --print-architecture)
 missing=""
 for p in $PACKAGES; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+  if ! dpkg-query -W -f='${Status} ${Architecture}\n' "$p" 2>/dev/null | grep -Eq "install ok installed ($native|all)$"; then
     missing="$missing $p"
   fi
 done

@@ -1,5 +1,14 @@
 include(GoogleTest)
 
+# Test time limits scale under an emulator (arm64 on qemu runs GL work 8-55x slower than native).
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  set(SOSVR_TIME_FACTOR 15)
+else()
+  set(SOSVR_TIME_FACTOR 1)
+endif()
+math(EXPR SOSVR_GTEST_TIMEOUT "300 * ${SOSVR_TIME_FACTOR}")
+math(EXPR SOSVR_CLI_TIMEOUT "120 * ${SOSVR_TIME_FACTOR}")
+
 # sosvr_add_test(NAME LABEL cpu|gl SOURCES ...): one GoogleTest program; each test case becomes a CTest test with LABEL.
 # GL programs share one headless EGL context per process (gl_test_main.cpp).
 function(sosvr_add_test name)
@@ -12,7 +21,7 @@ function(sosvr_add_test name)
   else()
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${ARG_LABEL} TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT ${SOSVR_CLI_TIMEOUT} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${SOSVR_GTEST_TIMEOUT})
 endfunction()
 
 sosvr_add_test(core_geometry_test LABEL cpu SOURCES
@@ -65,9 +74,9 @@ sosvr_add_test(renderer_gl_test LABEL gl SOURCES
 # exist after the command.
 function(sosvr_add_cli_test name label expected_code regex)
   add_test(NAME cli.${name}
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DARGS=${ARGN}" -DEXPECTED_CODE=${expected_code}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" "-DARGS=${ARGN}" -DEXPECTED_CODE=${expected_code}
             "-DEXPECTED_REGEX=${regex}" "-DABSENT=${CLI_ABSENT}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
-  set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT 120)
+  set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT ${SOSVR_CLI_TIMEOUT})
 endfunction()
 
 sosvr_add_cli_test(help cpu 0 "probe" --help)
@@ -82,9 +91,9 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 add_executable(compose_shaders gles/compose_shaders.cpp)
 target_link_libraries(compose_shaders PRIVATE sos_gles sosvr_warnings)
 add_test(NAME gles.shaders_are_glsl_es_300
-  COMMAND ${CMAKE_COMMAND} -DCOMPOSER=$<TARGET_FILE:compose_shaders> -DVALIDATOR=${GLSLANG_VALIDATOR}
+  COMMAND ${CMAKE_COMMAND} -DCOMPOSER=$<TARGET_FILE:compose_shaders> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DVALIDATOR=${GLSLANG_VALIDATOR}
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/composed_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/gles/validate_shaders.cmake)
-set_tests_properties(gles.shaders_are_glsl_es_300 PROPERTIES LABELS cpu TIMEOUT 120)
+set_tests_properties(gles.shaders_are_glsl_es_300 PROPERTIES LABELS cpu TIMEOUT ${SOSVR_CLI_TIMEOUT})
 
 # sosvr make-scene
 set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
@@ -133,14 +142,14 @@ sosvr_add_cli_test(bench_bad_plot gl 1 "plots are written as .svg or .png"
   bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --plot ${CLI_OUT}/bench.gif)
 file(MAKE_DIRECTORY ${CLI_OUT}/twice)
 add_test(NAME cli.eval_is_deterministic_for_a_seed
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr>
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
           "-DARGS=eval;--scene;thin;--viewpoints;2;--seed;7;--size;32x32;--sos-size;128x64" -DOUTPUT_FLAG=--json
           -DOUT_DIR=${CLI_OUT}/twice -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_output_twice.cmake)
-set_tests_properties(cli.eval_is_deterministic_for_a_seed PROPERTIES LABELS gl TIMEOUT 300)
+set_tests_properties(cli.eval_is_deterministic_for_a_seed PROPERTIES LABELS gl TIMEOUT ${SOSVR_GTEST_TIMEOUT})
 
 # Every kind of bad dataset, through the command line: exit 1, one line naming the file, nothing written.
 file(MAKE_DIRECTORY ${CLI_OUT}/bad)
-add_test(NAME cli.bad_dataset_small_fixture COMMAND $<TARGET_FILE:sosvr> make-scene --scene room --out ${CLI_OUT}/bad/small --size 16x8 --samples 1)
+add_test(NAME cli.bad_dataset_small_fixture COMMAND sosvr make-scene --scene room --out ${CLI_OUT}/bad/small --size 16x8 --samples 1)
 set_tests_properties(cli.bad_dataset_small_fixture PROPERTIES FIXTURES_SETUP small_dataset LABELS cpu)
 foreach(case IN ITEMS
     "garbage_png|top_left.png: not a readable image"
@@ -154,9 +163,9 @@ foreach(case IN ITEMS
   list(GET parts 0 break)
   list(GET parts 1 regex)
   add_test(NAME cli.bad_dataset_${break}
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> -DBREAK=${break} "-DEXPECTED_REGEX=${regex}"
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DBREAK=${break} "-DEXPECTED_REGEX=${regex}"
             -DOUT_DIR=${CLI_OUT}/bad -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_dataset.cmake)
-  set_tests_properties(cli.bad_dataset_${break} PROPERTIES LABELS cpu TIMEOUT 120 FIXTURES_REQUIRED small_dataset)
+  set_tests_properties(cli.bad_dataset_${break} PROPERTIES LABELS cpu TIMEOUT ${SOSVR_CLI_TIMEOUT} FIXTURES_REQUIRED small_dataset)
 endforeach()
 
 # sosvr study
@@ -215,7 +224,8 @@ set(UMOCKDEV_FILES ${CMAKE_CURRENT_SOURCE_DIR}/hmd/umockdev)
 # One umockdev-run per test: the fake device's read script is consumed across opens within a process.
 foreach(case IN ITEMS HidapiEnumeratesTheFakeRiftWithItsStrings OpensReadsReportsAndExchangesFeatureReports
                       TheRiftDriverRunsOnTheRealTransport)
-  if(UMOCKDEV_RUN)
+  # Under qemu the arm64 program cannot load umockdev's host preload library: it runs bare and skips.
+  if(UMOCKDEV_RUN AND NOT CMAKE_CROSSCOMPILING)
     add_test(NAME hmd.umockdev.${case}
       COMMAND ${UMOCKDEV_RUN} -d ${UMOCKDEV_FILES}/rift_dk2.umockdev -i /dev/hidraw0=${UMOCKDEV_FILES}/rift_dk2.ioctl
               -s /dev/hidraw0=${UMOCKDEV_FILES}/rift_dk2.script -- $<TARGET_FILE:hmd_umockdev_test> --gtest_filter=UnderUmockdev.${case})

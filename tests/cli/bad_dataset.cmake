@@ -2,7 +2,7 @@
 # 1 with a message matching EXPECTED_REGEX and writes no image.
 set(dir ${OUT_DIR}/${BREAK})
 file(REMOVE_RECURSE ${dir})
-execute_process(COMMAND ${COMMAND} make-scene --scene room --out ${dir} --size 32x16 --samples 1 RESULT_VARIABLE code OUTPUT_QUIET)
+execute_process(COMMAND ${EMULATOR} ${COMMAND} make-scene --scene room --out ${dir} --size 32x16 --samples 1 RESULT_VARIABLE code OUTPUT_QUIET)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "make-scene failed")
 endif()
@@ -27,7 +27,7 @@ elseif(BREAK STREQUAL "version")
 elseif(BREAK STREQUAL "size_mismatch")
   file(COPY_FILE ${OUT_DIR}/small/top_left.png ${dir}/top_right.png)
 endif()
-execute_process(COMMAND ${COMMAND} render --sos ${dir} --size 16x16 --out ${dir}/out.png RESULT_VARIABLE code
+execute_process(COMMAND ${EMULATOR} ${COMMAND} render --sos ${dir} --size 16x16 --out ${dir}/out.png RESULT_VARIABLE code
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL 1)
   message(FATAL_ERROR "exit code ${code}, expected 1\n${out}${err}")

@@ -1,4 +1,5 @@
 # Runs COMMAND with ARGS (a ;-list), checks the exit code is EXPECTED_CODE and stdout+stderr match EXPECTED_REGEX.
+# EMULATOR (qemu-aarch64 in a cross build) runs COMMAND when set.
 # With ABSENT=path, also checks that path does not exist afterwards (nothing half-written). SETUP=cmd runs first.
 if(SETUP)
   separate_arguments(setup_args UNIX_COMMAND "${SETUP}")
@@ -7,7 +8,12 @@ endif()
 if(ABSENT)
   file(REMOVE_RECURSE ${ABSENT})
 endif()
-execute_process(COMMAND ${COMMAND} ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
+if(EMULATOR)
+  set(limit 1800)  # GL work under qemu is 8-55x slower than native
+else()
+  set(limit 100)
+endif()
+execute_process(COMMAND ${EMULATOR} ${COMMAND} ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${limit})
 set(all "${out}${err}")
 if(NOT "${code}" STREQUAL "${EXPECTED_CODE}")
   message(FATAL_ERROR "exit code ${code}, expected ${EXPECTED_CODE}\n--- output ---\n${all}")

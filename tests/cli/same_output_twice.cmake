@@ -1,7 +1,7 @@
 # Runs COMMAND with ARGS twice, writing OUTPUT_FLAG FILE each time, and fails unless both files are identical:
 # the same seed must give the same numbers.
 foreach(run 1 2)
-  execute_process(COMMAND ${COMMAND} ${ARGS} ${OUTPUT_FLAG} ${OUT_DIR}/run${run}.json RESULT_VARIABLE code OUTPUT_QUIET)
+  execute_process(COMMAND ${EMULATOR} ${COMMAND} ${ARGS} ${OUTPUT_FLAG} ${OUT_DIR}/run${run}.json RESULT_VARIABLE code OUTPUT_QUIET)
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "run ${run} exited ${code}")
   endif()

@@ -2,7 +2,7 @@
 # The composed source starts with `#version 300 es`, so glslang checks against GLSL ES 3.00: nothing beyond GLES 3.0.
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})
-execute_process(COMMAND ${COMPOSER} ${OUT_DIR} RESULT_VARIABLE code)
+execute_process(COMMAND ${EMULATOR} ${COMPOSER} ${OUT_DIR} RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "compose_shaders failed (${code})")
 endif()

@@ -1,0 +1,47 @@
+#!/bin/sh
+# ARM deployment check (and CI's second stage): installs the aarch64 cross toolchain, qemu and the arm64 -dev
+# packages beside the host's, cross-builds sosvr into build-arm64/, and runs the test suite on arm64 under qemu,
+# GL tests on arm64 llvmpipe included. Runs as root or through sudo. Options after the script name go to ctest.
+set -eu
+cd "$(dirname "$0")/.."
+
+if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+
+# Host tools (CMake and Ninja drive the build, glslangValidator checks the shaders offline) and the
+# architecture-independent headers (GLM, nlohmann-json, CLI11); then the cross compiler, qemu and the arm64 libraries.
+PACKAGES="
+  cmake ninja-build pkg-config glslang-tools libglm-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core
+  g++-aarch64-linux-gnu qemu-user
+  libegl-dev:arm64 libgles-dev:arm64 libgl1-mesa-dri:arm64
+  libopenimageio-dev:arm64 libhidapi-dev:arm64 libusb-1.0-0-dev:arm64
+  libgtest-dev:arm64 libgmock-dev:arm64
+"
+missing=""
+for p in $PACKAGES; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing="$missing $p"; fi
+done
+if [ -n "$missing" ]; then
+  echo "cross-arm64: installing$missing"
+  # Multiarch: arm64 packages install next to amd64 (apt upgrades amd64 libc6 and Mesa to matching versions). The
+  # one exception: arm64 OpenImageIO replaces the amd64 one (their GDAL and OpenCV dependencies cannot coexist);
+  # scripts/setup.sh swaps it back for native builds.
+  $SUDO dpkg --add-architecture arm64
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  # shellcheck disable=SC2086
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+fi
+
+cmake -S . -B build-arm64 -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_TOOLCHAIN_FILE="$PWD/toolchains/aarch64-linux-gnu.cmake" \
+  -DSOSVR_WERROR=ON -DSOSVR_BUILD_BENCH=OFF
+cmake --build build-arm64 -j2
+
+qemu-aarch64 build-arm64/apps/sosvr --version
+echo "cross-arm64: sosvr probe on arm64 under qemu:"
+qemu-aarch64 build-arm64/apps/sosvr probe > build-arm64/probe.txt
+head -4 build-arm64/probe.txt
+
+cd build-arm64
+# The whole suite, CPU and GL (arm64 llvmpipe), with time limits scaled for qemu; the umockdev tests skip (the
+# arm64 program cannot load umockdev's host preload library), saying so.
+ctest -j2 --output-on-failure "$@"

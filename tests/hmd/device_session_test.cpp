@@ -9,6 +9,7 @@
 #include "sosvr/hmd/device_session.hpp"
 #include "sosvr/hmd/hmd_pose_source.hpp"
 #include "sosvr/hmd/replay_transport.hpp"
+#include "sosvr/hmd/tracker_packet.hpp"
 
 namespace sosvr::hmd {
 namespace {
@@ -206,6 +207,64 @@ TEST(DeviceThread, StopsPromptlyWhetherTheDeviceStallsOrIsGone) {
   thread.stop();
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
   EXPECT_TRUE(thread.fatalError().empty());
+}
+
+}  // namespace
+}  // namespace sosvr::hmd
+
+namespace sosvr::hmd {
+namespace {
+
+/// A generic tracker moving along +x at 0.5 m/s and turning at 0.2 rad/s, reporting at 100 Hz for 2 s; report 50
+/// is lost, report 120 arrives twice, and report 150 has no valid position.
+Capture movingTracker() {
+  Capture c;
+  c.device.path = "/dev/hidraw5";
+  c.device.vendor_id = 0x1209;
+  c.device.product_id = 0x0001;
+  c.device.product = "DIY tracker";
+  for (int k = 0; k < 200; ++k) {
+    if (k == 50) continue;
+    TrackerReport r;
+    r.flags = kTrackerPositionValid | kTrackerOrientationValid;
+    if (k == 150) r.flags = kTrackerOrientationValid;
+    r.sequence = static_cast<uint16_t>(65500 + k);  // wraps at report 36
+    r.timestamp_us = 5'000'000 + static_cast<uint64_t>(k) * 10'000;
+    const double t = k * 0.01;
+    r.pose = makePose({0.5 * t, 1.2, 0.0}, glm::angleAxis(0.2 * t, glm::dvec3(0, 1, 0)));
+    const auto bytes = encodeTrackerReport(r);
+    const int64_t received = int64_t{k} * 10'000'000 + 500'000;
+    test::addRecord(c, CaptureRecordType::InputReport, received, {bytes.begin(), bytes.end()});
+    if (k == 120) test::addRecord(c, CaptureRecordType::InputReport, received + 100'000, {bytes.begin(), bytes.end()});
+  }
+  return c;
+}
+
+TEST(TrackerPoseSource, FollowsAndExtrapolatesTheTrackerThroughDropsRepeatsAndInvalidParts) {
+  const auto path = test::tempPath("tracker.soshid");
+  test::writeCapture(movingTracker(), path);
+  auto source = HmdPoseSource::open("replay:" + path.string());
+  EXPECT_NE(source->description().find("tracker replay"), std::string::npos) << source->description();
+  double worstPosition = 0.0, worstAngle = 0.0;
+  for (int f = 1; f < 170; ++f) {
+    const double t = f / 90.0;  // between reports: the source extrapolates from the last two
+    const PoseEstimate e = source->estimate(t);
+    ASSERT_FALSE(e.stale) << t;
+    // Reports carry the device time of their pose; the first arrived 0.5 ms after it was taken.
+    const double truthT = t - 0.0005;
+    worstPosition = std::max(worstPosition, glm::length(e.pose.position - glm::dvec3(0.5 * truthT, 1.2, 0.0)));
+    const glm::dquat truth = glm::angleAxis(0.2 * truthT, glm::dvec3(0, 1, 0));
+    worstAngle = std::max(worstAngle, 2.0 * std::acos(std::min(1.0, std::abs(glm::dot(e.pose.orientation, truth)))));
+  }
+  // Constant velocity is extrapolated exactly; float32 in the report limits it to about 1e-6. Around the invalid
+  // position the last valid one is held for one report (10 ms at 0.5 m/s: 5 mm).
+  EXPECT_LT(worstPosition, 5.5e-3);
+  EXPECT_LT(worstAngle, 1e-5);
+  EXPECT_TRUE(source->estimate(2.5).stale);  // 0.5 s after the last report
+  const DriverStats stats = source->driverStats();
+  EXPECT_EQ(stats.dropped_samples, 1u);  // the lost report, across the sequence wrap too
+  EXPECT_EQ(stats.reports, 200u);        // 199 distinct and one repeat …
+  EXPECT_EQ(stats.samples, 199u);        // … which delivers nothing
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ struct HmdOptions {
   std::string hex;
   std::string viveRanges = "1,1";
   bool noNeck = false;
+  bool salvage = false;
 };
 
 std::atomic<bool> interrupted{false};
@@ -108,7 +109,8 @@ glm::dvec3 yawPitchRollDegrees(const glm::dquat& q) {
 }
 
 int replay(const HmdOptions& o) {
-  Capture capture = readCaptureFile(o.capture);
+  Capture capture = readCaptureFile(o.capture, o.salvage ? CaptureTail::Salvage : CaptureTail::Strict);
+  const size_t droppedTail = capture.dropped_tail_bytes;
   const HidDeviceInfo device = capture.device;
   const double duration = capture.records.empty() ? 0.0 : capture.records.back().time_ns * 1e-9;
   const std::string driverName = driverFor(device, o.driver);
@@ -132,6 +134,7 @@ int replay(const HmdOptions& o) {
               static_cast<unsigned long long>(d.malformed), static_cast<unsigned long long>(d.other_reports),
               static_cast<unsigned long long>(s.opens), static_cast<unsigned long long>(s.disconnects));
   if (!d.last_error.empty()) std::printf("  last malformed report: %s\n", d.last_error.c_str());
+  if (droppedTail > 0) std::printf("  salvaged: dropped the last %zu bytes: a cut record\n", droppedTail);
   std::printf("  final orientation: yaw %.2f°, pitch %.2f°, roll %.2f°", ypr.x, ypr.y, ypr.z);
   nlohmann::json doc = {{"capture", o.capture}, {"driver", driverName}, {"duration_s", duration}, {"reports", d.reports},
                         {"samples", d.samples}, {"dropped_samples", d.dropped_samples}, {"malformed", d.malformed},
@@ -151,6 +154,7 @@ int pose(const HmdOptions& o) {
   HmdSourceOptions options;
   options.driver = o.driver;
   options.neck_model = !o.noNeck;
+  options.salvage = o.salvage;
   auto source = HmdPoseSource::open(o.hmd, options);
   const bool replay = o.hmd.starts_with("replay:");
   const double seconds = replay ? source->durationSeconds() : o.seconds;
@@ -210,6 +214,7 @@ Command addHmdCommand(CLI::App& parent) {
   replayCmd->add_option("capture", o->capture, "Capture file")->required()->check(CLI::ExistingFile);
   replayCmd->add_option("--driver", o->driver, "Driver, when the VID/PID is not a known one")->check(drivers);
   replayCmd->add_option("--json", o->jsonPath, "Also write the summary as JSON");
+  replayCmd->add_flag("--salvage", o->salvage, "Read a recording cut short by a crash or kill: keep its complete records");
 
   CLI::App* poseCmd = sub->add_subcommand("pose", "The head pose stream as a trajectory CSV (t,px,py,pz,qx,qy,qz,qw)");
   poseCmd->add_option("--hmd", o->hmd, "replay:FILE, device or device:PATH")->required();
@@ -218,6 +223,7 @@ Command addHmdCommand(CLI::App& parent) {
   poseCmd->add_option("--seconds", o->seconds, "Live devices: how long (a replay runs to its end)")->capture_default_str()->check(CLI::Range(0.1, 86400.0));
   poseCmd->add_option("--out", o->out, "CSV file (default: standard output)");
   poseCmd->add_flag("--no-neck-model", o->noNeck, "IMU sources: rotation only, no eye translation from the neck model");
+  poseCmd->add_flag("--salvage", o->salvage, "replay: read a recording cut short, keeping its complete records");
 
   CLI::App* decodeCmd = sub->add_subcommand("decode", "Decode one input report given as hex into JSON in SI units");
   decodeCmd->add_option("--driver", o->driver, "rift, vive or tracker")->required()->check(drivers);

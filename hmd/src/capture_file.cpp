@@ -52,7 +52,7 @@ std::string deviceInfoToJson(const HidDeviceInfo& d) {
   return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-Capture parseCapture(std::span<const uint8_t> b, const std::string& source) {
+Capture parseCapture(std::span<const uint8_t> b, const std::string& source, CaptureTail tail) {
   if (b.size() < kHeaderFixed) fail(source, b.size(), "truncated header (" + std::to_string(b.size()) + " of 14 bytes)");
   if (std::memcmp(b.data(), kMagic, sizeof kMagic) != 0) fail(source, 0, "not a sosvr HID capture (bad magic)");
   const uint16_t version = bytes::le16(b, 8);
@@ -66,8 +66,14 @@ Capture parseCapture(std::span<const uint8_t> b, const std::string& source) {
   size_t at = kHeaderFixed + jsonSize;
   int64_t lastTime = 0;
   while (at < b.size()) {
-    if (b.size() - at < kRecordHeader)
-      fail(source, at, "truncated record header (" + std::to_string(b.size() - at) + " of 12 bytes)");
+    const auto cutShort = [&](const std::string& why) {
+      if (tail == CaptureTail::Strict) fail(source, at, why + "; the recording was cut short (--salvage keeps the records before it)");
+      capture.dropped_tail_bytes = b.size() - at;
+    };
+    if (b.size() - at < kRecordHeader) {
+      cutShort("truncated record header (" + std::to_string(b.size() - at) + " of 12 bytes)");
+      break;
+    }
     CaptureRecord r;
     r.offset = at;
     const uint8_t type = b[at];
@@ -79,9 +85,11 @@ Capture parseCapture(std::span<const uint8_t> b, const std::string& source) {
     r.time_ns = static_cast<int64_t>(bytes::le64(b, at + 4));
     if (r.time_ns < lastTime) fail(source, at + 4, "record time goes backwards");
     lastTime = r.time_ns;
-    if (b.size() - at - kRecordHeader < length)
-      fail(source, at, "truncated record (payload of " + std::to_string(length) + " bytes, " +
-                           std::to_string(b.size() - at - kRecordHeader) + " left)");
+    if (b.size() - at - kRecordHeader < length) {
+      cutShort("truncated record (payload of " + std::to_string(length) + " bytes, " + std::to_string(b.size() - at - kRecordHeader) +
+               " left)");
+      break;
+    }
     const auto payload = b.subspan(at + kRecordHeader, length);
     if (r.type == CaptureRecordType::Reconnect) r.device = deviceFromJson(payload, source, at + kRecordHeader);
     else if (r.type == CaptureRecordType::Disconnect && length != 0) fail(source, at, "disconnect record has a payload");
@@ -93,12 +101,12 @@ Capture parseCapture(std::span<const uint8_t> b, const std::string& source) {
   return capture;
 }
 
-Capture readCaptureFile(const std::string& path) {
+Capture readCaptureFile(const std::string& path, CaptureTail tail) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open capture file");
   const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw Error(path + ": read error");
-  return parseCapture(bytes, path);
+  return parseCapture(bytes, path, tail);
 }
 
 CaptureWriter::CaptureWriter(const std::string& path, const HidDeviceInfo& device) : path_(path) {

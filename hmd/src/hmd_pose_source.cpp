@@ -46,7 +46,7 @@ std::unique_ptr<HmdPoseSource> HmdPoseSource::open(const std::string& spec, cons
   DeviceMatch match;
   if (replay) {
     const std::string path = spec.substr(7);
-    Capture capture = readCaptureFile(path);
+    Capture capture = readCaptureFile(path, options.salvage ? CaptureTail::Salvage : CaptureTail::Strict);
     if (!capture.records.empty()) self->durationSeconds_ = capture.records.back().time_ns * 1e-9;
     device = capture.device;
     p.transport = std::make_unique<ReplayTransport>(std::move(capture));

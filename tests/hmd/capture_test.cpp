@@ -1,5 +1,11 @@
 // Capture files, the replay transport and the recorder: formats round-trip, every corruption names its byte offset.
+#include <chrono>
+#include <csignal>
 #include <fstream>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -85,9 +91,16 @@ TEST(CaptureFile, EveryCorruptionNamesItsByteOffset) {
   // Cut inside the last record: the offset is where that record starts.
   const size_t lastRecord = good.size() - 12 - 64;
   bad.assign(good.begin(), good.end() - 10);
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record (payload of 64 bytes, 54 left)");
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record (payload of 64 bytes, 54 left); the recording was cut short (--salvage keeps the records before it)");
   bad.assign(good.begin(), good.begin() + static_cast<long>(lastRecord) + 5);
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record header (5 of 12 bytes)");
+  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record header (5 of 12 bytes); the recording was cut short (--salvage keeps the records before it)");
+  // Salvage keeps every complete record before a cut tail, and says how much it dropped.
+  const Capture salvaged = parseCapture(bad, "cap.soshid", CaptureTail::Salvage);
+  EXPECT_EQ(salvaged.records.size(), 5u);
+  EXPECT_EQ(salvaged.dropped_tail_bytes, 5u);
+  bad = good;
+  bad[firstRecord] = 9;
+  EXPECT_THROW(parseCapture(bad, "cap.soshid", CaptureTail::Salvage), Error);  // salvage forgives a cut, not corruption
   // Every prefix and every single-byte flip either parses or fails with a located message; none crashes.
   for (size_t n = 0; n < good.size(); ++n) {
     const std::string e = parseError(std::vector<uint8_t>(good.begin(), good.begin() + static_cast<long>(n)));
@@ -182,6 +195,43 @@ TEST(RecordingTransport, RecordsWhatASessionSawSoThatItReplaysTheSame) {
   while (session.step(0) != DeviceSession::Step::Ended) {
   }
   EXPECT_EQ(again.samples, 3);
+}
+
+TEST(RecordingTransport, ARecordingKilledMidSessionKeepsEveryRecordItWrote) {
+  // Five seconds of Rift reports at 500 Hz, recorded live (real-time replay) by a child process that is killed.
+  Capture source;
+  source.device = test::riftDevice();
+  for (int k = 0; k < 2500; ++k)
+    test::addRecord(source, CaptureRecordType::InputReport, int64_t{k} * 2'000'000, test::riftReport(static_cast<uint16_t>(2 * k + 2), 2000u * k, {{}, {}}));
+  const auto path = test::tempPath("killed.soshid");
+  std::filesystem::remove(path);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ReplayTransport replay(source, ReplayPacing::RealTime);
+    RecordingTransport recorder(replay, path.string());
+    SampleSink ignore;
+    DeviceSession session(recorder, {"/dev/hidraw3"}, makeDriver("rift"), ignore);
+    while (session.step(100) != DeviceSession::Step::Ended) {
+    }
+    _exit(0);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const Capture recorded = readCaptureFile(path.string(), CaptureTail::Salvage);
+  EXPECT_LE(recorded.dropped_tail_bytes, 12u + 64u);  // at most the record being written
+  size_t inputs = 0;
+  for (const CaptureRecord& r : recorded.records)
+    if (r.type == CaptureRecordType::InputReport) {
+      ASSERT_LT(inputs, source.records.size());
+      EXPECT_EQ(r.payload, source.records[inputs].payload) << inputs;  // in order, none lost before the cut
+      ++inputs;
+    }
+  EXPECT_GT(inputs, 100u);  // it ran for a while (about 250 reports in 0.5 s)
+  EXPECT_LT(inputs, 2500u);
 }
 
 }  // namespace

@@ -35,15 +35,22 @@ struct CaptureRecord {
 struct Capture {
   HidDeviceInfo device;
   std::vector<CaptureRecord> records;
+  size_t dropped_tail_bytes = 0;  ///< with salvage: the bytes of a cut last record that were dropped
+};
+
+/// What to do with a last record cut short (a recording stopped by a crash, a kill or a full disk).
+enum class CaptureTail {
+  Strict,   ///< an error naming its offset
+  Salvage,  ///< drop it (counted in dropped_tail_bytes) and keep every complete record before it
 };
 
 /// Parses a whole capture. Throws sosvr::Error("<source>: byte N: …") naming the offset of the first problem: bad
 /// magic or version, a truncated header or record, malformed device JSON, an unknown record type, a payload over
 /// 4096 bytes, time going backwards.
-Capture parseCapture(std::span<const uint8_t> bytes, const std::string& source);
+Capture parseCapture(std::span<const uint8_t> bytes, const std::string& source, CaptureTail tail = CaptureTail::Strict);
 
 /// Reads and parses a capture file (Error naming the file when it cannot be read).
-Capture readCaptureFile(const std::string& path);
+Capture readCaptureFile(const std::string& path, CaptureTail tail = CaptureTail::Strict);
 
 /// Appends records to a new capture file. Every record is flushed as written.
 class CaptureWriter {

@@ -18,6 +18,7 @@ struct HmdSourceOptions {
   std::string driver;       ///< empty: chosen from the device's VID/PID
   std::string record_path;  ///< live only: also record a capture here
   bool neck_model = true;
+  bool salvage = false;     ///< replay: read a recording whose last record was cut short (CaptureTail::Salvage)
   ImuFusionSettings fusion;
   PredictionSettings prediction;
 };

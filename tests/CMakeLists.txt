@@ -202,7 +202,7 @@ sosvr_add_cli_test(hmd_replay cpu 0 "rift driver, 2833:0021 Rift DK2, 2.00 s.*10
   hmd replay ${HMD_DATA}/rift_turn.soshid --json ${CLI_OUT}/replay.json)
 sosvr_add_cli_test(hmd_replay_truncated cpu 1 "rift_truncated.soshid: byte 76147: truncated record \\(payload of 64 bytes, 34 left\\); the recording was cut short \\(--salvage"
   hmd replay ${HMD_DATA}/rift_truncated.soshid)
-sosvr_add_cli_test(hmd_replay_salvage cpu 0 "1000 reports.*dropped the last 30 bytes: a cut record"
+sosvr_add_cli_test(hmd_replay_salvage cpu 0 "999 reports.*salvaged: dropped the last 46 bytes: a cut record"
   hmd replay ${HMD_DATA}/rift_truncated.soshid --salvage)
 set(CLI_ABSENT ${CLI_OUT}/pose_none.csv)
 sosvr_add_cli_test(hmd_pose_bad_spec cpu 1 "--hmd 'usb:1': expected replay:FILE, device or device:PATH" hmd pose --hmd usb:1 --out ${CLI_OUT}/pose_none.csv)

@@ -9,5 +9,6 @@ add_executable(sosvr
   sosvr/progress_bar.cpp
   sosvr/render_command.cpp
   sosvr/render_knobs.cpp
+  sosvr/soak_command.cpp
   sosvr/study_command.cpp)
 target_link_libraries(sosvr PRIVATE sos_core sos_platform sos_gles sos_hmd CLI11::CLI11 nlohmann_json::nlohmann_json sosvr_warnings)

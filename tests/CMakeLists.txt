@@ -188,6 +188,14 @@ sosvr_add_cli_test(study_run_needs_headless cpu 1 "interactive sessions need a h
 sosvr_add_cli_test(study_run_unknown_subject cpu 1 "no trials for subject 5"
   study run --plan ${CLI_OUT}/plan2.csv --subject 5 --headless --out ${CLI_OUT}/session_none)
 
+# sosvr soak: a few thousand small frames (a few hundred under an emulator) with zero GL errors and resident memory
+# growing less than 1 MB after warm-up.
+math(EXPR SOAK_FRAMES "2000 / ${SOSVR_TIME_FACTOR}")
+sosvr_add_cli_test(soak_small gl 0 "${SOAK_FRAMES} stereo frames at 32x32 .* 0 GL errors"
+  soak --frames ${SOAK_FRAMES} --warmup 100 --size 32x32 --scene-size 128x64 --max-gl-errors 0 --max-rss-growth-kb 1024
+  --json ${CLI_OUT}/soak.json)
+sosvr_add_cli_test(soak_bad_warmup cpu 1 "--warmup must be smaller than --frames" soak --frames 10 --warmup 10)
+
 # sosvr hmd (fixtures: tests/data/make_rift_capture.py writes them from the documented format)
 set(HMD_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(RIFT_REPORT "0b00000102002409e80300000000005fb4000000009c4000003fec78000000000000000000000000000000000000000000000000000000000000000000000000")

@@ -21,6 +21,7 @@ Command addHmdCommand(CLI::App& parent);        ///< `sosvr hmd …`
 Command addMakeSceneCommand(CLI::App& parent);  ///< `sosvr make-scene`
 Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`
 Command addRenderCommand(CLI::App& parent);     ///< `sosvr render`
+Command addSoakCommand(CLI::App& parent);       ///< `sosvr soak`
 Command addStudyCommand(CLI::App& parent);      ///< `sosvr study …`
 
 }  // namespace sosvr::app

@@ -119,9 +119,10 @@ int replay(const HmdOptions& o) {
   TrackerPoseSource tracker(0);
   SampleSink& sink = driverName == "tracker" ? static_cast<SampleSink&>(tracker) : static_cast<SampleSink&>(imu);
   DeviceSession session(transport, {device.path}, makeDriver(driverName), sink);
-  while (session.step(0) != DeviceSession::Step::Ended) {
+  while (stepReplay(session)) {
     if (session.stats().opens == 0 && !session.stats().last_error.empty()) throw Error(o.capture + ": " + session.stats().last_error);
   }
+  if (session.stats().opens == 0) throw Error(o.capture + ": the recorded device never appears");
   const DriverStats& d = session.driver().stats();
   const DeviceSessionStats& s = session.stats();
   const PoseEstimate last = driverName == "tracker" ? tracker.estimate(duration) : imu.estimate(duration);

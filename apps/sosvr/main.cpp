@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       sosvr::app::addMakeSceneCommand(app),
       sosvr::app::addProbeCommand(app),
       sosvr::app::addRenderCommand(app),
+      sosvr::app::addSoakCommand(app),
       sosvr::app::addStudyCommand(app),
   };
 

@@ -8,6 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/core/quality_summary.hpp"
 #include "sosvr/core/study.hpp"
 #include "sosvr/core/viewpoints.hpp"
 
@@ -15,10 +16,6 @@ namespace sosvr {
 
 namespace {
 
-double p90(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.9 * static_cast<double>(v.size()))) - 1)];
-}
 
 // x'' + 2ωx' + ω²x = √(4ω³)·σ·ξ(t): stationary standard deviation σ, velocity deviation ωσ, correlation
 // (1 + ωτ)·e^(−ωτ). Starts in its stationary state, so that every stimulus cut from it is alike.
@@ -52,10 +49,10 @@ HeadStats headStats(const std::vector<std::vector<TrajectorySample>>& trajectori
     }
   if (s.horizontal.empty()) throw Error("head statistics need at least one trajectory sample");
   s.samples = static_cast<int>(s.horizontal.size());
-  s.horizontalP90 = p90(s.horizontal);
+  s.horizontalP90 = percentileNearestRank(s.horizontal, 0.9);
   std::vector<double> absVertical;
   for (double y : s.vertical) absVertical.push_back(std::abs(y));
-  s.verticalP90 = p90(absVertical);
+  s.verticalP90 = percentileNearestRank(absVertical, 0.9);
   return s;
 }
 

@@ -7,19 +7,19 @@ namespace sosvr {
 
 namespace {
 constexpr double kPsnrCap = 100.0;
-
-double nearestRank(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
 }  // namespace
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+double percentileNearestRank(std::vector<double> v, double fraction) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<size_t>(std::ceil(fraction * static_cast<double>(v.size())));
+  return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
 }
 
 QualitySummary summarize(const std::vector<ViewQuality>& views) {
@@ -40,7 +40,7 @@ QualitySummary summarize(const std::vector<ViewQuality>& views) {
   s.ssimMean /= n;
   s.holeFractionMean /= n;
   s.psnrMedian = median(psnrs);
-  s.psnrP5 = nearestRank(psnrs, 0.05);
+  s.psnrP5 = percentileNearestRank(psnrs, 0.05);
   return s;
 }
 

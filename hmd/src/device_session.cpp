@@ -17,13 +17,14 @@ DeviceSession::DeviceSession(HidTransport& transport, DeviceMatch match, std::un
 bool DeviceSession::tryOpen() {
   std::string path;
   for (const HidDeviceInfo& d : transport_.enumerate(match_.vendor_id, match_.product_id)) {
-    if (!match_.path.empty() && d.path == match_.path) {
+    // The asked path — and, once opened, only while it still holds the same device (a replug can renumber).
+    const bool sameIds = d.vendor_id == match_.vendor_id && d.product_id == match_.product_id;
+    if (!match_.path.empty() && d.path == match_.path && (stats_.opens == 0 || sameIds)) {
       path = d.path;
       break;
     }
     // By VID/PID, or a device we had before that came back elsewhere (same ids and serial).
-    const bool remembered = stats_.opens > 0 && d.vendor_id == match_.vendor_id && d.product_id == match_.product_id &&
-                            d.serial == serial_;
+    const bool remembered = stats_.opens > 0 && sameIds && d.serial == serial_;
     if ((match_.path.empty() || remembered) && path.empty()) path = d.path;
   }
   if (path.empty()) return false;
@@ -53,7 +54,11 @@ void DeviceSession::close(const std::string& why) {
 }
 
 DeviceSession::Step DeviceSession::step(int timeoutMs) {
-  if (!device_ && !tryOpen()) return Step::Absent;
+  if (!device_ && !tryOpen()) {
+    ++stats_.absent_in_a_row;
+    return Step::Absent;
+  }
+  stats_.absent_in_a_row = 0;
   std::array<uint8_t, 1024> buffer{};
   const ReadResult r = device_->read(buffer, timeoutMs);
   try {
@@ -77,6 +82,11 @@ DeviceSession::Step DeviceSession::step(int timeoutMs) {
       return Step::Ended;
   }
   return Step::Idle;
+}
+
+bool stepReplay(DeviceSession& session) {
+  const DeviceSession::Step step = session.step(0);
+  return step != DeviceSession::Step::Ended && session.stats().absent_in_a_row < 3;
 }
 
 DeviceThread::DeviceThread(std::unique_ptr<DeviceSession> session) : session_(std::move(session)) {

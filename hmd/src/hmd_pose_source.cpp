@@ -89,7 +89,7 @@ std::unique_ptr<HmdPoseSource> HmdPoseSource::open(const std::string& spec, cons
   if (replay) {
     p.session = std::move(session);
     DeviceSession* stepper = p.session.get();
-    auto feeder = [stepper](int64_t) { return stepper->step(0) != DeviceSession::Step::Ended; };
+    auto feeder = [stepper](int64_t) { return stepReplay(*stepper); };
     if (p.imu) p.imu->setFeeder(feeder);
     else p.tracker->setFeeder(feeder);
     // Open now so that a capture whose device cannot be configured (say, no range report) fails here, clearly.

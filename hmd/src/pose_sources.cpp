@@ -8,6 +8,10 @@ namespace sosvr::hmd {
 namespace {
 int64_t toNs(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e9)); }
 
+// Samples wait for the next estimate; with nobody asking (a recording), at most this many (10 s at 1 kHz) wait,
+// and older ones go into the filter at once, so memory stays bounded however long the session.
+constexpr size_t kMaxPending = 10'000;
+
 // Lets a feeder (a replay) deliver samples until one lies beyond the asked time, or it has no more.
 template <class Sample>
 void readAhead(const std::function<bool(int64_t)>& feeder, std::mutex& mutex, const std::deque<Sample>& pending, int64_t atNs) {
@@ -28,6 +32,10 @@ ImuPoseSource::ImuPoseSource(int64_t originNs, ImuFusionSettings fusion, Predict
 void ImuPoseSource::onImuSample(const ImuSample& sample) {
   std::lock_guard lock(mutex_);
   pending_.push_back(sample);
+  while (pending_.size() > kMaxPending) {
+    fusion_.update(pending_.front());
+    pending_.pop_front();
+  }
 }
 
 ImuFusion ImuPoseSource::fusion() const {
@@ -68,6 +76,7 @@ TrackerPoseSource::TrackerPoseSource(int64_t originNs, PredictionSettings predic
 void TrackerPoseSource::onTrackerSample(const TrackerSample& sample) {
   std::lock_guard lock(mutex_);
   pending_.push_back(sample);
+  if (pending_.size() > kMaxPending) pending_.pop_front();  // only the last two matter once they are consumed
 }
 
 PoseEstimate TrackerPoseSource::estimate(double seconds) {

@@ -145,6 +145,19 @@ TEST(ReplayTransport, PlaysReportsDisconnectsAndReconnectsAtANewPath) {
   EXPECT_EQ(device->read(buffer, 0).status, ReadStatus::Disconnected);  // the old handle never comes back
 }
 
+TEST(ReplayTransport, ACaptureWhoseDeviceComesBackAsAnotherEndsInsteadOfHanging) {
+  Capture c = smallCapture();
+  c.records[4].device.vendor_id = 0x28de;  // the replugged device is a different one
+  c.records[4].device.serial = "OTHER";
+  ReplayTransport replay(c);
+  SampleSink sink;
+  DeviceSession session(replay, {"/dev/hidraw3"}, makeDriver("rift"), sink);
+  int steps = 0;
+  while (stepReplay(session)) ASSERT_LT(++steps, 100);
+  EXPECT_EQ(session.stats().opens, 1u);
+  EXPECT_EQ(session.stats().disconnects, 1u);
+}
+
 TEST(ReplayTransport, AnswersFeatureRequestsFromTheCapture) {
   Capture c = smallCapture();
   test::addRecord(c, CaptureRecordType::FeatureGet, 6'000'000, {0x01, 2, 1, 0, 0});

@@ -26,6 +26,10 @@ QualitySummary summarize(const std::vector<ViewQuality>& views);
 /// The median (the mean of the two middle values for an even count); 0 for no values.
 double median(std::vector<double> values);
 
+/// The nearest-rank percentile: the smallest value with at least `fraction` of the values at or below it
+/// (fraction in (0, 1]); 0 for no values.
+double percentileNearestRank(std::vector<double> values, double fraction);
+
 /// A speed/accuracy run: lower time and higher PSNR are better.
 struct TradeoffPoint {
   double ms = 0.0;

@@ -27,6 +27,7 @@ struct DeviceSessionStats {
   uint64_t disconnects = 0;
   uint64_t reports = 0;
   uint64_t timeouts = 0;
+  uint64_t absent_in_a_row = 0;  ///< steps since the device was last there (0 while connected)
   bool connected = false;
   std::string last_error;  ///< the last open or I/O failure, for status displays
 };
@@ -63,6 +64,10 @@ class DeviceSession {
   std::unique_ptr<HidDevice> device_;
   DeviceSessionStats stats_;
 };
+
+/// One step of a session over a replay played as fast as possible; false when the replay is over: its end, or a
+/// device that did not come back (absent for several steps in a row: a replay has no later time to wait for).
+bool stepReplay(DeviceSession& session);
 
 /// Runs a DeviceSession on its own thread. Stopping never waits longer than one read timeout (100 ms): no device
 /// state, unplugged or stalled, can block exit.

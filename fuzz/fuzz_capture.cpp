@@ -1,0 +1,22 @@
+// HID capture files: parsed strictly and with salvage, then replayed through the Rift driver in a device session.
+#include "fuzz_target.hpp"
+#include "sosvr/hmd/capture_file.hpp"
+#include "sosvr/hmd/device_session.hpp"
+#include "sosvr/hmd/replay_transport.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace sosvr::hmd;
+  const std::span<const uint8_t> input(data, size);
+  sosvr::fuzz::expectOnlyErrors([&] { parseCapture(input, "fuzz", CaptureTail::Strict); });
+  sosvr::fuzz::expectOnlyErrors([&] {
+    Capture capture = parseCapture(input, "fuzz", CaptureTail::Salvage);
+    const HidDeviceInfo device = capture.device;
+    ReplayTransport replay(std::move(capture));
+    SampleSink sink;
+    DeviceSession session(replay, {device.path}, makeDriver("rift"), sink);
+    // stepReplay ends by itself: at the capture's end or when the device does not come back.
+    while (stepReplay(session)) {
+    }
+  });
+  return 0;
+}

@@ -1,0 +1,66 @@
+// The HID report parsers and their drivers: the input is a stream of reports (a length byte, then that many bytes),
+// fed to the Rift, Vive and tracker drivers in turn, as a device thread would. Parsers never throw.
+#include <array>
+
+#include "fuzz_target.hpp"
+#include "sosvr/hmd/driver.hpp"
+#include "sosvr/hmd/report_json.hpp"
+#include "sosvr/hmd/rift_packet.hpp"
+#include "sosvr/hmd/tracker_packet.hpp"
+#include "sosvr/hmd/vive_packet.hpp"
+
+namespace {
+
+using namespace sosvr::hmd;
+
+// A device that answers the Vive's range request and accepts keep-alives; the drivers need one at open.
+class NullDevice : public HidDevice {
+ public:
+  const HidDeviceInfo& info() const override { return info_; }
+  ReadResult read(std::span<uint8_t>, int) override { return {}; }
+  size_t getFeatureReport(std::span<uint8_t> buffer) override {
+    const std::array<uint8_t, 3> ranges{kViveRangeModesReportId, 1, 1};
+    std::copy(ranges.begin(), ranges.end(), buffer.begin());
+    return ranges.size();
+  }
+  void sendFeatureReport(std::span<const uint8_t>) override {}
+
+ private:
+  HidDeviceInfo info_;
+};
+
+struct Sink : SampleSink {
+  double checksum = 0.0;
+  void onImuSample(const ImuSample& s) override { checksum += s.accel_m_s2.x + static_cast<double>(s.timestamp_ns); }
+  void onTrackerSample(const TrackerSample& s) override { checksum += s.pose.position.x; }
+};
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::span<const uint8_t> input(data, size);
+  NullDevice device;
+  Sink sink;
+  for (const char* name : {"rift", "vive", "tracker"}) {
+    auto driver = makeDriver(name);
+    driver->onOpen(device, 0);
+    size_t at = 0;
+    int64_t hostNs = 0;
+    while (at < input.size()) {
+      const size_t length = std::min<size_t>(input[at], input.size() - at - 1);
+      const auto report = input.subspan(at + 1, length);
+      hostNs += 1'000'000;
+      driver->onReport(report, hostNs, sink);
+      driver->onTick(device, hostNs);
+      sosvr::fuzz::expectOnlyErrors([&] { decodeReportJson(name, report, {1.0, 1.0}); });
+      at += 1 + length;
+    }
+  }
+  // The pure parsers on the whole input too.
+  (void)parseRiftSensorReport(input);
+  (void)parseViveImuReport(input);
+  (void)parseViveRangeModes(input);
+  (void)parseTrackerReport(input);
+  sosvr::fuzz::expectOnlyErrors([&] { parseHexBytes(std::string_view(reinterpret_cast<const char*>(data), size)); });
+  return 0;
+}

@@ -1,0 +1,43 @@
+#!/bin/sh
+# Fuzzes every parser: builds the libFuzzer targets of fuzz/ with clang-14, ASan and UBSan in build-fuzz/, then runs
+# each for SECONDS (default 60) from its seed corpus (fuzz/corpus/TARGET, copied: the repository's corpus is not
+# changed). Any crash, leak, timeout or sanitizer report fails the script and leaves the input in build-fuzz/.
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+set -eu
+cd "$(dirname "$0")/.."
+SECONDS_EACH=${1:-60}
+[ $# -gt 0 ] && shift
+TARGETS=${*:-"fuzz_capture fuzz_csv fuzz_hid_reports fuzz_sos_manifest fuzz_viewer_profile"}
+
+./scripts/setup.sh
+missing=""
+for p in clang-14 libclang-rt-14-dev; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing="$missing $p"; fi
+done
+if [ -n "$missing" ]; then
+  if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+  # shellcheck disable=SC2086
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+fi
+
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DSOSVR_FUZZ=ON -DSOSVR_BUILD_TESTS=OFF -DSOSVR_BUILD_BENCH=OFF -DSOSVR_WERROR=ON
+# shellcheck disable=SC2086
+cmake --build build-fuzz -j2 --target $TARGETS
+
+for target in $TARGETS; do
+  corpus=build-fuzz/corpus/$target
+  mkdir -p "$corpus" build-fuzz/findings
+  cp fuzz/corpus/"$target"/* "$corpus"/
+  echo "fuzz: $target for $SECONDS_EACH s"
+  log=build-fuzz/findings/$target.log
+  if ! build-fuzz/fuzz/"$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix=build-fuzz/findings/"$target"- "$corpus" > "$log" 2>&1; then
+    grep -E "^(==|SUMMARY|artifact_prefix|Test unit written)" "$log" | head -20 >&2 || true
+    echo "fuzz: $target failed; the input and the full log are in build-fuzz/findings/" >&2
+    exit 1
+  fi
+  grep -E "^stat::(number_of_executed_units|peak_rss_mb)" "$log" | tr '\n' ' '
+  echo
+done
+echo "fuzz: all targets clean"

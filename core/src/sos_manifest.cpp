@@ -66,6 +66,10 @@ SosManifest parseSosManifest(std::span<const std::byte> bytes, const std::string
     const size_t colon = what.find("syntax error");
     throw Error(source + ":" + std::to_string(lineOf(input, e.byte == 0 ? 0 : e.byte - 1)) + ": invalid JSON (" +
                 (colon == std::string::npos ? what : what.substr(colon)) + ")");
+  } catch (const json::exception& e) {  // a number too large for any type (found by fuzz_sos_manifest)
+    std::string what = e.what();
+    const size_t bracket = what.find("] ");
+    throw Error(source + ": invalid JSON (" + (bracket == std::string::npos ? what : what.substr(bracket + 2)) + ")");
   }
   if (!doc.is_object()) throw Error(source + ": top level must be a JSON object");
   if (text(doc, "format", source) != "sos") throw Error(source + ": \"format\" must be \"sos\"");

@@ -15,8 +15,9 @@ namespace {
 
 nlohmann::json vec(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
+// By value: the ParseResult is a temporary of the caller's full expression.
 template <class T>
-const T& orThrow(const ParseResult<T>& parsed) {
+T orThrow(const ParseResult<T>& parsed) {
   if (!parsed) throw Error(parsed.error());
   return parsed.value();
 }
@@ -26,7 +27,7 @@ const T& orThrow(const ParseResult<T>& parsed) {
 std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> report, const ViveImuRanges& viveRanges) {
   nlohmann::json out;
   if (driver == "rift") {
-    const RiftSensorReport& r = orThrow(parseRiftSensorReport(report));
+    const RiftSensorReport r = orThrow(parseRiftSensorReport(report));
     out = {{"report_id", kRiftSensorReportId}, {"timestamp_us", r.timestamp_us}, {"last_command_id", r.last_command_id},
            {"samples_since_last", r.samples_since_last}, {"total_sample_count", r.total_sample_count},
            {"temperature_c", r.temperature_c}, {"frame_count", r.frame_count}, {"frame_timestamp_us", r.frame_timestamp_us}};
@@ -37,7 +38,7 @@ std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> r
       out["samples"].push_back({{"accel", vec(r.samples[i].accel_m_s2)}, {"gyro", vec(r.samples[i].gyro_rad_s)},
                                 {"timestamp_us", r.timestamp_us + 1000u * static_cast<unsigned>(i)}});
   } else if (driver == "vive") {
-    const ViveImuReport& r = orThrow(parseViveImuReport(report));
+    const ViveImuReport r = orThrow(parseViveImuReport(report));
     out = {{"report_id", kViveImuReportId}, {"timestamp_us", r.samples[0].time_ticks / 48.0},
            {"ranges", {{"gyro_rad_s", viveRanges.gyro_rad_s}, {"accel_m_s2", viveRanges.accel_m_s2}}}};
     out["samples"] = nlohmann::json::array();
@@ -48,7 +49,7 @@ std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> r
                                 {"timestamp_us", s.time_ticks / 48.0},
                                 {"sequence", s.sequence}});
   } else if (driver == "tracker") {
-    const TrackerReport& r = orThrow(parseTrackerReport(report));
+    const TrackerReport r = orThrow(parseTrackerReport(report));
     const glm::dquat& q = r.pose.orientation;
     out = {{"report_id", kTrackerReportId}, {"timestamp_us", r.timestamp_us}, {"sequence", r.sequence},
            {"position_valid", (r.flags & kTrackerPositionValid) != 0}, {"orientation_valid", (r.flags & kTrackerOrientationValid) != 0},

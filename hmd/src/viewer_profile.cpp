@@ -49,7 +49,11 @@ ViewerProfile parseViewerProfile(std::span<const std::byte> text, const std::str
   if (j.is_discarded()) throw Error(source + ": invalid JSON");
   if (!j.is_object()) throw Error(source + ": a viewer profile is a JSON object");
   ViewerProfile p;
-  p.name = j.value("name", std::string("unnamed viewer"));
+  p.name = "unnamed viewer";
+  if (j.contains("name")) {
+    if (!j["name"].is_string()) throw Error(source + ": 'name' must be a string");
+    p.name = j["name"].get<std::string>();
+  }
   const std::string model = j.contains("model") && j["model"].is_string() ? j["model"].get<std::string>() : "";
   if (model == "panotools") {
     p.lens.kind = LensModelKind::Panotools;

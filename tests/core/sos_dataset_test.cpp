@@ -228,6 +228,11 @@ TEST_F(BadDataset, BadJsonNamesTheLine) {
   EXPECT_NE(message.find("sos.json:" + std::to_string(radiusLine) + ": invalid JSON"), std::string::npos) << message;
 }
 
+TEST_F(BadDataset, ANumberTooLargeForAnyTypeIsInvalidJsonNotACrash) {  // found by fuzz_sos_manifest
+  replaceManifest("\"version\": 1", "\"version\": 7777777777777777777777777E7777777");
+  expectError("sos.json", "invalid JSON (number overflow");
+}
+
 TEST_F(BadDataset, InvalidRadiusIsRejectedNotClamped) {
   replaceManifest("\"radius\": 0.2", "\"radius\": -0.2");
   expectError("sos.json", "invalid SOS radius");

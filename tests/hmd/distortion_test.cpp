@@ -79,6 +79,7 @@ TEST(ViewerProfile, BadProfilesNameTheField) {
                                "radius_scale_m": 0.03, "image_distance_m": 0.03)";
   EXPECT_EQ(error("{"), "v.json: invalid JSON");
   EXPECT_EQ(error("[]"), "v.json: a viewer profile is a JSON object");
+  EXPECT_EQ(error(R"({"name": [1920, 1080], "model": "cardboard"})"), "v.json: 'name' must be a string");  // found by fuzzing
   EXPECT_EQ(error(R"({"model": "fisheye", )" + base + "}"), "v.json: 'model' must be \"panotools\" or \"cardboard\"");
   EXPECT_EQ(error(R"({"model": "cardboard", "coefficients": [1], )" + base + "}"),
             "v.json: 'coefficients' must be an array of 2 numbers");

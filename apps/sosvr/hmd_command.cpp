@@ -229,7 +229,7 @@ Command addHmdCommand(CLI::App& parent) {
   CLI::App* decodeCmd = sub->add_subcommand("decode", "Decode one input report given as hex into JSON in SI units");
   decodeCmd->add_option("--driver", o->driver, "rift, vive or tracker")->required()->check(drivers);
   decodeCmd->add_option("report", o->hex, "The report's bytes in hex, report id first (spaces, commas and 0x allowed)")->required();
-  decodeCmd->add_option("--vive-ranges", o->viveRanges, "Vive gyro,accel range modes 0-4 (from feature report 1)")->capture_default_str();
+  decodeCmd->add_option("--vive-ranges", o->viveRanges, "Vive gyro,accel range modes 0-4: the device's own come from its feature report 1 (sosvr hmd replay reads them); the default is a guess")->capture_default_str();
 
   return {sub, [o, listCmd, recordCmd, replayCmd, poseCmd, decodeCmd] {
             if (listCmd->parsed()) return list(*o);

@@ -158,11 +158,16 @@ int runRender(const RenderOptions& o) {
   // Predistortion: one mesh per eye, each eye rendered with the FOV its lens shows, both drawn onto the screen.
   std::optional<gles::DistortionPass> distortion;
   std::vector<hmd::DistortionMesh> meshes;
+  std::vector<gles::DistortionPass::Mesh> gpuMeshes;  // uploaded once, drawn every frame
   gles::Texture2D screen{gles::NoCreate};
   gles::Framebuffer screenFramebuffer{gles::NoCreate};
   if (viewer) {
     distortion.emplace();
-    for (hmd::Eye side : {hmd::Eye::Left, hmd::Eye::Right}) meshes.push_back(hmd::buildDistortionMesh(*viewer, side, o.distortGrid, o.distortGrid));
+    for (hmd::Eye side : {hmd::Eye::Left, hmd::Eye::Right}) {
+      const hmd::DistortionMesh& mesh = meshes.emplace_back(hmd::buildDistortionMesh(*viewer, side, o.distortGrid, o.distortGrid));
+      gpuMeshes.push_back(
+          distortion->upload(mesh.vertexFloats(), mesh.indices));
+    }
     screen = gles::Texture2D();
     screen.allocate(GL_RGBA8, viewer->screen_width_px, viewer->screen_height_px).setLabel("headset screen");
     screenFramebuffer = gles::Framebuffer();
@@ -218,11 +223,9 @@ int runRender(const RenderOptions& o) {
       }
       std::printf(" = %.1f ms, holes %.4f%%%s", stats.totalMs(), 100.0 * stats.holeFraction, stale ? ", stale pose" : "");
       if (distortion) {
-        const auto& mesh = meshes[static_cast<size_t>(e)];
-        distortion->setMesh(std::span(reinterpret_cast<const float*>(mesh.vertices.data()), mesh.vertices.size() * 8), mesh.indices);
         screenFramebuffer.bind();
         const int half = viewer->screen_width_px / 2;
-        distortion->draw(renderer.outputTexture(), e == 0 ? 0 : half, 0, half, viewer->screen_height_px);
+        distortion->draw(gpuMeshes[static_cast<size_t>(e)], renderer.outputTexture(), e == 0 ? 0 : half, 0, half, viewer->screen_height_px);
       }
       std::optional<ColorImage> color;
       if ((!o.out.empty() && !distortion) || o.gt) color = renderer.readColor();

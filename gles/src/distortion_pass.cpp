@@ -4,26 +4,25 @@
 
 namespace sosvr::gles {
 
-DistortionPass::DistortionPass() : program_(buildProgram("distortion.vert", "distortion.frag")), vao_(), vertices_(), indices_() {
-  program_.setLabel("distortion");
-  vao_.setLabel("distortion mesh");
-}
+DistortionPass::DistortionPass() : program_(buildProgram("distortion.vert", "distortion.frag")) { program_.setLabel("distortion"); }
 
-void DistortionPass::setMesh(std::span<const float> vertices, std::span<const uint32_t> indices) {
+DistortionPass::Mesh DistortionPass::upload(std::span<const float> vertices, std::span<const uint32_t> indices) const {
   assert(vertices.size() % 8 == 0);
-  vao_.bind();
-  vertices_.setData(GL_ARRAY_BUFFER, std::as_bytes(vertices));
-  indices_.setData(GL_ELEMENT_ARRAY_BUFFER, std::as_bytes(indices));
+  Mesh mesh{VertexArray(), Buffer(), Buffer(), static_cast<GLsizei>(indices.size())};
+  mesh.vao.setLabel("distortion mesh");
+  mesh.vao.bind();
+  mesh.vertices.setData(GL_ARRAY_BUFFER, std::as_bytes(vertices));
+  mesh.indices.setData(GL_ELEMENT_ARRAY_BUFFER, std::as_bytes(indices));
   constexpr GLsizei stride = 8 * sizeof(float);
   for (GLuint attribute = 0; attribute < 4; ++attribute) {
     glEnableVertexAttribArray(attribute);
     glVertexAttribPointer(attribute, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(attribute * 2 * sizeof(float)));
   }
   glBindVertexArray(0);
-  indexCount_ = static_cast<GLsizei>(indices.size());
+  return mesh;
 }
 
-void DistortionPass::draw(const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop) const {
+void DistortionPass::draw(const Mesh& mesh, const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop) const {
   glViewport(x, y, width, height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
@@ -31,8 +30,8 @@ void DistortionPass::draw(const Texture2D& eye, int x, int y, int width, int hei
   eye.bind(0);
   program_.set("uEye", 0);
   program_.set("uFlipY", rowZeroAtTop ? -1.0f : 1.0f);
-  vao_.bind();
-  glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+  mesh.vao.bind();
+  glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
 }
 

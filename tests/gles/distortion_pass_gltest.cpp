@@ -41,8 +41,8 @@ TEST(DistortionPass, GridDotsLandWhereTheModelSaysInEachChannel) {
   DistortionPass pass;
   for (Eye side : {Eye::Left, Eye::Right}) {
     const hmd::DistortionMesh mesh = hmd::buildDistortionMesh(profile, side);
-    pass.setMesh(std::span(reinterpret_cast<const float*>(mesh.vertices.data()), mesh.vertices.size() * 8), mesh.indices);
-    pass.draw(eye, side == Eye::Left ? 0 : kViewW, 0, kViewW, kViewH);
+    const auto gpuMesh = pass.upload(mesh.vertexFloats(), mesh.indices);
+    pass.draw(gpuMesh, eye, side == Eye::Left ? 0 : kViewW, 0, kViewW, kViewH);
   }
   EXPECT_NO_GL_ERROR();
   std::vector<uint8_t> out(static_cast<size_t>(2 * kViewW) * kViewH * 4);
@@ -92,8 +92,8 @@ TEST(DistortionPass, ChannelsSeparateTowardTheEdgeByTheAberrationRatio) {
   framebuffer.bind();
   DistortionPass pass;
   const hmd::DistortionMesh mesh = hmd::buildDistortionMesh(profile, Eye::Left);
-  pass.setMesh(std::span(reinterpret_cast<const float*>(mesh.vertices.data()), mesh.vertices.size() * 8), mesh.indices);
-  pass.draw(eye, 0, 0, 240, 270);
+  const auto gpuMesh = pass.upload(mesh.vertexFloats(), mesh.indices);
+  pass.draw(gpuMesh, eye, 0, 0, 240, 270);
   std::vector<uint8_t> out(240 * 270 * 4);
   glReadPixels(0, 0, 240, 270, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
   size_t red = 0, green = 0, blue = 0;

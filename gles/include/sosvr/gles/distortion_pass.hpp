@@ -13,22 +13,26 @@ namespace sosvr::gles {
 
 class DistortionPass {
  public:
+  /// One eye's mesh on the GPU, uploaded once and drawn every frame.
+  struct Mesh {
+    VertexArray vao{NoCreate};
+    Buffer vertices{NoCreate}, indices{NoCreate};
+    GLsizei indexCount = 0;
+  };
+
   /// Builds the program; throws GlError with the driver's log on failure.
   DistortionPass();
 
   /// Eight floats per vertex (x, y in viewport NDC with y up; then u, v for red, green, blue with v from the eye
   /// image's top row) and triangle indices.
-  void setMesh(std::span<const float> vertices, std::span<const uint32_t> indices);
+  Mesh upload(std::span<const float> vertices, std::span<const uint32_t> indices) const;
 
-  /// Draws the mesh into the bound framebuffer's viewport (x, y, width, height), sampling `eye` bilinearly.
+  /// Draws `mesh` into the bound framebuffer's viewport (x, y, width, height), sampling `eye` bilinearly.
   /// `rowZeroAtTop`: the target is read back as an image (row 0 = the screen's top); false for a window.
-  void draw(const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop = true) const;
+  void draw(const Mesh& mesh, const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop = true) const;
 
  private:
   Program program_{NoCreate};
-  VertexArray vao_{NoCreate};
-  Buffer vertices_{NoCreate}, indices_{NoCreate};
-  GLsizei indexCount_ = 0;
 };
 
 }  // namespace sosvr::gles

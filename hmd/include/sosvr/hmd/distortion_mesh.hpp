@@ -3,6 +3,7 @@
 // the eye-buffer coordinates to sample per colour channel. The GL pass only uploads and draws it; between vertices
 // the GPU interpolates linearly, which is the mesh's only approximation (measured in tests/hmd).
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sosvr/hmd/viewer_profile.hpp"
@@ -24,6 +25,9 @@ struct DistortionMesh {
   Fov eye_fov;                ///< the FOV the eye buffer must be rendered with
   std::vector<DistortionVertex> vertices;
   std::vector<uint32_t> indices;  ///< triangles
+
+  /// The vertices as the flat float array a GL upload takes (eight per vertex).
+  std::span<const float> vertexFloats() const { return {reinterpret_cast<const float*>(vertices.data()), vertices.size() * 8}; }
 };
 
 /// `columns` × `rows` quads over the eye's viewport (at least 1 × 1). The interpolation error falls as 1/n²; at the

@@ -3,6 +3,7 @@ add_executable(sosvr
   sosvr/cli_values.cpp
   sosvr/eval_command.cpp
   sosvr/hmd_command.cpp
+  sosvr/import_blender_command.cpp
   sosvr/main.cpp
   sosvr/make_scene_command.cpp
   sosvr/probe_command.cpp

@@ -1,4 +1,5 @@
 add_library(sos_core STATIC
+  src/blender_import.cpp
   src/builtin_scenes.cpp
   src/csv.cpp
   src/depth_encoding.cpp
@@ -6,6 +7,7 @@ add_library(sos_core STATIC
   src/ground_truth.cpp
   src/head_motion.cpp
   src/image_io.cpp
+  src/json_fields.cpp
   src/metrics.cpp
   src/panorama_grid.cpp
   src/panorama_sampling.cpp

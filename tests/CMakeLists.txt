@@ -56,6 +56,15 @@ sosvr_add_test(hmd_test LABEL cpu SOURCES
 target_compile_definitions(hmd_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(hmd_test PRIVATE nlohmann_json::nlohmann_json)
 
+# Blender's Cycles as an outside ground truth (tools/blender/): skipped, saying why, where blender is not installed.
+find_program(SOSVR_BLENDER_PROGRAM blender)
+if(NOT SOSVR_BLENDER_PROGRAM OR CMAKE_CROSSCOMPILING)
+  set(SOSVR_BLENDER_PROGRAM "")
+endif()
+sosvr_add_test(blender_geometry_test LABEL cpu SOURCES
+  blender/blender_geometry_test.cpp)
+target_compile_definitions(blender_geometry_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SOSVR_BLENDER="${SOSVR_BLENDER_PROGRAM}")
+
 sosvr_add_test(platform_gl_test LABEL gl SOURCES
   platform/egl_context_gltest.cpp)
 

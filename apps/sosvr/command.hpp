@@ -18,6 +18,7 @@ struct Command {
 Command addBenchCommand(CLI::App& parent);      ///< `sosvr bench`
 Command addEvalCommand(CLI::App& parent);       ///< `sosvr eval`
 Command addHmdCommand(CLI::App& parent);        ///< `sosvr hmd …`
+Command addImportBlenderCommand(CLI::App& parent);  ///< `sosvr import-blender`
 Command addMakeSceneCommand(CLI::App& parent);  ///< `sosvr make-scene`
 Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`
 Command addRenderCommand(CLI::App& parent);     ///< `sosvr render`

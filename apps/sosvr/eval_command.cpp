@@ -13,6 +13,7 @@
 #include "render_knobs.hpp"
 #include "sosvr/core/builtin_scenes.hpp"
 #include "sosvr/core/error.hpp"
+#include "sosvr/core/ground_truth.hpp"
 #include "sosvr/core/image_io.hpp"
 #include "sosvr/core/plot.hpp"
 #include "sosvr/core/quality_summary.hpp"
@@ -27,6 +28,7 @@ namespace sosvr::app {
 namespace {
 
 struct EvalOptions {
+  std::string sos;
   std::string scene;
   bool all = false;
   int viewpoints = 24;
@@ -39,17 +41,77 @@ struct EvalOptions {
   int gtSamples = 2;
   std::string lean;
   std::string leanJson;
+  double minPsnr = 0.0;
+  double maxDistanceError = 0.0;
   RenderKnobs knobs;
 };
 
 nlohmann::json toJson(const QualitySummary& s) {
   return {{"psnr_mean", s.psnrMean}, {"psnr_median", s.psnrMedian}, {"psnr_p5", s.psnrP5}, {"ssim_mean", s.ssimMean},
-          {"hole_fraction_mean", s.holeFractionMean}, {"hole_fraction_max", s.holeFractionMax}, {"viewpoints", s.viewpoints}};
+          {"hole_fraction_mean", s.holeFractionMean}, {"hole_fraction_max", s.holeFractionMax},
+          {"distance_error_median", s.distanceErrorMedian}, {"distance_error_p90", s.distanceErrorP90},
+          {"far_field_mismatch_mean", s.farFieldMismatchMean}, {"viewpoints", s.viewpoints}};
+}
+
+void printHeader() {
+  std::printf("| view      | views  | PSNR dB  | median   | p5       | SSIM   | holes     | max holes | dist err  | p90 err   | far-field |\n");
+  std::printf("| --------- | ------ | -------- | -------- | -------- | ------ | --------- | --------- | --------- | --------- | --------- |\n");
 }
 
 void printRow(const std::string& name, const QualitySummary& s) {
-  std::printf("| %-9s | %6d | %8.2f | %8.2f | %8.2f | %6.4f | %8.4f%% | %8.4f%% |\n", name.c_str(), s.viewpoints, s.psnrMean,
-              s.psnrMedian, s.psnrP5, s.ssimMean, 100 * s.holeFractionMean, 100 * s.holeFractionMax);
+  std::printf("| %-9s | %6d | %8.2f | %8.2f | %8.2f | %6.4f | %8.4f%% | %8.4f%% | %8.4f%% | %8.4f%% | %8.4f%% |\n", name.c_str(),
+              s.viewpoints, s.psnrMean, s.psnrMedian, s.psnrP5, s.ssimMean, 100 * s.holeFractionMean, 100 * s.holeFractionMax,
+              100 * s.distanceErrorMedian, 100 * s.distanceErrorP90, 100 * s.farFieldMismatchMean);
+}
+
+// --min-psnr and --max-distance-error: exit 1 naming the bound that failed (a regression check for CI or content).
+int checkBounds(const EvalOptions& o, const QualitySummary& overall) {
+  int code = 0;
+  if (o.minPsnr > 0.0 && !(overall.psnrMean >= o.minPsnr)) {
+    std::fprintf(stderr, "sosvr eval: mean PSNR %.2f dB is below --min-psnr %.2f dB\n", overall.psnrMean, o.minPsnr);
+    code = 1;
+  }
+  if (o.maxDistanceError > 0.0 && !(overall.distanceErrorMedian <= o.maxDistanceError)) {
+    std::fprintf(stderr, "sosvr eval: median distance error %.4f%% exceeds --max-distance-error %.4f%%\n",
+                 100 * overall.distanceErrorMedian, 100 * o.maxDistanceError);
+    code = 1;
+  }
+  return code;
+}
+
+// --sos DIR: the dataset's stored ground truth (make-scene --gt-*, import-blender), each view at its own eye pose.
+int runEvalStored(const EvalOptions& o) {
+  const RenderSettings settings = o.knobs.settings();
+  const SosDataset dataset = readSosDataset(o.sos);
+  const std::filesystem::path folder = std::filesystem::path(o.sos) / "ground_truth";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec))
+    throw Error(o.sos + ": no ground_truth/ folder (make-scene --gt-random N or import-blender with views writes one)");
+  const GroundTruthIndex index = readGroundTruthIndex(folder);
+  const platform::HeadlessContext context = platform::HeadlessContext::create();
+  gles::requireRendererCapabilities();
+  const gles::GpuSosDataset gpu(dataset);
+  gles::SosRenderer renderer(gpu);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<ViewQuality> views;
+  nlohmann::json doc;
+  printHeader();
+  for (const auto& view : index.views) {
+    const EyeView truth = readGroundTruthView(folder, view.name, index.camera);
+    const EyeCamera eye{view.pose, index.camera.fov, index.camera.width, index.camera.height};
+    views.push_back(gles::evaluateView(renderer, truth, eye, settings));
+    const QualitySummary one = summarize({views.back()});
+    printRow(view.name.substr(0, 9), one);
+    doc["views"][view.name] = toJson(one);
+  }
+  const QualitySummary overall = summarize(views);
+  printRow("overall", overall);
+  doc["overall"] = toJson(overall);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%d stored views of %s, eye %dx%d, SOS %dx%d, %s, in %.1f s\n", overall.viewpoints, o.sos.c_str(),
+              index.camera.width, index.camera.height, dataset.colorWidth(), dataset.colorHeight(), o.knobs.describe().c_str(), seconds);
+  if (!o.json.empty()) writeJsonFile(o.json, doc);
+  return checkBounds(o, overall);
 }
 
 // Quality against the eye's horizontal distance from the SOS centre, from the centre to twice the rig radius.
@@ -100,7 +162,8 @@ void lean(const EvalOptions& o, const std::vector<std::string>& scenes, const Re
 }
 
 int runEval(const EvalOptions& o) {
-  if (o.all == !o.scene.empty()) throw Error("give --scene NAME or --all");
+  if (!o.sos.empty()) return runEvalStored(o);
+  if (o.all == !o.scene.empty()) throw Error("give --scene NAME, --all or --sos DIR");
   const RenderSettings settings = o.knobs.settings();
   const ViewpointRegion region = parseViewpointRegion(o.region);
   const auto [width, height] = parseSize(o.size);
@@ -144,15 +207,14 @@ int runEval(const EvalOptions& o) {
   const QualitySummary overall = summarize(everything);
   doc["overall"] = toJson(overall);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("| scene     | views  | PSNR dB  | median   | p5       | SSIM   | holes     | max holes |\n");
-  std::printf("| --------- | ------ | -------- | -------- | -------- | ------ | --------- | --------- |\n");
+  printHeader();
   for (const auto& [name, s] : rows) printRow(name, s);
   printRow("overall", overall);
   std::printf("%d viewpoints (%s region, seed %llu), eye %dx%d, SOS %dx%d, %s, in %.0f s\n", overall.viewpoints, o.region.c_str(),
               static_cast<unsigned long long>(o.seed), width, height, sw, sh, o.knobs.describe().c_str(), seconds);
   if (!o.json.empty()) writeJsonFile(o.json, doc);
   if (!o.lean.empty()) lean(o, scenes, settings, EyeCamera{Pose{}, fov, width, height}, params, datasets);
-  return 0;
+  return checkBounds(o, overall);
 }
 
 }  // namespace
@@ -160,8 +222,10 @@ int runEval(const EvalOptions& o) {
 Command addEvalCommand(CLI::App& parent) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* sub = parent.add_subcommand("eval", "Quality against ground truth over random viewpoints (PSNR, SSIM, holes)");
-  auto* scene = sub->add_option("--scene", o->scene, "One built-in scene");
-  sub->add_flag("--all", o->all, "Every built-in scene (viewpoints split equally)")->excludes(scene);
+  auto* sos = sub->add_option("--sos", o->sos, "A dataset with stored ground truth (ground_truth/): its views, poses, size and FOV")
+                  ->check(CLI::ExistingDirectory);
+  auto* scene = sub->add_option("--scene", o->scene, "One built-in scene")->excludes(sos);
+  sub->add_flag("--all", o->all, "Every built-in scene (viewpoints split equally)")->excludes(scene)->excludes(sos);
   sub->add_option("--viewpoints", o->viewpoints, "Number of random viewpoints")->capture_default_str()->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "Seed of the viewpoints")->capture_default_str();
   sub->add_option("--region", o->region, "volume: uniform in the viewing cylinder; head90: the paper's seated head motion")
@@ -171,8 +235,11 @@ Command addEvalCommand(CLI::App& parent) {
   sub->add_option("--fov", o->fov, "Field of view L,R,U,D (degrees)")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
   sub->add_option("--sos-size", o->sosSize, "Panorama size WxH traced per scene")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
   sub->add_option("--gt-samples", o->gtSamples, "Ground truth and SOS: NxN samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
-  sub->add_option("--lean", o->lean, "Also plot quality against the eye's distance from the centre (.svg or .png)");
+  sub->add_option("--lean", o->lean, "Also plot quality against the eye's distance from the centre (.svg or .png)")->excludes(sos);
   sub->add_option("--lean-json", o->leanJson, "With --lean: the plotted numbers as JSON");
+  sub->add_option("--min-psnr", o->minPsnr, "Exit 1 when the mean PSNR is below this (dB)")->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--max-distance-error", o->maxDistanceError, "Exit 1 when the median relative distance error exceeds this (0.01 = 1%)")
+      ->check(CLI::Range(0.0, 10.0));
   addRenderKnobs(*sub, o->knobs);
   return {sub, [o] { return runEval(*o); }};
 }

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       sosvr::app::addBenchCommand(app),
       sosvr::app::addEvalCommand(app),
       sosvr::app::addHmdCommand(app),
+      sosvr::app::addImportBlenderCommand(app),
       sosvr::app::addMakeSceneCommand(app),
       sosvr::app::addProbeCommand(app),
       sosvr::app::addRenderCommand(app),

@@ -23,35 +23,43 @@ std::vector<TrajectorySample> nameViews(const std::vector<Pose>& poses) {
   return views;
 }
 
-void writeGroundTruth(const fs::path& folder, const Scene& scene, const std::vector<TrajectorySample>& views,
-                      const GroundTruthCamera& camera, const TraceOptions& options) {
+void writeGroundTruthIndex(const fs::path& folder, const GroundTruthIndex& index, const std::string& source) {
+  for (const auto& v : index.views)
+    if (v.name.empty() || v.name.find_first_of("/\\") != std::string::npos || v.name[0] == '.')
+      throw Error("ground truth: view name '" + v.name + "' is not a plain file name");
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) throw Error(folder.string() + ": cannot create folder: " + ec.message());
-  for (const auto& v : views)
-    if (v.name.empty() || v.name.find_first_of("/\\") != std::string::npos || v.name[0] == '.')
-      throw Error("ground truth: view name '" + v.name + "' is not a plain file name");
+  const GroundTruthCamera& camera = index.camera;
   const double radToDeg = 180.0 / 3.14159265358979323846;
   const nlohmann::json cameraJson = {{"width", camera.width},
                                      {"height", camera.height},
                                      {"fov_deg",
                                       {camera.fov.angleLeft * radToDeg, camera.fov.angleRight * radToDeg,
                                        camera.fov.angleUp * radToDeg, camera.fov.angleDown * radToDeg}},
-                                     {"scene", scene.name}};
+                                     {"scene", source}};
   std::ofstream cameraFile(folder / "camera.json");
   cameraFile << cameraJson.dump(2) << "\n";
   if (!cameraFile) throw Error((folder / "camera.json").string() + ": write failed");
   std::ofstream poses(folder / "poses.csv");
-  poses << formatTrajectoryCsv(views, true);
+  poses << formatTrajectoryCsv(index.views, true);
   if (!poses) throw Error((folder / "poses.csv").string() + ": write failed");
+}
+
+void writeGroundTruthView(const fs::path& folder, const std::string& name, const EyeView& view) {
+  writeColorImage(folder / (name + ".png"), view.color);
+  writeFloatImage(folder / (name + "_distance.exr"), view.distance);
+}
+
+void writeGroundTruth(const fs::path& folder, const Scene& scene, const std::vector<TrajectorySample>& views,
+                      const GroundTruthCamera& camera, const TraceOptions& options) {
+  writeGroundTruthIndex(folder, {camera, views}, scene.name);
   for (size_t k = 0; k < views.size(); ++k) {
     EyeCamera eye{views[k].pose, camera.fov, camera.width, camera.height};
     TraceOptions part = options;
     if (options.progress)
       part.progress = [&, k](double f) { options.progress((static_cast<double>(k) + f) / static_cast<double>(views.size())); };
-    const EyeView view = traceEyeView(scene, eye, part);
-    writeColorImage(folder / (views[k].name + ".png"), view.color);
-    writeFloatImage(folder / (views[k].name + "_distance.exr"), view.distance);
+    writeGroundTruthView(folder, views[k].name, traceEyeView(scene, eye, part));
   }
 }
 
@@ -74,6 +82,41 @@ GroundTruthCamera readGroundTruthCamera(const fs::path& file) {
   } catch (const std::exception& e) {
     throw Error(file.string() + ": " + e.what());
   }
+}
+
+GroundTruthIndex readGroundTruthIndex(const fs::path& folder) {
+  GroundTruthIndex index;
+  index.camera = readGroundTruthCamera(folder / "camera.json");
+  const fs::path poses = folder / "poses.csv";
+  index.views = parseTrajectoryCsv(readFileBytes(poses), poses.string());
+  if (index.views.empty()) throw Error(poses.string() + ": no views");
+  for (const auto& v : index.views)
+    if (v.name.empty() || v.name.find_first_of("/\\") != std::string::npos || v.name[0] == '.')
+      throw Error(poses.string() + ": view name '" + v.name + "' is not a plain file name (a name column is required)");
+  return index;
+}
+
+EyeView readGroundTruthView(const fs::path& folder, const std::string& name, const GroundTruthCamera& camera) {
+  EyeView view;
+  const fs::path colorPath = folder / (name + ".png");
+  view.color = toColorImage(decodeImage(readFileBytes(colorPath), colorPath.string()), colorPath.string());
+  const fs::path depthPath = folder / (name + "_distance.exr");
+  const DecodedImage depth = decodeImage(readFileBytes(depthPath), depthPath.string());
+  if (depth.channels != 1) throw Error(depthPath.string() + ": distance needs 1 channel, found " + std::to_string(depth.channels));
+  view.distance = DepthImage(depth.width, depth.height);
+  view.distance.values = depth.samples;
+  for (size_t i = 0; i < depth.samples.size(); ++i)
+    if (!(depth.samples[i] > 0.0f))  // NaN, zero or negative: no distance
+      throw Error(depthPath.string() + ": invalid distance " + std::to_string(depth.samples[i]) + " at pixel " +
+                  std::to_string(i % static_cast<size_t>(depth.width)) + "," + std::to_string(i / static_cast<size_t>(depth.width)));
+  for (const auto* image : {&colorPath, &depthPath}) {
+    const int w = image == &colorPath ? view.color.width : view.distance.width;
+    const int h = image == &colorPath ? view.color.height : view.distance.height;
+    if (w != camera.width || h != camera.height)
+      throw Error(image->string() + ": " + std::to_string(w) + "x" + std::to_string(h) + " pixels, camera.json says " +
+                  std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  }
+  return view;
 }
 
 }  // namespace sosvr

@@ -1,5 +1,6 @@
 #include "sosvr/core/image_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -44,34 +45,49 @@ std::vector<std::byte> readFileBytes(const std::filesystem::path& path) {
   return bytes;
 }
 
-DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name) {
+namespace {
+
+// An opened image held in memory: the reader outlives the input that reads through it.
+struct OpenedImage {
+  std::unique_ptr<OIIO::Filesystem::IOMemReader> reader;
+  std::unique_ptr<OIIO::ImageInput> input;
+};
+
+// Opens the image and checks its header (dimensions, the size limits) before any pixel is allocated.
+OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name) {
   if (bytes.empty()) throw Error(name + ": empty file");
-  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+  OpenedImage image;
+  image.reader = std::make_unique<OIIO::Filesystem::IOMemReader>(bytes.data(), bytes.size());
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep stored colour, not premultiplied
   // The proxy travels in the configuration: plugins then read the bytes, never the file system.
-  void* proxy = &reader;
+  void* proxy = image.reader.get();
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  auto in = OIIO::ImageInput::create(name, false, &config, &reader);
-  if (!in) {
+  image.input = OIIO::ImageInput::create(name, false, &config, image.reader.get());
+  if (!image.input) {
     // OIIO probes the content too: "Not a PNG file" and the like arrive here, as does an unknown extension.
     const std::string why = lastLine(OIIO::geterror());
     throw Error(name + ": not a readable image" + (why.empty() ? "" : " (" + why + ")"));
   }
-  if (!in->supports("ioproxy")) throw Error(name + ": format cannot be read from memory");
+  if (!image.input->supports("ioproxy")) throw Error(name + ": format cannot be read from memory");
   OIIO::ImageSpec opened;
-  if (!in->open(name, opened, config)) {
-    std::string why = lastLine(in->geterror());
+  if (!image.input->open(name, opened, config)) {
+    std::string why = lastLine(image.input->geterror());
     throw Error(name + ": not a readable image" + (why.empty() ? "" : " (" + why + ")"));
   }
-  const OIIO::ImageSpec& spec = in->spec();
+  const OIIO::ImageSpec& spec = image.input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1 || spec.nchannels <= 0)
     throw Error(name + ": invalid image dimensions");
   if (spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
       static_cast<long long>(spec.width) * spec.height > kMaxImagePixels)
     throw Error(name + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                 " pixels exceeds the limit of " + std::to_string(kMaxImageSide) + " per side");
-  if (spec.nchannels > 4) throw Error(name + ": " + std::to_string(spec.nchannels) + " channels (at most 4 supported)");
+  return image;
+}
+
+// Reads every channel of the opened image as float.
+DecodedImage readAllChannels(OpenedImage& opened, const std::string& name) {
+  const OIIO::ImageSpec& spec = opened.input->spec();
   DecodedImage image;
   image.width = spec.width;
   image.height = spec.height;
@@ -79,11 +95,48 @@ DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& na
   image.storedAsFloat = spec.format.is_floating_point();
   image.bitsPerSample = static_cast<int>(spec.format.size() * 8);
   image.samples.resize(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.samples.data())) {
-    std::string why = lastLine(in->geterror());
+  if (!opened.input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.samples.data())) {
+    std::string why = lastLine(opened.input->geterror());
     throw Error(name + ": truncated or corrupt image data" + (why.empty() ? "" : " (" + why + ")"));
   }
-  in->close();
+  opened.input->close();
+  return image;
+}
+
+}  // namespace
+
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name) {
+  OpenedImage opened = openImage(bytes, name);
+  const int channels = opened.input->spec().nchannels;
+  if (channels > 4) throw Error(name + ": " + std::to_string(channels) + " channels (at most 4 supported)");
+  return readAllChannels(opened, name);
+}
+
+std::vector<std::string> readImageChannelNames(std::span<const std::byte> bytes, const std::string& name) {
+  const OpenedImage opened = openImage(bytes, name);
+  return opened.input->spec().channelnames;
+}
+
+DecodedImage decodeImageChannels(std::span<const std::byte> bytes, const std::string& name,
+                                 const std::vector<std::string>& channels) {
+  OpenedImage opened = openImage(bytes, name);
+  const std::vector<std::string>& present = opened.input->spec().channelnames;
+  if (present.size() > kMaxImageChannels)
+    throw Error(name + ": " + std::to_string(present.size()) + " channels (at most " + std::to_string(kMaxImageChannels) + " read)");
+  std::vector<size_t> picked;
+  for (const std::string& wanted : channels) {
+    const auto it = std::find(present.begin(), present.end(), wanted);
+    if (it == present.end()) throw Error(name + ": no channel '" + wanted + "'");
+    picked.push_back(static_cast<size_t>(it - present.begin()));
+  }
+  const DecodedImage all = readAllChannels(opened, name);
+  DecodedImage image = all;
+  image.channels = static_cast<int>(channels.size());
+  image.samples.assign(static_cast<size_t>(all.width) * all.height * channels.size(), 0.0f);
+  const size_t n = static_cast<size_t>(all.width) * all.height;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t c = 0; c < picked.size(); ++c)
+      image.samples[i * picked.size() + c] = all.samples[i * static_cast<size_t>(all.channels) + picked[c]];
   return image;
 }
 

@@ -104,4 +104,22 @@ double ssim(const ColorImage& a, const ColorImage& b) {
   return sum / static_cast<double>(x.size());
 }
 
+DistanceAgreement compareDistances(const DepthImage& rendered, const DepthImage& truth, const std::vector<std::uint8_t>* skip) {
+  if (skip && skip->size() != rendered.values.size()) throw Error("distance comparison: the skip mask does not match the image");
+  DistanceAgreement out;
+  for (int v = 0; v < rendered.height; ++v) {
+    const int tv = std::min(truth.height - 1, static_cast<int>((v + 0.5) * truth.height / rendered.height));
+    for (int u = 0; u < rendered.width; ++u) {
+      const size_t i = static_cast<size_t>(v) * rendered.width + u;
+      if (skip && (*skip)[i]) continue;
+      const int tu = std::min(truth.width - 1, static_cast<int>((u + 0.5) * truth.width / rendered.width));
+      const float d = rendered.values[i], t = truth.at(tu, tv);
+      ++out.pixels;
+      if (std::isinf(d) != std::isinf(t)) ++out.farFieldMismatches;
+      else if (!std::isinf(t)) out.relativeErrors.push_back(std::abs(d - t) / t);
+    }
+  }
+  return out;
+}
+
 }  // namespace sosvr

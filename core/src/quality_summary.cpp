@@ -26,8 +26,11 @@ QualitySummary summarize(const std::vector<ViewQuality>& views) {
   QualitySummary s;
   s.viewpoints = static_cast<int>(views.size());
   if (views.empty()) return s;
-  std::vector<double> psnrs;
+  std::vector<double> psnrs, distanceMedians, distanceP90s;
   for (const auto& v : views) {
+    distanceMedians.push_back(v.distanceErrorMedian);
+    distanceP90s.push_back(v.distanceErrorP90);
+    s.farFieldMismatchMean += v.farFieldMismatch;
     const double p = std::min(v.psnr, kPsnrCap);
     psnrs.push_back(p);
     s.psnrMean += p;
@@ -39,6 +42,9 @@ QualitySummary summarize(const std::vector<ViewQuality>& views) {
   s.psnrMean /= n;
   s.ssimMean /= n;
   s.holeFractionMean /= n;
+  s.farFieldMismatchMean /= n;
+  s.distanceErrorMedian = median(distanceMedians);
+  s.distanceErrorP90 = median(distanceP90s);
   s.psnrMedian = median(psnrs);
   s.psnrP5 = percentileNearestRank(psnrs, 0.05);
   return s;

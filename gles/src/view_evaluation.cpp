@@ -1,18 +1,27 @@
 #include "sosvr/gles/view_evaluation.hpp"
 
 #include "sosvr/core/metrics.hpp"
-#include "sosvr/core/ray_tracer.hpp"
 
 namespace sosvr::gles {
 
 ViewQuality evaluateView(SosRenderer& renderer, const Scene& scene, const EyeCamera& eye, const RenderSettings& settings,
                          int groundTruthSamples) {
-  const EyeStats stats = renderer.renderEye(eye, settings);
-  const ColorImage rendered = renderer.readColor();
   TraceOptions trace;
   trace.samplesPerAxis = groundTruthSamples;
-  const EyeView truth = traceEyeView(scene, eye, trace);
-  return {psnr(rendered, truth.color), ssim(rendered, truth.color), stats.holeFraction};
+  return evaluateView(renderer, traceEyeView(scene, eye, trace), eye, settings);
+}
+
+ViewQuality evaluateView(SosRenderer& renderer, const EyeView& truth, const EyeCamera& eye, const RenderSettings& settings) {
+  const EyeStats stats = renderer.renderEye(eye, settings);
+  const ColorImage rendered = renderer.readColor();
+  ViewQuality q{psnr(rendered, truth.color), ssim(rendered, truth.color), stats.holeFraction};
+  const std::vector<std::uint8_t> holes = renderer.readHoles();
+  const DistanceAgreement agreement = compareDistances(renderer.readDistance(), truth.distance, &holes);
+  std::vector<double> errors(agreement.relativeErrors.begin(), agreement.relativeErrors.end());
+  q.distanceErrorMedian = median(errors);
+  q.distanceErrorP90 = percentileNearestRank(std::move(errors), 0.9);
+  q.farFieldMismatch = agreement.pixels ? static_cast<double>(agreement.farFieldMismatches) / static_cast<double>(agreement.pixels) : 0.0;
+  return q;
 }
 
 }  // namespace sosvr::gles

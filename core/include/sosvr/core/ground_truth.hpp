@@ -1,7 +1,8 @@
 #pragma once
-// Ground-truth eye views of an analytic scene, written next to its SOS dataset: `ground_truth/poses.csv` (name + eye
-// pose per view, the trajectory columns), `camera.json` (size and field of view) and per view `<name>.png` (colour)
-// and `<name>_distance.exr` (Euclidean distance from the eye, +inf for the background).
+// Ground-truth eye views, written next to an SOS dataset: `ground_truth/poses.csv` (name + eye pose per view, the
+// trajectory columns), `camera.json` (size, field of view, where the truth came from) and per view `<name>.png`
+// (colour) and `<name>_distance.exr` (Euclidean distance from the eye, +inf for the background). The views are traced
+// from a built-in scene or imported from another renderer (Blender).
 #include <filesystem>
 #include <functional>
 #include <vector>
@@ -20,6 +21,12 @@ struct GroundTruthCamera {
   int height = 1600;
 };
 
+/// A set of ground-truth views: the camera and the named eye poses.
+struct GroundTruthIndex {
+  GroundTruthCamera camera;
+  std::vector<TrajectorySample> views;
+};
+
 /// Names views view_0000, view_0001, … where a sample has no name, and times them 1/90 s apart where t is unset.
 std::vector<TrajectorySample> nameViews(const std::vector<Pose>& poses);
 
@@ -28,7 +35,20 @@ std::vector<TrajectorySample> nameViews(const std::vector<Pose>& poses);
 void writeGroundTruth(const std::filesystem::path& folder, const Scene& scene, const std::vector<TrajectorySample>& views,
                       const GroundTruthCamera& camera, const TraceOptions& options);
 
+/// Writes camera.json (with `source`, e.g. the scene's name or "blender") and poses.csv into `folder` (created). Throws
+/// sosvr::Error for a view name that is not a plain file name.
+void writeGroundTruthIndex(const std::filesystem::path& folder, const GroundTruthIndex& index, const std::string& source);
+
+/// Writes one view's colour and distance into `folder`.
+void writeGroundTruthView(const std::filesystem::path& folder, const std::string& name, const EyeView& view);
+
 /// Reads `ground_truth/camera.json`; throws sosvr::Error naming the file on any problem.
 GroundTruthCamera readGroundTruthCamera(const std::filesystem::path& file);
+
+/// Reads camera.json and poses.csv of a ground-truth folder; throws sosvr::Error naming the file on any problem.
+GroundTruthIndex readGroundTruthIndex(const std::filesystem::path& folder);
+
+/// Reads one view; throws sosvr::Error naming the file when it is missing, unreadable or not the camera's size.
+EyeView readGroundTruthView(const std::filesystem::path& folder, const std::string& name, const GroundTruthCamera& camera);
 
 }  // namespace sosvr

@@ -1,6 +1,7 @@
 #pragma once
 // Image quality against ground truth. Both metrics are computed on display values: linear colour clamped to [0, 1]
 // and sRGB-encoded, as a viewer sees it (an error in the shadows counts as much as one in the highlights).
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -19,5 +20,17 @@ double ssim(const ColorImage& a, const ColorImage& b);
 /// Where two images differ: the mean absolute difference of the sRGB-encoded channels, times `gain`, in a black →
 /// red → yellow → white ramp (so a 1/gain difference is white).
 ColorImage errorMap(const ColorImage& a, const ColorImage& b, double gain = 4.0);
+
+/// How a rendered distance image agrees with the true one (both Euclidean distances from the eye, +∞ allowed).
+struct DistanceAgreement {
+  std::vector<float> relativeErrors;  ///< |d − d_true| / d_true at each pixel where both are finite
+  size_t farFieldMismatches = 0;      ///< pixels where exactly one of the two is infinite
+  size_t pixels = 0;                  ///< pixels compared (those not skipped)
+};
+
+/// Compares per pixel of `rendered`; `truth` may have another size (an eye-scaled render): each rendered pixel takes
+/// the truth pixel under its centre. Pixels where `skip` is non-zero (holes, say) are left out.
+DistanceAgreement compareDistances(const DepthImage& rendered, const DepthImage& truth,
+                                   const std::vector<std::uint8_t>* skip = nullptr);
 
 }  // namespace sosvr

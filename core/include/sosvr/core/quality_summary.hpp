@@ -9,6 +9,10 @@ struct ViewQuality {
   double psnr = 0.0;          ///< dB, sRGB display values
   double ssim = 0.0;
   double holeFraction = 0.0;  ///< of pixels, before hole filling
+  /// Geometry: the merged distance against the true one, over non-hole pixels where both are finite.
+  double distanceErrorMedian = 0.0;  ///< median relative error |d − d_true| / d_true
+  double distanceErrorP90 = 0.0;     ///< its 90th percentile (silhouettes live here)
+  double farFieldMismatch = 0.0;     ///< fraction of non-hole pixels where exactly one of the two is infinite
 };
 
 /// Per scene or overall; the JSON keys of `sosvr eval`.
@@ -16,10 +20,14 @@ struct QualitySummary {
   double psnrMean = 0.0, psnrMedian = 0.0, psnrP5 = 0.0;
   double ssimMean = 0.0;
   double holeFractionMean = 0.0, holeFractionMax = 0.0;
+  double distanceErrorMedian = 0.0;  ///< median over views of each view's median relative distance error
+  double distanceErrorP90 = 0.0;     ///< median over views of each view's 90th percentile
+  double farFieldMismatchMean = 0.0;
   int viewpoints = 0;
 };
 
-/// Mean, median and 5th percentile (nearest rank) of PSNR, mean SSIM, mean and max hole fraction. Infinite PSNR
+/// Mean, median and 5th percentile (nearest rank) of PSNR, mean SSIM, mean and max hole fraction, the median over
+/// views of the distance errors and the mean far-field mismatch. Infinite PSNR
 /// (a perfect view) is capped at 100 dB so that one perfect view does not make the mean infinite.
 QualitySummary summarize(const std::vector<ViewQuality>& views);
 

@@ -1,0 +1,31 @@
+#pragma once
+// Runs Debian's Blender on the project's scripts (tools/blender/) for the tests that check sosvr against Cycles.
+// SOSVR_BLENDER is the blender found at configure time ("" when none: those tests skip, saying how to enable them).
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace sosvr::test {
+
+inline bool haveBlender() { return std::string(SOSVR_BLENDER).size() > 0; }
+
+inline const char* kNoBlender = "blender is not installed (apt-get install blender, then re-run cmake): the Cycles comparison is skipped";
+
+/// Renders `sceneScript` (tools/blender/<name>) with render_sos.py into `out` with `arguments`. Returns "" on
+/// success, else the end of Blender's output for the assertion message.
+inline std::string renderWithBlender(const std::string& sceneScript, const std::filesystem::path& out, const std::string& arguments) {
+  const std::string tools = std::string(SOSVR_SOURCE_DIR) + "/tools/blender/";
+  const std::string log = out.string() + ".log";
+  const std::string command = std::string(SOSVR_BLENDER) + " -b --factory-startup --python " + tools + sceneScript +
+                              " --python " + tools + "render_sos.py -- --out " + out.string() + " " + arguments + " > " + log + " 2>&1";
+  if (std::system(command.c_str()) == 0) return {};
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return "blender failed: ..." + text.substr(text.size() > 2000 ? text.size() - 2000 : 0);
+}
+
+}  // namespace sosvr::test

@@ -13,6 +13,12 @@ PACKAGES="
   fonts-dejavu-core
 "
 
+# SOSVR_WITH_BLENDER=1 (CI sets it) adds Debian's Blender, about 100 MB, for the tests that check sosvr against
+# Cycles (tests/blender/); without it those tests skip and say so.
+if [ "${SOSVR_WITH_BLENDER:-0}" = "1" ]; then
+  PACKAGES="$PACKAGES blender"
+fi
+
 # Installed for this machine's architecture (or architecture-independent): an arm64 copy from the cross build
 # (scripts/cross-arm64.sh) does not count, and where the two cannot coexist (OpenImageIO) apt swaps them back.
 native=$(dpkg --print-architecture)

@@ -33,6 +33,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/sos_params_test.cpp)
 
 sosvr_add_test(core_dataset_test LABEL cpu SOURCES
+  core/blender_import_test.cpp
   core/depth_encoding_test.cpp
   core/plot_test.cpp
   core/quality_summary_test.cpp
@@ -42,6 +43,8 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/study_test.cpp
   core/trajectory_test.cpp
   core/viewpoints_test.cpp)
+
+target_link_libraries(core_dataset_test PRIVATE PkgConfig::OIIO)  # writes a multilayer EXR for the channel reader
 
 sosvr_add_test(gles_cpu_test LABEL cpu SOURCES
   gles/handle_test.cpp
@@ -64,6 +67,9 @@ endif()
 sosvr_add_test(blender_geometry_test LABEL cpu SOURCES
   blender/blender_geometry_test.cpp)
 target_compile_definitions(blender_geometry_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SOSVR_BLENDER="${SOSVR_BLENDER_PROGRAM}")
+sosvr_add_test(blender_views_gltest LABEL gl SOURCES
+  blender/blender_views_gltest.cpp)
+target_compile_definitions(blender_views_gltest PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SOSVR_BLENDER="${SOSVR_BLENDER_PROGRAM}")
 
 sosvr_add_test(platform_gl_test LABEL gl SOURCES
   platform/egl_context_gltest.cpp)
@@ -142,7 +148,27 @@ unset(CLI_ABSENT)
 # sosvr eval and bench
 sosvr_add_cli_test(eval_one_scene gl 0 "room .* overall .*viewpoints"
   eval --scene room --viewpoints 2 --size 32x32 --sos-size 128x64 --json ${CLI_OUT}/eval.json --lean ${CLI_OUT}/lean.svg)
-sosvr_add_cli_test(eval_needs_a_scene cpu 1 "give --scene NAME or --all" eval)
+sosvr_add_cli_test(eval_needs_a_scene cpu 1 "give --scene NAME, --all or --sos DIR" eval)
+# Stored ground truth (what make-scene --gt-* and import-blender write), with its bounds as exit codes.
+sosvr_add_cli_test(eval_stored_ground_truth gl 0 "view_0000 .* overall .*2 stored views of .*room, eye 32x24"
+  eval --sos ${CLI_OUT}/room --json ${CLI_OUT}/eval_stored.json --min-psnr 10 --max-distance-error 0.1)
+sosvr_add_cli_test(eval_stored_below_bound gl 1 "mean PSNR .* dB is below --min-psnr 99.00 dB"
+  eval --sos ${CLI_OUT}/room --min-psnr 99)
+set_tests_properties(cli.eval_stored_ground_truth cli.eval_stored_below_bound PROPERTIES DEPENDS cli.make_scene_writes_dataset_and_ground_truth)
+sosvr_add_cli_test(make_scene_without_ground_truth cpu 0 "wrote .*room_plain" make-scene --scene room --out ${CLI_OUT}/room_plain --size 32x16 --samples 1)
+sosvr_add_cli_test(eval_stored_needs_ground_truth cpu 1 "room_plain: no ground_truth/ folder" eval --sos ${CLI_OUT}/room_plain)
+set_tests_properties(cli.eval_stored_needs_ground_truth PROPERTIES DEPENDS cli.make_scene_without_ground_truth)
+sosvr_add_cli_test(eval_sos_excludes_scene cpu 2 "--scene excludes --sos|--sos excludes --scene" eval --sos ${CLI_OUT} --scene room)
+
+# sosvr import-blender (the Cycles comparison itself is tests/blender/)
+sosvr_add_cli_test(import_blender_help cpu 0 "render_sos.py" import-blender --help)
+set(CLI_ABSENT ${CLI_OUT}/blender_none)
+sosvr_add_cli_test(import_blender_missing_folder cpu 1 "sosvr import-blender: .*nowhere: Blender render folder not found"
+  import-blender ${CLI_OUT}/nowhere --out ${CLI_OUT}/blender_none)
+sosvr_add_cli_test(import_blender_not_a_render cpu 1 "sosvr import-blender: .*room/blender_sos.json: file not found"
+  import-blender ${CLI_OUT}/room --out ${CLI_OUT}/blender_none)
+sosvr_add_cli_test(import_blender_needs_out cpu 2 "--out is required" import-blender ${CLI_OUT})
+unset(CLI_ABSENT)
 sosvr_add_cli_test(eval_unknown_scene cpu 1 "unknown scene 'moon'" eval --scene moon)
 sosvr_add_cli_test(eval_bad_region cpu 2 "--region" eval --all --region everywhere)
 sosvr_add_cli_test(bench_quick gl 0 "default .*fastest .*floor .* ms per stereo frame"

@@ -66,7 +66,7 @@ def add(mesh_op, material, **kwargs):
 def build():
     clear_scene()
     scene = bpy.context.scene
-    add(bpy.ops.mesh.primitive_plane_add, emissive("floor", checker((0.05, 0.05, 0.06), (0.6, 0.55, 0.45), 8.0)),
+    add(bpy.ops.mesh.primitive_plane_add, emissive("floor", checker((0.05, 0.05, 0.06), (0.6, 0.55, 0.45), 2.0)),
         size=12.0, location=(0.0, 0.0, 0.0))
     add(bpy.ops.mesh.primitive_cube_add, emissive("cube", checker((0.8, 0.1, 0.1), (0.9, 0.8, 0.2), 4.0)),
         size=0.8, location=(0.3, 2.2, 1.2), rotation=(0.0, 0.0, math.radians(30)))
@@ -95,6 +95,7 @@ def build():
     links.new(separate.outputs["Z"], ramp.inputs["Fac"])
     links.new(ramp.outputs["Color"], background.inputs["Color"])
     links.new(background.outputs["Background"], output.inputs["Surface"])
+    world.cycles.sampling_method = "NONE"  # nothing is lit: no importance map to build per render
     scene.world = world
 
     camera_data = bpy.data.cameras.new("camera")

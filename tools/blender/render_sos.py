@@ -169,15 +169,22 @@ def configure_cycles(scene, args):
 
 def set_quality(scene, args, depth_only):
     """Colour: the user's samples and filter. Depth: one sample at the pixel centre, because Cycles averages its Z
-    pass over samples, which at a silhouette gives a distance that lies on neither surface."""
+    pass over samples, which at a silhouette gives a distance that lies on neither surface. The depth render needs no
+    lighting, so the world's importance map (seconds per render for a large HDRI) is skipped."""
+    world = scene.world.cycles if scene.world else None
     if depth_only:
         scene.cycles.samples = 1
         scene.cycles.filter_width = 0.01
         scene.cycles.max_bounces = 0
+        if world:
+            set_quality.world_sampling = world.sampling_method
+            world.sampling_method = "NONE"
     else:
         scene.cycles.samples = args.samples
         scene.cycles.filter_width = args.filter_width
-        scene.cycles.max_bounces = 12
+        scene.cycles.max_bounces = set_quality.max_bounces
+        if world and set_quality.world_sampling:
+            world.sampling_method = set_quality.world_sampling
 
 
 def render_to(scene, path):
@@ -241,6 +248,7 @@ def main():
     shutil.rmtree(staging, ignore_errors=True)
     os.makedirs(staging)
     configure_cycles(scene, args)
+    set_quality.max_bounces, set_quality.world_sampling = scene.cycles.max_bounces, None  # the scene's own settings
     started = time.monotonic()
 
     # The four panoramas: Blender's stereo pair around a ring centre at +-lambda; _L is e = -1, _R is e = +1.

@@ -10,6 +10,7 @@
 #include "cli_values.hpp"
 #include "command.hpp"
 #include "progress_bar.hpp"
+#include "sosvr/core/blender_import.hpp"
 #include "sosvr/core/builtin_scenes.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/image_io.hpp"
@@ -142,7 +143,7 @@ int runRender(const RenderOptions& o) {
     trace.progress = [&](double f) { bar.update(f); };
     dataset = traceSos(*scene, SosParams{}, sw, sh, trace);
   } else {
-    dataset = readSosDataset(o.sos);
+    dataset = readDatasetOrBlenderRender(o.sos);
     if (o.gt) {
       if (dataset.manifest.scene.empty())
         throw Error(o.sos + ": --gt needs a dataset made from a built-in scene (sos.json has no \"scene\")");
@@ -293,7 +294,7 @@ int runRender(const RenderOptions& o) {
 Command addRenderCommand(CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* sub = parent.add_subcommand("render", "Render eye views of an SOS from a pose or a head trajectory (GLES 3.0)");
-  auto* sos = sub->add_option("--sos", o->sos, "SOS dataset folder")->check(CLI::ExistingDirectory);
+  auto* sos = sub->add_option("--sos", o->sos, "SOS dataset folder (or a Blender render folder from tools/blender/render_sos.py)")->check(CLI::ExistingDirectory);
   sub->add_option("--scene", o->scene, "A built-in scene, traced in memory instead of --sos")->excludes(sos);
   sub->add_option("--scene-size", o->sceneSize, "Panorama size WxH for --scene")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
   auto* pose = sub->add_option("--pose", o->pose, "Head pose px,py,pz,qx,qy,qz,qw")->check(validatorFrom([](const std::string& v) { parsePose(v.c_str()); }, "POSE"));

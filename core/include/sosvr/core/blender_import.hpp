@@ -53,4 +53,8 @@ EyeView importBlenderView(const std::filesystem::path& folder, const BlenderRend
 /// Reads and parses `folder/blender_sos.json`.
 BlenderRender readBlenderRender(const std::filesystem::path& folder);
 
+/// A dataset folder (sos.json), or a Blender render folder (blender_sos.json, no sos.json) imported in memory, so
+/// that `sosvr render --sos` takes render_sos.py's output directly.
+SosDataset readDatasetOrBlenderRender(const std::filesystem::path& folder);
+
 }  // namespace sosvr

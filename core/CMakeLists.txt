@@ -1,6 +1,7 @@
 add_library(sos_core STATIC
   src/blender_import.cpp
   src/builtin_scenes.cpp
+  src/captured_stderr.cpp
   src/csv.cpp
   src/depth_encoding.cpp
   src/eye_camera.cpp

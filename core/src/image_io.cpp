@@ -1,13 +1,16 @@
 #include "sosvr/core/image_io.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <set>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include "captured_stderr.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/srgb.hpp"
 #include "sosvr/core/staging_directory.hpp"
@@ -47,6 +50,28 @@ std::vector<std::byte> readFileBytes(const std::filesystem::path& path) {
 
 namespace {
 
+// The extensions OpenImageIO reads ("format:ext,ext;format:ext"), asked once.
+const std::set<std::string>& readableExtensions() {
+  static const std::set<std::string> extensions = [] {
+    std::set<std::string> out;
+    std::string list = OIIO::get_string_attribute("extension_list");
+    size_t start = 0;
+    while (start < list.size()) {
+      const size_t end = std::min(list.find(';', start), list.size());
+      const std::string entry = list.substr(start, end - start);
+      const size_t colon = entry.find(':');
+      for (size_t a = colon == std::string::npos ? 0 : colon + 1; a < entry.size();) {
+        const size_t b = std::min(entry.find(',', a), entry.size());
+        if (b > a) out.insert(entry.substr(a, b - a));
+        a = b + 1;
+      }
+      start = end + 1;
+    }
+    return out;
+  }();
+  return extensions;
+}
+
 // An opened image held in memory: the reader outlives the input that reads through it.
 struct OpenedImage {
   std::unique_ptr<OIIO::Filesystem::IOMemReader> reader;
@@ -63,11 +88,17 @@ OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name)
   // The proxy travels in the configuration: plugins then read the bytes, never the file system.
   void* proxy = image.reader.get();
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  image.input = OIIO::ImageInput::create(name, false, &config, image.reader.get());
+  // The plugin comes from the extension alone. Given a file name, OpenImageIO would try every other plugin on content
+  // its format rejects, and one of them takes over 3 s to say no: a garbage file would stall each load.
+  std::string format = std::filesystem::path(name).extension().string();
+  if (format.size() < 2) throw Error(name + ": no file extension to tell the image format");
+  format.erase(0, 1);
+  std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!readableExtensions().count(format)) throw Error(name + ": not a readable image (unknown image format '." + format + "')");
+  image.input = OIIO::ImageInput::create(format, false, &config, image.reader.get());
   if (!image.input) {
-    // OIIO probes the content too: "Not a PNG file" and the like arrive here, as does an unknown extension.
-    const std::string why = lastLine(OIIO::geterror());
-    throw Error(name + ": not a readable image" + (why.empty() ? "" : " (" + why + ")"));
+    OIIO::geterror();  // clear it: the message below says it better
+    throw Error(name + ": not a readable image (unknown image format '." + format + "')");
   }
   if (!image.input->supports("ioproxy")) throw Error(name + ": format cannot be read from memory");
   OIIO::ImageSpec opened;
@@ -103,22 +134,8 @@ DecodedImage readAllChannels(OpenedImage& opened, const std::string& name) {
   return image;
 }
 
-}  // namespace
-
-DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name) {
-  OpenedImage opened = openImage(bytes, name);
-  const int channels = opened.input->spec().nchannels;
-  if (channels > 4) throw Error(name + ": " + std::to_string(channels) + " channels (at most 4 supported)");
-  return readAllChannels(opened, name);
-}
-
-std::vector<std::string> readImageChannelNames(std::span<const std::byte> bytes, const std::string& name) {
-  const OpenedImage opened = openImage(bytes, name);
-  return opened.input->spec().channelnames;
-}
-
-DecodedImage decodeImageChannels(std::span<const std::byte> bytes, const std::string& name,
-                                 const std::vector<std::string>& channels) {
+// The named channels of an image with any number of them, in the order asked.
+DecodedImage decodeChannels(std::span<const std::byte> bytes, const std::string& name, const std::vector<std::string>& channels) {
   OpenedImage opened = openImage(bytes, name);
   const std::vector<std::string>& present = opened.input->spec().channelnames;
   if (present.size() > kMaxImageChannels)
@@ -138,6 +155,40 @@ DecodedImage decodeImageChannels(std::span<const std::byte> bytes, const std::st
     for (size_t c = 0; c < picked.size(); ++c)
       image.samples[i * picked.size() + c] = all.samples[i * static_cast<size_t>(all.channels) + picked[c]];
   return image;
+}
+
+// Runs a decode with stderr captured: a library's own complaint (libpng prints "libpng error: …") joins the one-line
+// error instead of appearing as a second line; on success whatever was printed is passed through.
+template <class Decode>
+auto withLibraryMessages(Decode decode) -> decltype(decode()) {
+  CapturedStderr captured;
+  try {
+    return decode();
+  } catch (const Error& e) {
+    const std::string said = lastLine(captured.take());
+    if (said.empty()) throw;
+    throw Error(std::string(e.what()) + " - " + said);
+  }
+}
+
+}  // namespace
+
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name) {
+  return withLibraryMessages([&] {
+    OpenedImage opened = openImage(bytes, name);
+    const int channels = opened.input->spec().nchannels;
+    if (channels > 4) throw Error(name + ": " + std::to_string(channels) + " channels (at most 4 supported)");
+    return readAllChannels(opened, name);
+  });
+}
+
+std::vector<std::string> readImageChannelNames(std::span<const std::byte> bytes, const std::string& name) {
+  return withLibraryMessages([&] { return openImage(bytes, name).input->spec().channelnames; });
+}
+
+DecodedImage decodeImageChannels(std::span<const std::byte> bytes, const std::string& name,
+                                 const std::vector<std::string>& channels) {
+  return withLibraryMessages([&] { return decodeChannels(bytes, name, channels); });
 }
 
 ColorImage toColorImage(const DecodedImage& image, const std::string& name) {

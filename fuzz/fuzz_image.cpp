@@ -1,0 +1,20 @@
+// Images read from memory, as a dataset's panoramas and ground truth are: the first byte picks the format (the name
+// OpenImageIO sees), the rest is the file. Decoding checks the header before allocating; colour conversion and the
+// channel reader (Blender's multilayer EXR) follow.
+#include <string>
+
+#include "fuzz_target.hpp"
+#include "sosvr/core/image_io.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 1) return 0;
+  static const char* const kNames[] = {"f.png", "f.exr", "f.tif", "f.jpg"};
+  const std::string name = kNames[data[0] % 4];
+  const auto bytes = sosvr::fuzz::asBytes(data + 1, size - 1);
+  sosvr::fuzz::expectOnlyErrors([&] {
+    const sosvr::DecodedImage image = sosvr::decodeImage(bytes, name);
+    if (image.channels >= 3) sosvr::toColorImage(image, name);
+  });
+  sosvr::fuzz::expectOnlyErrors([&] { sosvr::decodeImageChannels(bytes, name, {"ViewLayer.Depth.Z"}); });
+  return 0;
+}

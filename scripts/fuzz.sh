@@ -2,6 +2,7 @@
 # Fuzzes every parser: builds the libFuzzer targets of fuzz/ with clang-14, ASan and UBSan in build-fuzz/, then runs
 # each for SECONDS (default 60) from its seed corpus (fuzz/corpus/TARGET, copied: the repository's corpus is not
 # changed). Any crash, leak, timeout or sanitizer report fails the script and leaves the input in build-fuzz/.
+# Leaks inside libraries are suppressed by fuzz/lsan.supp, each with its reason.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
 set -eu
 cd "$(dirname "$0")/.."
@@ -31,7 +32,7 @@ for target in $TARGETS; do
   cp fuzz/corpus/"$target"/* "$corpus"/
   echo "fuzz: $target for $SECONDS_EACH s"
   log=build-fuzz/findings/$target.log
-  if ! build-fuzz/fuzz/"$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  if ! LSAN_OPTIONS=suppressions=fuzz/lsan.supp:print_suppressions=0 build-fuzz/fuzz/"$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix=build-fuzz/findings/"$target"- "$corpus" > "$log" 2>&1; then
     grep -E "^(==|SUMMARY|artifact_prefix|Test unit written)" "$log" | head -20 >&2 || true
     echo "fuzz: $target failed; the input and the full log are in build-fuzz/findings/" >&2

@@ -72,6 +72,62 @@ const std::set<std::string>& readableExtensions() {
   return extensions;
 }
 
+std::string tooLarge(const std::string& name, long long width, long long height, const ImageLimits& limits) {
+  return name + ": image of " + std::to_string(width) + "x" + std::to_string(height) + " pixels exceeds the limit of " +
+         std::to_string(limits.maxSide) + " per side and " + std::to_string(limits.maxPixels) + " in all";
+}
+
+bool exceeds(long long width, long long height, const ImageLimits& limits) {
+  return width > limits.maxSide || height > limits.maxSide || width * height > limits.maxPixels;
+}
+
+// OpenEXR allocates from its header before any check of ours can run: each attribute at the size the file claims,
+// and tables sized by the data window (a 413-byte file claiming 3276803 columns took it 5.9 s under ASan). So the
+// header is walked first: no attribute may be larger than the bytes after it, and the data window must be within
+// the limits. Layout: magic, version, then per part attributes (name\0 type\0 int32 size, value) ended by an empty
+// name; a multi-part file ends with an empty header.
+void checkExrHeader(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
+  constexpr std::uint32_t kMagic = 20000630, kMultiPart = 0x1000;
+  auto u32 = [&](size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = v << 8 | static_cast<std::uint32_t>(bytes[at + static_cast<size_t>(k)]);
+    return v;
+  };
+  auto i32 = [&](size_t at) { return static_cast<long long>(static_cast<std::int32_t>(u32(at))); };
+  if (bytes.size() < 8 || u32(0) != kMagic) return;  // not EXR: OpenEXR will say so
+  const bool multiPart = u32(4) & kMultiPart;
+  size_t at = 8;
+  auto readString = [&](std::string& out) -> bool {  // a NUL-terminated string within the file
+    const size_t start = at;
+    while (at < bytes.size() && bytes[at] != std::byte{0}) ++at;
+    if (at >= bytes.size()) return false;
+    out.assign(reinterpret_cast<const char*>(bytes.data()) + start, at - start);
+    ++at;
+    return true;
+  };
+  std::string attribute, type;
+  for (;;) {
+    if (at >= bytes.size()) return;  // cut short: OpenEXR reports it
+    if (bytes[at] == std::byte{0}) {  // the end of one header
+      ++at;
+      if (!multiPart || (at < bytes.size() && bytes[at] == std::byte{0})) return;
+      continue;
+    }
+    if (!readString(attribute) || !readString(type) || at + 4 > bytes.size()) return;
+    const std::uint32_t size = u32(at);
+    at += 4;
+    if (size > bytes.size() - at)
+      throw Error(name + ": not a readable image (an EXR header attribute claims " + std::to_string(size) +
+                  " bytes; the file has " + std::to_string(bytes.size() - at) + " left)");
+    if (attribute == "dataWindow" && type == "box2i" && size == 16) {
+      const long long width = i32(at + 8) - i32(at) + 1, height = i32(at + 12) - i32(at + 4) + 1;
+      if (width <= 0 || height <= 0) throw Error(name + ": invalid image dimensions");
+      if (exceeds(width, height, limits)) throw Error(tooLarge(name, width, height, limits));
+    }
+    at += size;
+  }
+}
+
 // An opened image held in memory: the reader outlives the input that reads through it.
 struct OpenedImage {
   std::unique_ptr<OIIO::Filesystem::IOMemReader> reader;
@@ -79,8 +135,9 @@ struct OpenedImage {
 };
 
 // Opens the image and checks its header (dimensions, the size limits) before any pixel is allocated.
-OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name) {
+OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
   if (bytes.empty()) throw Error(name + ": empty file");
+  checkExrHeader(bytes, name, limits);
   OpenedImage image;
   image.reader = std::make_unique<OIIO::Filesystem::IOMemReader>(bytes.data(), bytes.size());
   OIIO::ImageSpec config;
@@ -109,10 +166,7 @@ OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name)
   const OIIO::ImageSpec& spec = image.input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1 || spec.nchannels <= 0)
     throw Error(name + ": invalid image dimensions");
-  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
-      static_cast<long long>(spec.width) * spec.height > kMaxImagePixels)
-    throw Error(name + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                " pixels exceeds the limit of " + std::to_string(kMaxImageSide) + " per side");
+  if (exceeds(spec.width, spec.height, limits)) throw Error(tooLarge(name, spec.width, spec.height, limits));
   return image;
 }
 
@@ -135,8 +189,9 @@ DecodedImage readAllChannels(OpenedImage& opened, const std::string& name) {
 }
 
 // The named channels of an image with any number of them, in the order asked.
-DecodedImage decodeChannels(std::span<const std::byte> bytes, const std::string& name, const std::vector<std::string>& channels) {
-  OpenedImage opened = openImage(bytes, name);
+DecodedImage decodeChannels(std::span<const std::byte> bytes, const std::string& name, const std::vector<std::string>& channels,
+                            const ImageLimits& limits) {
+  OpenedImage opened = openImage(bytes, name, limits);
   const std::vector<std::string>& present = opened.input->spec().channelnames;
   if (present.size() > kMaxImageChannels)
     throw Error(name + ": " + std::to_string(present.size()) + " channels (at most " + std::to_string(kMaxImageChannels) + " read)");
@@ -173,9 +228,9 @@ auto withLibraryMessages(Decode decode) -> decltype(decode()) {
 
 }  // namespace
 
-DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name) {
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
   return withLibraryMessages([&] {
-    OpenedImage opened = openImage(bytes, name);
+    OpenedImage opened = openImage(bytes, name, limits);
     const int channels = opened.input->spec().nchannels;
     if (channels > 4) throw Error(name + ": " + std::to_string(channels) + " channels (at most 4 supported)");
     return readAllChannels(opened, name);
@@ -183,12 +238,12 @@ DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& na
 }
 
 std::vector<std::string> readImageChannelNames(std::span<const std::byte> bytes, const std::string& name) {
-  return withLibraryMessages([&] { return openImage(bytes, name).input->spec().channelnames; });
+  return withLibraryMessages([&] { return openImage(bytes, name, ImageLimits{}).input->spec().channelnames; });
 }
 
 DecodedImage decodeImageChannels(std::span<const std::byte> bytes, const std::string& name,
-                                 const std::vector<std::string>& channels) {
-  return withLibraryMessages([&] { return decodeChannels(bytes, name, channels); });
+                                 const std::vector<std::string>& channels, const ImageLimits& limits) {
+  return withLibraryMessages([&] { return decodeChannels(bytes, name, channels, limits); });
 }
 
 ColorImage toColorImage(const DecodedImage& image, const std::string& name) {

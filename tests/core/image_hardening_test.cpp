@@ -100,10 +100,10 @@ TEST(HostileImages, PngHeaderClaimingTenGigapixels) {
   putBigEndian32(png, ihdr + 4, 100000);
   putBigEndian32(png, ihdr + 8, 100000);
   putBigEndian32(png, ihdr + 4 + 13, crc32(png.data() + ihdr, 4 + 13));
-  EXPECT_EQ(decodeError(png, "huge.png"), "huge.png: image of 100000x100000 pixels exceeds the limit of 16384 per side");
+  EXPECT_EQ(decodeError(png, "huge.png"), "huge.png: image of 100000x100000 pixels exceeds the limit of 16384 per side and 268435456 in all");
 }
 
-// OpenEXR itself stops first here: the line-offset table the header implies (100000 entries) runs past the file.
+// Refused from our own walk of the header: OpenEXR would size its tables from the data window first.
 TEST(HostileImages, ExrHeaderClaimingTenGigapixels) {
   std::vector<std::byte> exr = encoded(".exr", true);
   for (const char* window : {"dataWindow", "displayWindow"}) {
@@ -112,7 +112,7 @@ TEST(HostileImages, ExrHeaderClaimingTenGigapixels) {
     putLittleEndian32(exr, at + 12, 99999);  // yMax
   }
   const std::string message = decodeError(exr, "huge.exr");
-  EXPECT_EQ(message, "huge.exr: not a readable image (OpenEXR exception: Cannot read image file \"huge.exr\". Unexpected end of file.)");
+  EXPECT_EQ(message, "huge.exr: image of 100000x100000 pixels exceeds the limit of 16384 per side and 268435456 in all");
 }
 
 TEST(HostileImages, TiffHeaderClaimingTenGigapixels) {
@@ -132,7 +132,17 @@ TEST(HostileImages, TiffHeaderClaimingTenGigapixels) {
   }
   ASSERT_EQ(patched, 2);
   const std::string message = decodeError(tif, "huge.tif");
-  EXPECT_EQ(message, "huge.tif: image of 100000x100000 pixels exceeds the limit of 16384 per side");
+  EXPECT_EQ(message, "huge.tif: image of 100000x100000 pixels exceeds the limit of 16384 per side and 268435456 in all");
+}
+
+// OpenEXR would allocate an attribute at whatever size the header claims before reading it.
+TEST(HostileImages, ExrAttributeClaimingMoreBytesThanTheFileHas) {
+  std::vector<std::byte> exr = encoded(".exr", true);
+  const size_t at = find(exr, "compression") + std::strlen("compression") + 1 + std::strlen("compression") + 1;
+  putLittleEndian32(exr, at, 2000000000);
+  EXPECT_EQ(decodeError(exr, "bomb.exr"),
+            "bomb.exr: not a readable image (an EXR header attribute claims 2000000000 bytes; the file has " +
+                std::to_string(exr.size() - at - 4) + " left)");
 }
 
 TEST(HostileImages, EmptyAndUnknown) {

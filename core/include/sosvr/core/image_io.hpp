@@ -16,6 +16,13 @@ namespace sosvr {
 /// and 2^28 pixels in all.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 1LL << 28;
+/// The limits a decode checks from the header. The defaults are the product's; a fuzzer passes smaller ones, so
+/// that its executions explore the parsers instead of allocating gigabytes for headers that claim them.
+struct ImageLimits {
+  int maxSide = kMaxImageSide;
+  long long maxPixels = kMaxImagePixels;
+};
+
 /// Most channels a layered file (a Blender multilayer EXR, say) may have for decodeImageChannels.
 inline constexpr size_t kMaxImageChannels = 64;
 
@@ -34,7 +41,7 @@ std::vector<std::byte> readFileBytes(const std::filesystem::path& path);
 
 /// Decodes an image held in memory; `name` (a file name) picks the format and appears in every message.
 /// Throws sosvr::Error for an unknown format, a bad or truncated file, or an oversized header.
-DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name);
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits = {});
 
 /// The channel names of an image in memory (its header only), e.g. "ViewLayer.Combined.R" in a multilayer EXR.
 std::vector<std::string> readImageChannelNames(std::span<const std::byte> bytes, const std::string& name);
@@ -42,7 +49,7 @@ std::vector<std::string> readImageChannelNames(std::span<const std::byte> bytes,
 /// Decodes the named channels, in the order given, from an image with any number of channels (up to
 /// kMaxImageChannels). Throws sosvr::Error naming the file and the first channel it lacks.
 DecodedImage decodeImageChannels(std::span<const std::byte> bytes, const std::string& name,
-                                 const std::vector<std::string>& channels);
+                                 const std::vector<std::string>& channels, const ImageLimits& limits = {});
 
 /// Colour from a decoded image with 3 or 4 channels (alpha ignored): integer formats are sRGB-decoded to linear,
 /// float formats are taken as linear already.

@@ -146,6 +146,13 @@ sosvr_add_cli_test(render_bad_trajectory cpu 1 "bad_poses.csv:2: invalid pose"
   render --scene room --trajectory ${CLI_OUT}/bad_poses.csv --out ${CLI_OUT}/render_frames)
 unset(CLI_ABSENT)
 
+# A shader edited into a compile error (SOSVR_SHADER_DIR): one line naming file and line, exit 1.
+file(MAKE_DIRECTORY ${CLI_OUT}/broken_shaders)
+file(WRITE ${CLI_OUT}/broken_shaders/resolve.frag "// resolve, edited\nout vec4 oColor;\nvoid main() { oColor = undeclaredThing; }\n")
+sosvr_add_cli_test(render_shader_compile_error gl 1 "^sosvr render: shader does not compile: resolve.frag:3: `undeclaredThing' undeclared *$"
+  render --scene room --scene-size 64x32 --size 16x16 --eye left)
+set_tests_properties(cli.render_shader_compile_error PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_OUT}/broken_shaders)
+
 # sosvr eval and bench
 sosvr_add_cli_test(eval_one_scene gl 0 "room .* overall .*viewpoints"
   eval --scene room --viewpoints 2 --size 32x32 --sos-size 128x64 --json ${CLI_OUT}/eval.json --lean ${CLI_OUT}/lean.svg)

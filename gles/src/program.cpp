@@ -69,22 +69,25 @@ Program& Program::setLabel(std::string_view label) {
 ProgramBuild tryBuildProgram(std::string_view vertexFile, std::string_view fragmentFile,
                              const std::vector<std::string>& defines) {
   ProgramBuild out;
-  std::string vertexSource, fragmentSource;
+  ComposedShader vertexSource, fragmentSource;
   try {
-    vertexSource = composeShader(vertexFile, defines);
-    fragmentSource = composeShader(fragmentFile, defines);
+    vertexSource = composeShaderWithLines(vertexFile, defines);
+    fragmentSource = composeShaderWithLines(fragmentFile, defines);
   } catch (const GlError& e) {
     out.message = e.what();
     return out;
   }
   Shader vertex(GL_VERTEX_SHADER), fragment(GL_FRAGMENT_SHADER);
   std::string log;
-  if (!vertex.compile(vertexSource, log)) {
-    out.message = "compiling " + std::string(vertexFile) + " failed:\n" + log;
+  // One line for the user (file:line: the driver's words); the full log follows for the developer.
+  if (!vertex.compile(vertexSource.source, log)) {
+    out.message = "shader does not compile: " + shaderLogLine(log, vertexSource);
+    out.log = log;
     return out;
   }
-  if (!fragment.compile(fragmentSource, log)) {
-    out.message = "compiling " + std::string(fragmentFile) + " failed:\n" + log;
+  if (!fragment.compile(fragmentSource.source, log)) {
+    out.message = "shader does not compile: " + shaderLogLine(log, fragmentSource);
+    out.log = log;
     return out;
   }
   Program program;
@@ -94,8 +97,10 @@ ProgramBuild tryBuildProgram(std::string_view vertexFile, std::string_view fragm
   GLint ok = GL_FALSE;
   glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
-    out.message = "linking " + std::string(vertexFile) + " + " + std::string(fragmentFile) + " failed:\n" +
-                  programLog(program.id());
+    out.log = programLog(program.id());
+    const size_t start = out.log.find_first_not_of("\n ");
+    out.message = "shaders do not link: " + std::string(vertexFile) + " + " + std::string(fragmentFile) + ": " +
+                  (start == std::string::npos ? std::string("(no log)") : out.log.substr(start, out.log.find('\n', start) - start));
     return out;
   }
   glDetachShader(program.id(), vertex.id());

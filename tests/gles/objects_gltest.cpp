@@ -1,7 +1,11 @@
 // GL object wrappers on a real context: creation, deletion, labels, framebuffer checks, shader failures.
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +16,7 @@
 #include "sosvr/gles/framebuffer.hpp"
 #include "sosvr/gles/program.hpp"
 #include "sosvr/gles/query.hpp"
+#include "sosvr/gles/shader_sources.hpp"
 #include "sosvr/gles/texture.hpp"
 #include "sosvr/gles/vertex_array.hpp"
 
@@ -87,13 +92,32 @@ TEST(GlObjects, ShaderBuildsFromEmbeddedFiles) {
 }
 
 TEST(GlObjects, CompileFailureNamesTheFileAndCarriesTheDriverLog) {
-  // A define that breaks the source: the message must say which file failed and include the driver's words.
+  // A define that breaks the source (vec4 becomes int): the error is named at the line of fullscreen.vert that uses
+  // it, with the driver's words, on one line; the whole log is kept.
   const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag", {"vec4 int"});
   EXPECT_FALSE(build.ok);
   EXPECT_FALSE(build.program);
-  EXPECT_EQ(build.message.rfind("compiling fullscreen.vert failed:\n", 0), 0u) << build.message;
-  EXPECT_GT(build.message.size(), std::string("compiling fullscreen.vert failed:\n").size());
+  EXPECT_EQ(build.message, "shader does not compile: fullscreen.vert:7: too many parameters to `int' constructor");
+  EXPECT_EQ(build.message.find('\n'), std::string::npos) << build.message;
+  EXPECT_FALSE(build.log.empty());
   EXPECT_THROW(buildProgram("fullscreen.vert", "no_such.frag"), GlError);
+}
+
+// A mistake in a shader file, edited in SOSVR_SHADER_DIR without a rebuild, is reported at its own file and line,
+// also when it sits in an included file.
+TEST(GlObjects, CompileFailureIsTracedToTheFileAndLineThroughIncludes) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sosvr_broken_shaders_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string geometry(embeddedShaderSource("sos_geometry.glsl"));
+  const size_t line17 = [&] { size_t at = 0; for (int k = 1; k < 17; ++k) at = geometry.find('\n', at) + 1; return at; }();
+  geometry.insert(line17, "float sosBroken() { return undeclaredThing; }\n");  // becomes line 17
+  std::ofstream(dir / "sos_geometry.glsl") << geometry;
+  ::setenv("SOSVR_SHADER_DIR", dir.c_str(), 1);
+  const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag");
+  ::unsetenv("SOSVR_SHADER_DIR");
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(build.ok);
+  EXPECT_EQ(build.message, "shader does not compile: sos_geometry.glsl:17: `undeclaredThing' undeclared (and 1 more error)") << build.log;
 }
 
 TEST(GlObjects, ExtensionMaskHidesExtensions) {

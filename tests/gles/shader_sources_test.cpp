@@ -1,4 +1,11 @@
 // Embedded shader files and their composition, without a GL context.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "sosvr/gles/gl_error.hpp"
@@ -20,6 +27,54 @@ TEST(ShaderSources, ComposeStartsWithVersionThenDefinesThenExpandsIncludes) {
   EXPECT_NE(source.find("vec4 sosInverseMap("), std::string::npos);
   // The include lands before the code that uses it.
   EXPECT_LT(source.find("vec4 sosInverseMap("), source.find("void main()"));
+}
+
+TEST(ShaderSources, EachFileStartsWithALineDirectiveNamingItsIndex) {
+  const ComposedShader composed = composeShaderWithLines("geometry_check.frag");
+  ASSERT_GE(composed.files.size(), 3u);
+  EXPECT_EQ(composed.files[1], "geometry_check.frag");
+  EXPECT_EQ(composed.files[2], "sos_geometry.glsl");
+  EXPECT_LT(composed.source.find("#line 100001 1\n"), composed.source.find("#line 200001 2\n"));
+  // After the include, the includer resumes at the line after its #include.
+  const std::string_view raw = embeddedShaderSource("geometry_check.frag");
+  const size_t include = raw.find("#include \"sos_geometry.glsl\"");
+  ASSERT_NE(include, std::string_view::npos);
+  const int includeLine = 1 + static_cast<int>(std::count(raw.begin(), raw.begin() + static_cast<std::ptrdiff_t>(include), '\n'));
+  EXPECT_NE(composed.source.find("#line " + std::to_string(100000 + includeLine + 1) + " 1\n"), std::string::npos);
+}
+
+TEST(ShaderSources, DriverLogsBecomeOneLineNamingFileAndLine) {
+  ComposedShader composed;
+  composed.files = {"(version, defines and precision lines)", "lookup_merge.frag", "sos_geometry.glsl"};
+  // Mesa; the file comes from the line number (file K's line n is K * 100000 + n): Mesa's source number can be 0.
+  EXPECT_EQ(shaderLogLine("0:200041(12): error: `rayOrign' undeclared\n2:200041(12): error: operands to arithmetic operators must be numeric\n",
+                          composed),
+            "sos_geometry.glsl:41: `rayOrign' undeclared (and 1 more error)");
+  // Adreno, Mali and glslang
+  EXPECT_EQ(shaderLogLine("ERROR: 1:100007: 'x' : undeclared identifier\nERROR: 1 compilation errors.  No code generated.\n", composed),
+            "lookup_merge.frag:7: 'x' : undeclared identifier");
+  // A warning is not the error.
+  EXPECT_EQ(shaderLogLine("1:100003(1): warning: unused\n1:100009(2): error: syntax error, unexpected '}'\n", composed),
+            "lookup_merge.frag:9: syntax error, unexpected '}'");
+  // The preamble keeps the driver's own numbering; a driver that ignored #line falls back to the source number.
+  EXPECT_EQ(shaderLogLine("0:3(1): error: bad define\n", composed), "(version, defines and precision lines):3: bad define");
+  EXPECT_EQ(shaderLogLine("2:9999999(1): error: odd\n", composed), "sos_geometry.glsl:9999999: odd");
+  // A log without locations is passed on as its first line.
+  EXPECT_EQ(shaderLogLine("\nout of memory\nsecond\n", composed), "out of memory");
+  EXPECT_EQ(shaderLogLine("", composed), "(the driver gave no log)");
+}
+
+TEST(ShaderSources, ShaderDirOverridesEmbeddedFilesByName) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sosvr_shader_dir_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "fullscreen.vert") << "// edited\nvoid main() {}\n";
+  ::setenv("SOSVR_SHADER_DIR", dir.c_str(), 1);
+  EXPECT_EQ(shaderSource("fullscreen.vert"), "// edited\nvoid main() {}\n");
+  EXPECT_EQ(shaderSource("splat.frag"), embeddedShaderSource("splat.frag"));  // not in the folder: embedded
+  EXPECT_THROW(shaderSource("unknown.frag"), GlError);  // only the project's names
+  ::unsetenv("SOSVR_SHADER_DIR");
+  EXPECT_EQ(shaderSource("fullscreen.vert"), embeddedShaderSource("fullscreen.vert"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ShaderSources, NoShaderFileUsesFeaturesBeyondGlslEs300) {

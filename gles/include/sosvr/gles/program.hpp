@@ -61,15 +61,18 @@ class Program {
   Handle<ProgramDeleter> handle_;
 };
 
-/// The outcome of building a program: `ok` with the program, or a one-line-headed message naming the files with the log.
+/// The outcome of building a program: `ok` with the program, or a one-line message ("shader does not compile:
+/// splat.vert:12: 'x' undeclared (and 2 more errors)") and the driver's whole log.
 struct ProgramBuild {
   Program program{NoCreate};
   bool ok = false;
   std::string message;
+  std::string log;
 };
 
-/// Compiles `vertexFile` and `fragmentFile` (names in gles/shaders/) with `defines` and links them. Never throws for a
-/// driver failure: the message says which file failed and carries the driver's log.
+/// Compiles `vertexFile` and `fragmentFile` (names in gles/shaders/, or SOSVR_SHADER_DIR's copies) with `defines` and
+/// links them. Never throws for a driver failure: the message names the file and line of the first error with the
+/// driver's words for it, traced through includes by `#line`.
 ProgramBuild tryBuildProgram(std::string_view vertexFile, std::string_view fragmentFile,
                              const std::vector<std::string>& defines = {});
 

@@ -19,8 +19,23 @@ const std::vector<EmbeddedShader>& embeddedShaders();
 /// The raw text of an embedded file; throws GlError naming it when there is no such file.
 std::string_view embeddedShaderSource(std::string_view name);
 
+/// The text of a shader file: the embedded one, or, when SOSVR_SHADER_DIR names a folder holding a file of that
+/// name, that file (edit shaders without rebuilding; only the project's file names are looked up).
+std::string shaderSource(std::string_view name);
+
+/// A composed shader and the files of its `#line` source-string numbers (0: the version, define and precision lines).
+struct ComposedShader {
+  std::string source;
+  std::vector<std::string> files;
+};
+
 /// The full source handed to the driver: version line, `#define` lines (each "NAME" or "NAME VALUE"), precision
-/// statements, then `name` with its includes expanded (an include appears once even if named twice).
+/// statements, then `name` with its includes expanded (an include appears once even if named twice), each file's
+/// text under a `#line 1 K` directive so that the driver's log can be traced to file and line.
+ComposedShader composeShaderWithLines(std::string_view name, const std::vector<std::string>& defines = {});
 std::string composeShader(std::string_view name, const std::vector<std::string>& defines = {});
+
+/// The driver's compile log as one line: the first error as "file:line: message", and how many more there were.
+std::string shaderLogLine(const std::string& log, const ComposedShader& composed);
 
 }  // namespace sosvr::gles

@@ -13,6 +13,7 @@ add_library(sos_hmd STATIC
   src/device_session.cpp
   src/distortion_mesh.cpp
   src/drivers.cpp
+  src/fault_transport.cpp
   src/hid_transport.cpp
   src/hidapi_transport.cpp
   src/hmd_pose_source.cpp

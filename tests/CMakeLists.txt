@@ -55,6 +55,7 @@ sosvr_add_test(hmd_test LABEL cpu SOURCES
   hmd/capture_test.cpp
   hmd/device_session_test.cpp
   hmd/distortion_test.cpp
+  hmd/fault_injection_test.cpp
   hmd/fusion_test.cpp
   hmd/packet_test.cpp)
 target_compile_definitions(hmd_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

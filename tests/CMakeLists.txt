@@ -94,6 +94,21 @@ function(sosvr_add_cli_test name label expected_code regex)
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" "-DARGS=${ARGN}" -DEXPECTED_CODE=${expected_code}
             "-DEXPECTED_REGEX=${regex}" "-DABSENT=${CLI_ABSENT}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT ${SOSVR_CLI_TIMEOUT})
+  # Every misuse and malformed input becomes a row of the bad-input matrix (docs/bad-input.md, checked below).
+  if(NOT expected_code EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    string(REPLACE "${CMAKE_CURRENT_BINARY_DIR}/cli_out" "OUT" command "${command}")
+    string(REPLACE "${CMAKE_CURRENT_SOURCE_DIR}" "tests" command "${command}")
+    string(REPLACE "|" "\\|" shown_regex "${regex}")
+    string(REPLACE "|" "\\|" command "${command}")
+    string(REPLACE ";" "\\;" shown_regex "${shown_regex}")  # a list separator otherwise
+    set(absent "")
+    if(CLI_ABSENT)
+      string(REPLACE "${CMAKE_CURRENT_BINARY_DIR}/cli_out" "OUT" absent "${CLI_ABSENT}")
+    endif()
+    set_property(GLOBAL APPEND PROPERTY SOSVR_BAD_INPUT_ROWS
+      "| `${name}` | `` sosvr ${command} `` | ${expected_code} | `` ${shown_regex} `` | ${absent} |")
+  endif()
 endfunction()
 
 sosvr_add_cli_test(help cpu 0 "probe" --help)
@@ -288,3 +303,33 @@ foreach(case IN ITEMS HidapiEnumeratesTheFakeRiftWithItsStrings OpensReadsReport
   endif()
   set_tests_properties(hmd.umockdev.${case} PROPERTIES LABELS cpu TIMEOUT 60 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
+
+# The bad-input matrix: one row per CLI test that expects a failure, written from the registrations above, so the
+# table in docs/bad-input.md can only list tests that exist. A test keeps the committed copy current.
+get_property(bad_input_rows GLOBAL PROPERTY SOSVR_BAD_INPUT_ROWS)
+list(LENGTH bad_input_rows bad_input_count)
+set(bad_input_doc "# Bad input: every CLI misuse and malformed input, its exit code and its message
+
+Generated from \`tests/CMakeLists.txt\` (each row is the CTest test \`cli.NAME\`; the test
+\`docs.bad_input_matrix_is_current\` fails when this file differs from what the build writes to
+\`build/tests/bad-input.md\`: copy it here). Exit 2 is bad usage, 1 a failure; the message is the one line on stderr,
+as a regular expression. \`OUT\` is the tests' scratch folder; *not left* names a path that must not exist after the
+failure (nothing half-written). Malformed files inside the libraries (images, sos.json, blender_sos.json, captures,
+HID reports, profiles, CSVs) have their own exact-message unit tests: \`HostileImages\`, \`BadDataset\`,
+\`BlenderManifest\`, \`CaptureFile\`, \`RiftPacket\`, \`VivePacket\`, \`TrackerPacket\`, \`ViewerProfile\`,
+\`FaultInjection\` (HID devices misbehaving), and the fuzz targets in \`fuzz/\`.
+
+${bad_input_count} cases.
+
+| test | command | exit | message | not left |
+| --- | --- | --- | --- | --- |
+")
+foreach(row IN LISTS bad_input_rows)
+  string(APPEND bad_input_doc "${row}\n")
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad-input.md "${bad_input_doc}")
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME docs.bad_input_matrix_is_current
+    COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/bad-input.md ${PROJECT_SOURCE_DIR}/docs/bad-input.md)
+  set_tests_properties(docs.bad_input_matrix_is_current PROPERTIES LABELS cpu)
+endif()

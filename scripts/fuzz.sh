@@ -2,7 +2,7 @@
 # Fuzzes every parser: builds the libFuzzer targets of fuzz/ with clang-14, ASan and UBSan in build-fuzz/, then runs
 # each for SECONDS (default 60) from its seed corpus (fuzz/corpus/TARGET, copied: the repository's corpus is not
 # changed). Any crash, leak, timeout or sanitizer report fails the script and leaves the input in build-fuzz/.
-# Leaks inside libraries are suppressed by fuzz/lsan.supp, each with its reason.
+# Leaks inside libraries are suppressed by tests/sanitizer.supp, each with its reason.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
 set -eu
 cd "$(dirname "$0")/.."
@@ -21,10 +21,15 @@ if [ -n "$missing" ]; then
   $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
 fi
 
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DSOSVR_FUZZ=ON -DSOSVR_BUILD_TESTS=OFF -DSOSVR_BUILD_BENCH=OFF -DSOSVR_WERROR=ON
+# SOSVR_FUZZ_BUILD names an existing sanitizer build to reuse (CI: scripts/sanitize.sh's build-san, which builds
+# the targets too); otherwise build-fuzz holds just the libraries and the targets.
+BUILD=${SOSVR_FUZZ_BUILD:-build-fuzz}
+if [ "$BUILD" = build-fuzz ]; then
+  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DSOSVR_FUZZ=ON -DSOSVR_BUILD_TESTS=OFF -DSOSVR_BUILD_BENCH=OFF -DSOSVR_WERROR=ON
+fi
 # shellcheck disable=SC2086
-cmake --build build-fuzz -j2 --target $TARGETS
+cmake --build "$BUILD" -j2 --target $TARGETS
 
 for target in $TARGETS; do
   corpus=build-fuzz/corpus/$target
@@ -32,7 +37,7 @@ for target in $TARGETS; do
   cp fuzz/corpus/"$target"/* "$corpus"/
   echo "fuzz: $target for $SECONDS_EACH s"
   log=build-fuzz/findings/$target.log
-  if ! LSAN_OPTIONS=suppressions=fuzz/lsan.supp:print_suppressions=0 build-fuzz/fuzz/"$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  if ! LSAN_OPTIONS=suppressions=tests/sanitizer.supp:print_suppressions=0 "$BUILD"/fuzz/"$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix=build-fuzz/findings/"$target"- "$corpus" > "$log" 2>&1; then
     grep -E "^(==|SUMMARY|artifact_prefix|Test unit written)" "$log" | head -20 >&2 || true
     echo "fuzz: $target failed; the input and the full log are in build-fuzz/findings/" >&2

@@ -231,7 +231,7 @@ Command addHmdCommand(CLI::App& parent) {
   decodeCmd->add_option("report", o->hex, "The report's bytes in hex, report id first (spaces, commas and 0x allowed)")->required();
   decodeCmd->add_option("--vive-ranges", o->viveRanges, "Vive gyro,accel range modes 0-4: the device's own come from its feature report 1 (sosvr hmd replay reads them); the default is a guess")->capture_default_str();
 
-  return {sub, [o, listCmd, recordCmd, replayCmd, poseCmd, decodeCmd] {
+  return {sub, [o, listCmd, recordCmd, replayCmd, poseCmd] {  // decode is what remains (require_subcommand)
             if (listCmd->parsed()) return list(*o);
             if (recordCmd->parsed()) return record(*o);
             if (replayCmd->parsed()) return replay(*o);

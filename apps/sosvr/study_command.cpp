@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <chrono>
 #include <memory>
+#include <tuple>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -129,7 +130,8 @@ int run(const StudyOptions& o) {
   for (const auto& t : parseStudyPlanCsv(readFileBytes(o.plan), o.plan))
     if (t.subject == o.subject) trials.push_back(t);
   if (trials.empty()) throw Error(o.plan + ": no trials for subject " + std::to_string(o.subject));
-  const auto [width, height] = parseSize(o.size);
+  int width = 0, height = 0;  // not a structured binding: lambdas below capture them (clang 14 cannot)
+  std::tie(width, height) = parseSize(o.size);
   const double sessionSeconds = trials.size() * (2 * kStimulusSeconds + kRestSeconds) + 1.0;
   // Head poses: the seeded synthetic motion, a trajectory CSV, a HID capture or a live headset (HMD layer).
   std::unique_ptr<PoseSource> poses;

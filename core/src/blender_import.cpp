@@ -127,15 +127,7 @@ BlenderRender parseBlenderRender(std::span<const std::byte> bytes, const std::st
     throw Error(source + ": \"background_depth\" must be a finite distance > 0");
   if (doc.contains("blender") && doc["blender"].is_string()) r.blenderVersion = doc["blender"].get<std::string>();
 
-  const json& panoramas = field(doc, "panoramas", source);
-  if (!panoramas.is_object()) throw Error(source + ": \"panoramas\" must be an object");
-  for (size_t i = 0; i < 4; ++i) {
-    const std::string name(panoramaName(kPanoramas[i]));
-    const auto it = panoramas.find(name);
-    if (it == panoramas.end() || !it->is_object()) throw Error(source + ": panoramas: missing \"" + name + "\"");
-    r.panoramas[i].color = relativeFile(*it, "color", source + ": " + name);
-    r.panoramas[i].depth = relativeFile(*it, "depth", source + ": " + name);
-  }
+  r.panoramas = panoramaFiles(doc, source);
 
   if (doc.contains("views")) {
     const std::string where = source + ": views";

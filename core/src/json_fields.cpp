@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/core/sos_mapping.hpp"
 
 namespace sosvr::json_fields {
 
@@ -64,6 +65,20 @@ std::string relativeFile(const json& object, const char* key, const std::string&
   if (name.front() == '/' || name.find("..") != std::string::npos)
     throw Error(where + ": \"" + key + "\" must be a file name inside the dataset folder, not '" + name + "'");
   return name;
+}
+
+std::array<PanoramaFiles, 4> panoramaFiles(const json& doc, const std::string& source) {
+  const json& panoramas = field(doc, "panoramas", source);
+  if (!panoramas.is_object()) throw Error(source + ": \"panoramas\" must be an object");
+  std::array<PanoramaFiles, 4> files;
+  for (size_t i = 0; i < 4; ++i) {
+    const std::string name(panoramaName(kPanoramas[i]));
+    const auto it = panoramas.find(name);
+    if (it == panoramas.end() || !it->is_object()) throw Error(source + ": panoramas: missing \"" + name + "\"");
+    files[i].color = relativeFile(*it, "color", source + ": " + name);
+    files[i].depth = relativeFile(*it, "depth", source + ": " + name);
+  }
+  return files;
 }
 
 }  // namespace sosvr::json_fields

@@ -1,10 +1,13 @@
 #pragma once
 // Reading typed fields of a JSON manifest with one-line errors that name the file and the field (core-private).
 #include <cstddef>
+#include <array>
 #include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "sosvr/core/sos_manifest.hpp"
 
 namespace sosvr::json_fields {
 
@@ -21,5 +24,8 @@ std::string text(const nlohmann::json& object, const char* key, const std::strin
 double distanceOrInf(const nlohmann::json& object, const char* key, const std::string& where);
 /// A file name that stays inside the manifest's folder (no absolute path, no "..").
 std::string relativeFile(const nlohmann::json& object, const char* key, const std::string& where);
+
+/// The "panoramas" object of a manifest: top_left … bottom_right, each {"color": FILE, "depth": FILE}, in kPanoramas order.
+std::array<PanoramaFiles, 4> panoramaFiles(const nlohmann::json& doc, const std::string& source);
 
 }  // namespace sosvr::json_fields

@@ -51,15 +51,7 @@ SosManifest parseSosManifest(std::span<const std::byte> bytes, const std::string
     throw Error(source + ": " + e.what());
   }
 
-  const json& panoramas = field(doc, "panoramas", source);
-  if (!panoramas.is_object()) throw Error(source + ": \"panoramas\" must be an object");
-  for (size_t i = 0; i < 4; ++i) {
-    const std::string name(panoramaName(kPanoramas[i]));
-    const auto it = panoramas.find(name);
-    if (it == panoramas.end() || !it->is_object()) throw Error(source + ": panoramas: missing \"" + name + "\"");
-    m.panoramas[i].color = relativeFile(*it, "color", source + ": " + name);
-    m.panoramas[i].depth = relativeFile(*it, "depth", source + ": " + name);
-  }
+  m.panoramas = panoramaFiles(doc, source);
 
   const json& encoding = field(doc, "depth_encoding", source);
   if (!encoding.is_object()) throw Error(source + ": \"depth_encoding\" must be an object");

@@ -1,0 +1,37 @@
+#!/bin/sh
+# The whole test suite (CPU and GL tests) under AddressSanitizer + UndefinedBehaviorSanitizer: builds build-san with
+# clang-14 (the fuzz targets too, which scripts/fuzz.sh can then reuse: SOSVR_FUZZ_BUILD=build-san), runs ctest, and
+# fails on any report. The GL tests run with every optional extension masked, so this run also covers the fallback
+# paths (the plain suite covers the extensions). Usage: scripts/sanitize.sh [CTEST ARGS...]
+set -eu
+cd "$(dirname "$0")/.."
+
+./scripts/setup.sh
+missing=""
+for p in clang-14 libclang-rt-14-dev; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing="$missing $p"; fi
+done
+if [ -n "$missing" ]; then
+  if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+  # shellcheck disable=SC2086
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+fi
+
+cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DSOSVR_FUZZ=ON -DSOSVR_BUILD_TESTS=ON -DSOSVR_BUILD_BENCH=OFF -DSOSVR_WERROR=ON
+cmake --build build-san -j2
+
+# Mesa's software driver, preloaded so that it stays resident: eglTerminate would otherwise unload it before the
+# leak check, and its live allocations would be reported as leaks from an unknown module (tests/sanitizer.supp).
+driver=/usr/lib/"$(gcc -print-multiarch)"/dri/swrast_dri.so  # from libgl1-mesa-dri
+[ -f "$driver" ] || { echo "sanitize: $driver not found (libgl1-mesa-dri)" >&2; exit 1; }
+cd build-san
+# umockdev's preload library intercepts the same calls as ASan and the fake device's scripted reads stall under it;
+# those three tests run in the plain suite.
+LD_PRELOAD="$driver" \
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+LSAN_OPTIONS=suppressions="$PWD/../tests/sanitizer.supp":print_suppressions=0 \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+SOSVR_DISABLE_GL_EXTENSIONS=GL_KHR_debug,GL_EXT_disjoint_timer_query,GL_OES_texture_float_linear \
+  ctest -j2 --output-on-failure --timeout 900 -E '^hmd\.umockdev\.' "$@"
+echo "sanitize: the suite is clean under ASan + UBSan"

@@ -10,16 +10,7 @@ SECONDS_EACH=${1:-60}
 [ $# -gt 0 ] && shift
 TARGETS=${*:-"fuzz_blender_manifest fuzz_capture fuzz_csv fuzz_hid_reports fuzz_image fuzz_sos_manifest fuzz_viewer_profile"}
 
-./scripts/setup.sh
-missing=""
-for p in clang-14 libclang-rt-14-dev; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing="$missing $p"; fi
-done
-if [ -n "$missing" ]; then
-  if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
-  # shellcheck disable=SC2086
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
-fi
+SOSVR_WITH_CLANG=1 ./scripts/setup.sh
 
 # SOSVR_FUZZ_BUILD names an existing sanitizer build to reuse (CI: scripts/sanitize.sh's build-san, which builds
 # the targets too); otherwise build-fuzz holds just the libraries and the targets.

@@ -6,16 +6,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 
-./scripts/setup.sh
-missing=""
-for p in clang-14 libclang-rt-14-dev; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing="$missing $p"; fi
-done
-if [ -n "$missing" ]; then
-  if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
-  # shellcheck disable=SC2086
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
-fi
+SOSVR_WITH_CLANG=1 ./scripts/setup.sh
 
 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DSOSVR_FUZZ=ON -DSOSVR_BUILD_TESTS=ON -DSOSVR_BUILD_BENCH=OFF -DSOSVR_WERROR=ON

@@ -18,6 +18,10 @@ PACKAGES="
 if [ "${SOSVR_WITH_BLENDER:-0}" = "1" ]; then
   PACKAGES="$PACKAGES blender"
 fi
+# SOSVR_WITH_CLANG=1 (scripts/fuzz.sh, scripts/sanitize.sh) adds clang-14 with libFuzzer and the sanitizer runtimes.
+if [ "${SOSVR_WITH_CLANG:-0}" = "1" ]; then
+  PACKAGES="$PACKAGES clang-14 libclang-rt-14-dev"
+fi
 
 # Installed for this machine's architecture (or architecture-independent): an arm64 copy from the cross build
 # (scripts/cross-arm64.sh) does not count, and where the two cannot coexist (OpenImageIO) apt swaps them back.

@@ -109,13 +109,13 @@ EyeView readGroundTruthView(const fs::path& folder, const std::string& name, con
     if (!(depth.samples[i] > 0.0f))  // NaN, zero or negative: no distance
       throw Error(depthPath.string() + ": invalid distance " + std::to_string(depth.samples[i]) + " at pixel " +
                   std::to_string(i % static_cast<size_t>(depth.width)) + "," + std::to_string(i / static_cast<size_t>(depth.width)));
-  for (const auto* image : {&colorPath, &depthPath}) {
-    const int w = image == &colorPath ? view.color.width : view.distance.width;
-    const int h = image == &colorPath ? view.color.height : view.distance.height;
+  auto requireCameraSize = [&](const fs::path& path, int w, int h) {
     if (w != camera.width || h != camera.height)
-      throw Error(image->string() + ": " + std::to_string(w) + "x" + std::to_string(h) + " pixels, camera.json says " +
+      throw Error(path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) + " pixels, camera.json says " +
                   std::to_string(camera.width) + "x" + std::to_string(camera.height));
-  }
+  };
+  requireCameraSize(colorPath, view.color.width, view.color.height);
+  requireCameraSize(depthPath, view.distance.width, view.distance.height);
   return view;
 }
 

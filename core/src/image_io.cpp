@@ -201,9 +201,8 @@ DecodedImage decodeChannels(std::span<const std::byte> bytes, const std::string&
     if (it == present.end()) throw Error(name + ": no channel '" + wanted + "'");
     picked.push_back(static_cast<size_t>(it - present.begin()));
   }
-  const DecodedImage all = readAllChannels(opened, name);
-  DecodedImage image = all;
-  image.channels = static_cast<int>(channels.size());
+  DecodedImage all = readAllChannels(opened, name);
+  DecodedImage image = {all.width, all.height, static_cast<int>(channels.size()), all.storedAsFloat, all.bitsPerSample, {}};
   image.samples.assign(static_cast<size_t>(all.width) * all.height * channels.size(), 0.0f);
   const size_t n = static_cast<size_t>(all.width) * all.height;
   for (size_t i = 0; i < n; ++i)

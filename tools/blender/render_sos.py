@@ -192,7 +192,7 @@ def render_to(scene, path):
     bpy.ops.render.render(write_still=True)
 
 
-def make_sos_camera(scene, frame, args):
+def make_sos_camera(scene, args):
     data = bpy.data.cameras.new("sos_camera")
     data.type = "PANO"
     data.cycles.panorama_type = "EQUIRECTANGULAR"
@@ -256,7 +256,7 @@ def main():
     scene.render.views_format = "STEREO_3D"
     scene.render.image_settings.views_format = "INDIVIDUAL"
     scene.render.resolution_x, scene.render.resolution_y = args.width, args.height
-    sos_camera = make_sos_camera(scene, frame, args)
+    sos_camera = make_sos_camera(scene, args)
     scene.camera = sos_camera
     panoramas = {}
     for plane, sign, _ in PANORAMAS[::2]:

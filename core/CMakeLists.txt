@@ -17,6 +17,8 @@ add_library(sos_core STATIC
   src/pose.cpp
   src/procedural.cpp
   src/quality_summary.cpp
+  src/rating_prompt.cpp
+  src/rating_screen.cpp
   src/ray_tracer.cpp
   src/reference_renderer.cpp
   src/render_geometry.cpp

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto bytes = sosvr::fuzz::asBytes(data + 1, size - 1);
   // Headers claiming up to the product's 2^28 pixels would make most executions allocate and fill gigabytes; the
   // limit check itself is tested in tests/core/image_hardening_test.cpp.
-  const sosvr::ImageLimits limits{1024, 1 << 18};
+  const sosvr::ImageLimits limits{512, 1 << 14};
   sosvr::fuzz::expectOnlyErrors([&] {
     const sosvr::DecodedImage image = sosvr::decodeImage(bytes, name, limits);
     if (image.channels >= 3) sosvr::toColorImage(image, name);

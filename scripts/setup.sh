@@ -11,6 +11,7 @@ PACKAGES="
   libcli11-dev
   glslang-tools umockdev
   fonts-dejavu-core
+  libx11-dev libxrandr-dev xvfb
 "
 
 # SOSVR_WITH_BLENDER=1 (CI sets it) adds Debian's Blender, about 100 MB, for the tests that check sosvr against

@@ -10,13 +10,13 @@ math(EXPR SOSVR_GTEST_TIMEOUT "300 * ${SOSVR_TIME_FACTOR}")
 math(EXPR SOSVR_CLI_TIMEOUT "120 * ${SOSVR_TIME_FACTOR}")
 
 # sosvr_add_test(NAME LABEL cpu|gl SOURCES ...): one GoogleTest program; each test case becomes a CTest test with LABEL.
-# GL programs share one headless EGL context per process (gl_test_main.cpp).
+# GL programs share one headless EGL context per process (gl_test_main.cpp) unless OWN_CONTEXT.
 function(sosvr_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "OWN_CONTEXT" "LABEL" "SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE sos_core sos_platform sos_gles sos_hmd GTest::gtest sosvr_warnings)
-  if(ARG_LABEL STREQUAL "gl")
+  if(ARG_LABEL STREQUAL "gl" AND NOT ARG_OWN_CONTEXT)
     target_sources(${name} PRIVATE gl_test_main.cpp)
   else()
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
@@ -38,6 +38,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/image_hardening_test.cpp
   core/plot_test.cpp
   core/quality_summary_test.cpp
+  core/rating_screen_test.cpp
   core/ray_tracer_test.cpp
   core/reference_renderer_test.cpp
   core/sos_dataset_test.cpp
@@ -75,6 +76,14 @@ target_compile_definitions(blender_views_gltest PRIVATE SOSVR_SOURCE_DIR="${PROJ
 
 sosvr_add_test(platform_gl_test LABEL gl SOURCES
   platform/egl_context_gltest.cpp)
+
+# Windows on a private Xvfb (skipped, saying why, without it); each test makes its own window context current.
+if(SOSVR_HAVE_X11)
+  sosvr_add_test(window_gl_test LABEL gl OWN_CONTEXT SOURCES
+    platform/window_gltest.cpp
+    xvfb_server.cpp)
+  target_link_libraries(window_gl_test PRIVATE X11::X11)
+endif()
 
 sosvr_add_test(gles_gl_test LABEL gl SOURCES
   gles/capabilities_gltest.cpp

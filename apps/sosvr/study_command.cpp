@@ -182,7 +182,7 @@ int run(const StudyOptions& o) {
       renderMs += renderer->renderEye(EyeCamera{eye, Fov::symmetricDegrees(100, 110), width, height}, RenderSettings{}).totalMs();
     ++rendered;
   };
-  const SessionResult result = runStudySession(trials, *poses, rate, onFrame, waitUntil);
+  const SessionResult result = runStudySession(trials, *poses, {rate, onFrame, waitUntil, {}});
   StagingDirectory staging(o.out);
   writeTextFile((staging.path() / "ratings.csv").string(), formatStudyRatingsCsv(result.ratings));
   std::filesystem::create_directories(staging.path() / "trajectories");

@@ -179,12 +179,25 @@ DecodedImage readAllChannels(OpenedImage& opened, const std::string& name) {
   image.channels = spec.nchannels;
   image.storedAsFloat = spec.format.is_floating_point();
   image.bitsPerSample = static_cast<int>(spec.format.size() * 8);
-  image.samples.resize(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!opened.input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.samples.data())) {
+  // Read in the file's own sample types, then convert: asked for float, OpenImageIO converts through a 64 MiB
+  // scratch buffer whatever the image's size (ImageInput::read_scanlines), a cost paid on every panorama.
+  const size_t pixels = static_cast<size_t>(spec.width) * spec.height;
+  const size_t pixelBytes = spec.pixel_bytes(true);
+  std::vector<std::byte> native(pixels * pixelBytes);
+  if (!opened.input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, native.data())) {
     std::string why = lastLine(opened.input->geterror());
     throw Error(name + ": truncated or corrupt image data" + (why.empty() ? "" : " (" + why + ")"));
   }
   opened.input->close();
+  image.samples.resize(pixels * spec.nchannels);
+  const auto sourceX = static_cast<OIIO::stride_t>(pixelBytes);
+  const auto targetX = static_cast<OIIO::stride_t>(sizeof(float)) * spec.nchannels;
+  for (int c = 0; c < spec.nchannels; ++c) {  // per channel: an EXR may mix half and float channels
+    if (!OIIO::convert_image(1, spec.width, spec.height, 1, native.data() + spec.pixel_bytes(0, c, true), spec.channelformat(c),
+                             sourceX, sourceX * spec.width, OIIO::AutoStride, image.samples.data() + c, OIIO::TypeDesc::FLOAT,
+                             targetX, targetX * spec.width, OIIO::AutoStride))
+      throw Error(name + ": unsupported sample type " + spec.channelformat(c).c_str());
+  }
   return image;
 }
 

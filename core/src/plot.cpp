@@ -12,12 +12,13 @@
 
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/image_io.hpp"
+#include "fonts.hpp"
 
 namespace sosvr {
 
 namespace {
 
-constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";  // Debian's fonts-dejavu-core
+constexpr const char* kFont = kSansFont;
 
 // Drawing primitives both back ends provide, in pixel coordinates with y down.
 class Canvas {

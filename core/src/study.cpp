@@ -67,10 +67,26 @@ void integerRows(std::span<const std::byte> bytes, const std::string& source, co
   });
 }
 
+double secondsField(std::string_view f, const std::string& where, std::string_view column) {
+  const std::string text(f);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+    throw Error(where + ": column " + std::string(column) + ": '" + text + "' is not a number of seconds");
+  return v;
+}
+
+void checkTiming(const StudyTiming& timing, const std::string& where) {
+  if (!(timing.stimulusSeconds >= 0.1 && timing.stimulusSeconds <= 600.0))
+    throw Error(where + "a stimulus must last 0.1 to 600 s");
+  if (!(timing.restSeconds >= 0.0 && timing.restSeconds <= 600.0)) throw Error(where + "a rest must last 0 to 600 s");
+}
+
 }  // namespace
 
-std::vector<StudyTrial> makeStudyPlan(int subjects, std::uint64_t seed) {
+std::vector<StudyTrial> makeStudyPlan(int subjects, std::uint64_t seed, const StudyTiming& timing) {
   if (subjects < 1) throw Error("a study plan needs at least one subject");
+  checkTiming(timing, "");
   std::vector<StudyTrial> plan;
   for (int s = 1; s <= subjects; ++s) {
     std::vector<std::pair<int, int>> pairs;
@@ -80,17 +96,19 @@ std::vector<StudyTrial> makeStudyPlan(int subjects, std::uint64_t seed) {
     // One engine per subject from (seed, subject): adding subjects never reshuffles the earlier ones.
     std::mt19937_64 engine(seed * 1000003ull + static_cast<std::uint64_t>(s));
     std::shuffle(pairs.begin(), pairs.end(), engine);
-    for (size_t t = 0; t < pairs.size(); ++t) plan.push_back({s, static_cast<int>(t) + 1, pairs[t].first, pairs[t].second});
+    for (size_t t = 0; t < pairs.size(); ++t)
+      plan.push_back({s, static_cast<int>(t) + 1, pairs[t].first, pairs[t].second, timing});
   }
   return plan;
 }
 
 std::string formatStudyPlanCsv(const std::vector<StudyTrial>& plan) {
   std::string out = "subject,trial,first_mode,second_mode,first_start_s,second_start_s,rating_at_s\n";
-  char line[128];
+  char line[160];
   for (const auto& t : plan) {
-    std::snprintf(line, sizeof line, "%d,%d,%d,%d,%.1f,%.1f,%.1f\n", t.subject, t.trial, t.firstMode, t.secondMode, 0.0,
-                  kStimulusSeconds + kRestSeconds, 2 * kStimulusSeconds + kRestSeconds);
+    const double second = t.timing.stimulusSeconds + t.timing.restSeconds;
+    std::snprintf(line, sizeof line, "%d,%d,%d,%d,0,%.10g,%.10g\n", t.subject, t.trial, t.firstMode, t.secondMode, second,
+                  second + t.timing.stimulusSeconds);
     out += line;
   }
   return out;
@@ -98,13 +116,43 @@ std::string formatStudyPlanCsv(const std::vector<StudyTrial>& plan) {
 
 std::vector<StudyTrial> parseStudyPlanCsv(std::span<const std::byte> bytes, const std::string& source) {
   static constexpr std::array<std::string_view, 4> kColumns = {"subject", "trial", "first_mode", "second_mode"};
+  static constexpr std::array<std::string_view, 3> kTimes = {"first_start_s", "second_start_s", "rating_at_s"};
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   std::vector<StudyTrial> out;
+  std::array<int, 4> index{};
+  std::array<int, 3> times{-1, -1, -1};
+  size_t count = 0;
   bool header = false;
-  integerRows<4>(bytes, source, kColumns, false, "", [&](const std::string& where, const std::array<int, 4>& v) {
+  forEachCsvRow(text, [&](int lineNumber, const std::vector<std::string_view>& f) {
+    const std::string where = source + ":" + std::to_string(lineNumber);
+    if (!header) {
+      index = headerIndices(f, kColumns, false, where, "");
+      for (size_t c = 0; c < kTimes.size(); ++c) {
+        const auto it = std::find(f.begin(), f.end(), kTimes[c]);
+        if (it != f.end()) times[c] = static_cast<int>(it - f.begin());
+      }
+      const auto given = std::count_if(times.begin(), times.end(), [](int i) { return i >= 0; });
+      if (given != 0 && given != 3) throw Error(where + ": give all three timing columns (first_start_s, second_start_s, rating_at_s) or none");
+      count = f.size();
+      header = true;
+      return;
+    }
+    if (f.size() != count) throw Error(where + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(count));
+    std::array<int, 4> v{};
+    for (size_t c = 0; c < 4; ++c) v[c] = integerField(f[static_cast<size_t>(index[c])], where, kColumns[c]);
     if (v[2] < 1 || v[2] > kStudyModes || v[3] < 1 || v[3] > kStudyModes || v[2] == v[3])
       throw Error(where + ": modes must be two different numbers 1-6");
-    out.push_back({v[0], v[1], v[2], v[3]});
-  }, header);
+    StudyTrial trial{v[0], v[1], v[2], v[3], {}};
+    if (times[0] >= 0) {
+      std::array<double, 3> t{};
+      for (size_t c = 0; c < 3; ++c) t[c] = secondsField(f[static_cast<size_t>(times[c])], where, kTimes[c]);
+      const double first = t[1] - t[0], second = t[2] - t[1];  // stimulus A plus the rest; stimulus B
+      trial.timing = {second, first - second};
+      if (std::abs(t[0]) > 1e-9) throw Error(where + ": first_start_s must be 0 (times are within the trial)");
+      checkTiming(trial.timing, where + ": ");
+    }
+    out.push_back(trial);
+  });
   if (out.empty()) throw Error(source + ": empty plan");
   return out;
 }
@@ -137,7 +185,7 @@ std::vector<StudyRating> parseStudyRatingsCsv(std::span<const std::byte> bytes, 
       throw Error(where + ": unknown mode " + std::to_string(v[2] < 1 || v[2] > kStudyModes ? v[2] : v[3]) + " (modes are 1-6)");
     if (v[2] == v[3]) throw Error(where + ": a trial compares mode " + std::to_string(v[2]) + " with itself");
     if (v[4] < -3 || v[4] > 3) throw Error(where + ": rating " + std::to_string(v[4]) + " is outside -3 ... +3");
-    out.push_back({{v[0], v[1], v[2], v[3]}, v[4]});
+    out.push_back({{v[0], v[1], v[2], v[3], {}}, v[4]});
   }, header);
   if (!header) throw Error(source + ": empty ratings file (no header line)");
   if (out.empty()) throw Error(source + ": no ratings after the header");

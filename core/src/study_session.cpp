@@ -27,31 +27,30 @@ Pose TrajectoryPoseSource::poseAt(double seconds) const {
   return Pose{glm::mix(a.pose.position, b.pose.position, w), glm::slerp(a.pose.orientation, b.pose.orientation, w)};
 }
 
-SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses,
-                              const std::function<int(const StudyTrial&)>& rate,
-                              const std::function<void(const StimulusRecord&, int)>& onFrame,
-                              const std::function<void(double)>& waitUntil) {
+SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses, const StudySessionHooks& hooks) {
+  if (!hooks.rate) throw Error("a study session needs a rater");
   SessionResult result;
-  const int frames = static_cast<int>(std::lround(kStimulusSeconds * kTrajectoryRate));
   double clock = 0.0;
   for (const StudyTrial& trial : trials) {
+    const int frames = std::max(1, static_cast<int>(std::lround(trial.timing.stimulusSeconds * kTrajectoryRate)));
     for (int part = 0; part < 2; ++part) {
       StimulusRecord record{trial, part == 0, part == 0 ? trial.firstMode : trial.secondMode, {}};
-      if (waitUntil) waitUntil(clock);
+      if (hooks.waitUntil) hooks.waitUntil(clock);
       const glm::dvec3 origin = poses.estimate(clock).pose.position;  // reset: the viewer starts each stimulus at the origin
       for (int f = 0; f < frames; ++f) {
-        if (waitUntil) waitUntil(clock + f / kTrajectoryRate);
+        if (hooks.waitUntil) hooks.waitUntil(clock + f / kTrajectoryRate);
         const Pose head = poses.estimate(clock + f / kTrajectoryRate).pose;
         record.trajectory.push_back({"", f / kTrajectoryRate, Pose{head.position - origin, head.orientation}});
-        if (onFrame) onFrame(record, f);
+        if (hooks.onFrame) hooks.onFrame(record, f);
       }
-      clock += kStimulusSeconds + (part == 0 ? kRestSeconds : 0.0);
+      clock += trial.timing.stimulusSeconds + (part == 0 ? trial.timing.restSeconds : 0.0);
       result.stimuli.push_back(std::move(record));
     }
     int rating = 99;
-    for (int attempt = 0; attempt < 3 && (rating < -3 || rating > 3); ++attempt) rating = rate(trial);
+    for (int attempt = 0; attempt < 3 && (rating < -3 || rating > 3); ++attempt) rating = hooks.rate(trial);
     if (rating < -3 || rating > 3) throw Error("trial " + std::to_string(trial.trial) + ": no valid rating (-3 ... +3) given");
     result.ratings.push_back({trial, rating});
+    if (hooks.now) clock = std::max(clock, hooks.now());
   }
   return result;
 }

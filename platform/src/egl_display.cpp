@@ -54,6 +54,7 @@ std::string_view displayKindName(DisplayKind kind) {
     case DisplayKind::MesaSurfaceless: return "EGL_MESA_platform_surfaceless";
     case DisplayKind::Device: return "EGL_EXT_platform_device";
     case DisplayKind::DefaultWithPbuffer: return "default display with pbuffer";
+    case DisplayKind::X11: return "EGL_KHR_platform_x11";
   }
   return "unknown";
 }
@@ -118,6 +119,19 @@ EglDisplay EglDisplay::openHeadless() {
   for (const auto& f : failures) message += "; " + f;
   message += " (on Debian, is libgl1-mesa-dri installed?)";
   throw EglError(message);
+}
+
+EglDisplay EglDisplay::openX11(void* xDisplay) {
+  int major = 0, minor = 0;
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  // Named explicitly: a plain eglGetDisplay would guess the platform from the pointer, and Mesa may guess wrong.
+  const bool platform = getPlatformDisplay && (hasClientExtension("EGL_KHR_platform_x11") || hasClientExtension("EGL_EXT_platform_x11"));
+  const EGLDisplay display = platform ? getPlatformDisplay(EGL_PLATFORM_X11_KHR, xDisplay, nullptr)
+                                      : eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(xDisplay));
+  Attempt a = initialize(display, platform ? "EGL_KHR_platform_x11" : "eglGetDisplay(X11 display)", major, minor);
+  if (a.display == EGL_NO_DISPLAY) throw EglError("no EGL display on this X server: " + a.failure);
+  return EglDisplay(a.display, DisplayKind::X11, major, minor);
 }
 
 EglDisplay::EglDisplay(EGLDisplay display, DisplayKind kind, int major, int minor)

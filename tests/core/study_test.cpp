@@ -122,7 +122,7 @@ TEST(HeadMotion, AContinuousMotionPlayedThroughASessionHasThePapersBoundsPerStim
   // The session resets each stimulus itself; its recorded trajectories are what head-stats measures.
   const auto plan = makeStudyPlan(6, 3);
   TrajectoryPoseSource poses(synthesizeHeadMotion(plan.size() * 21.5 + 5.0, 11));
-  const SessionResult r = runStudySession(plan, poses, [](const StudyTrial&) { return 0; });
+  const SessionResult r = runStudySession(plan, poses, {.rate = [](const StudyTrial&) { return 0; }});
   std::vector<std::vector<TrajectorySample>> trajectories;
   for (const auto& stimulus : r.stimuli) trajectories.push_back(stimulus.trajectory);
   const HeadStats s = headStats(trajectories);
@@ -156,6 +156,8 @@ TEST(HeadMotion, CalibrationOfLongStimuliTendsToTwiceTheStationaryVariance) {
 namespace sosvr {
 namespace {
 
+std::span<const std::byte> asBytes(const std::string& text) { return std::as_bytes(std::span(text.data(), text.size())); }
+
 TEST(StudySession, RecordsEachStimulusFromTheOriginAndAsksAgainOnABadRating) {
   const auto plan = makeStudyPlan(1, 4);
   const std::vector<StudyTrial> trials(plan.begin(), plan.begin() + 3);
@@ -163,7 +165,7 @@ TEST(StudySession, RecordsEachStimulusFromTheOriginAndAsksAgainOnABadRating) {
   int asked = 0;
   auto rate = [&](const StudyTrial&) { return ++asked % 2 == 1 ? 7 : 2; };  // every first answer is out of range
   int frames = 0;
-  const SessionResult r = runStudySession(trials, poses, rate, [&](const StimulusRecord&, int) { ++frames; });
+  const SessionResult r = runStudySession(trials, poses, {.rate = rate, .onFrame = [&](const StimulusRecord&, int) { ++frames; }});
   ASSERT_EQ(r.ratings.size(), 3u);
   EXPECT_EQ(asked, 6);
   for (const auto& rating : r.ratings) EXPECT_EQ(rating.rating, 2);
@@ -177,7 +179,50 @@ TEST(StudySession, RecordsEachStimulusFromTheOriginAndAsksAgainOnABadRating) {
   // The orientation carries over: stimulus B starts where the head was turned after the rest.
   EXPECT_NE(r.stimuli[1].trajectory[0].pose.orientation, glm::dquat(1, 0, 0, 0));
   auto never = [](const StudyTrial&) { return -9; };
-  EXPECT_THROW(runStudySession(trials, poses, never), Error);
+  EXPECT_THROW(runStudySession(trials, poses, {.rate = never}), Error);
+}
+
+TEST(StudySession, APlansTimingSetsTheStimulusLengthAndTheSessionWaitsForTheRating) {
+  // A pilot's shortened timing travels in the plan file; the live clock moves the next trial past a slow answer.
+  const auto plan = parseStudyPlanCsv(asBytes(formatStudyPlanCsv(makeStudyPlan(1, 4, {2.0, 0.5}))), "pilot.csv");
+  ASSERT_EQ(plan.size(), 30u);
+  EXPECT_DOUBLE_EQ(plan[0].timing.stimulusSeconds, 2.0);
+  EXPECT_DOUBLE_EQ(plan[0].timing.restSeconds, 0.5);
+  const std::vector<StudyTrial> trials(plan.begin(), plan.begin() + 2);
+  TrajectoryPoseSource poses(synthesizeHeadMotion(60.0, 9));
+  std::vector<double> waits;
+  double wallClock = 0.0;
+  const SessionResult r = runStudySession(trials, poses, {
+      .rate = [&](const StudyTrial&) { wallClock += 7.25; return 1; },  // each answer takes 7.25 s after the stimuli
+      .waitUntil = [&](double t) { waits.push_back(t); wallClock = std::max(wallClock, t); },
+      .now = [&] { return wallClock; }});
+  ASSERT_EQ(r.stimuli.size(), 4u);
+  for (const auto& s : r.stimuli) EXPECT_EQ(s.trajectory.size(), 180u);  // 2 s at 90 Hz
+  // Trial 1: A at 0, B at 2.5, its last frame at 2.5 + 179/90, the answer 7.25 s later; trial 2 starts then.
+  const double answered = 2.5 + 179.0 / 90.0 + 7.25;
+  const std::vector<double> starts = {0.0, 2.5, answered, answered + 2.5};
+  for (size_t k = 0; k < starts.size(); ++k) EXPECT_NEAR(waits[k * 181], starts[k], 1e-12) << k;
+}
+
+TEST(StudySession, PlanTimingColumnsAreCheckedLineByLine) {
+  auto parse = [](const std::string& text) { return parseStudyPlanCsv(asBytes(text), "plan.csv"); };
+  const std::string header = "subject,trial,first_mode,second_mode,first_start_s,second_start_s,rating_at_s\n";
+  EXPECT_DOUBLE_EQ(parse(header + "1,1,2,3,0,11.5,21.5\n")[0].timing.stimulusSeconds, 10.0);
+  EXPECT_DOUBLE_EQ(parse("subject,trial,first_mode,second_mode\n1,1,2,3\n")[0].timing.restSeconds, kRestSeconds);
+  auto message = [&](const std::string& text) {
+    try {
+      parse(text);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(header + "1,1,2,3,0,11.5,abc\n"), "plan.csv:2: column rating_at_s: 'abc' is not a number of seconds");
+  EXPECT_EQ(message(header + "1,1,2,3,0,5,21.5\n"), "plan.csv:2: a rest must last 0 to 600 s");  // B longer than A
+  EXPECT_EQ(message(header + "1,1,2,3,0,0.05,0.1\n"), "plan.csv:2: a stimulus must last 0.1 to 600 s");
+  EXPECT_EQ(message(header + "1,1,2,3,1,11.5,21.5\n"), "plan.csv:2: first_start_s must be 0 (times are within the trial)");
+  EXPECT_EQ(message("subject,trial,first_mode,second_mode,rating_at_s\n1,1,2,3,4\n"),
+            "plan.csv:1: give all three timing columns (first_start_s, second_start_s, rating_at_s) or none");
 }
 
 TEST(StudySession, PlanAndRatingsRoundTripThroughCsv) {

@@ -15,24 +15,32 @@ inline constexpr int kStudyModes = 6;
 inline constexpr double kStimulusSeconds = 10.0;  ///< the paper's stimulus length
 inline constexpr double kRestSeconds = 1.5;       ///< rest between the two stimuli of a pair
 
+/// How long each stimulus shows and the rest between the two of a pair; the paper's by default. A pilot may shorten
+/// them (`sosvr study plan --stimulus-seconds`), and the plan file carries them to `study run`.
+struct StudyTiming {
+  double stimulusSeconds = kStimulusSeconds;
+  double restSeconds = kRestSeconds;
+};
+
 /// One comparison: stimulus `firstMode`, rest, stimulus `secondMode`, then a rating of the second relative to the first.
 struct StudyTrial {
   int subject = 0;
   int trial = 0;  ///< 1-based position in the subject's session
   int firstMode = 1;
   int secondMode = 2;
+  StudyTiming timing{};
 };
 
 /// Per subject the 30 ordered pairs of modes 1–6 (each unordered pair in both orders), shuffled with `seed`.
-/// Throws sosvr::Error for subjects < 1.
-std::vector<StudyTrial> makeStudyPlan(int subjects, std::uint64_t seed);
+/// Throws sosvr::Error for subjects < 1 or a stimulus outside 0.1 … 600 s or a rest outside 0 … 600 s.
+std::vector<StudyTrial> makeStudyPlan(int subjects, std::uint64_t seed, const StudyTiming& timing = {});
 
 /// The plan as CSV: subject,trial,first_mode,second_mode,first_start_s,second_start_s,rating_at_s (times within the
-/// trial: stimulus 10 s, rest 1.5 s, stimulus 10 s, then the rating screen).
+/// trial; the paper's: stimulus at 0 s, rest from 10 s, stimulus at 11.5 s, the rating screen at 21.5 s).
 std::string formatStudyPlanCsv(const std::vector<StudyTrial>& plan);
 
-/// Parses a plan written by formatStudyPlanCsv (subject,trial,first_mode,second_mode; timing columns are optional and
-/// ignored). Throws sosvr::Error naming `source` and the line on malformed input.
+/// Parses a plan written by formatStudyPlanCsv. The timing columns are optional (absent: the paper's timing); given,
+/// both stimuli must last equally long. Throws sosvr::Error naming `source` and the line on malformed input.
 std::vector<StudyTrial> parseStudyPlanCsv(std::span<const std::byte> text, const std::string& source);
 
 /// A rater for dry runs: rates the second stimulus by the difference of the paper's mean comparative scores (Fig. 3,

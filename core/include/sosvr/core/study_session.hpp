@@ -31,7 +31,7 @@ struct StimulusRecord {
   StudyTrial trial;
   bool first = true;  ///< stimulus A (first) or B (second) of the trial
   int mode = 1;
-  std::vector<TrajectorySample> trajectory;  ///< 900 samples, t from 0, position relative to the stimulus start
+  std::vector<TrajectorySample> trajectory;  ///< 90 Hz (900 samples for 10 s), t from 0, position relative to the stimulus start
 };
 
 struct SessionResult {
@@ -39,13 +39,23 @@ struct SessionResult {
   std::vector<StimulusRecord> stimuli;
 };
 
-/// Runs `trials` (one subject's, in order). `rate` answers the rating screen (−3 … +3; anything else is asked again,
-/// up to three times, then the session stops with sosvr::Error). `onFrame(record, frameIndex)` sees every recorded
-/// frame (renderers hook in here). `waitUntil(sessionSeconds)`, when given, is called before each frame is sampled:
-/// a live pose source (a headset) needs the session to run in real time; a recorded one does not.
-SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses,
-                              const std::function<int(const StudyTrial&)>& rate,
-                              const std::function<void(const StimulusRecord&, int)>& onFrame = {},
-                              const std::function<void(double)>& waitUntil = {});
+/// What a session shows and how its time passes. Only `rate` is required; without a clock the session runs on
+/// stimulus time alone, as fast as it can (a dry run or a recorded pose source).
+struct StudySessionHooks {
+  /// The rating screen: −3 … +3; anything else is asked again, up to three times, then the session stops with
+  /// sosvr::Error.
+  std::function<int(const StudyTrial&)> rate{};
+  /// Sees every recorded frame, after its pose is sampled (renderers hook in here).
+  std::function<void(const StimulusRecord&, int frame)> onFrame{};
+  /// Called before each frame is sampled and before each stimulus: a live pose source (a headset) needs the
+  /// session to run in real time, and a display keeps presenting while it waits (the rest screen).
+  std::function<void(double sessionSeconds)> waitUntil{};
+  /// The session clock, read after each rating: the next trial starts when the subject has answered, however long
+  /// that took. Without it the rating takes no time.
+  std::function<double()> now{};
+};
+
+/// Runs `trials` (one subject's, in order), each with its own timing (a frame every 1/90 s of the stimulus).
+SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses, const StudySessionHooks& hooks);
 
 }  // namespace sosvr

@@ -9,7 +9,7 @@
 namespace sosvr::platform {
 
 /// How a display was obtained; the context needs a pbuffer only for DefaultWithPbuffer without surfaceless contexts.
-enum class DisplayKind { None, MesaSurfaceless, Device, DefaultWithPbuffer };
+enum class DisplayKind { None, MesaSurfaceless, Device, DefaultWithPbuffer, X11 };
 std::string_view displayKindName(DisplayKind kind);
 
 /// True when the EGL client extension string (EGL_NO_DISPLAY) lists `name`.
@@ -27,6 +27,8 @@ class EglDisplay {
 
   /// Tries the headless paths in order; throws EglError listing every attempt's failure when none works.
   static EglDisplay openHeadless();
+  /// The EGL display of an X11 connection (`xDisplay` is the Xlib Display*), for window surfaces; throws EglError.
+  static EglDisplay openX11(void* xDisplay);
 
   EGLDisplay handle() const { return display_; }
   DisplayKind kind() const { return kind_; }

@@ -1,0 +1,31 @@
+#pragma once
+// A private X server for window tests: Xvfb on a free display number (it picks one and reports it through
+// -displayfd), stopped when the object goes. Tests skip, saying why, where Xvfb is not installed.
+#include <string>
+#include <sys/types.h>
+
+namespace sosvr::test {
+
+class XvfbServer {
+ public:
+  /// Starts Xvfb with one 24-bit screen of width × height; `display()` is empty when Xvfb could not start, and
+  /// `why()` says what happened.
+  XvfbServer(int width = 1280, int height = 720);
+  XvfbServer(const XvfbServer&) = delete;
+  XvfbServer& operator=(const XvfbServer&) = delete;
+  ~XvfbServer();
+
+  const std::string& display() const { return display_; }
+  const std::string& why() const { return why_; }
+
+  /// As another client would: a key press (an X keysym name: "Right", "Return", "a") or the window manager's close
+  /// request (WM_DELETE_WINDOW) sent to `window`.
+  void sendKey(unsigned long window, const char* keysym) const;
+  void sendClose(unsigned long window) const;
+
+ private:
+  pid_t pid_ = -1;
+  std::string display_, why_;
+};
+
+}  // namespace sosvr::test

@@ -3,6 +3,7 @@ add_library(sos_gles STATIC
   src/capabilities.cpp
   src/debug.cpp
   src/distortion_pass.cpp
+  src/panel_pass.cpp
   src/extensions.cpp
   src/framebuffer.cpp
   src/gpu_dataset.cpp
@@ -37,6 +38,7 @@ set(SOSVR_SHADER_FILES
   shaders/hole_premultiply.frag
   shaders/hole_pull.frag
   shaders/hole_push.frag
+  shaders/panel.frag
   shaders/lookup_merge.frag
   shaders/panorama_sampling.glsl
   shaders/reduce_min.frag

@@ -88,6 +88,7 @@ endif()
 sosvr_add_test(gles_gl_test LABEL gl SOURCES
   gles/capabilities_gltest.cpp
   gles/distortion_pass_gltest.cpp
+  gles/panel_pass_gltest.cpp
   gles/objects_gltest.cpp
   gles/sos_geometry_gltest.cpp)
 

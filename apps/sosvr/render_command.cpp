@@ -170,7 +170,8 @@ int runRender(const RenderOptions& o) {
           distortion->upload(mesh.vertexFloats(), mesh.indices));
     }
     screen = gles::Texture2D();
-    screen.allocate(GL_RGBA8, viewer->screen_width_px, viewer->screen_height_px).setLabel("headset screen");
+    // sRGB8: the linear samples of the eye image are stored encoded, as the PNG written from it expects.
+    screen.allocate(GL_SRGB8_ALPHA8, viewer->screen_width_px, viewer->screen_height_px).setLabel("headset screen");
     screenFramebuffer = gles::Framebuffer();
     screenFramebuffer.attach(GL_COLOR_ATTACHMENT0, screen).requireComplete("headset screen");
     std::printf("predistorting for %s: %dx%d screen, eye FOV L %.1f R %.1f U %.1f D %.1f degrees, %dx%d mesh\n",

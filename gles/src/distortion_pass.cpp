@@ -22,7 +22,16 @@ DistortionPass::Mesh DistortionPass::upload(std::span<const float> vertices, std
   return mesh;
 }
 
-void DistortionPass::draw(const Mesh& mesh, const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop) const {
+DistortionPass::Mesh DistortionPass::uploadPassThrough() const {
+  // x, y (viewport NDC, y up) then the same eye coordinate for red, green and blue (v = 0 at the image's top).
+  const float vertices[] = {-1, -1, 0, 1, 0, 1, 0, 1,  1, -1, 1, 1, 1, 1, 1, 1,
+                            1, 1, 1, 0, 1, 0, 1, 0,    -1, 1, 0, 0, 0, 0, 0, 0};
+  const uint32_t indices[] = {0, 1, 2, 0, 2, 3};
+  return upload(vertices, indices);
+}
+
+void DistortionPass::draw(const Mesh& mesh, const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop,
+                          bool encodeSrgb) const {
   glViewport(x, y, width, height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
@@ -30,6 +39,7 @@ void DistortionPass::draw(const Mesh& mesh, const Texture2D& eye, int x, int y, 
   eye.bind(0);
   program_.set("uEye", 0);
   program_.set("uFlipY", rowZeroAtTop ? -1.0f : 1.0f);
+  program_.set("uEncodeSrgb", encodeSrgb ? 1 : 0);
   mesh.vao.bind();
   glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);

@@ -22,18 +22,6 @@ namespace {
 
 constexpr float kEmptyDistance = 3.0e38f;
 
-RenderTarget makeTarget(GLenum format, int width, int height, const char* label, GLenum filter = GL_NEAREST) {
-  RenderTarget t;
-  t.texture = Texture2D();
-  t.texture.allocate(format, width, height).setFilter(filter, filter).setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE).setLabel(label);
-  t.framebuffer = Framebuffer();
-  t.framebuffer.attach(GL_COLOR_ATTACHMENT0, t.texture).setLabel(label);
-  t.framebuffer.requireComplete(label);
-  t.width = width;
-  t.height = height;
-  return t;
-}
-
 std::size_t bytesPerPixel(GLenum format) {
   switch (format) {
     case GL_R32F: return 4;
@@ -61,6 +49,18 @@ std::vector<std::string> SosRenderer::mergeDefines(const RenderSettings& s) cons
   return defines;
 }
 
+RenderTarget makeRenderTarget(GLenum format, int width, int height, const char* label, GLenum filter) {
+  RenderTarget t;
+  t.texture = Texture2D();
+  t.texture.allocate(format, width, height).setFilter(filter, filter).setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE).setLabel(label);
+  t.framebuffer = Framebuffer();
+  t.framebuffer.attach(GL_COLOR_ATTACHMENT0, t.texture).setLabel(label);
+  t.framebuffer.requireComplete(label);
+  t.width = width;
+  t.height = height;
+  return t;
+}
+
 double EyeStats::totalMs() const {
   double total = 0.0;
   for (const auto& [stage, ms] : stageMs) total += ms;
@@ -86,16 +86,16 @@ SosRenderer::SosRenderer(const GpuSosDataset& dataset) : dataset_(dataset) {
 void SosRenderer::ensureTargets(int eyeWidth, int eyeHeight, int binnedWidth, int binnedHeight, int outputWidth,
                                 int outputHeight) {
   if (splatA_.width != binnedWidth || splatA_.height != binnedHeight) {
-    splatA_ = makeTarget(GL_RGBA32F, binnedWidth, binnedHeight, "splat A");
-    splatB_ = makeTarget(GL_RGBA32F, binnedWidth, binnedHeight, "splat B");
+    splatA_ = makeRenderTarget(GL_RGBA32F, binnedWidth, binnedHeight, "splat A");
+    splatB_ = makeRenderTarget(GL_RGBA32F, binnedWidth, binnedHeight, "splat B");
     splatDepth_ = Renderbuffer();
     splatDepth_.allocate(GL_DEPTH_COMPONENT24, binnedWidth, binnedHeight).setLabel("splat depth");
     splatA_.framebuffer.attach(GL_DEPTH_ATTACHMENT, splatDepth_);
     splatA_.framebuffer.requireComplete("splat target");
   }
   if (mergeColor_.width != eyeWidth || mergeColor_.height != eyeHeight || !hypotheses_.texture) {
-    hypotheses_ = makeTarget(GL_RGBA32F, eyeWidth, eyeHeight, "hypotheses");
-    mergeColor_ = makeTarget(GL_RGBA16F, eyeWidth, eyeHeight, "merge colour");
+    hypotheses_ = makeRenderTarget(GL_RGBA32F, eyeWidth, eyeHeight, "hypotheses");
+    mergeColor_ = makeRenderTarget(GL_RGBA16F, eyeWidth, eyeHeight, "merge colour");
     mergeDistance_ = Texture2D();
     mergeDistance_.allocate(GL_R32F, eyeWidth, eyeHeight).setFilter(GL_NEAREST, GL_NEAREST).setLabel("merge distance");
     mergeColor_.framebuffer.attach(GL_COLOR_ATTACHMENT1, mergeDistance_).setDrawBuffers({GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1});
@@ -103,20 +103,20 @@ void SosRenderer::ensureTargets(int eyeWidth, int eyeHeight, int binnedWidth, in
     pyramid_.clear();
     pulled_.clear();
     for (int w = eyeWidth, h = eyeHeight;; w = (w + 1) / 2, h = (h + 1) / 2) {
-      pyramid_.push_back(makeTarget(GL_RGBA16F, w, h, "push level", GL_LINEAR));
-      pulled_.push_back(makeTarget(GL_RGBA16F, w, h, "pull level", GL_LINEAR));
+      pyramid_.push_back(makeRenderTarget(GL_RGBA16F, w, h, "push level", GL_LINEAR));
+      pulled_.push_back(makeRenderTarget(GL_RGBA16F, w, h, "pull level", GL_LINEAR));
       if (w == 1 && h == 1) break;
     }
     counts_.clear();
     for (int w = eyeWidth, h = eyeHeight; w > 1 || h > 1;) {
       w = (w + 3) / 4, h = (h + 3) / 4;
-      counts_.push_back(makeTarget(GL_R32F, w, h, "hole count"));
+      counts_.push_back(makeRenderTarget(GL_R32F, w, h, "hole count"));
     }
     // Bilinear: the output resamples it when eye scale < 1.
-    compositeTarget_ = makeTarget(GL_RGBA16F, eyeWidth, eyeHeight, "composite", GL_LINEAR);
+    compositeTarget_ = makeRenderTarget(GL_RGBA16F, eyeWidth, eyeHeight, "composite", GL_LINEAR);
   }
   if (output_.width != outputWidth || output_.height != outputHeight)
-    output_ = makeTarget(GL_SRGB8_ALPHA8, outputWidth, outputHeight, "eye output");
+    output_ = makeRenderTarget(GL_SRGB8_ALPHA8, outputWidth, outputHeight, "eye output");
 }
 
 void SosRenderer::drawFullscreen(const RenderTarget& target) const {
@@ -330,7 +330,7 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
 
 double SosRenderer::renderFloor(const EyeCamera& eye) {
   if (floorTarget_.width != eye.width || floorTarget_.height != eye.height)
-    floorTarget_ = makeTarget(GL_RGBA16F, eye.width, eye.height, "floor");
+    floorTarget_ = makeRenderTarget(GL_RGBA16F, eye.width, eye.height, "floor");
   const Program& floor = programs_.get("fullscreen.vert", "floor.frag");
   vao_.bind();
   glFinish();

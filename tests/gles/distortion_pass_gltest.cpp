@@ -1,4 +1,5 @@
 // The distortion pass on llvmpipe: dots drawn into an eye buffer land, per colour channel, where the lens model says.
+#include <array>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -100,6 +101,31 @@ TEST(DistortionPass, ChannelsSeparateTowardTheEdgeByTheAberrationRatio) {
   for (size_t i = 0; i < out.size(); i += 4) red += out[i] > 127, green += out[i + 1] > 127, blue += out[i + 2] > 127;
   EXPECT_GT(red, green);  // red samples closer in (0.985): it stays inside the eye buffer over more of the screen
   EXPECT_GT(green, blue);
+  EXPECT_NO_GL_ERROR();
+}
+
+// An sRGB eye image (as the renderer writes) shown on a headset screen keeps its codes: stored through an sRGB8
+// target, or encoded by the shader on a target that keeps values as written (a window). Without either it darkens.
+TEST(DistortionPass, KeepsSrgbCodesOnAnSrgbTargetAndOnAWindowLikeTarget) {
+  std::vector<uint8_t> grey(8 * 8 * 4, 128);
+  Texture2D eye;
+  eye.allocate(GL_SRGB8_ALPHA8, 8, 8).setImage(0, GL_RGBA, GL_UNSIGNED_BYTE, grey.data()).setFilter(GL_LINEAR, GL_LINEAR);
+  DistortionPass pass;
+  const auto quad = pass.uploadPassThrough();
+  auto centreCode = [&](GLenum format, bool encode) {
+    Texture2D screen;
+    screen.allocate(format, 16, 16);
+    Framebuffer framebuffer;
+    framebuffer.attach(GL_COLOR_ATTACHMENT0, screen);
+    framebuffer.bind();
+    pass.draw(quad, eye, 0, 0, 16, 16, true, encode);
+    std::array<uint8_t, 4> pixel{};
+    glReadPixels(8, 8, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel.data());
+    return static_cast<int>(pixel[0]);
+  };
+  EXPECT_NEAR(centreCode(GL_SRGB8_ALPHA8, false), 128, 1);
+  EXPECT_NEAR(centreCode(GL_RGBA8, true), 128, 1);
+  EXPECT_NEAR(centreCode(GL_RGBA8, false), 55, 1);  // linear 0.216 stored as a code: the darkening avoided above
   EXPECT_NO_GL_ERROR();
 }
 

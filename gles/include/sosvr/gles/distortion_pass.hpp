@@ -27,9 +27,15 @@ class DistortionPass {
   /// image's top row) and triangle indices.
   Mesh upload(std::span<const float> vertices, std::span<const uint32_t> indices) const;
 
-  /// Draws `mesh` into the bound framebuffer's viewport (x, y, width, height), sampling `eye` bilinearly.
-  /// `rowZeroAtTop`: the target is read back as an image (row 0 = the screen's top); false for a window.
-  void draw(const Mesh& mesh, const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop = true) const;
+  /// The identity mesh: the eye image fills the viewport undistorted (a desktop window, no lenses).
+  Mesh uploadPassThrough() const;
+
+  /// Draws `mesh` into the bound framebuffer's viewport (x, y, width, height), sampling `eye` (an sRGB8 texture:
+  /// samples are linear) bilinearly. `rowZeroAtTop`: the target is read back as an image (row 0 = the screen's
+  /// top); false for a window. `encodeSrgb`: the target stores values as given (a window's framebuffer), so the
+  /// shader encodes; an sRGB8 target encodes by itself.
+  void draw(const Mesh& mesh, const Texture2D& eye, int x, int y, int width, int height, bool rowZeroAtTop = true,
+            bool encodeSrgb = false) const;
 
  private:
   Program program_{NoCreate};

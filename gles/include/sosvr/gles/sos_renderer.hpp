@@ -37,6 +37,9 @@ struct RenderTarget {
   int width = 0, height = 0;
 };
 
+/// A `format` texture of width × height (clamped, `filter`ed) with a complete framebuffer on it; throws GlError.
+RenderTarget makeRenderTarget(GLenum format, int width, int height, const char* label, GLenum filter = GL_NEAREST);
+
 class SosRenderer {
  public:
   /// Builds the programs for the dataset's depth format; throws GlError with the driver's log on failure.

@@ -1,0 +1,54 @@
+#include "sosvr/gles/panel_pass.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "sosvr/core/srgb.hpp"
+
+namespace sosvr::gles {
+
+Texture2D uploadPanelImage(const ColorImage& image) {
+  std::vector<std::uint8_t> rgba(static_cast<size_t>(image.width) * image.height * 4, 255);
+  for (size_t i = 0; i < static_cast<size_t>(image.width) * image.height; ++i)
+    for (size_t c = 0; c < 3; ++c) rgba[i * 4 + c] = linearToSrgb8(image.rgb[i * 3 + c]);
+  Texture2D texture;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  texture.allocate(GL_SRGB8_ALPHA8, image.width, image.height)
+      .setImage(0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data())
+      .setFilter(GL_LINEAR, GL_LINEAR)
+      .setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE)
+      .setLabel("panel image");
+  return texture;
+}
+
+PanelPass::PanelPass() : program_(buildProgram("fullscreen.vert", "panel.frag")), vao_() {
+  program_.setLabel("panel");
+  vao_.setLabel("panel (attribute-less)");
+}
+
+void PanelPass::render(const EyeCamera& eye, const WorldPanel& panel, const Texture2D& image, glm::vec3 background) {
+  if (target_.width != eye.width || target_.height != eye.height)
+    target_ = makeRenderTarget(GL_SRGB8_ALPHA8, eye.width, eye.height, "panel view", GL_LINEAR);
+  target_.framebuffer.bind();
+  glViewport(0, 0, eye.width, eye.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  program_.use();
+  program_.set("uEyeToWorld", glm::mat3(glm::mat3_cast(eye.pose.orientation)));
+  program_.set("uTangents", glm::vec4(std::tan(eye.fov.angleLeft), std::tan(eye.fov.angleRight), std::tan(eye.fov.angleUp),
+                                      std::tan(eye.fov.angleDown)));
+  program_.set("uSize", glm::vec2(eye.width, eye.height));
+  program_.set("uCentre", glm::vec3(panel.centre - eye.pose.position));  // subtracted in double
+  program_.set("uHalfRight", glm::vec3(panel.halfRight));
+  program_.set("uHalfUp", glm::vec3(panel.halfUp));
+  program_.set("uBackground", background);
+  image.bind(0);
+  program_.set("uPanel", 0);
+  vao_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+}
+
+}  // namespace sosvr::gles

@@ -11,6 +11,7 @@
 
 #include "cli_values.hpp"
 #include "command.hpp"
+#include "study_run.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/head_motion.hpp"
 #include "sosvr/core/sos_dataset.hpp"
@@ -39,19 +40,12 @@ struct StudyOptions {
   std::string plot;
   double seconds = 600.0;
   double resetEvery = kStimulusSeconds;
-  // study run
-  std::string plan;
-  int subject = 1;
-  std::string sos;
-  std::string poseSource = "synthetic";
-  std::string rater = "scripted";
-  bool headless = false;
-  int renderEvery = 90;
-  std::string size = "336x400";
+  StudyTiming timing;
+  StudyRunOptions run;
 };
 
 int plan(const StudyOptions& o) {
-  const std::string csv = formatStudyPlanCsv(makeStudyPlan(o.subjects, o.seed));
+  const std::string csv = formatStudyPlanCsv(makeStudyPlan(o.subjects, o.seed, o.timing));
   if (o.out.empty()) std::fputs(csv.c_str(), stdout);
   else writeTextFile(o.out, csv), std::printf("wrote %s: %d subjects x 30 trials\n", o.out.c_str(), o.subjects);
   return 0;
@@ -121,84 +115,6 @@ int headStatsCommand(const StudyOptions& o) {
   return 0;
 }
 
-int run(const StudyOptions& o) {
-  if (!o.headless)
-    throw Error("interactive sessions need a headset display, which sosvr cannot open yet (EGL here is headless only); "
-                "use --headless (a live --pose-source device runs in real time)");
-  if (o.out.empty()) throw Error("--out DIR is required");
-  std::vector<StudyTrial> trials;
-  for (const auto& t : parseStudyPlanCsv(readFileBytes(o.plan), o.plan))
-    if (t.subject == o.subject) trials.push_back(t);
-  if (trials.empty()) throw Error(o.plan + ": no trials for subject " + std::to_string(o.subject));
-  int width = 0, height = 0;  // not a structured binding: lambdas below capture them (clang 14 cannot)
-  std::tie(width, height) = parseSize(o.size);
-  const double sessionSeconds = trials.size() * (2 * kStimulusSeconds + kRestSeconds) + 1.0;
-  // Head poses: the seeded synthetic motion, a trajectory CSV, a HID capture or a live headset (HMD layer).
-  std::unique_ptr<PoseSource> poses;
-  hmd::HmdPoseSource* headset = nullptr;
-  if (o.poseSource == "synthetic") {
-    poses = std::make_unique<TrajectoryPoseSource>(synthesizeHeadMotion(sessionSeconds, o.seed));
-  } else if (o.poseSource.starts_with("replay:") || o.poseSource == "device" || o.poseSource.starts_with("device:")) {
-    auto source = hmd::HmdPoseSource::open(o.poseSource);
-    headset = source.get();
-    poses = std::move(source);
-  } else {
-    poses = std::make_unique<TrajectoryPoseSource>(parseTrajectoryCsv(readFileBytes(o.poseSource), o.poseSource));
-  }
-  std::function<void(double)> waitUntil;
-  if (headset && !o.poseSource.starts_with("replay:"))
-    waitUntil = [headset](double seconds) {
-      const double wait = seconds - headset->elapsedSeconds();
-      if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
-    };
-  ScriptedRater scripted(o.seed);
-  auto rate = [&](const StudyTrial& t) {
-    if (o.rater == "scripted") return scripted.rate(t.firstMode, t.secondMode);
-    std::printf("trial %d: mode %d then mode %d. Rate the second relative to the first (-3 ... +3): ", t.trial, t.firstMode, t.secondMode);
-    std::fflush(stdout);
-    int r = 99;
-    if (std::scanf("%d", &r) != 1) {
-      int c;
-      while ((c = std::getchar()) != '\n' && c != EOF) {}
-      if (c == EOF) throw Error("standard input ended before the rating");
-    }
-    return r;
-  };
-  // Rendering hooks in per recorded frame; a dry run renders every n-th one offscreen to exercise the modes.
-  std::unique_ptr<platform::HeadlessContext> context;
-  std::unique_ptr<gles::GpuSosDataset> gpu;
-  std::unique_ptr<gles::SosRenderer> renderer;
-  if (!o.sos.empty()) {
-    const SosDataset dataset = readSosDataset(o.sos);
-    context = std::make_unique<platform::HeadlessContext>(platform::HeadlessContext::create());
-    gpu = std::make_unique<gles::GpuSosDataset>(dataset);
-    renderer = std::make_unique<gles::SosRenderer>(*gpu);
-  }
-  int rendered = 0;
-  double renderMs = 0.0;
-  auto onFrame = [&](const StimulusRecord& record, int frame) {
-    if (!renderer || frame % o.renderEvery != 0) return;
-    for (const Pose& eye : eyePoses(record.trajectory.back().pose, static_cast<RenderMode>(record.mode)))
-      renderMs += renderer->renderEye(EyeCamera{eye, Fov::symmetricDegrees(100, 110), width, height}, RenderSettings{}).totalMs();
-    ++rendered;
-  };
-  const SessionResult result = runStudySession(trials, *poses, {rate, onFrame, waitUntil, {}});
-  StagingDirectory staging(o.out);
-  writeTextFile((staging.path() / "ratings.csv").string(), formatStudyRatingsCsv(result.ratings));
-  std::filesystem::create_directories(staging.path() / "trajectories");
-  for (const auto& s : result.stimuli) {
-    char name[96];
-    std::snprintf(name, sizeof name, "subject%02d_trial%02d_%s_mode%d.csv", s.trial.subject, s.trial.trial, s.first ? "first" : "second", s.mode);
-    writeTextFile((staging.path() / "trajectories" / name).string(), formatTrajectoryCsv(s.trajectory, false));
-  }
-  staging.commit();
-  std::printf("subject %d: %zu trials rated, %zu trajectories of %zu samples at 90 Hz written to %s", o.subject, result.ratings.size(),
-              result.stimuli.size(), result.stimuli.front().trajectory.size(), o.out.c_str());
-  if (rendered > 0) std::printf("; %d frames rendered in both eyes, %.1f ms each", rendered, renderMs / rendered);
-  std::printf("\n");
-  return 0;
-}
-
 int headSynth(const StudyOptions& o) {
   if (o.out.empty()) throw Error("--out FILE is required");
   const auto motion = synthesizeHeadMotion(o.seconds, o.seed, o.resetEvery);
@@ -235,21 +151,35 @@ Command addStudyCommand(CLI::App& parent) {
       ->capture_default_str()->check(CLI::Range(0.0, 1e6));
   s->add_option("--seed", o->seed, "Seed")->capture_default_str();
   s->add_option("--out", o->out, "Trajectory CSV to write");
+  p->add_option("--stimulus-seconds", o->timing.stimulusSeconds, "Stimulus length (the paper's: 10 s)")->capture_default_str()->check(CLI::Range(0.1, 600.0));
+  p->add_option("--rest-seconds", o->timing.restSeconds, "Rest between the two stimuli (the paper's: 1.5 s)")->capture_default_str()->check(CLI::Range(0.0, 600.0));
   CLI::App* r = study->add_subcommand("run", "Play a plan for one subject: stimuli, rests, ratings; record the head trajectories");
-  r->add_option("--plan", o->plan, "Plan CSV from `study plan`")->required()->check(CLI::ExistingFile);
-  r->add_option("--subject", o->subject, "Subject number")->required()->check(CLI::Range(1, 100000));
-  r->add_option("--sos", o->sos, "SOS dataset to render the stimuli from")->check(CLI::ExistingDirectory);
-  r->add_option("--pose-source", o->poseSource,
+  StudyRunOptions& run = o->run;
+  r->add_option("--plan", run.plan, "Plan CSV from `study plan`")->required()->check(CLI::ExistingFile);
+  r->add_option("--subject", run.subject, "Subject number")->required()->check(CLI::Range(1, 100000));
+  r->add_option("--sos", run.sos, "SOS dataset to render the stimuli from")->check(CLI::ExistingDirectory);
+  r->add_option("--pose-source", run.poseSource,
                 "synthetic (seeded seated motion), a trajectory CSV, replay:CAPTURE (a recorded headset) or device[:PATH] (a live one)")
       ->capture_default_str();
-  r->add_option("--rater", o->rater, "Who rates: scripted (deterministic dry run) or stdin")->capture_default_str()->check(CLI::IsMember({"scripted", "stdin"}));
-  r->add_option("--seed", o->seed, "Seed of the synthetic motion and the scripted rater")->capture_default_str();
-  r->add_flag("--headless", o->headless, "No display: run as fast as possible, rendering offscreen");
-  r->add_option("--render-every", o->renderEvery, "Headless: render every n-th recorded frame")->capture_default_str()->check(CLI::Range(1, 100000));
-  r->add_option("--size", o->size, "Headless eye size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
-  r->add_option("--out", o->out, "Folder for ratings.csv and trajectories/ (replaced only when complete)");
+  r->add_option("--rater", run.rater,
+                "Who rates: keyboard (the rating screen in the headset, the default with a display), scripted (a deterministic dry "
+                "run, the default headless) or stdin (headless)")
+      ->check(CLI::IsMember({"keyboard", "scripted", "stdin"}));
+  r->add_option("--seed", run.seed, "Seed of the synthetic motion and the scripted rater")->capture_default_str();
+  r->add_flag("--headless", run.headless, "No display: run as fast as possible, rendering offscreen");
+  r->add_option("--render-every", run.renderEvery, "Headless: render every n-th recorded frame")->capture_default_str()->check(CLI::Range(1, 100000));
+  r->add_option("--size", run.size, "Headless eye size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  r->add_option("--display", run.display, "X display for the session window (default: $DISPLAY)");
+  r->add_option("--monitor", run.monitor, "Fullscreen on this monitor (the headset's, e.g. HDMI-1; `xrandr --listmonitors`)");
+  r->add_option("--window", run.window, "Window size WxH without --monitor or --distort (each eye gets half)")
+      ->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  r->add_option("--distort", run.distort, "Viewer profile JSON (profiles/): predistort for the headset's lenses")->check(CLI::ExistingFile);
+  r->add_option("--eye-scale", run.eyeScale, "Eye buffer size relative to the eye's half of the screen (speed knob)")
+      ->capture_default_str()->check(CLI::Range(0.1, 2.0));
+  r->add_flag("!--no-vsync", run.vsync, "Do not wait for the display's refresh");
+  r->add_option("--out", run.out, "Folder for ratings.csv and trajectories/ (replaced only when complete)");
   return {study, [o, p, a, h, r] {
-            if (r->parsed()) return run(*o);
+            if (r->parsed()) return runStudy(o->run);
             if (p->parsed()) return plan(*o);
             if (a->parsed()) return analyze(*o);
             if (h->parsed()) return headStatsCommand(*o);

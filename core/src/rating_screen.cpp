@@ -28,8 +28,8 @@ ColorImage drawRatingScreen(const RatingScreenText& text, int selected, int widt
     if (!A::render_text(image, x, y, words, size, kSansFont, {colour, 3}, A::TextAlignX::Center))
       throw Error(std::string("rating screen: cannot draw text with ") + kSansFont + " (" + image.geterror() + ")");
   };
-  say(width / 2, unit * 3, text.heading, unit * 3 / 2, grey);
-  say(width / 2, unit * 6, text.question, unit * 2, white);
+  say(width / 2, unit * 3, text.heading, unit * 3 / 4, grey);
+  say(width / 2, unit * 6, text.question, unit, white);  // 50 characters of about 0.55 em: 86% of the width
   const int margin = width / 24, gap = width / 96;
   const int cell = (width - 2 * margin - 6 * gap) / 7;
   const int top = unit * 8, bottom = unit * 14;
@@ -44,7 +44,7 @@ ColorImage drawRatingScreen(const RatingScreenText& text, int selected, int widt
     // Two-word labels wrap: "Slightly" over "better".
     const std::string label(ccrLabel(r));
     const size_t space = label.find(' ');
-    const int size = std::max(8, std::min(unit, cell / 8));
+    const int size = std::max(8, std::min(unit, cell / 6));
     if (space == std::string::npos) {
       say(x0 + cell / 2, top + unit * 5, label, size, on ? dark : grey);
     } else {
@@ -52,7 +52,7 @@ ColorImage drawRatingScreen(const RatingScreenText& text, int selected, int widt
       say(x0 + cell / 2, top + unit * 11 / 2, label.substr(space + 1), size, on ? dark : grey);
     }
   }
-  say(width / 2, unit * 16, text.hint, unit, grey);
+  say(width / 2, unit * 16, text.hint, unit * 3 / 4, grey);
   ColorImage out(width, height);
   if (!image.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.rgb.data()))
     throw Error("rating screen: " + image.geterror());

@@ -28,8 +28,23 @@ Pose TrajectoryPoseSource::poseAt(double seconds) const {
 }
 
 SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses, const StudySessionHooks& hooks) {
-  if (!hooks.rate) throw Error("a study session needs a rater");
   SessionResult result;
+  runStudySession(trials, poses, hooks, result);
+  return result;
+}
+
+SessionResult completedTrials(const SessionResult& result) {
+  SessionResult out;
+  out.ratings = result.ratings;
+  for (const StimulusRecord& s : result.stimuli)
+    if (std::any_of(result.ratings.begin(), result.ratings.end(), [&](const StudyRating& r) { return r.trial.trial == s.trial.trial; }))
+      out.stimuli.push_back(s);
+  return out;
+}
+
+void runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses, const StudySessionHooks& hooks, SessionResult& result) {
+  if (!hooks.rate) throw Error("a study session needs a rater");
+  result = {};
   double clock = 0.0;
   for (const StudyTrial& trial : trials) {
     const int frames = std::max(1, static_cast<int>(std::lround(trial.timing.stimulusSeconds * kTrajectoryRate)));
@@ -52,7 +67,6 @@ SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource&
     result.ratings.push_back({trial, rating});
     if (hooks.now) clock = std::max(clock, hooks.now());
   }
-  return result;
 }
 
 }  // namespace sosvr

@@ -58,4 +58,11 @@ struct StudySessionHooks {
 /// Runs `trials` (one subject's, in order), each with its own timing (a frame every 1/90 s of the stimulus).
 SessionResult runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses, const StudySessionHooks& hooks);
 
+/// The same, filling `result` as it goes: when a hook throws (the operator stops the session), `result` holds
+/// every stimulus recorded and every rating given so far.
+void runStudySession(const std::vector<StudyTrial>& trials, PoseSource& poses, const StudySessionHooks& hooks, SessionResult& result);
+
+/// `result` without the stimuli of trials that have no rating yet (a session stopped mid-trial).
+SessionResult completedTrials(const SessionResult& result);
+
 }  // namespace sosvr

@@ -1,0 +1,91 @@
+#include "headset_display.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sosvr/hmd/distortion_mesh.hpp"
+
+namespace sosvr::app {
+
+namespace {
+
+platform::WindowOptions windowFor(const HeadsetDisplayOptions& o) {
+  platform::WindowOptions w = o.window;
+  if (o.viewer && w.monitor.empty()) w.width = o.viewer->screen_width_px, w.height = o.viewer->screen_height_px;
+  return w;
+}
+
+}  // namespace
+
+HeadsetDisplay::HeadsetDisplay(const HeadsetDisplayOptions& options, const SosDataset& dataset)
+    : context_(platform::WindowContext::create(windowFor(options))),
+      viewer_(options.viewer),
+      fov_(options.fov),
+      gpu_(dataset),
+      renderer_(gpu_) {
+  context_.setSwapInterval(options.vsync ? 1 : 0);
+  const int half = context_.window().width() / 2, height = context_.window().height();
+  eyeWidth_ = std::max(16, static_cast<int>(std::lround(half * options.eyeScale)));
+  eyeHeight_ = std::max(16, static_cast<int>(std::lround(height * options.eyeScale)));
+  for (int side = 0; side < 2; ++side) {
+    if (viewer_) {
+      const hmd::DistortionMesh mesh =
+          hmd::buildDistortionMesh(*viewer_, side == 0 ? hmd::Eye::Left : hmd::Eye::Right, options.distortGrid, options.distortGrid);
+      lensFov_[static_cast<size_t>(side)] = mesh.eye_fov;
+      meshes_.push_back(distortion_.upload(mesh.vertexFloats(), mesh.indices));
+    } else {
+      lensFov_[static_cast<size_t>(side)] = fov_;
+      meshes_.push_back(distortion_.uploadPassThrough());
+    }
+  }
+}
+
+EyeCamera HeadsetDisplay::eyeCamera(const Pose& eye, int side) const {
+  return EyeCamera{eye, lensFov_[static_cast<size_t>(side)], eyeWidth_, eyeHeight_};
+}
+
+void HeadsetDisplay::beginFrame() {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, context_.window().width(), context_.window().height());
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void HeadsetDisplay::present(int side, const gles::Texture2D& eyeImage) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  const int half = context_.window().width() / 2;
+  // The window keeps values as written: the distortion shader encodes sRGB.
+  distortion_.draw(meshes_[static_cast<size_t>(side)], eyeImage, side * half, 0, half, context_.window().height(), false, true);
+}
+
+double HeadsetDisplay::showStimulus(const Pose& head, RenderMode mode, const RenderSettings& settings) {
+  const auto eyes = eyePoses(head, mode);
+  double ms = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    ms += renderer_.renderEye(eyeCamera(eyes[static_cast<size_t>(side)], side), settings).totalMs();
+    if (side == 0) beginFrame();
+    present(side, renderer_.outputTexture());
+  }
+  context_.swapBuffers();
+  return ms;
+}
+
+void HeadsetDisplay::showBlank() {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, context_.window().width(), context_.window().height());
+  glClearColor(0.22f, 0.22f, 0.22f, 1.0f);  // a mid grey (sRGB code 56): no flash between stimuli
+  glClear(GL_COLOR_BUFFER_BIT);
+  context_.swapBuffers();
+}
+
+void HeadsetDisplay::showPanel(const Pose& head, const gles::WorldPanel& panel, const gles::Texture2D& image) {
+  const auto eyes = eyePoses(head, RenderMode::Stereo6Dof);
+  for (int side = 0; side < 2; ++side) {
+    panel_.render(eyeCamera(eyes[static_cast<size_t>(side)], side), panel, image, glm::vec3(0.02f, 0.02f, 0.025f));
+    if (side == 0) beginFrame();
+    present(side, panel_.outputTexture());
+  }
+  context_.swapBuffers();
+}
+
+}  // namespace sosvr::app

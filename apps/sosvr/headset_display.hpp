@@ -1,0 +1,65 @@
+#pragma once
+// What the subject sees during an interactive session: a window (desktop, or fullscreen on the headset's monitor)
+// showing both eyes side by side, predistorted for the headset's lenses when a viewer profile is given. It shows
+// a stimulus (the SOS rendered in a study mode), a blank rest screen, or a panel in the world (the rating screen).
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "sosvr/core/eye_camera.hpp"
+#include "sosvr/core/render_mode.hpp"
+#include "sosvr/core/render_settings.hpp"
+#include "sosvr/core/sos_dataset.hpp"
+#include "sosvr/gles/distortion_pass.hpp"
+#include "sosvr/gles/gpu_dataset.hpp"
+#include "sosvr/gles/panel_pass.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/hmd/viewer_profile.hpp"
+#include "sosvr/platform/window_context.hpp"
+
+namespace sosvr::app {
+
+struct HeadsetDisplayOptions {
+  platform::WindowOptions window;
+  std::optional<hmd::ViewerProfile> viewer;  ///< predistort for these lenses (the window takes the screen's size)
+  int distortGrid = 32;
+  Fov fov = Fov::symmetricDegrees(100, 110);  ///< without a viewer profile; each eye gets half the window
+  double eyeScale = 1.0;                      ///< eye buffer size relative to its half of the window (speed knob)
+  bool vsync = true;
+};
+
+class HeadsetDisplay {
+ public:
+  /// Opens the window and uploads the dataset; throws WindowError, EglError or GlError naming what failed.
+  HeadsetDisplay(const HeadsetDisplayOptions& options, const SosDataset& dataset);
+
+  /// Renders both eyes of `head` in `mode` and presents them; returns the frame's render time in milliseconds.
+  double showStimulus(const Pose& head, RenderMode mode, const RenderSettings& settings);
+  /// The rest between stimuli: a uniform grey.
+  void showBlank();
+  /// A world-fixed panel seen from `head` in stereo.
+  void showPanel(const Pose& head, const gles::WorldPanel& panel, const gles::Texture2D& image);
+
+  std::vector<platform::WindowEvent> events() { return context_.window().pollEvents(); }
+  void setTitle(const std::string& title) const { context_.window().setTitle(title); }
+  int eyeWidth() const { return eyeWidth_; }
+  int eyeHeight() const { return eyeHeight_; }
+
+ private:
+  EyeCamera eyeCamera(const Pose& eye, int side) const;
+  void present(int side, const gles::Texture2D& eyeImage);
+  void beginFrame();
+
+  platform::WindowContext context_;  // first: everything below needs its GL context
+  std::optional<hmd::ViewerProfile> viewer_;
+  Fov fov_;
+  std::array<Fov, 2> lensFov_{};
+  int eyeWidth_ = 0, eyeHeight_ = 0;
+  gles::GpuSosDataset gpu_;
+  gles::SosRenderer renderer_;
+  gles::DistortionPass distortion_;
+  std::vector<gles::DistortionPass::Mesh> meshes_;  // per eye: the lens mesh, or the pass-through quad
+  gles::PanelPass panel_;
+};
+
+}  // namespace sosvr::app

@@ -84,6 +84,16 @@ if(SOSVR_HAVE_X11)
     xvfb_server.cpp)
   target_link_libraries(window_gl_test PRIVATE X11::X11)
 endif()
+# The interactive study session end to end: the real tool on Xvfb, answered with keys (it spawns the tool, which
+# an emulated cross build cannot do without binfmt_misc).
+if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
+  sosvr_add_test(study_window_gl_test LABEL gl OWN_CONTEXT SOURCES
+    cli/study_window_gltest.cpp
+    xvfb_server.cpp)
+  target_link_libraries(study_window_gl_test PRIVATE X11::X11)
+  target_compile_definitions(study_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>")
+  add_dependencies(study_window_gl_test sosvr)
+endif()
 
 sosvr_add_test(gles_gl_test LABEL gl SOURCES
   gles/capabilities_gltest.cpp
@@ -243,6 +253,9 @@ file(WRITE ${CLI_OUT}/ratings_bad.csv "subject,trial,first_mode,second_mode,rati
 sosvr_add_cli_test(study_plan cpu 0 "subject,trial,first_mode,second_mode.*2,30," study plan --subjects 2 --seed 9)
 sosvr_add_cli_test(study_analyze cpu 0 "4 ratings from 2 subjects.*stereo-6dof.*Findings" study analyze ${CLI_OUT}/ratings_ok.csv
   --json ${CLI_OUT}/analysis.json --plot ${CLI_OUT}/mos.svg)
+file(WRITE ${CLI_OUT}/ratings_s1.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n")
+file(WRITE ${CLI_OUT}/ratings_s2.csv "subject,trial,first_mode,second_mode,rating\n2,1,1,6,2\n2,2,3,5,1\n")
+sosvr_add_cli_test(study_analyze_sessions cpu 0 "4 ratings from 2 subjects" study analyze ${CLI_OUT}/ratings_s1.csv ${CLI_OUT}/ratings_s2.csv)
 sosvr_add_cli_test(study_analyze_bad_rating cpu 1 "ratings_bad.csv:3: rating -5 is outside -3 ... \\+3" study analyze ${CLI_OUT}/ratings_bad.csv)
 sosvr_add_cli_test(study_head_synth cpu 0 "5400 samples at 90 Hz" study head-synth --seconds 60 --seed 2 --out ${CLI_OUT}/head.csv)
 sosvr_add_cli_test(study_needs_a_tool cpu 2 "sosvr: .*subcommand" study)
@@ -252,8 +265,15 @@ sosvr_add_cli_test(study_run_headless cpu 0 "subject 1: 2 trials rated, 4 trajec
 sosvr_add_cli_test(study_run_headless_from_a_headset_capture cpu 0 "subject 1: 2 trials rated, 4 trajectories of 900 samples"
   study run --plan ${CLI_OUT}/plan2.csv --subject 1 --headless --pose-source replay:${CMAKE_CURRENT_SOURCE_DIR}/data/rift_turn.soshid
   --out ${CLI_OUT}/session_hmd)
-sosvr_add_cli_test(study_run_needs_headless cpu 1 "interactive sessions need a headset display"
+sosvr_add_cli_test(study_run_window_needs_a_dataset cpu 1 "an interactive session shows the stimuli: give --sos DIR"
   study run --plan ${CLI_OUT}/plan2.csv --subject 1 --out ${CLI_OUT}/session_none)
+sosvr_add_cli_test(study_run_keyboard_needs_a_window cpu 1 "--rater keyboard answers on the rating screen in the headset: leave out --headless"
+  study run --plan ${CLI_OUT}/plan2.csv --subject 1 --headless --rater keyboard --out ${CLI_OUT}/session_none)
+sosvr_add_cli_test(study_plan_short_stimulus cpu 2 "--stimulus-seconds: Value 0.05 not in range"
+  study plan --stimulus-seconds 0.05)
+file(WRITE ${CLI_OUT}/plan_uneven.csv "subject,trial,first_mode,second_mode,first_start_s,second_start_s,rating_at_s\n1,1,1,6,0,5,21.5\n")
+sosvr_add_cli_test(study_run_uneven_stimuli cpu 1 "plan_uneven.csv:2: a rest must last 0 to 600 s"
+  study run --plan ${CLI_OUT}/plan_uneven.csv --subject 1 --headless --out ${CLI_OUT}/session_none)
 sosvr_add_cli_test(study_run_unknown_subject cpu 1 "no trials for subject 5"
   study run --plan ${CLI_OUT}/plan2.csv --subject 5 --headless --out ${CLI_OUT}/session_none)
 

@@ -94,4 +94,25 @@ void XvfbServer::sendClose(unsigned long window) const {
   XCloseDisplay(dpy);
 }
 
+std::pair<unsigned long, std::string> XvfbServer::findWindow(const std::string& prefix) const {
+  Display* dpy = XOpenDisplay(display_.c_str());
+  if (!dpy) return {0, ""};
+  Window root = 0, parent = 0, *children = nullptr;
+  unsigned count = 0;
+  std::pair<unsigned long, std::string> found{0, ""};
+  if (XQueryTree(dpy, DefaultRootWindow(dpy), &root, &parent, &children, &count)) {
+    for (unsigned i = 0; i < count && !found.first; ++i) {
+      char* name = nullptr;
+      if (XFetchName(dpy, children[i], &name) && name) {
+        const std::string title(name);
+        if (title.rfind(prefix, 0) == 0) found = {children[i], title};
+        XFree(name);
+      }
+    }
+    if (children) XFree(children);
+  }
+  XCloseDisplay(dpy);
+  return found;
+}
+
 }  // namespace sosvr::test

@@ -2,6 +2,7 @@
 // A private X server for window tests: Xvfb on a free display number (it picks one and reports it through
 // -displayfd), stopped when the object goes. Tests skip, saying why, where Xvfb is not installed.
 #include <string>
+#include <utility>
 #include <sys/types.h>
 
 namespace sosvr::test {
@@ -22,6 +23,8 @@ class XvfbServer {
   /// request (WM_DELETE_WINDOW) sent to `window`.
   void sendKey(unsigned long window, const char* keysym) const;
   void sendClose(unsigned long window) const;
+  /// The first top-level window whose title starts with `prefix`, and its whole title; {0, ""} when none.
+  std::pair<unsigned long, std::string> findWindow(const std::string& prefix) const;
 
  private:
   pid_t pid_ = -1;

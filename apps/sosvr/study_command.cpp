@@ -34,7 +34,7 @@ struct StudyOptions {
   int subjects = 17;  // the paper's
   std::uint64_t seed = 1;
   std::string out;
-  std::string ratings;
+  std::vector<std::string> ratings;
   std::vector<std::string> trajectories;
   std::string json;
   std::string plot;
@@ -52,7 +52,12 @@ int plan(const StudyOptions& o) {
 }
 
 int analyze(const StudyOptions& o) {
-  const StudyAnalysis a = analyzeStudy(parseStudyRatingsCsv(readFileBytes(o.ratings), o.ratings));
+  std::vector<StudyRating> ratings;  // one file per subject's session, or one for all
+  for (const auto& file : o.ratings) {
+    const auto more = parseStudyRatingsCsv(readFileBytes(file), file);
+    ratings.insert(ratings.end(), more.begin(), more.end());
+  }
+  const StudyAnalysis a = analyzeStudy(ratings);
   std::printf("%d ratings from %d subjects. Mean score of the column's mode relative to the row's (Fig. 3):\n\n|   |", a.ratings, a.subjects);
   for (int j = 1; j <= kStudyModes; ++j) std::printf(" %d |", j);
   std::printf("\n|---|");
@@ -137,7 +142,7 @@ Command addStudyCommand(CLI::App& parent) {
   p->add_option("--seed", o->seed, "Shuffle seed")->capture_default_str();
   p->add_option("--out", o->out, "CSV file (stdout when absent)");
   CLI::App* a = study->add_subcommand("analyze", "Fig. 3 matrix, Fig. 2 mean opinion scores and the findings from a ratings CSV");
-  a->add_option("ratings", o->ratings, "Ratings CSV: subject,trial,first_mode,second_mode,rating")->required()->check(CLI::ExistingFile);
+  a->add_option("ratings", o->ratings, "Ratings CSVs (subject,trial,first_mode,second_mode,rating): one per session, or one for all")->required()->check(CLI::ExistingFile);
   a->add_option("--json", o->json, "Also write the results as JSON");
   a->add_option("--plot", o->plot, "Bar chart of the mean opinion scores (.svg or .png)");
   CLI::App* h = study->add_subcommand("head-stats", "Histograms and 90% bounds of head translation (Fig. 4)");

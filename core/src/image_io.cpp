@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -86,6 +87,40 @@ bool exceeds(long long width, long long height, const ImageLimits& limits) {
 // header is walked first: no attribute may be larger than the bytes after it, and the data window must be within
 // the limits. Layout: magic, version, then per part attributes (name\0 type\0 int32 size, value) ended by an empty
 // name; a multi-part file ends with an empty header.
+// OpenEXR's readers of typed attributes read what their type holds, not the size the header gives: a channel list
+// runs to its empty name, a preview to its width × height, a fixed-size value to its size. Where the two differ,
+// OpenEXR goes on reading from the wrong place, and what it takes there for the next attribute's size it allocates
+// (a 335-byte file found by fuzz_image asked for 1.7 GB). So a typed attribute must fill exactly its stated size.
+void checkExrAttributeSize(std::span<const std::byte> value, const std::string& attribute, const std::string& type,
+                           const std::string& name) {
+  static const std::map<std::string, size_t> kFixed = {
+      {"box2i", 16},  {"box2f", 16},      {"v2i", 8},       {"v2f", 8},         {"v2d", 16},        {"v3i", 12},
+      {"v3f", 12},    {"v3d", 24},        {"m33f", 36},     {"m33d", 72},       {"m44f", 64},       {"m44d", 128},
+      {"int", 4},     {"float", 4},       {"double", 8},    {"rational", 8},    {"timecode", 8},    {"keycode", 28},
+      {"chromaticities", 32}, {"tiledesc", 9}, {"compression", 1}, {"lineOrder", 1}, {"envmap", 1}, {"deepImageState", 1}};
+  size_t expected = value.size();
+  if (const auto it = kFixed.find(type); it != kFixed.end()) {
+    expected = it->second;
+  } else if (type == "chlist") {  // per channel: name\0, then pixel type, pLinear, 3 reserved, x and y sampling (16)
+    size_t at = 0;
+    while (at < value.size() && value[at] != std::byte{0}) {
+      while (at < value.size() && value[at] != std::byte{0}) ++at;
+      at += 1 + 16;
+    }
+    expected = at + 1;  // the empty name that ends the list
+  } else if (type == "preview" && value.size() >= 8) {  // width, height, then RGBA8 pixels
+    auto u32 = [&](size_t at) {
+      std::uint32_t v = 0;
+      for (int k = 3; k >= 0; --k) v = v << 8 | static_cast<std::uint32_t>(value[at + static_cast<size_t>(k)]);
+      return static_cast<unsigned long long>(v);
+    };
+    expected = static_cast<size_t>(std::min<unsigned long long>(8 + 4 * u32(0) * u32(4), ~0ull >> 1));
+  }
+  if (expected != value.size())
+    throw Error(name + ": not a readable image (the EXR header attribute '" + attribute + "' of type " + type + " holds " +
+                std::to_string(expected) + (expected == 1 ? " byte" : " bytes") + " but claims " + std::to_string(value.size()) + ")");
+}
+
 void checkExrHeader(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
   constexpr std::uint32_t kMagic = 20000630, kMultiPart = 0x1000;
   auto u32 = [&](size_t at) {
@@ -119,6 +154,7 @@ void checkExrHeader(std::span<const std::byte> bytes, const std::string& name, c
     if (size > bytes.size() - at)
       throw Error(name + ": not a readable image (an EXR header attribute claims " + std::to_string(size) +
                   " bytes; the file has " + std::to_string(bytes.size() - at) + " left)");
+    checkExrAttributeSize(bytes.subspan(at, size), attribute, type, name);
     if (attribute == "dataWindow" && type == "box2i" && size == 16) {
       const long long width = i32(at + 8) - i32(at) + 1, height = i32(at + 12) - i32(at + 4) + 1;
       if (width <= 0 || height <= 0) throw Error(name + ": invalid image dimensions");

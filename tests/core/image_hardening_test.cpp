@@ -145,6 +145,23 @@ TEST(HostileImages, ExrAttributeClaimingMoreBytesThanTheFileHas) {
                 std::to_string(exr.size() - at - 4) + " left)");
 }
 
+// A channel list that ends before its stated size: OpenEXR would read on from there and take a channel's bytes
+// for the next attribute's size (what fuzz_image found: 335 bytes asking for 1.7 GB).
+TEST(HostileImages, ExrAttributeWhoseContentDisagreesWithItsSize) {
+  std::vector<std::byte> exr = encoded(".exr", true);
+  const size_t at = find(exr, "chlist") + std::strlen("chlist") + 1;
+  const std::uint32_t size = static_cast<std::uint32_t>(exr[at]) | static_cast<std::uint32_t>(exr[at + 1]) << 8;
+  putLittleEndian32(exr, at, size + 8);
+  EXPECT_EQ(decodeError(exr, "skewed.exr"),
+            "skewed.exr: not a readable image (the EXR header attribute 'channels' of type chlist holds " + std::to_string(size) +
+                " bytes but claims " + std::to_string(size + 8) + ")");
+  std::vector<std::byte> fixed = encoded(".exr", true);
+  const size_t c = find(fixed, "compression") + 2 * std::strlen("compression") + 2;
+  putLittleEndian32(fixed, c, 4);
+  EXPECT_EQ(decodeError(fixed, "c.exr"),
+            "c.exr: not a readable image (the EXR header attribute 'compression' of type compression holds 1 byte but claims 4)");
+}
+
 TEST(HostileImages, EmptyAndUnknown) {
   EXPECT_EQ(decodeError({}, "empty.png"), "empty.png: empty file");
   const std::string text = "GIF89a is not something we read";

@@ -14,6 +14,7 @@
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/panel_pass.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/hmd/distortion_mesh.hpp"
 #include "sosvr/hmd/viewer_profile.hpp"
 #include "sosvr/platform/window_context.hpp"
 
@@ -22,7 +23,7 @@ namespace sosvr::app {
 struct HeadsetDisplayOptions {
   platform::WindowOptions window;
   std::optional<hmd::ViewerProfile> viewer;  ///< predistort for these lenses (the window takes the screen's size)
-  int distortGrid = 32;
+  int distortGrid = hmd::kDefaultDistortionGrid;
   Fov fov = Fov::symmetricDegrees(100, 110);  ///< without a viewer profile; each eye gets half the window
   double eyeScale = 1.0;                      ///< eye buffer size relative to its half of the window (speed knob)
   bool vsync = true;

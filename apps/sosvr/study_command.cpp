@@ -1,30 +1,22 @@
-// `sosvr study plan | analyze | head-stats | head-synth`: the perceptual-study tools of the paper.
+// `sosvr study plan | run | analyze | head-stats | head-synth`: the perceptual-study tools of the paper (`run` lives
+// in study_run.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <chrono>
 #include <memory>
-#include <tuple>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_values.hpp"
 #include "command.hpp"
-#include "study_run.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/head_motion.hpp"
-#include "sosvr/core/sos_dataset.hpp"
-#include "sosvr/core/staging_directory.hpp"
-#include "sosvr/core/study_session.hpp"
-#include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/hmd/hmd_pose_source.hpp"
-#include "sosvr/platform/egl_context.hpp"
 #include "sosvr/core/image_io.hpp"
 #include "sosvr/core/plot.hpp"
 #include "sosvr/core/render_mode.hpp"
 #include "sosvr/core/study.hpp"
 #include "sosvr/core/trajectory.hpp"
+#include "study_run.hpp"
 
 namespace sosvr::app {
 

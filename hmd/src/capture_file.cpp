@@ -23,20 +23,41 @@ constexpr size_t kMaxDeviceJson = 64 * 1024;
   throw Error(source + ": byte " + std::to_string(offset) + ": " + why);
 }
 
+// An integer field within [lo, hi], or `absent` when missing. nlohmann's own conversion would wrap an integer out of
+// range and convert a float out of range with undefined behaviour (fuzz_capture: "product_id": 6.7e45).
+int64_t integerField(const nlohmann::json& json, const char* key, int64_t lo, int64_t hi, int64_t absent, const std::string& source,
+                     size_t offset) {
+  const auto it = json.find(key);
+  if (it == json.end()) return absent;
+  bool integer = false;
+  int64_t v = 0;
+  if (it->is_number_unsigned()) {
+    const uint64_t u = it->get<uint64_t>();
+    integer = u <= static_cast<uint64_t>(hi);
+    v = static_cast<int64_t>(std::min<uint64_t>(u, static_cast<uint64_t>(hi)));
+  } else if (it->is_number_integer()) {
+    integer = true;
+    v = it->get<int64_t>();
+  }
+  if (!integer || v < lo || v > hi)
+    fail(source, offset, std::string("device description: ") + key + " must be an integer " + std::to_string(lo) + " to " + std::to_string(hi));
+  return v;
+}
+
 HidDeviceInfo deviceFromJson(std::span<const uint8_t> text, const std::string& source, size_t offset) {
   const auto json = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
   if (json.is_discarded() || !json.is_object()) fail(source, offset, "device description is not a JSON object");
   HidDeviceInfo d;
   try {
     d.path = json.value("path", "");
-    d.vendor_id = json.value("vendor_id", uint16_t{0});
-    d.product_id = json.value("product_id", uint16_t{0});
+    d.vendor_id = static_cast<uint16_t>(integerField(json, "vendor_id", 0, 0xFFFF, 0, source, offset));
+    d.product_id = static_cast<uint16_t>(integerField(json, "product_id", 0, 0xFFFF, 0, source, offset));
     d.manufacturer = json.value("manufacturer", "");
     d.product = json.value("product", "");
     d.serial = json.value("serial", "");
-    d.interface_number = json.value("interface", -1);
-    d.usage_page = json.value("usage_page", uint16_t{0});
-    d.usage = json.value("usage", uint16_t{0});
+    d.interface_number = static_cast<int>(integerField(json, "interface", -1, 255, -1, source, offset));
+    d.usage_page = static_cast<uint16_t>(integerField(json, "usage_page", 0, 0xFFFF, 0, source, offset));
+    d.usage = static_cast<uint16_t>(integerField(json, "usage", 0, 0xFFFF, 0, source, offset));
   } catch (const nlohmann::json::exception&) {
     fail(source, offset, "device description has a field of the wrong type");
   }

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <limits>
 #include <thread>
 
 #include <sys/wait.h>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "hmd/hmd_test_util.hpp"
+#include "sosvr/hmd/device_clock.hpp"
 #include "sosvr/hmd/device_session.hpp"
 #include "sosvr/hmd/recording_transport.hpp"
 #include "sosvr/hmd/replay_transport.hpp"
@@ -119,6 +121,41 @@ TEST(CaptureFile, EveryCorruptionNamesItsByteOffset) {
       EXPECT_EQ(e.rfind("cap.soshid: byte ", 0), 0u) << e;
     }
   }
+}
+
+// A device description's numbers must be integers in range: nlohmann's conversion would wrap 70000 into a
+// uint16 and convert 6.7e45 with undefined behaviour (what fuzz_capture found).
+TEST(CaptureFile, DeviceIdsOutOfRangeAreRefused) {
+  auto capture = [](const std::string& json) {
+    std::vector<uint8_t> bytes = {'S', 'O', 'S', 'V', 'R', 'H', 'I', 'D', 1, 0};
+    for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<uint8_t>(json.size() >> (8 * k)));
+    bytes.insert(bytes.end(), json.begin(), json.end());
+    return bytes;
+  };
+  EXPECT_EQ(parseError(capture(R"({"path": "/dev/hidraw0", "vendor_id": 10291, "product_id": 6.7e45})")),
+            "cap.soshid: byte 14: device description: product_id must be an integer 0 to 65535");
+  EXPECT_EQ(parseError(capture(R"({"vendor_id": 70000})")), "cap.soshid: byte 14: device description: vendor_id must be an integer 0 to 65535");
+  EXPECT_EQ(parseError(capture(R"({"interface": -2})")), "cap.soshid: byte 14: device description: interface must be an integer -1 to 255");
+  EXPECT_EQ(parseError(capture(R"({"vendor_id": 10291, "product_id": 1, "usage_page": 65280, "interface": 0})")), "");
+}
+
+TEST(DeviceClock, ReportTimestampsAtTheEndsOfInt64SaturateInsteadOfOverflowing) {
+  // What fuzz_hid_reports found: a device time near −2^63 against a host time of 3 ms. The arithmetic saturates
+  // (UBSan checks it in the sanitizer suite), and a jump of more than 10 s starts the mapping over, so the next
+  // sane report maps to its host time again.
+  DeviceClockMapper mapper;
+  EXPECT_EQ(mapper.toHostNs(1'000, 2'000'000), 2'000'000);
+  EXPECT_EQ(mapper.toHostNs(std::numeric_limits<int64_t>::min() + 1000, 3'000'000), 999);  // its offset saturates at 2^63
+  EXPECT_EQ(mapper.toHostNs(std::numeric_limits<int64_t>::max(), 3'500'000), 3'500'000);
+  EXPECT_EQ(mapper.toHostNs(2'000'000, 4'000'000), 4'000'000);
+  EXPECT_EQ(mapper.toHostNs(2'000'100, 4'000'500), 4'000'100);  // the ordinary minimum filter again (latency 400 ns)
+  TickUnwrapper unwrapper(64, 1e6);  // a 64-bit counter at a garbage rate: clamped, not undefined
+  EXPECT_EQ(unwrapper.unwrapNs(~uint64_t{0} >> 1), static_cast<int64_t>(9.2e18));
+  EXPECT_EQ(unwrapper.unwrapNs(~uint64_t{0}), -1'000'000);  // a 64-bit step of 2^63 reads as −2^63: back to −1 tick
+  // Ordinary use is unchanged: a 32-bit µs counter wrapping once.
+  TickUnwrapper rift(32, 1000.0);
+  EXPECT_EQ(rift.unwrapNs(0xFFFFFFF0u), 0xFFFFFFF0ll * 1000);
+  EXPECT_EQ(rift.unwrapNs(0x10u), 0x100000010ll * 1000);
 }
 
 TEST(ReplayTransport, PlaysReportsDisconnectsAndReconnectsAtANewPath) {

@@ -22,7 +22,9 @@ class TickUnwrapper {
 
 /// Maps device time to host time. A report arrives after it was sampled, so host − device is an upper bound of the
 /// clock offset plus transport latency: the mapper keeps the smallest one seen and lets it rise no faster than
-/// 100 ppm of elapsed time, which follows crystal drift without following latency spikes.
+/// 100 ppm of elapsed time, which follows crystal drift without following latency spikes. An offset more than 10 s
+/// from the current one is a discontinuity (a device clock that restarted, or a corrupt timestamp): the mapper
+/// starts over from it instead of being held at an absurd offset.
 class DeviceClockMapper {
  public:
   void reset() { have_ = false; }

@@ -77,16 +77,14 @@ target_compile_definitions(blender_views_gltest PRIVATE SOSVR_SOURCE_DIR="${PROJ
 sosvr_add_test(platform_gl_test LABEL gl SOURCES
   platform/egl_context_gltest.cpp)
 
-# Windows on a private Xvfb (skipped, saying why, without it); each test makes its own window context current.
-if(SOSVR_HAVE_X11)
+# Windows on a private Xvfb (skipped, saying why, without it); each test makes its own window context current. Not
+# run under an emulator: arm64 Mesa's X11 path under qemu is unmeasured (the cross build still compiles the windows).
+if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
   sosvr_add_test(window_gl_test LABEL gl OWN_CONTEXT SOURCES
     platform/window_gltest.cpp
     xvfb_server.cpp)
   target_link_libraries(window_gl_test PRIVATE X11::X11)
-endif()
-# The interactive study session end to end: the real tool on Xvfb, answered with keys (it spawns the tool, which
-# an emulated cross build cannot do without binfmt_misc).
-if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
+  # The interactive study session end to end: the real tool on Xvfb, answered with keys.
   sosvr_add_test(study_window_gl_test LABEL gl OWN_CONTEXT SOURCES
     cli/study_window_gltest.cpp
     xvfb_server.cpp)

@@ -20,7 +20,6 @@ platform::WindowOptions windowFor(const HeadsetDisplayOptions& o) {
 HeadsetDisplay::HeadsetDisplay(const HeadsetDisplayOptions& options, const SosDataset& dataset)
     : context_(platform::WindowContext::create(windowFor(options))),
       viewer_(options.viewer),
-      fov_(options.fov),
       gpu_(dataset),
       renderer_(gpu_) {
   context_.setSwapInterval(options.vsync ? 1 : 0);
@@ -33,8 +32,9 @@ HeadsetDisplay::HeadsetDisplay(const HeadsetDisplayOptions& options, const SosDa
           hmd::buildDistortionMesh(*viewer_, side == 0 ? hmd::Eye::Left : hmd::Eye::Right, options.distortGrid, options.distortGrid);
       lensFov_[static_cast<size_t>(side)] = mesh.eye_fov;
       meshes_.push_back(distortion_.upload(mesh.vertexFloats(), mesh.indices));
-    } else {
-      lensFov_[static_cast<size_t>(side)] = fov_;
+    } else {  // a desktop window: the vertical angle given, the horizontal one from the eye's aspect
+      const double up = std::tan(options.verticalFovDegrees * M_PI / 360.0), right = up * half / height;
+      lensFov_[static_cast<size_t>(side)] = Fov{-std::atan(right), std::atan(right), std::atan(up), -std::atan(up)};
       meshes_.push_back(distortion_.uploadPassThrough());
     }
   }

@@ -24,7 +24,7 @@ struct HeadsetDisplayOptions {
   platform::WindowOptions window;
   std::optional<hmd::ViewerProfile> viewer;  ///< predistort for these lenses (the window takes the screen's size)
   int distortGrid = hmd::kDefaultDistortionGrid;
-  Fov fov = Fov::symmetricDegrees(100, 110);  ///< without a viewer profile; each eye gets half the window
+  double verticalFovDegrees = 90.0;  ///< without a viewer profile: each eye gets half the window, square pixels
   double eyeScale = 1.0;                      ///< eye buffer size relative to its half of the window (speed knob)
   bool vsync = true;
 };
@@ -53,7 +53,6 @@ class HeadsetDisplay {
 
   platform::WindowContext context_;  // first: everything below needs its GL context
   std::optional<hmd::ViewerProfile> viewer_;
-  Fov fov_;
   std::array<Fov, 2> lensFov_{};
   int eyeWidth_ = 0, eyeHeight_ = 0;
   gles::GpuSosDataset gpu_;

@@ -28,9 +28,15 @@ for target in $TARGETS; do
   cp fuzz/corpus/"$target"/* "$corpus"/
   echo "fuzz: $target for $SECONDS_EACH s"
   log=build-fuzz/findings/$target.log
-  if ! LSAN_OPTIONS=suppressions=tests/sanitizer.supp:print_suppressions=0 "$BUILD"/fuzz/"$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  # Sanitizer reports go to files: image decoding captures stderr (to fold a library's complaint into one line),
+  # and a report written there while captured would be lost with the process.
+  reports=$PWD/build-fuzz/findings/$target.sanitizer
+  rm -f "$reports".*
+  if ! ASAN_OPTIONS=log_path="$reports" UBSAN_OPTIONS=log_path="$reports":print_stacktrace=1 \
+      LSAN_OPTIONS=suppressions=tests/sanitizer.supp:print_suppressions=0 "$BUILD"/fuzz/"$target" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix=build-fuzz/findings/"$target"- "$corpus" > "$log" 2>&1; then
     grep -E "^(==|SUMMARY|artifact_prefix|Test unit written)" "$log" | head -20 >&2 || true
+    cat "$reports".* 2>/dev/null | grep -E "^(==|SUMMARY|    #[0-9])" | head -30 >&2 || true
     echo "fuzz: $target failed; the input and the full log are in build-fuzz/findings/" >&2
     exit 1
   fi

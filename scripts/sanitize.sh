@@ -17,12 +17,22 @@ cmake --build build-san -j2
 driver=/usr/lib/"$(gcc -print-multiarch)"/dri/swrast_dri.so  # from libgl1-mesa-dri
 [ -f "$driver" ] || { echo "sanitize: $driver not found (libgl1-mesa-dri)" >&2; exit 1; }
 cd build-san
-# umockdev's preload library intercepts the same calls as ASan and the fake device's scripted reads stall under it;
-# those three tests run in the plain suite.
+# Reports also go to files: image decoding captures stderr for a moment, and a report written while captured would
+# be lost with the process (the test would fail without saying why). umockdev's preload library intercepts the same
+# calls as ASan and the fake device's scripted reads stall under it; those three tests run in the plain suite.
+reports=$PWD/sanitizer-reports
+rm -rf "$reports" && mkdir -p "$reports"
+status=0
 LD_PRELOAD="$driver" \
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:log_path="$reports/report" \
 LSAN_OPTIONS=suppressions="$PWD/../tests/sanitizer.supp":print_suppressions=0 \
-UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path="$reports/report" \
 SOSVR_DISABLE_GL_EXTENSIONS=GL_KHR_debug,GL_EXT_disjoint_timer_query,GL_OES_texture_float_linear \
-  ctest -j2 --output-on-failure --timeout 900 -E '^hmd\.umockdev\.' "$@"
+  ctest -j2 --output-on-failure --timeout 900 -E '^hmd\.umockdev\.' "$@" || status=$?
+if grep -l -E "ERROR|runtime error" "$reports"/* > /dev/null 2>&1; then
+  grep -h -E "^(==|SUMMARY|    #[0-9])|runtime error" "$reports"/* | head -60 >&2
+  echo "sanitize: sanitizer reports above (all of them in build-san/sanitizer-reports/)" >&2
+  exit 1
+fi
+[ "$status" -eq 0 ] || exit "$status"
 echo "sanitize: the suite is clean under ASan + UBSan"

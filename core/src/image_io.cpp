@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -164,6 +165,26 @@ void checkExrHeader(std::span<const std::byte> bytes, const std::string& name, c
   }
 }
 
+// OpenImageIO 2.4's memory reader does not refuse a negative offset: an EXR whose line offset table points before
+// the file made it read from before the buffer (fuzz_image, a heap overflow under ASan). Reads outside the bytes
+// return nothing, as at the end of a file.
+class BoundedMemoryReader final : public OIIO::Filesystem::IOMemReader {
+ public:
+  using IOMemReader::IOMemReader;
+  size_t read(void* buffer, size_t size) override {
+    const size_t n = pread(buffer, size, m_pos);
+    m_pos += static_cast<int64_t>(n);
+    return n;
+  }
+  size_t pread(void* buffer, size_t size, int64_t offset) override {
+    const auto length = static_cast<int64_t>(m_buf.size());
+    if (offset < 0 || offset >= length) return 0;
+    const size_t n = std::min(size, static_cast<size_t>(length - offset));
+    std::memcpy(buffer, m_buf.data() + offset, n);
+    return n;
+  }
+};
+
 // An opened image held in memory: the reader outlives the input that reads through it.
 struct OpenedImage {
   std::unique_ptr<OIIO::Filesystem::IOMemReader> reader;
@@ -175,7 +196,7 @@ OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name,
   if (bytes.empty()) throw Error(name + ": empty file");
   checkExrHeader(bytes, name, limits);
   OpenedImage image;
-  image.reader = std::make_unique<OIIO::Filesystem::IOMemReader>(bytes.data(), bytes.size());
+  image.reader = std::make_unique<BoundedMemoryReader>(bytes.data(), bytes.size());
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep stored colour, not premultiplied
   // The proxy travels in the configuration: plugins then read the bytes, never the file system.

@@ -162,6 +162,27 @@ TEST(HostileImages, ExrAttributeWhoseContentDisagreesWithItsSize) {
             "c.exr: not a readable image (the EXR header attribute 'compression' of type compression holds 1 byte but claims 4)");
 }
 
+// A line offset pointing before the file: OpenImageIO 2.4's memory reader read from before its buffer (fuzz_image,
+// a heap overflow under ASan). Our reader returns nothing there, and the decode fails with a line.
+TEST(HostileImages, ExrLineOffsetBeforeTheFile) {
+  std::vector<std::byte> exr = encoded(".exr", true);
+  size_t at = 8;  // magic and version, then attributes (name\0 type\0 size value) to an empty name
+  while (exr[at] != std::byte{0}) {
+    while (exr[at] != std::byte{0}) ++at;
+    ++at;
+    while (exr[at] != std::byte{0}) ++at;
+    ++at;
+    const std::uint32_t size = static_cast<std::uint32_t>(exr[at]) | static_cast<std::uint32_t>(exr[at + 1]) << 8 |
+                               static_cast<std::uint32_t>(exr[at + 2]) << 16 | static_cast<std::uint32_t>(exr[at + 3]) << 24;
+    at += 4 + size;
+  }
+  ++at;  // the offset table follows: the first chunk's offset becomes -2
+  putLittleEndian32(exr, at, 0xFFFFFFFEu);
+  putLittleEndian32(exr, at + 4, 0xFFFFFFFFu);
+  const std::string message = decodeError(exr, "negative.exr");
+  EXPECT_EQ(message.rfind("negative.exr: ", 0), 0u) << message;
+}
+
 TEST(HostileImages, EmptyAndUnknown) {
   EXPECT_EQ(decodeError({}, "empty.png"), "empty.png: empty file");
   const std::string text = "GIF89a is not something we read";

@@ -3,9 +3,11 @@
 // (libpng prints its own line on stderr) are folded into that one line.
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include "core/dataset_test_util.hpp"
@@ -181,6 +183,30 @@ TEST(HostileImages, ExrLineOffsetBeforeTheFile) {
   putLittleEndian32(exr, at + 4, 0xFFFFFFFFu);
   const std::string message = decodeError(exr, "negative.exr");
   EXPECT_EQ(message.rfind("negative.exr: ", 0), 0u) << message;
+}
+
+// OpenImageIO reads a tiled image through a one-tile buffer sized from the header: tiles past the limits are refused
+// before it allocates (fuzz_image: a 192-byte TIFF asking for 2.75 GB).
+TEST(HostileImages, TiledTiffWithTilesBeyondTheLimits) {
+  const std::string path = (std::filesystem::temp_directory_path() / "sosvr_tiled.tif").string();
+  {
+    OIIO::ImageSpec spec(16, 16, 3, OIIO::TypeDesc::UINT8);
+    spec.tile_width = spec.tile_height = 512;
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out && out->open(path, spec));
+    std::vector<unsigned char> pixels(16 * 16 * 3, 128);
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+    out->close();
+  }
+  const std::vector<std::byte> tiff = readFileBytes(path);
+  std::filesystem::remove(path);
+  try {
+    decodeImage(tiff, "tiled.tif", ImageLimits{64, 4096});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "tiled.tif: tiles of 512x512 pixels exceed the limit of 64 per side and 4096 in all");
+  }
+  EXPECT_EQ(decodeImage(tiff, "tiled.tif").width, 16);  // within the default limits it reads
 }
 
 TEST(HostileImages, EmptyAndUnknown) {

@@ -205,10 +205,7 @@ int runStudy(const StudyRunOptions& o) {
           if (key == platform::Key::Left || key == platform::Key::Down) answer = prompt.apply(RatingInput::Lower);
           if (key == platform::Key::Right || key == platform::Key::Up) answer = prompt.apply(RatingInput::Higher);
           if (key == platform::Key::Enter || key == platform::Key::Space) answer = prompt.apply(RatingInput::Confirm);
-          if (answer) {
-            resting = true;
-            return *answer;
-          }
+          if (answer) return *answer;  // the rest screen is already up (set after the last frame)
         }
         // A scripted rater (a dry run with a display) shows its choice for a second.
         const int selected = rater == "scripted" ? scriptedRating : prompt.selected();

@@ -1,6 +1,10 @@
 // The HID report parsers and their drivers: the input is a stream of reports (a length byte, then that many bytes),
 // fed to the Rift, Vive and tracker drivers in turn, as a device thread would. Parsers never throw.
+// Each report a driver's parser accepts is also decoded to JSON; the decoder's rejection (an exception) is taken
+// once per input, on the whole input: under ASan a throw costs tens of microseconds (signal stack syscalls), and one
+// per report per driver held the target to about 300 inputs a second.
 #include <array>
+#include <string_view>
 
 #include "fuzz_target.hpp"
 #include "sosvr/hmd/driver.hpp"
@@ -29,6 +33,12 @@ class NullDevice : public HidDevice {
   HidDeviceInfo info_;
 };
 
+bool driverParses(std::string_view driver, std::span<const uint8_t> report) {
+  if (driver == "rift") return static_cast<bool>(parseRiftSensorReport(report));
+  if (driver == "vive") return static_cast<bool>(parseViveImuReport(report));
+  return static_cast<bool>(parseTrackerReport(report));
+}
+
 struct Sink : SampleSink {
   double checksum = 0.0;
   void onImuSample(const ImuSample& s) override { checksum += s.accel_m_s2.x + static_cast<double>(s.timestamp_ns); }
@@ -52,9 +62,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       hostNs += 1'000'000;
       driver->onReport(report, hostNs, sink);
       driver->onTick(device, hostNs);
-      sosvr::fuzz::expectOnlyErrors([&] { decodeReportJson(name, report, {1.0, 1.0}); });
+      if (driverParses(name, report)) (void)decodeReportJson(name, report, {1.0, 1.0});
       at += 1 + length;
     }
+    sosvr::fuzz::expectOnlyErrors([&] { decodeReportJson(name, input, {1.0, 1.0}); });
   }
   // The pure parsers on the whole input too.
   (void)parseRiftSensorReport(input);

@@ -13,6 +13,17 @@
 
 namespace sosvr {
 
+namespace {
+int textUnit(int height) { return height / 18; }  // text sizes and spacing scale with the panel
+}  // namespace
+
+RatingBox ratingBox(int rating, int width, int height) {
+  const int margin = width / 24, gap = width / 96;
+  const int cell = (width - 2 * margin - 6 * gap) / 7;
+  const int x0 = margin + (rating - kLowestRating) * (cell + gap);
+  return {x0, textUnit(height) * 8, x0 + cell, textUnit(height) * 14};
+}
+
 ColorImage drawRatingScreen(const RatingScreenText& text, int selected, int width, int height) {
   if (width < 320 || height < 180) throw Error("the rating screen needs at least 320x180 pixels");
   ccrLabel(selected);  // checks the range
@@ -22,7 +33,7 @@ ColorImage drawRatingScreen(const RatingScreenText& text, int selected, int widt
   A::fill(image, {0.12f, 0.12f, 0.14f});
   const float white[] = {0.95f, 0.95f, 0.95f}, grey[] = {0.6f, 0.6f, 0.62f}, dark[] = {0.1f, 0.1f, 0.12f};
   const float highlight[] = {0.25f, 0.6f, 0.95f}, box[] = {0.22f, 0.22f, 0.26f};
-  const int unit = height / 18;  // text sizes and spacing scale with the panel
+  const int unit = textUnit(height);
   auto say = [&](int x, int y, const std::string& words, int size, const float* colour) {
     if (words.empty()) return;
     if (!A::render_text(image, x, y, words, size, kSansFont, {colour, 3}, A::TextAlignX::Center))
@@ -30,13 +41,11 @@ ColorImage drawRatingScreen(const RatingScreenText& text, int selected, int widt
   };
   say(width / 2, unit * 3, text.heading, unit * 3 / 4, grey);
   say(width / 2, unit * 6, text.question, unit, white);  // 50 characters of about 0.55 em: 86% of the width
-  const int margin = width / 24, gap = width / 96;
-  const int cell = (width - 2 * margin - 6 * gap) / 7;
-  const int top = unit * 8, bottom = unit * 14;
   for (int r = kLowestRating; r <= kHighestRating; ++r) {
-    const int x0 = margin + (r - kLowestRating) * (cell + gap);
+    const auto [x0, top, x1, bottom] = ratingBox(r, width, height);
+    const int cell = x1 - x0;
     const bool on = r == selected;
-    A::render_box(image, x0, top, x0 + cell, bottom, on ? highlight : box, true);
+    A::render_box(image, x0, top, x1, bottom, on ? highlight : box, true);
     char number[8];
     std::snprintf(number, sizeof number, "%+d", r);
     if (r == 0) number[0] = '0', number[1] = 0;

@@ -1,4 +1,6 @@
 // The rating screen: the CCR scale's words, the selection a subject moves, and the panel image that shows it.
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
@@ -28,11 +30,26 @@ TEST(RatingPrompt, TheScaleHasThePapersSevenGrades) {
 
 // The mean colour of a box's top strip (above its number): the highlight is blue, the others grey.
 glm::vec3 boxColour(const ColorImage& image, int rating) {
-  const int margin = image.width / 24, gap = image.width / 96, cell = (image.width - 2 * margin - 6 * gap) / 7;
-  const int x0 = margin + (rating + 3) * (cell + gap), y = image.height / 18 * 8 + 3;
+  const RatingBox box = ratingBox(rating, image.width, image.height);
   glm::vec3 sum(0.0f);
-  for (int x = x0 + 2; x < x0 + cell - 2; ++x) sum += image.at(x, y);
-  return sum / static_cast<float>(cell - 4);
+  for (int x = box.x0 + 2; x < box.x1 - 2; ++x) sum += image.at(x, box.y0 + 3);
+  return sum / static_cast<float>(box.x1 - box.x0 - 4);
+}
+
+TEST(RatingScreen, BoxesAreInOrderWithoutOverlapInsideTheScreen) {
+  for (const auto& [w, h] : {std::pair{320, 180}, std::pair{960, 540}, std::pair{1999, 1001}}) {
+    for (int r = -3; r <= 3; ++r) {
+      const RatingBox box = ratingBox(r, w, h);
+      EXPECT_GT(box.x1 - box.x0, w / 10) << w << "x" << h << " grade " << r;
+      EXPECT_GT(box.y1, box.y0);
+      EXPECT_GE(box.x0, 0);
+      EXPECT_LE(box.x1, w);
+      EXPECT_LE(box.y1, h);
+      if (r > -3) {
+        EXPECT_GT(box.x0, ratingBox(r - 1, w, h).x1) << "a gap between neighbours";
+      }
+    }
+  }
 }
 
 TEST(RatingScreen, HighlightsTheSelectedGradeOnly) {

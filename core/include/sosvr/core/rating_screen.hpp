@@ -13,6 +13,13 @@ struct RatingScreenText {
   std::string hint = "Left / right to choose, Enter to confirm";
 };
 
+/// Where a grade's box lies on a width × height screen, in pixels ([x0, x1) × [y0, y1)): the drawing's layout, for
+/// whatever has to find a box (a pointer's hit test, a test).
+struct RatingBox {
+  int x0, y0, x1, y1;
+};
+RatingBox ratingBox(int rating, int width, int height);
+
 /// A width × height image (linear RGB), the grade `selected` (−3 … +3) highlighted. Throws sosvr::Error for a size
 /// under 320 × 180 (the labels would not fit) or a selection outside the scale.
 ColorImage drawRatingScreen(const RatingScreenText& text, int selected, int width, int height);

@@ -4,6 +4,7 @@ add_library(sos_core STATIC
   src/captured_stderr.cpp
   src/csv.cpp
   src/depth_encoding.cpp
+  src/exr_header_check.cpp
   src/eye_camera.cpp
   src/ground_truth.cpp
   src/head_motion.cpp

@@ -115,8 +115,13 @@ OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name,
     throw Error(name + ": invalid image dimensions");
   if (exceeds(spec.width, spec.height, limits)) throw Error(tooLarge(name, spec.width, spec.height, limits));
   // OpenImageIO reads a tiled image through a buffer of one tile, sized from the header (fuzz_image: a 192-byte TIFF
-  // with small pixels and huge tiles asked for 2.75 GB).
-  if (spec.tile_width > 0 && (spec.tile_depth > 1 || exceeds(spec.tile_width, spec.tile_height, limits)))
+  // with small pixels and huge tiles asked for 2.75 GB), and steps through the image a tile at a time: a tile length
+  // read as negative (a TIFF's 0xffffffff) kept it stepping for minutes (fuzz_image again).
+  const bool tiled = spec.tile_width != 0 || spec.tile_height != 0;
+  if (tiled && (spec.tile_width <= 0 || spec.tile_height <= 0 || spec.tile_depth != 1))
+    throw Error(name + ": invalid tile dimensions (" + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
+                "x" + std::to_string(spec.tile_depth) + ")");
+  if (tiled && exceeds(spec.tile_width, spec.tile_height, limits))
     throw Error(name + ": tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
                 " pixels exceed the limit of " + std::to_string(limits.maxSide) + " per side and " + std::to_string(limits.maxPixels) + " in all");
   return image;

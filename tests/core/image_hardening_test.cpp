@@ -187,19 +187,25 @@ TEST(HostileImages, ExrLineOffsetBeforeTheFile) {
 
 // OpenImageIO reads a tiled image through a one-tile buffer sized from the header: tiles past the limits are refused
 // before it allocates (fuzz_image: a 192-byte TIFF asking for 2.75 GB).
-TEST(HostileImages, TiledTiffWithTilesBeyondTheLimits) {
+// A 16 × 16 RGB TIFF in tiles of `tile` × `tile` pixels, as bytes.
+std::vector<std::byte> tiledTiff(int tile) {
   const std::string path = (std::filesystem::temp_directory_path() / "sosvr_tiled.tif").string();
   {
     OIIO::ImageSpec spec(16, 16, 3, OIIO::TypeDesc::UINT8);
-    spec.tile_width = spec.tile_height = 512;
+    spec.tile_width = spec.tile_height = tile;
     auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out && out->open(path, spec));
+    EXPECT_TRUE(out && out->open(path, spec));
     std::vector<unsigned char> pixels(16 * 16 * 3, 128);
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+    EXPECT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
     out->close();
   }
-  const std::vector<std::byte> tiff = readFileBytes(path);
+  std::vector<std::byte> tiff = readFileBytes(path);
   std::filesystem::remove(path);
+  return tiff;
+}
+
+TEST(HostileImages, TiledTiffWithTilesBeyondTheLimits) {
+  const std::vector<std::byte> tiff = tiledTiff(512);
   try {
     decodeImage(tiff, "tiled.tif", ImageLimits{64, 4096});
     FAIL() << "no error";
@@ -207,6 +213,25 @@ TEST(HostileImages, TiledTiffWithTilesBeyondTheLimits) {
     EXPECT_STREQ(e.what(), "tiled.tif: tiles of 512x512 pixels exceed the limit of 64 per side and 4096 in all");
   }
   EXPECT_EQ(decodeImage(tiff, "tiled.tif").width, 16);  // within the default limits it reads
+}
+
+// A tile length of 0xffffffff reaches OpenImageIO as -1, and its tile loop then stepped for minutes (fuzz_image).
+TEST(HostileImages, TiledTiffWithANegativeTileLength) {
+  std::vector<std::byte> tiff = tiledTiff(16);
+  auto u16 = [&](size_t at) { return static_cast<unsigned>(tiff[at]) | static_cast<unsigned>(tiff[at + 1]) << 8; };
+  ASSERT_EQ(u16(0), 0x4949u) << "OpenImageIO writes little-endian TIFF";
+  const size_t directory = static_cast<size_t>(u16(4) | u16(6) << 16);
+  bool patched = false;
+  for (size_t entry = directory + 2; entry + 12 <= directory + 2 + 12 * u16(directory); entry += 12) {
+    if (u16(entry) != 323) continue;  // TileLength
+    // An entry is tag, type, count, value: libtiff wrote the length as a SHORT; as a LONG it can hold 0xffffffff.
+    tiff[entry + 2] = std::byte{4}, tiff[entry + 3] = std::byte{0};
+    putLittleEndian32(tiff, entry + 4, 1);
+    putLittleEndian32(tiff, entry + 8, 0xffffffffu);
+    patched = true;
+  }
+  ASSERT_TRUE(patched) << "no TileLength tag";
+  EXPECT_EQ(decodeError(tiff, "tiled.tif"), "tiled.tif: invalid tile dimensions (16x-1x1)");
 }
 
 TEST(HostileImages, EmptyAndUnknown) {

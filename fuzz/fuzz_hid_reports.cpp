@@ -1,8 +1,9 @@
 // The HID report parsers and their drivers: the input is a stream of reports (a length byte, then that many bytes),
 // fed to the Rift, Vive and tracker drivers in turn, as a device thread would. Parsers never throw.
-// Each report a driver's parser accepts is also decoded to JSON; the decoder's rejection (an exception) is taken
-// once per input, on the whole input: under ASan a throw costs tens of microseconds (signal stack syscalls), and one
-// per report per driver held the target to about 300 inputs a second.
+// The first report each driver's parser accepts is also decoded to JSON, and the decoder's rejection (an exception)
+// is taken once per input, on the whole input. The decoder only formats what the parser read; decoding every report
+// (a few dozen JSON documents per input, allocation-heavy under ASan) took 80% of the target's time, and a throw per
+// rejected report (tens of microseconds under ASan: signal stack syscalls) had held it to 300 inputs a second.
 #include <array>
 #include <string_view>
 
@@ -56,13 +57,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     driver->onOpen(device, 0);
     size_t at = 0;
     int64_t hostNs = 0;
+    bool decoded = false;
     while (at < input.size()) {
       const size_t length = std::min<size_t>(input[at], input.size() - at - 1);
       const auto report = input.subspan(at + 1, length);
       hostNs += 1'000'000;
       driver->onReport(report, hostNs, sink);
       driver->onTick(device, hostNs);
-      if (driverParses(name, report)) (void)decodeReportJson(name, report, {1.0, 1.0});
+      if (!decoded && driverParses(name, report)) {
+        (void)decodeReportJson(name, report, {1.0, 1.0});
+        decoded = true;
+      }
       at += 1 + length;
     }
     sosvr::fuzz::expectOnlyErrors([&] { decodeReportJson(name, input, {1.0, 1.0}); });

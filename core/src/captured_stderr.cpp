@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <sys/mman.h>
 #include <unistd.h>
 
 namespace sosvr {
@@ -12,14 +13,24 @@ std::mutex& captureMutex() {
   static std::mutex m;
   return m;
 }
+
+// An anonymous in-memory file: no file system is touched (Android has no /tmp), and each decode is spared creating
+// and unlinking a file (a fifth of fuzz_image's time was the kernel doing that). A temporary file where memfd is
+// missing (Linux before 3.17).
+int openCaptureFile() {
+  const int memory = ::memfd_create("sosvr-stderr", MFD_CLOEXEC);
+  if (memory >= 0) return memory;
+  char name[] = "/tmp/sosvr-stderr-XXXXXX";
+  const int file = ::mkstemp(name);
+  if (file >= 0) ::unlink(name);
+  return file;
+}
 }  // namespace
 
 CapturedStderr::CapturedStderr() : lock_(captureMutex()) {
   std::fflush(stderr);
-  char name[] = "/tmp/sosvr-stderr-XXXXXX";
-  file_ = ::mkstemp(name);
+  file_ = openCaptureFile();
   if (file_ < 0) return;  // nothing captured: the library's line still reaches stderr
-  ::unlink(name);
   saved_ = ::dup(STDERR_FILENO);
   if (saved_ < 0 || ::dup2(file_, STDERR_FILENO) < 0) {
     if (saved_ >= 0) ::close(saved_);

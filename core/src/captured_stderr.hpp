@@ -1,6 +1,6 @@
 #pragma once
 // Libraries under OpenImageIO print their own complaints on stderr (libpng: "libpng error: IDAT: Read error"). While a
-// CapturedStderr lives, file descriptor 2 goes to a temporary file, so that a failure can be reported as one line
+// CapturedStderr lives, file descriptor 2 goes to an in-memory file, so that a failure can be reported as one line
 // that includes what the library said, and nothing else reaches the terminal. Captures are serialized process-wide;
 // what was captured is written back to stderr unless take() claimed it (core-private).
 #include <mutex>

@@ -70,13 +70,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       }
       at += 1 + length;
     }
+    // The whole input as one report: the driver's parser on it, and the decoder's rejection.
     sosvr::fuzz::expectOnlyErrors([&] { decodeReportJson(name, input, {1.0, 1.0}); });
   }
-  // The pure parsers on the whole input too.
-  (void)parseRiftSensorReport(input);
-  (void)parseViveImuReport(input);
-  (void)parseViveRangeModes(input);
-  (void)parseTrackerReport(input);
+  (void)parseViveRangeModes(input);  // the driver reads its ranges from the device at open, not from the input
   sosvr::fuzz::expectOnlyErrors([&] { parseHexBytes(std::string_view(reinterpret_cast<const char*>(data), size)); });
   return 0;
 }

@@ -123,7 +123,7 @@ OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name,
                 "x" + std::to_string(spec.tile_depth) + ")");
   if (tiled && exceeds(spec.tile_width, spec.tile_height, limits))
     throw Error(name + ": tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
-                " pixels exceed the limit of " + std::to_string(limits.maxSide) + " per side and " + std::to_string(limits.maxPixels) + " in all");
+                " pixels exceed " + limitText(limits));
   return image;
 }
 

@@ -12,6 +12,7 @@ add_library(sos_gles STATIC
   src/program_cache.cpp
   src/query.cpp
   src/readback.cpp
+  src/render_target.cpp
   src/shader_sources.cpp
   src/sos_renderer.cpp
   src/sos_uniforms.cpp
@@ -26,22 +27,22 @@ target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 gl
 
 # Every file here is also validated offline as GLSL ES 3.00 (see tests/).
 set(SOSVR_SHADER_FILES
-  shaders/closing.frag
-  shaders/composite.frag
+  shaders/close_reduce.frag
+  shaders/depth_decoding.glsl
   shaders/distortion.frag
   shaders/distortion.vert
   shaders/eye_projection.glsl
   shaders/floor.frag
   shaders/fullscreen.vert
   shaders/geometry_check.frag
+  shaders/hole_composite.frag
   shaders/hole_count.frag
-  shaders/hole_premultiply.frag
   shaders/hole_pull.frag
   shaders/hole_push.frag
   shaders/panel.frag
   shaders/lookup_merge.frag
+  shaders/no_distance.glsl
   shaders/panorama_sampling.glsl
-  shaders/reduce_min.frag
   shaders/resolve.frag
   shaders/sos_geometry.glsl
   shaders/splat.frag

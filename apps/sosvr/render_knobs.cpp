@@ -18,6 +18,8 @@ RenderSettings RenderKnobs::settings() const {
   s.holeFill = !noHoleFill;
   s.cullTiles = !noCull;
   s.skipFarField = !noFarFieldSkip;
+  s.classifyPixels = !noPixelClasses;
+  s.splatTargets = parseSplatTargets(splatTargets);
   s.validate();
   return s;
 }
@@ -39,9 +41,11 @@ void addRenderKnobs(CLI::App& app, RenderKnobs& k) {
   app.add_option("--beta", k.beta, "Softmax sharpness of the view-dependent blend (1/m)")->capture_default_str()->check(CLI::Range(0.0, 1e4));
   app.add_option("--tolerance", k.tolerance, "Relative depth tolerance for blending hypotheses")->capture_default_str()->check(CLI::Range(0.0, 10.0));
   app.add_option("--refine", k.refine, "Depth refinement steps per hypothesis in the merge")->capture_default_str()->check(CLI::Range(0, 8));
+  app.add_option("--splat-targets", k.splatTargets, "Splat distances: packed (one RGBA32F target, faster) or sequential (the depth buffer, one hypothesis at a time, a quarter of the memory)")->capture_default_str()->check(CLI::IsMember({"packed", "sequential"}));
   app.add_flag("--no-hole-fill", k.noHoleFill, "Leave holes black");
   app.add_flag("--no-cull", k.noCull, "Splat tiles outside the frustum too (for measuring the culling)");
   app.add_flag("--no-far-field-skip", k.noFarFieldSkip, "Splat far-field tiles too (for measuring the skip)");
+  app.add_flag("--no-pixel-classes", k.noPixelClasses, "Merge every pixel with the whole merge (for measuring the classes)");
   app.add_option("--gpu-depth", k.gpuDepth, "Depth texture format: u16 (inverse, 2 bytes) or float")->capture_default_str()->check(CLI::IsMember({"u16", "float"}));
 }
 

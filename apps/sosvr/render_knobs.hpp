@@ -21,6 +21,8 @@ struct RenderKnobs {
   bool noHoleFill = false;
   bool noCull = false;
   bool noFarFieldSkip = false;
+  bool noPixelClasses = false;
+  std::string splatTargets = "packed";
   std::string gpuDepth = "u16";
 
   /// Throws sosvr::Error naming the knob when a value is out of range.

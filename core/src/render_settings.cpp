@@ -27,6 +27,14 @@ Binning parseBinning(std::string_view name) {
   throw Error("unknown binning '" + std::string(name) + "' (expected half or integer)");
 }
 
+std::string_view splatTargetsName(SplatTargets t) { return t == SplatTargets::Packed ? "packed" : "sequential"; }
+
+SplatTargets parseSplatTargets(std::string_view name) {
+  if (name == "packed") return SplatTargets::Packed;
+  if (name == "sequential") return SplatTargets::Sequential;
+  throw Error("unknown splat targets '" + std::string(name) + "' (expected packed or sequential)");
+}
+
 std::string_view lookupFilterName(LookupFilter f) {
   switch (f) {
     case LookupFilter::Nearest: return "nearest";

@@ -1,9 +1,24 @@
-// 2. Backward lookup and merge, fused: for each eye pixel and hypothesis, P = eye + t * ray is inverted into that
-// panorama and its colour read; beyond a relative depth tolerance the nearest wins, within it the candidates blend with
+// 2. Backward lookup and merge: for each eye pixel and hypothesis, P = eye + t * ray is inverted into that panorama
+// and its colour read; beyond a relative depth tolerance the nearest wins, within it the candidates blend with
 // softmax(-beta * |eye - A_k|) weights. An empty hypothesis is far field only where the panorama's own depth in that
 // direction is far; otherwise it is a hole of that hypothesis (sampling it would paint a ghost of the occluder).
+// One program per class of pixels (MERGE_CLASS), drawn under the stencil the hypotheses pass wrote (1 where any
+// hypothesis holds a distance), so that no pixel pays for work that cannot change it:
+//   kClassFar:  no hypothesis holds a distance: every candidate is read by direction, no inverse map;
+//   kClassAll:  the rest, the whole merge.
+// kClassFar computes exactly what kClassAll computes for its pixels. (A class for pixels with one finite hypothesis
+// was measured and dropped: its fallback where the inverse map fails needs a discard, and a discard turns llvmpipe's
+// early stencil rejection off, so each of its draws cost a full-screen pass.)
 #include "sos_geometry.glsl"
 #include "panorama_sampling.glsl"
+#include "no_distance.glsl"
+#include "depth_decoding.glsl"
+
+#define kClassFar 0
+#define kClassAll 1
+#ifndef MERGE_CLASS
+#define MERGE_CLASS kClassAll
+#endif
 
 uniform SosGeometry uSos;
 uniform mat3 uEyeToWorld;
@@ -24,12 +39,6 @@ uniform highp sampler2D uColor0;
 uniform highp sampler2D uColor1;
 uniform highp sampler2D uColor2;
 uniform highp sampler2D uColor3;
-#ifdef DEPTH_U16
-#define DEPTH_SAMPLER highp usampler2D
-uniform vec2 uInverseDepth;
-#else
-#define DEPTH_SAMPLER highp sampler2D
-#endif
 uniform DEPTH_SAMPLER uDepth0;
 uniform DEPTH_SAMPLER uDepth1;
 uniform DEPTH_SAMPLER uDepth2;
@@ -43,13 +52,13 @@ uniform int uSkipFar;
 #endif
 
 layout(location = 0) out vec4 oColor;     // linear rgb, a = 1 covered / 0 hole
-layout(location = 1) out float oDistance; // merged distance, 3e38 for far field and holes
+layout(location = 1) out float oDistance; // merged distance, kNoDistance for far field and holes
 
-const float kEmpty = 1.0e30;
+const float kEmpty = kFiniteLimit;
 
 struct Candidate {
   vec3 color;
-  float t;       // 3e38: far field
+  float t;       // kNoDistance: far field
   vec3 origin;   // A_k
   bool valid;
   bool clean;    // far field whose whole 2 x 2 depth footprint is far: its colour cannot hold an occluder's edge
@@ -57,15 +66,7 @@ struct Candidate {
 
 bool isFar(float d) { return d >= kEmpty || (uSkipFar == 1 && d > uFarDistance); }
 
-float depthTexel(DEPTH_SAMPLER depth, ivec2 size, int x, int y) {
-  ivec2 texel = panoramaTexel(size, x, y);
-#ifdef DEPTH_U16
-  float inverse = float(texelFetch(depth, texel, 0).r) * uInverseDepth.x + uInverseDepth.y;
-  return inverse > 0.0 ? 1.0 / inverse : 3.0e38;
-#else
-  return texelFetch(depth, texel, 0).r;
-#endif
-}
+float depthTexel(DEPTH_SAMPLER depth, ivec2 size, int x, int y) { return decodeDepth(depth, panoramaTexel(size, x, y)); }
 
 
 // Depth at continuous coordinates, as core's interpolatedDepth: bilinear where the 2 x 2 texels agree within the
@@ -81,42 +82,70 @@ float interpolatedDepth(DEPTH_SAMPLER depth, ivec2 size, vec2 xy) {
   return mix(mix(d00, d10, f.x), mix(d01, d11, f.x), f.y);
 }
 
-// Where hypothesis t of a panorama reads its colour: the inverse map of eye + t * ray, or, for an empty hypothesis
-// whose panorama is also far in this direction, the direction itself. One colour read either way.
-Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray, vec2 direction) {
-  Candidate c;
-  c.t = 3.0e38;
-  c.clean = false;
-  vec2 angles = direction;
-  if (t < kEmpty) {
-    vec4 s = sosInverseMap(uSos, panorama, vec4(uEyePosition + t * ray, 1.0));
-    c.valid = s.w != 0.0;
-    // Move t onto the panorama's own depth surface (a splat carries its centre's distance over its footprint).
+// The inverse map of eye + t * ray into a panorama (and the optional refinement): where hypothesis t reads its colour.
+void locateFinite(inout Candidate c, inout vec2 angles, float t, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray) {
+  vec4 s = sosInverseMap(uSos, panorama, vec4(uEyePosition + t * ray, 1.0));
+  c.valid = s.w != 0.0;
+  // Move t onto the panorama's own depth surface (a splat carries its centre's distance over its footprint).
 #if REFINE > 0
-    ivec2 size = textureSize(depth, 0);
-    for (int i = 0; i < REFINE; ++i) {
-      float d = interpolatedDepth(depth, size, sosPixelOf(vec2(size), s.x, s.y));
-      vec3 q = sosRayOrigin(uSos, panorama, s.x, s.y) + d * sosRayDirection(s.x, s.y);
-      float refined = dot(q - uEyePosition, ray);
-      if (!(d < kEmpty) || !(refined > 0.0) || abs(refined - t) > uTolerance * t) break;
-      vec4 next = sosInverseMap(uSos, panorama, vec4(uEyePosition + refined * ray, 1.0));
-      if (next.w == 0.0) break;
-      t = refined;
-      s = next;
-    }
-#endif
-    c.t = t;
-    angles = s.xy;
-  } else {
-    ivec2 size = textureSize(depth, 0);
-    vec2 xy = sosPixelOf(vec2(size), direction.x, direction.y);
-    c.valid = isFar(depthTexel(depth, size, int(floor(xy.x)), int(floor(xy.y))));
-    ivec2 corner = ivec2(floor(xy - 0.5));
-    c.clean = c.valid && isFar(depthTexel(depth, size, corner.x, corner.y)) && isFar(depthTexel(depth, size, corner.x + 1, corner.y)) &&
-              isFar(depthTexel(depth, size, corner.x, corner.y + 1)) && isFar(depthTexel(depth, size, corner.x + 1, corner.y + 1));
+  ivec2 size = textureSize(depth, 0);
+  for (int i = 0; i < REFINE; ++i) {
+    float d = interpolatedDepth(depth, size, sosPixelOf(vec2(size), s.x, s.y));
+    vec3 q = sosRayOrigin(uSos, panorama, s.x, s.y) + d * sosRayDirection(s.x, s.y);
+    float refined = dot(q - uEyePosition, ray);
+    if (!(d < kEmpty) || !(refined > 0.0) || abs(refined - t) > uTolerance * t) break;
+    vec4 next = sosInverseMap(uSos, panorama, vec4(uEyePosition + refined * ray, 1.0));
+    if (next.w == 0.0) break;
+    t = refined;
+    s = next;
   }
+#endif
+  c.t = t;
+  angles = s.xy;
+}
+
+// An empty hypothesis reads by direction: valid where the panorama's own depth there is far, clean where its whole
+// 2 x 2 footprint is.
+// The texel under the direction is one of the footprint's four (floor(xy) is corner or corner + 1 on each axis), so
+// four reads answer both.
+void locateFar(inout Candidate c, DEPTH_SAMPLER depth, vec2 direction) {
+  ivec2 size = textureSize(depth, 0);
+  vec2 xy = sosPixelOf(vec2(size), direction.x, direction.y);
+  ivec2 corner = ivec2(floor(xy - 0.5));
+  bvec2 second = greaterThan(ivec2(floor(xy)), corner);
+  bool far00 = isFar(depthTexel(depth, size, corner.x, corner.y)), far10 = isFar(depthTexel(depth, size, corner.x + 1, corner.y));
+  bool far01 = isFar(depthTexel(depth, size, corner.x, corner.y + 1)), far11 = isFar(depthTexel(depth, size, corner.x + 1, corner.y + 1));
+  c.valid = second.y ? (second.x ? far11 : far01) : (second.x ? far10 : far00);
+  c.clean = far00 && far10 && far01 && far11;
+}
+
+void readColor(inout Candidate c, highp sampler2D color, vec2 panorama, vec2 angles) {
   c.origin = sosRayOrigin(uSos, panorama, angles.x, angles.y);
   c.color = samplePanorama(color, sosPixelOf(vec2(textureSize(color, 0)), angles.x, angles.y), FILTER);
+}
+
+Candidate emptyCandidate() {
+  Candidate c;
+  c.t = kNoDistance;
+  c.clean = false;
+  c.valid = false;
+  return c;
+}
+
+// Hypothesis t of a panorama: located by inverse map or by direction, then one colour read either way.
+Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray, vec2 direction) {
+  Candidate c = emptyCandidate();
+  vec2 angles = direction;
+  if (t < kEmpty) locateFinite(c, angles, t, depth, panorama, ray);
+  else locateFar(c, depth, direction);
+  readColor(c, color, panorama, angles);
+  return c;
+}
+
+Candidate evaluateFar(highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec2 direction) {
+  Candidate c = emptyCandidate();
+  locateFar(c, depth, direction);
+  readColor(c, color, panorama, direction);
   return c;
 }
 
@@ -128,6 +157,16 @@ void main() {
   vec2 direction = vec2(atan(ray.x, -ray.z), atan(ray.y, length(ray.xz)));
   vec4 t = texelFetch(uHypotheses, ivec2(gl_FragCoord.xy), 0);
   Candidate c[HYPOTHESES];
+#if MERGE_CLASS == kClassFar
+  c[0] = evaluateFar(uColor0, uDepth0, uPanorama[0], direction);
+#if HYPOTHESES > 1
+  c[1] = evaluateFar(uColor1, uDepth1, uPanorama[1], direction);
+#endif
+#if HYPOTHESES > 2
+  c[2] = evaluateFar(uColor2, uDepth2, uPanorama[2], direction);
+  c[3] = evaluateFar(uColor3, uDepth3, uPanorama[3], direction);
+#endif
+#else
   c[0] = evaluate(t.x, uColor0, uDepth0, uPanorama[0], ray, direction);
 #if HYPOTHESES > 1
   c[1] = evaluate(t.y, uColor1, uDepth1, uPanorama[1], ray, direction);
@@ -136,7 +175,8 @@ void main() {
   c[2] = evaluate(t.z, uColor2, uDepth2, uPanorama[2], ray, direction);
   c[3] = evaluate(t.w, uColor3, uDepth3, uPanorama[3], ray, direction);
 #endif
-  float nearest = 3.0e38;
+#endif
+  float nearest = kNoDistance;
   bool any = false;
   bool anyClean = false;
   for (int k = 0; k < HYPOTHESES; ++k) {
@@ -147,15 +187,15 @@ void main() {
   }
   if (!any) {
     oColor = vec4(0.0);
-    oDistance = 3.0e38;
+    oDistance = kNoDistance;
     return;
   }
   // Finite candidates compete by depth; far-field ones blend only when no finite one exists, and then the clean ones
   // (away from any occluder's edge in their panorama) when there are such.
-  float limit = nearest < kEmpty ? nearest * (1.0 + uTolerance) : 3.0e38;
+  float limit = nearest < kEmpty ? nearest * (1.0 + uTolerance) : kNoDistance;
   for (int k = 0; k < HYPOTHESES; ++k) c[k].valid = c[k].valid && (nearest < kEmpty || c[k].clean || !anyClean);
   // Softmax shifted by the smallest distance, as the CPU reference, so no weight underflows.
-  float closest = 3.0e38;
+  float closest = kNoDistance;
   for (int k = 0; k < HYPOTHESES; ++k) {
     if (!c[k].valid || c[k].t > limit) continue;
     closest = min(closest, length(uEyePosition - c[k].origin));

@@ -1,6 +1,11 @@
-// 1a. Each splat writes its distance from the eye; the depth test has already kept the nearest. The four hypotheses
-// share one RGBA32F target, one channel each (the colour mask picks it), so the closing filters all four at once.
+// 1a. The depth test keeps each binned pixel's nearest splat. PACKED: its distance goes into this hypothesis's
+// channel of the shared target (the colour mask picks it). Otherwise the depth buffer alone holds the distance, as
+// t / (t + 1) (see splat.vert), and no colour target is written or kept.
+#ifdef PACKED
 in float vDistance;
 out vec4 oDistance;
 
 void main() { oDistance = vec4(vDistance); }
+#else
+void main() {}
+#endif

@@ -2,15 +2,12 @@
 // tile by tile so that a draw of consecutive ids covers whole tiles (culled tiles are simply not drawn).
 #include "sos_geometry.glsl"
 #include "eye_projection.glsl"
+#include "no_distance.glsl"
+#include "depth_decoding.glsl"
 
 uniform SosGeometry uSos;
 uniform vec2 uPanorama;
-#ifdef DEPTH_U16
-uniform highp usampler2D uDepth;
-uniform vec2 uInverseDepth;  // 1/d = code * x + y
-#else
-uniform highp sampler2D uDepth;
-#endif
+uniform DEPTH_SAMPLER uDepth;
 uniform ivec2 uDepthSize;
 uniform int uFactor;       // depth downsampling
 uniform ivec2 uSampleGrid; // samples per axis after downsampling
@@ -20,22 +17,18 @@ uniform EyeProjection uEye;
 uniform float uFarDistance;  // samples beyond it are far field (when uSkipFar = 1)
 uniform int uSkipFar;
 uniform float uMaxPointSize;
+uniform float uGrow;  // 2 x closing radius: the closing's min filter, done by the depth test (close_reduce.frag)
 
+#ifdef PACKED
 out float vDistance;
-
-float sampleDepth(ivec2 texel) {
-#ifdef DEPTH_U16
-  float inverse = float(texelFetch(uDepth, texel, 0).r) * uInverseDepth.x + uInverseDepth.y;
-  return inverse > 0.0 ? 1.0 / inverse : 3.0e38;
-#else
-  return texelFetch(uDepth, texel, 0).r;
 #endif
-}
 
 void main() {
   gl_PointSize = 1.0;
   gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume: dropped
+#ifdef PACKED
   vDistance = 0.0;
+#endif
   int perTile = uTileSize * uTileSize;
   int tile = gl_VertexID / perTile;
   int within = gl_VertexID - tile * perTile;
@@ -43,8 +36,8 @@ void main() {
   int i = (tile / uTilesX) * uTileSize + within / uTileSize;
   if (j >= uSampleGrid.x || i >= uSampleGrid.y) return;
   ivec2 texel = min(ivec2(j, i) * uFactor + uFactor / 2, uDepthSize - 1);
-  float d = sampleDepth(texel);
-  if (!(d < 1.0e30)) return;  // infinity: resolved by direction in the lookup pass
+  float d = decodeDepth(uDepth, texel);
+  if (!(d < kFiniteLimit)) return;  // infinity: resolved by direction in the lookup pass
   if (uSkipFar == 1 && d > uFarDistance) return;
   vec2 angles = sosAnglesOf(vec2(uDepthSize), vec2(texel) + 0.5);
   vec3 point = sosRayOrigin(uSos, uPanorama, angles.x, angles.y) + d * sosRayDirection(angles.x, angles.y);
@@ -56,8 +49,11 @@ void main() {
   float yn = uEye.tangents.z - (p.y - uEye.offset.y) / inner.y * (uEye.tangents.z - uEye.tangents.w);
   float sampleAngle = float(uFactor) * max(2.0 * kSosPi / float(uDepthSize.x) * cos(angles.y), kSosPi / float(uDepthSize.y));
   float pixels = sampleAngle * d / p.z * inner.x / (uEye.tangents.y - uEye.tangents.x) * (1.0 + xn * xn + yn * yn);
-  gl_PointSize = pixels > 1.0 ? min(uMaxPointSize, ceil(pixels)) : 1.0;
-  // Depth test on distance: t/(t+1) is monotonic and maps [0, inf) into [0, 1).
+  gl_PointSize = (pixels > 1.0 ? min(uMaxPointSize, ceil(pixels)) : 1.0) + uGrow;
+  // The depth buffer holds the distance: t/(t+1) is monotonic and maps [0, inf) into [0, 1); in a float32 depth
+  // buffer it keeps t to about 1e-7 (1 + t) relative (t = z / (1 - z) in close_reduce.frag).
   gl_Position = vec4(2.0 * p.xy / uEye.size - 1.0, 2.0 * (p.z / (p.z + 1.0)) - 1.0, 1.0);
+#ifdef PACKED
   vDistance = p.z;
+#endif
 }

@@ -30,15 +30,21 @@ int main(int argc, char** argv) {
     if (!name.ends_with(".vert") && !name.ends_with(".frag")) continue;  // includes are checked through their users
     if (!write(name, {}, "")) return 1;
   }
-  // The compiled-in variants the renderer builds (SosRenderer::mergeDefines and the closing passes).
+  // The compiled-in variants the renderer builds (SosRenderer::mergeDefines, the closing and the first push).
   for (const char* hypotheses : {"1", "2", "4"})
     for (const char* filter : {"kFilterNearest", "kFilterBilinear", "kFilterBicubic"})
       for (const char* refine : {"0", "1"})
-        if (!write("lookup_merge.frag",
-                   {"DEPTH_U16", std::string("HYPOTHESES ") + hypotheses, std::string("FILTER ") + filter, std::string("REFINE ") + refine},
-                   std::string("_u16_h") + hypotheses + "_" + filter + "_r" + refine))
-          return 1;
-  if (!write("splat.vert", {"DEPTH_U16"}, "_u16") || !write("closing.frag", {"RADIUS 3", "TAKE_MAX"}, "_max3")) return 1;
+        for (const char* mergeClass : {"kClassFar", "kClassAll"})
+          if (!write("lookup_merge.frag",
+                     {"DEPTH_U16", std::string("HYPOTHESES ") + hypotheses, std::string("FILTER ") + filter,
+                      std::string("REFINE ") + refine, std::string("MERGE_CLASS ") + mergeClass},
+                     std::string("_u16_h") + hypotheses + "_" + filter + "_r" + refine + "_" + mergeClass))
+            return 1;
+  if (!write("splat.vert", {"DEPTH_U16"}, "_u16") || !write("splat.vert", {"PACKED"}, "_packed") ||
+      !write("splat.frag", {"PACKED"}, "_packed") || !write("close_reduce.frag", {"RADIUS 3", "BIN 1"}, "_r3b1") ||
+      !write("close_reduce.frag", {"RADIUS 2", "BIN 2", "PACKED"}, "_r2b2_packed") ||
+      !write("close_reduce.frag", {"RADIUS 0", "BIN 2"}, "_r0b2") || !write("hole_push.frag", {"FIRST"}, "_first"))
+    return 1;
   std::printf("%d shaders\n", written);
   return written > 0 ? 0 : 1;
 }

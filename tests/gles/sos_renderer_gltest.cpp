@@ -74,6 +74,10 @@ TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
   s.hypotheses = 2;
   s.eyeScale = 0.5;
   variants.emplace_back("bilinear, 2 hypotheses, eye scale 0.5", s);
+  s = {};
+  s.splatTargets = SplatTargets::Sequential;
+  s.binning = Binning::Integer;
+  variants.emplace_back("sequential splat targets, integer binning", s);
   const EyeCamera eye = testEye(poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2));
   for (const auto& [name, settings] : variants) {
     const Rendered gl = render(renderer, eye, settings);
@@ -297,6 +301,73 @@ TEST(SosRenderer, CullingTilesChangesNoPixel) {
   EXPECT_LT(a.stats.tilesDrawn, b.stats.tilesDrawn);
   EXPECT_EQ(a.color.rgb, b.color.rgb);
   EXPECT_EQ(a.distance.values, b.distance.values);
+}
+
+// Largest difference of two renders' colour (linear, per channel) and of their finite distances (relative), and
+// whether both mark the same pixels as holes and as far field.
+struct Difference {
+  float color = 0.0f, distance = 0.0f;
+  bool sameHoles = true, sameFarField = true;
+};
+
+Difference difference(const Rendered& a, const Rendered& b) {
+  Difference d;
+  for (size_t i = 0; i < a.color.rgb.size(); ++i) d.color = std::max(d.color, std::abs(a.color.rgb[i] - b.color.rgb[i]));
+  for (size_t i = 0; i < a.distance.values.size(); ++i) {
+    const float x = a.distance.values[i], y = b.distance.values[i];
+    if (std::isinf(x) != std::isinf(y)) d.sameFarField = false;
+    else if (!std::isinf(x)) d.distance = std::max(d.distance, std::abs(x - y) / y);
+  }
+  d.sameHoles = a.holes == b.holes;
+  return d;
+}
+
+// The merge's pixel classes (far field alone, the rest in full) are an exact optimisation: every pixel is merged by
+// exactly one class, with what the whole merge computes. A pixel no class drew would keep the merge target's last
+// contents; one drawn by the wrong class would lose its finite hypotheses. Colour within one sRGB code.
+TEST(SosRenderer, PixelClassesChangeNoPixel) {
+  const Scene scene = makeBuiltinScene("study");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  for (const Pose& pose : {poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2), poseLooking({-0.1, 0.05, 0.0}, 2.5, -0.6)}) {
+    RenderSettings classified, whole;
+    whole.classifyPixels = false;
+    for (int hypotheses : {4, 1}) {
+      classified.hypotheses = whole.hypotheses = hypotheses;
+      const Rendered a = render(renderer, testEye(pose), classified);
+      const Rendered b = render(renderer, testEye(pose), whole);
+      const Difference d = difference(a, b);
+      EXPECT_TRUE(d.sameHoles) << hypotheses;
+      EXPECT_TRUE(d.sameFarField) << hypotheses;
+      EXPECT_EQ(d.distance, 0.0f) << hypotheses;
+      EXPECT_LE(d.color, 1.0f / 255.0f) << hypotheses;
+    }
+  }
+}
+
+// Packed and sequential splat targets compute the same closed distances: the sequential one keeps them in a float32
+// depth buffer as t / (t + 1), good to about 1e-7 (1 + t) relative (the scene lies within 50 m), so merged distances
+// agree to 1e-5 and the colour to one sRGB code.
+TEST(SosRenderer, SequentialSplatTargetsMatchPackedOnes) {
+  const Scene scene = makeBuiltinScene("outdoor");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(poseLooking({0.1, 0.02, 0.05}, 1.0, 0.1));
+  for (int radius : {2, 0, 3}) {
+    RenderSettings packed, sequential;
+    packed.closingRadius = sequential.closingRadius = radius;
+    sequential.splatTargets = SplatTargets::Sequential;
+    const Rendered a = render(renderer, eye, packed);
+    const std::size_t packedBytes = renderer.targetMemoryBytes();
+    const Rendered b = render(renderer, eye, sequential);
+    const Difference d = difference(a, b);
+    EXPECT_TRUE(d.sameHoles) << radius;
+    EXPECT_TRUE(d.sameFarField) << radius;
+    EXPECT_LT(d.distance, 1e-5f) << radius;
+    EXPECT_LE(d.color, 1.0f / 255.0f) << radius;
+    // One binned RGBA32F target fewer.
+    EXPECT_LT(renderer.targetMemoryBytes(), packedBytes) << radius;
+  }
 }
 
 TEST(SosRenderer, RejectsSizesBeyondTheViewportAndInvalidKnobs) {

@@ -7,6 +7,10 @@ namespace sosvr {
 
 /// Half-pixel binning splats into a 2× target per axis (the paper's); integer binning into a 1× target.
 enum class Binning { Half, Integer };
+/// Where the splat keeps its distances. Packed: one RGBA32F binned target, a hypothesis per channel, closed all at
+/// once (faster); sequential: the binned depth buffer alone, one hypothesis at a time (a quarter of the memory).
+/// Both compute the same distances.
+enum class SplatTargets { Packed, Sequential };
 /// How colour is read from a panorama in the lookup pass.
 enum class LookupFilter { Nearest, Bilinear, Bicubic };
 
@@ -24,6 +28,8 @@ struct RenderSettings {
   bool cullTiles = true;         ///< skip panorama tiles outside the eye's frustum (exact: no pixel changes)
   bool skipFarField = true;      ///< resolve tiles whose parallax is below half an eye pixel by direction alone
   int maxPointSize = 16;         ///< largest splat, in binned pixels
+  SplatTargets splatTargets = SplatTargets::Packed;
+  bool classifyPixels = true;    ///< merge each class of eye pixels (far field, one hypothesis, the rest) with its own program (exact)
 
   int binFactor() const { return binning == Binning::Half ? 2 : 1; }
   /// Throws sosvr::Error naming the knob when a value is out of range.
@@ -32,6 +38,8 @@ struct RenderSettings {
 
 std::string_view binningName(Binning binning);
 Binning parseBinning(std::string_view name);             ///< "half" or "integer"
+std::string_view splatTargetsName(SplatTargets targets);
+SplatTargets parseSplatTargets(std::string_view name);  ///< "packed" or "sequential"
 std::string_view lookupFilterName(LookupFilter filter);
 LookupFilter parseLookupFilter(std::string_view name);   ///< "nearest", "bilinear" or "bicubic"
 

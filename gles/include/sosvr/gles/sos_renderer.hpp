@@ -1,7 +1,8 @@
 #pragma once
-// The 6-DoF renderer on GLES 3.0 (DESIGN.md "The rendering pipeline"), per eye: splat each chosen panorama into a
-// binned distance target, close it, reduce to eye pixels; one fused lookup-and-merge pass; push-pull hole filling;
-// resolve to an sRGB image at the output size. Nothing is read back unless asked.
+// The 6-DoF renderer on GLES 3.0 (DESIGN.md "The rendering pipeline"), per eye and per chosen panorama: splat into a
+// binned depth buffer (points grown by the closing radius: its min filter), then its max filter and the reduce to
+// eye pixels in one pass into that hypothesis's channel; the lookup and merge, one program per class of eye pixels
+// under the stencil; push-pull hole filling; the sRGB image at the output size. Nothing is read back unless asked.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/program.hpp"
 #include "sosvr/gles/program_cache.hpp"
+#include "sosvr/gles/render_target.hpp"
 #include "sosvr/gles/stage_timer.hpp"
 #include "sosvr/gles/texture.hpp"
 #include "sosvr/gles/vertex_array.hpp"
@@ -29,16 +31,6 @@ struct EyeStats {
   int tilesDrawn = 0, tilesCulled = 0, tilesFarField = 0;
   double totalMs() const;
 };
-
-/// A texture and the framebuffer that renders into it.
-struct RenderTarget {
-  Texture2D texture{NoCreate};
-  Framebuffer framebuffer{NoCreate};
-  int width = 0, height = 0;
-};
-
-/// A `format` texture of width × height (clamped, `filter`ed) with a complete framebuffer on it; throws GlError.
-RenderTarget makeRenderTarget(GLenum format, int width, int height, const char* label, GLenum filter = GL_NEAREST);
 
 class SosRenderer {
  public:
@@ -69,24 +61,29 @@ class SosRenderer {
   std::size_t targetMemoryBytes() const;
 
  private:
-  std::vector<std::string> mergeDefines(const RenderSettings& settings) const;
-  void ensureTargets(int eyeWidth, int eyeHeight, int binnedWidth, int binnedHeight, int outputWidth, int outputHeight);
+  std::vector<std::string> mergeDefines(const RenderSettings& settings, const char* mergeClass) const;
+  const Program& splatProgram(SplatTargets targets);
+  void ensureTargets(SplatTargets targets, int eyeWidth, int eyeHeight, int binnedWidth, int binnedHeight, int outputWidth,
+                     int outputHeight);
   void drawFullscreen(const RenderTarget& target) const;
+  void merge(const EyeCamera& eye, const RenderSettings& s, const std::vector<int>& chosen, double farDistance);
+  void fillHoles(const RenderSettings& s, bool scaled);
   double countHoles();
 
   const GpuSosDataset& dataset_;
   std::vector<std::string> depthDefines_;
-  ProgramCache programs_;  // closing and merge variants
-  Program splat_{NoCreate}, reduce_{NoCreate};
-  Program premultiply_{NoCreate}, push_{NoCreate}, pull_{NoCreate}, composite_{NoCreate}, resolve_{NoCreate}, count_{NoCreate};
+  ProgramCache programs_;  // splat, close-reduce, merge and push variants
+  Program pull_{NoCreate}, composite_{NoCreate}, resolve_{NoCreate}, count_{NoCreate};
   VertexArray vao_{NoCreate};
-  Renderbuffer splatDepth_{NoCreate};
-  RenderTarget splatA_, splatB_;                   // binned distances (RGBA32F, a hypothesis per channel), ping-pong
-  RenderTarget hypotheses_;                        // the four closed distances at eye resolution
+  Texture2D splatDepth_{NoCreate};                 // binned, DEPTH_COMPONENT32F, cleared per hypothesis
+  RenderTarget splatColor_;                        // packed: RGBA32F distances, a hypothesis per channel (else no colour)
+  int binnedWidth_ = 0, binnedHeight_ = 0;
+  Renderbuffer classes_{NoCreate};                 // STENCIL_INDEX8 at eye size: the merge's pixel classes
+  RenderTarget hypotheses_;                        // RGBA32F, the closed distance of hypothesis slot k in channel k
   RenderTarget mergeColor_;                        // RGBA16F, a = covered; shares a framebuffer with mergeDistance_
   Texture2D mergeDistance_{NoCreate};
-  std::vector<RenderTarget> pyramid_, pulled_;     // push-pull levels
-  RenderTarget compositeTarget_, output_;
+  std::vector<RenderTarget> pyramid_, pulled_;     // push-pull levels (level 0 is the merge itself, never stored)
+  RenderTarget compositeTarget_, output_;          // the composite only when the eye is scaled
   RenderTarget floorTarget_;                       // written by renderFloor only
   std::vector<RenderTarget> counts_;
   std::unique_ptr<StageTimer> timer_;

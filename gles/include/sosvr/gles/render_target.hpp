@@ -1,0 +1,26 @@
+#pragma once
+// A texture and the framebuffer that renders into it, and what such targets cost in memory.
+#include <cstddef>
+
+#include "sosvr/gles/framebuffer.hpp"
+#include "sosvr/gles/texture.hpp"
+
+namespace sosvr::gles {
+
+struct RenderTarget {
+  Texture2D texture{NoCreate};
+  Framebuffer framebuffer{NoCreate};
+  int width = 0, height = 0;
+
+  /// Bytes of the texture (0 when empty).
+  std::size_t bytes() const;
+};
+
+/// A `format` texture of width × height (clamped, `filter`ed) with a complete framebuffer on it; throws GlError.
+RenderTarget makeRenderTarget(GLenum format, int width, int height, const char* label, GLenum filter = GL_NEAREST);
+
+/// Bytes per texel of a sized internal format the renderer allocates (colour, depth or stencil); throws GlError for
+/// any other, so that memory is never guessed.
+std::size_t bytesPerTexel(GLenum internalFormat);
+
+}  // namespace sosvr::gles

@@ -1,0 +1,19 @@
+// 3. The eye image: covered pixels keep the merged colour; holes take the push-pull fill, the bilinear parent from
+// level 1 of the pulled pyramid (the pull's level 0, folded in here: a hole of level 0 takes exactly that parent).
+// Written straight into the sRGB8 output when the eye is not scaled, else into the composite that resolve resamples.
+uniform highp sampler2D uColor;   // merge output, a = covered
+uniform highp sampler2D uCoarse;  // pulled level 1 (premultiplied), GL_LINEAR
+uniform int uFill;
+
+out vec4 oColor;
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 c = texelFetch(uColor, p, 0);
+  if (c.a > 0.5 || uFill == 0) {
+    oColor = vec4(c.rgb, 1.0);
+    return;
+  }
+  vec4 parent = texture(uCoarse, (gl_FragCoord.xy * 0.5) / vec2(textureSize(uCoarse, 0)));
+  oColor = vec4(parent.a > 0.0 ? parent.rgb / parent.a : vec3(0.0), 1.0);
+}

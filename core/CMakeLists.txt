@@ -24,6 +24,7 @@ add_library(sos_core STATIC
   src/reference_renderer.cpp
   src/render_geometry.cpp
   src/render_mode.cpp
+  src/render_presets.cpp
   src/render_settings.cpp
   src/scene.cpp
   src/scene_shading.cpp

@@ -29,6 +29,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/panorama_grid_test.cpp
   core/pose_test.cpp
   core/render_mode_test.cpp
+  core/render_presets_test.cpp
   core/sos_mapping_test.cpp
   core/sos_params_test.cpp)
 

@@ -20,6 +20,7 @@
 #include "sosvr/core/quality_summary.hpp"
 #include "sosvr/core/ray_tracer.hpp"
 #include "sosvr/core/render_mode.hpp"
+#include "sosvr/core/render_presets.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/platform/egl_context.hpp"
@@ -45,7 +46,9 @@ struct Run {
   RenderSettings settings;
   double frameMs = 0.0, psnr = 0.0;
   std::map<std::string, double> stagesMs;
+  std::size_t targetBytes = 0;  ///< render targets after this run's frames
   bool pareto = false;
+  std::string preset;           ///< the preset this run measures, if any
 };
 
 std::vector<Run> sweep(bool quick) {
@@ -69,7 +72,37 @@ std::vector<Run> sweep(bool quick) {
     s.binning = Binning::Integer, s.depthDownsample = 4, s.closingRadius = 1, s.filter = LookupFilter::Nearest;
     s.hypotheses = 1, s.eyeScale = 0.5;
   });
+  add("sequential splat targets", [](RenderSettings& s) { s.splatTargets = SplatTargets::Sequential; });
+  add("eye 0.5, integer, depth/2, bilinear, closing 1", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
+  });
+  for (const RenderPreset& preset : renderPresets()) {
+    Run run;
+    run.name = "preset " + std::string(preset.name);
+    run.settings = preset.settings;
+    run.preset = preset.name;
+    runs.push_back(run);
+  }
   if (quick) return runs;
+  // Combinations, so that the front is dense rather than one knob at a time around the default.
+  add("integer, bilinear", [](RenderSettings& s) { s.binning = Binning::Integer, s.filter = LookupFilter::Bilinear; });
+  add("integer, depth/2, bilinear", [](RenderSettings& s) {
+    s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear;
+  });
+  add("eye 0.75, integer", [](RenderSettings& s) { s.eyeScale = 0.75, s.binning = Binning::Integer; });
+  add("eye 0.5, integer, bilinear", [](RenderSettings& s) { s.eyeScale = 0.5, s.binning = Binning::Integer, s.filter = LookupFilter::Bilinear; });
+  add("eye 0.5, integer, depth/2, nearest, closing 1", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
+  });
+  add("eye 0.5, 2 hypotheses, integer, depth/2, bilinear", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.hypotheses = 2, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear;
+  });
+  add("eye 0.35, integer, depth/4, bilinear, closing 1", [](RenderSettings& s) {
+    s.eyeScale = 0.35, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
+  });
+  add("eye 0.25, integer, depth/4, nearest, closing 1", [](RenderSettings& s) {
+    s.eyeScale = 0.25, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
+  });
   add("closing 1", [](RenderSettings& s) { s.closingRadius = 1; });
   add("closing 3", [](RenderSettings& s) { s.closingRadius = 3; });
   add("nearest", [](RenderSettings& s) { s.filter = LookupFilter::Nearest; });
@@ -85,7 +118,8 @@ std::vector<Run> sweep(bool quick) {
 nlohmann::json knobsJson(const RenderSettings& s) {
   return {{"depth_downsample", s.depthDownsample}, {"binning", std::string(binningName(s.binning))}, {"closing_radius", s.closingRadius},
           {"filter", std::string(lookupFilterName(s.filter))}, {"hypotheses", s.hypotheses}, {"eye_scale", s.eyeScale},
-          {"refine", s.refineIterations}};
+          {"refine", s.refineIterations}, {"splat_targets", std::string(splatTargetsName(s.splatTargets))},
+          {"pixel_classes", s.classifyPixels}};
 }
 
 void plotRuns(const std::vector<Run>& runs, double floorMs, const std::string& renderer, const std::vector<std::string>& paths);
@@ -175,6 +209,7 @@ int runBench(const BenchOptions& o) {
       run.frameMs = median(frames);
       for (const auto& [name, values] : stages) run.stagesMs[name] = median(values);
       run.psnr = psnrSum / static_cast<double>(eyes.size());
+      run.targetBytes = renderer.targetMemoryBytes();
       bar.update((r + 1.0) / runs.size());
     }
   }
@@ -192,12 +227,13 @@ int runBench(const BenchOptions& o) {
 
   std::printf("%s; SOS %dx%d (%.0f MiB), stereo %dx%d per eye; median of %d frames after warm-up\n", caps.renderer.c_str(),
               dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0, width, height, o.repeats);
-  std::printf("| run | frame ms | x floor | PSNR dB | splat | closing | merge | holefill | resolve | front |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| run | frame ms | x floor | PSNR dB | splat | closing | merge | holefill | resolve | targets MB | front |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& run : runs) {
     auto stage = [&](const char* s) { const auto it = run.stagesMs.find(s); return it == run.stagesMs.end() ? 0.0 : it->second; };
-    std::printf("| %s | %.0f | %.1f | %.2f | %.0f | %.0f | %.0f | %.0f | %.0f | %s |\n", run.name.c_str(), run.frameMs, run.frameMs / floorMs,
-                run.psnr, stage("splat"), stage("closing"), stage("merge"), stage("holefill"), stage("resolve"), run.pareto ? "yes" : "");
+    std::printf("| %s | %.0f | %.1f | %.2f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %s |\n", run.name.c_str(), run.frameMs,
+                run.frameMs / floorMs, run.psnr, stage("splat"), stage("closing"), stage("merge"), stage("holefill"), stage("resolve"),
+                run.targetBytes / 1e6, run.pareto ? "yes" : "");
   }
   std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame; stage times %s\n", floorMs,
               renderer.timingMethod());
@@ -205,10 +241,17 @@ int runBench(const BenchOptions& o) {
   if (!o.json.empty()) {
     nlohmann::json doc;
     doc["floor_ms"] = floorMs;
-    doc["default"] = {{"frame_ms", runs[0].frameMs}, {"frame_over_floor", runs[0].frameMs / floorMs}, {"psnr", runs[0].psnr}};
-    for (const auto& run : runs)
+    doc["default"] = {{"frame_ms", runs[0].frameMs}, {"frame_over_floor", runs[0].frameMs / floorMs}, {"psnr", runs[0].psnr},
+                      {"target_bytes", runs[0].targetBytes}};
+    doc["presets"] = nlohmann::json::array();
+    for (const auto& run : runs) {
       doc["runs"].push_back({{"name", run.name}, {"knobs", knobsJson(run.settings)}, {"frame_ms", run.frameMs},
-                             {"stages_ms", run.stagesMs}, {"psnr", run.psnr}, {"pareto", run.pareto}});
+                             {"stages_ms", run.stagesMs}, {"psnr", run.psnr}, {"pareto", run.pareto},
+                             {"target_bytes", run.targetBytes}});
+      if (!run.preset.empty())
+        doc["presets"].push_back({{"name", run.preset}, {"knobs", knobsJson(run.settings)}, {"frame_ms", run.frameMs},
+                                  {"frame_over_floor", run.frameMs / floorMs}, {"psnr", run.psnr}, {"target_bytes", run.targetBytes}});
+    }
     doc["renderer"] = caps.renderer;
     writeJsonFile(o.json, doc);
   }

@@ -1,5 +1,6 @@
 #pragma once
 // The renderer's speed/accuracy knobs as command-line options, shared by `render`, `eval` and `bench`.
+#include <map>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 namespace sosvr::app {
 
 struct RenderKnobs {
+  std::string preset;  ///< empty: each knob's default (the paper's algorithm)
   int depthDownsample = 1;
   std::string binning = "half";
   int closingRadius = 2;
@@ -24,8 +26,10 @@ struct RenderKnobs {
   bool noPixelClasses = false;
   std::string splatTargets = "packed";
   std::string gpuDepth = "u16";
+  std::map<std::string, CLI::Option*, std::less<>> options;  ///< filled by addRenderKnobs: which knobs were given
 
-  /// Throws sosvr::Error naming the knob when a value is out of range.
+  /// The preset (when given) with the knobs given on the command line over it; throws sosvr::Error naming the knob
+  /// when a value is out of range.
   RenderSettings settings() const;
   /// "depth/1 half r2 bicubic h4 scale 1"
   std::string describe() const;

@@ -51,7 +51,7 @@ double EyeStats::totalMs() const {
 SosRenderer::SosRenderer(const GpuSosDataset& dataset) : dataset_(dataset) {
   if (dataset.depthFormat() == GpuDepthFormat::InverseU16) depthDefines_.emplace_back("DEPTH_U16");
   // The default variants now, so that a broken driver fails at construction rather than mid-frame.
-  splatProgram(SplatTargets::Packed);
+  splatProgram(RenderSettings{}.splatTargets);
   for (const char* c : {"kClassFar", "kClassAll"}) programs_.get("fullscreen.vert", "lookup_merge.frag", mergeDefines(RenderSettings{}, c));
   programs_.get("fullscreen.vert", "close_reduce.frag", {"RADIUS 2", "BIN 2", "PACKED"});
   pull_ = buildProgram("fullscreen.vert", "hole_pull.frag");

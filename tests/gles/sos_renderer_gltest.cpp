@@ -356,6 +356,7 @@ TEST(SosRenderer, SequentialSplatTargetsMatchPackedOnes) {
   for (int radius : {2, 0, 3}) {
     RenderSettings packed, sequential;
     packed.closingRadius = sequential.closingRadius = radius;
+    packed.splatTargets = SplatTargets::Packed;
     sequential.splatTargets = SplatTargets::Sequential;
     const Rendered a = render(renderer, eye, packed);
     const std::size_t packedBytes = renderer.targetMemoryBytes();

@@ -1,5 +1,5 @@
 #pragma once
-// Small synthetic datasets and scratch folders for the dataset tests.
+// Small synthetic datasets for the dataset tests (and, through scratch_folder.hpp, their folders).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,37 +8,12 @@
 #include <algorithm>
 #include <vector>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
+#include "scratch_folder.hpp"
 #include "sosvr/core/sos_dataset.hpp"
 
 namespace sosvr::test {
-
-/// A fresh empty folder under the system temp dir, removed at the end of the test.
-class ScratchFolder {
- public:
-  ScratchFolder() {
-    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("sosvr_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchFolder() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-  /// Entries of the folder (names), to prove nothing was left behind.
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(path_)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// A dataset of noise colour and varied depths (including +∞), colour w×h and depth (w/f)×(h/f).
 inline SosDataset syntheticDataset(int w, int h, int depthFactor = 1, unsigned seed = 1) {

@@ -189,7 +189,8 @@ TEST(HostileImages, ExrLineOffsetBeforeTheFile) {
 // before it allocates (fuzz_image: a 192-byte TIFF asking for 2.75 GB).
 // A 16 × 16 RGB TIFF in tiles of `tile` × `tile` pixels, as bytes.
 std::vector<std::byte> tiledTiff(int tile) {
-  const std::string path = (std::filesystem::temp_directory_path() / "sosvr_tiled.tif").string();
+  const test::ScratchFolder scratch;
+  const std::string path = (scratch.path() / "tiled.tif").string();
   {
     OIIO::ImageSpec spec(16, 16, 3, OIIO::TypeDesc::UINT8);
     spec.tile_width = spec.tile_height = tile;
@@ -199,9 +200,7 @@ std::vector<std::byte> tiledTiff(int tile) {
     EXPECT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
     out->close();
   }
-  std::vector<std::byte> tiff = readFileBytes(path);
-  std::filesystem::remove(path);
-  return tiff;
+  return readFileBytes(path);
 }
 
 TEST(HostileImages, TiledTiffWithTilesBeyondTheLimits) {

@@ -5,10 +5,9 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
+#include "scratch_folder.hpp"
 #include "gl_test_context.hpp"
 #include "sosvr/gles/buffer.hpp"
 #include "sosvr/gles/debug.hpp"
@@ -106,8 +105,8 @@ TEST(GlObjects, CompileFailureNamesTheFileAndCarriesTheDriverLog) {
 // A mistake in a shader file, edited in SOSVR_SHADER_DIR without a rebuild, is reported at its own file and line,
 // also when it sits in an included file.
 TEST(GlObjects, CompileFailureIsTracedToTheFileAndLineThroughIncludes) {
-  const auto dir = std::filesystem::temp_directory_path() / ("sosvr_broken_shaders_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const sosvr::test::ScratchFolder scratch;
+  const auto& dir = scratch.path();
   std::string geometry(embeddedShaderSource("sos_geometry.glsl"));
   const size_t line17 = [&] { size_t at = 0; for (int k = 1; k < 17; ++k) at = geometry.find('\n', at) + 1; return at; }();
   geometry.insert(line17, "float sosBroken() { return undeclaredThing; }\n");  // becomes line 17
@@ -115,7 +114,6 @@ TEST(GlObjects, CompileFailureIsTracedToTheFileAndLineThroughIncludes) {
   ::setenv("SOSVR_SHADER_DIR", dir.c_str(), 1);
   const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag");
   ::unsetenv("SOSVR_SHADER_DIR");
-  std::filesystem::remove_all(dir);
   EXPECT_FALSE(build.ok);
   EXPECT_EQ(build.message, "shader does not compile: sos_geometry.glsl:17: `undeclaredThing' undeclared (and 1 more error)") << build.log;
 }

@@ -4,10 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
+#include "scratch_folder.hpp"
 #include "sosvr/gles/gl_error.hpp"
 #include "sosvr/gles/shader_sources.hpp"
 
@@ -65,8 +64,8 @@ TEST(ShaderSources, DriverLogsBecomeOneLineNamingFileAndLine) {
 }
 
 TEST(ShaderSources, ShaderDirOverridesEmbeddedFilesByName) {
-  const auto dir = std::filesystem::temp_directory_path() / ("sosvr_shader_dir_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const sosvr::test::ScratchFolder scratch;
+  const auto& dir = scratch.path();
   std::ofstream(dir / "fullscreen.vert") << "// edited\nvoid main() {}\n";
   ::setenv("SOSVR_SHADER_DIR", dir.c_str(), 1);
   EXPECT_EQ(shaderSource("fullscreen.vert"), "// edited\nvoid main() {}\n");
@@ -74,7 +73,6 @@ TEST(ShaderSources, ShaderDirOverridesEmbeddedFilesByName) {
   EXPECT_THROW(shaderSource("unknown.frag"), GlError);  // only the project's names
   ::unsetenv("SOSVR_SHADER_DIR");
   EXPECT_EQ(shaderSource("fullscreen.vert"), embeddedShaderSource("fullscreen.vert"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(ShaderSources, NoShaderFileUsesFeaturesBeyondGlslEs300) {

@@ -41,7 +41,8 @@ Capture smallCapture() {
 }
 
 TEST(CaptureFile, RoundTripsThroughTheWriter) {
-  const auto path = test::tempPath("roundtrip.soshid");
+  const test::ScratchFolder scratch;
+  const auto path = scratch.path() / "roundtrip.soshid";
   test::writeCapture(smallCapture(), path);
   const Capture back = readCaptureFile(path.string());
   EXPECT_EQ(back.device.path, "/dev/hidraw3");
@@ -64,7 +65,8 @@ std::string parseError(const std::vector<uint8_t>& bytes) {
 }
 
 TEST(CaptureFile, EveryCorruptionNamesItsByteOffset) {
-  const auto path = test::tempPath("corrupt.soshid");
+  const test::ScratchFolder scratch;
+  const auto path = scratch.path() / "corrupt.soshid";
   test::writeCapture(smallCapture(), path);
   const std::vector<uint8_t> good = fileBytes(path);
   const size_t header = 14 + (good[10] | (good[11] << 8));
@@ -208,7 +210,8 @@ TEST(ReplayTransport, AnswersFeatureRequestsFromTheCapture) {
 }
 
 TEST(RecordingTransport, RecordsWhatASessionSawSoThatItReplaysTheSame) {
-  const auto path = test::tempPath("recorded.soshid");
+  const test::ScratchFolder scratch;
+  const auto path = scratch.path() / "recorded.soshid";
   ReplayTransport source(smallCapture());
   struct Count : SampleSink {
     int samples = 0;
@@ -253,7 +256,8 @@ TEST(RecordingTransport, ARecordingKilledMidSessionKeepsEveryRecordItWrote) {
   source.device = test::riftDevice();
   for (int k = 0; k < 2500; ++k)
     test::addRecord(source, CaptureRecordType::InputReport, int64_t{k} * 2'000'000, test::riftReport(static_cast<uint16_t>(2 * k + 2), 2000u * k, {{}, {}}));
-  const auto path = test::tempPath("killed.soshid");
+  const test::ScratchFolder scratch;
+  const auto path = scratch.path() / "killed.soshid";
   std::filesystem::remove(path);
   const pid_t child = fork();
   ASSERT_GE(child, 0);

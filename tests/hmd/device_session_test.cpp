@@ -102,7 +102,8 @@ TEST(RiftDriver, TimestampsAcrossTheWrapAreContinuous) {
 }
 
 TEST(HmdPoseSource, ReplayFollowsTheTurnAndSurvivesAnUnplugWithoutJumping) {
-  const auto path = test::tempPath("turning.soshid");
+  const test::ScratchFolder scratch;
+  const auto path = scratch.path() / "turning.soshid";
   test::writeCapture(turningRift(), path);
   HmdSourceOptions options;
   options.neck_model = false;
@@ -151,7 +152,8 @@ TEST(HmdPoseSource, BadSpecsAndCapturesSayWhat) {
   unknown.device.path = "/dev/hidraw1";
   unknown.device.vendor_id = 0x1234;
   unknown.device.product_id = 0x5678;
-  const auto path = test::tempPath("unknown.soshid");
+  const test::ScratchFolder scratch;
+  const auto path = scratch.path() / "unknown.soshid";
   test::writeCapture(unknown, path);
   EXPECT_EQ(openError("replay:" + path.string()), "no driver knows device 1234:5678 (give --driver rift, vive or tracker)");
   // A Vive capture without the range report the driver needs at open.
@@ -241,7 +243,8 @@ Capture movingTracker() {
 }
 
 TEST(TrackerPoseSource, FollowsAndExtrapolatesTheTrackerThroughDropsRepeatsAndInvalidParts) {
-  const auto path = test::tempPath("tracker.soshid");
+  const test::ScratchFolder scratch;
+  const auto path = scratch.path() / "tracker.soshid";
   test::writeCapture(movingTracker(), path);
   auto source = HmdPoseSource::open("replay:" + path.string());
   EXPECT_NE(source->description().find("tracker replay"), std::string::npos) << source->description();

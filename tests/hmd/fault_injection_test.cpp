@@ -41,7 +41,8 @@ TEST(FaultInjection, PoseSurvivesShortReadsGarbageAStallAndAVanishWithoutJumping
                                  {FaultKind::Garbage, 1500 * kMs, 1800 * kMs, "", 0},
                                  {FaultKind::Stall, 2000 * kMs, 3500 * kMs, "", 0},
                                  {FaultKind::Vanish, 4000 * kMs, 4300 * kMs, "/dev/hidraw9", 2}});
-  const auto recordPath = test::tempPath("faulted.soshid");
+  const test::ScratchFolder scratch;
+  const auto recordPath = scratch.path() / "faulted.soshid";
   std::filesystem::remove(recordPath);
   RecordingTransport recorder(faults, recordPath.string());
   ImuPoseSource pose(0, {}, {}, std::nullopt);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scratch_folder.hpp"
 #include "sosvr/hmd/capture_file.hpp"
 #include "sosvr/hmd/rift_packet.hpp"
 
@@ -70,10 +71,6 @@ inline void writeCapture(const Capture& capture, const std::filesystem::path& pa
   }
 }
 
-inline std::filesystem::path tempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "sosvr_hmd_tests";
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+using sosvr::test::ScratchFolder;
 
 }  // namespace sosvr::hmd::test

@@ -73,9 +73,6 @@ std::vector<Run> sweep(bool quick) {
     s.hypotheses = 1, s.eyeScale = 0.5;
   });
   add("sequential splat targets", [](RenderSettings& s) { s.splatTargets = SplatTargets::Sequential; });
-  add("eye 0.5, integer, depth/2, bilinear, closing 1", [](RenderSettings& s) {
-    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
-  });
   for (const RenderPreset& preset : renderPresets()) {
     Run run;
     run.name = "preset " + std::string(preset.name);

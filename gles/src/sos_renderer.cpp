@@ -60,6 +60,14 @@ SosRenderer::SosRenderer(const GpuSosDataset& dataset) : dataset_(dataset) {
   count_ = buildProgram("fullscreen.vert", "hole_count.frag");
   vao_ = VertexArray();
   timer_ = std::make_unique<StageTimer>();
+  GLfloat pointRange[2] = {1.0f, 1.0f};
+  glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, pointRange);
+  largestPoint_ = static_cast<int>(pointRange[1]);
+}
+
+void SosRenderer::setDepthDecoding(const Program& program) const {
+  if (dataset_.depthFormat() == GpuDepthFormat::InverseU16)
+    program.set("uInverseDepth", glm::vec2(static_cast<float>(dataset_.inverseScale()), static_cast<float>(dataset_.inverseOffset())));
 }
 
 const Program& SosRenderer::splatProgram(SplatTargets targets) {
@@ -71,7 +79,7 @@ const Program& SosRenderer::splatProgram(SplatTargets targets) {
 void SosRenderer::ensureTargets(SplatTargets targets, int eyeWidth, int eyeHeight, int binnedWidth, int binnedHeight,
                                 int outputWidth, int outputHeight) {
   const bool packed = targets == SplatTargets::Packed;
-  if (binnedWidth_ != binnedWidth || binnedHeight_ != binnedHeight || packed != static_cast<bool>(splatColor_.texture)) {
+  if (splatColor_.width != binnedWidth || splatColor_.height != binnedHeight || packed != static_cast<bool>(splatColor_.texture)) {
     splatColor_ = RenderTarget{};
     splatDepth_ = Texture2D();
     splatDepth_.allocate(GL_DEPTH_COMPONENT32F, binnedWidth, binnedHeight).setFilter(GL_NEAREST, GL_NEAREST).setLabel("splat depth");
@@ -83,8 +91,8 @@ void SosRenderer::ensureTargets(SplatTargets targets, int eyeWidth, int eyeHeigh
       splatColor_.framebuffer.attach(GL_DEPTH_ATTACHMENT, splatDepth_).setDrawBuffers({GL_NONE}).setLabel("splat target");
       splatColor_.framebuffer.requireComplete("splat target");
     }
-    splatColor_.width = binnedWidth_ = binnedWidth;
-    splatColor_.height = binnedHeight_ = binnedHeight;
+    splatColor_.width = binnedWidth;
+    splatColor_.height = binnedHeight;
   }
   if (mergeColor_.width != eyeWidth || mergeColor_.height != eyeHeight || !hypotheses_.texture) {
     classes_ = Renderbuffer();
@@ -143,12 +151,9 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
                 std::to_string(need) + " pixel target, beyond GL_MAX_VIEWPORT_DIMS " + std::to_string(maxViewport[0]) + "x" +
                 std::to_string(maxViewport[1]));
   // The closing's min filter grows every point by the closing radius on each side.
-  const int grownPointSize = s.maxPointSize + 2 * s.closingRadius;
-  GLfloat pointRange[2] = {1.0f, 1.0f};
-  glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, pointRange);
-  if (static_cast<float>(grownPointSize) > pointRange[1])
+  if (s.maxPointSize + 2 * s.closingRadius > largestPoint_)
     throw Error("max point size " + std::to_string(s.maxPointSize) + " plus twice the closing radius " + std::to_string(s.closingRadius) +
-                " exceeds this driver's largest point, " + std::to_string(static_cast<int>(pointRange[1])) + " pixels");
+                " exceeds this driver's largest point, " + std::to_string(largestPoint_) + " pixels");
   ensureTargets(s.splatTargets, eye.width, eye.height, binnedWidth, binnedHeight, outputEye.width, outputEye.height);
   outputWidth_ = outputEye.width;
   outputHeight_ = outputEye.height;
@@ -230,8 +235,7 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
     splat.set("uPanorama", panoramaVector(id));
     pano.depth.bind(0);
     splat.set("uDepth", 0);
-    if (dataset_.depthFormat() == GpuDepthFormat::InverseU16)
-      splat.set("uInverseDepth", glm::vec2(static_cast<float>(dataset_.inverseScale()), static_cast<float>(dataset_.inverseOffset())));
+    setDepthDecoding(splat);
     splat.set("uDepthSize", glm::ivec2(pano.depth.width(), pano.depth.height()));
     splat.set("uFactor", s.depthDownsample);
     splat.set("uSampleGrid", glm::ivec2(grid.samplesX, grid.samplesY));
@@ -287,8 +291,10 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
 
 void SosRenderer::merge(const EyeCamera& eye, const RenderSettings& s, const std::vector<int>& chosen, double farDistance) {
   const SosParams& params = dataset_.params();
+  // The shader's four slots; with fewer hypotheses the last one fills the unused slots (never read).
+  int panoramaOfSlot[4];
   for (int slot = 0; slot < 4; ++slot) {
-    const int k = chosen[static_cast<size_t>(std::min<int>(slot, static_cast<int>(chosen.size()) - 1))];
+    const int k = panoramaOfSlot[slot] = chosen[static_cast<size_t>(std::min<int>(slot, static_cast<int>(chosen.size()) - 1))];
     dataset_.panorama(k).color.bind(4 + slot);
     dataset_.panorama(k).depth.bind(8 + slot);
   }
@@ -301,15 +307,13 @@ void SosRenderer::merge(const EyeCamera& eye, const RenderSettings& s, const std
     program.set("uTangents", tangents(eye.fov));
     program.set("uSize", glm::vec2(eye.width, eye.height));
     for (int slot = 0; slot < 4; ++slot) {
-      const int k = chosen[static_cast<size_t>(std::min<int>(slot, static_cast<int>(chosen.size()) - 1))];
       const std::string n = std::to_string(slot);
-      program.set("uPanorama[" + n + "]", panoramaVector(kPanoramas[static_cast<size_t>(k)]));
+      program.set("uPanorama[" + n + "]", panoramaVector(kPanoramas[static_cast<size_t>(panoramaOfSlot[slot])]));
       program.set("uColor" + n, 4 + slot);
       program.set("uDepth" + n, 8 + slot);
     }
     program.set("uHypotheses", 0);
-    if (dataset_.depthFormat() == GpuDepthFormat::InverseU16)
-      program.set("uInverseDepth", glm::vec2(static_cast<float>(dataset_.inverseScale()), static_cast<float>(dataset_.inverseOffset())));
+    setDepthDecoding(program);
     program.set("uBeta", static_cast<float>(s.beta));
     program.set("uTolerance", static_cast<float>(s.depthTolerance));
     program.set("uFarDistance", static_cast<float>(std::min<double>(farDistance, kFiniteLimit)));
@@ -444,7 +448,7 @@ std::vector<std::uint8_t> SosRenderer::readHoles() const {
 std::size_t SosRenderer::targetMemoryBytes() const {
   std::size_t bytes = 0;
   auto add = [&](const RenderTarget& t) { bytes += t.bytes(); };
-  if (splatDepth_) bytes += static_cast<size_t>(binnedWidth_) * binnedHeight_ * bytesPerTexel(GL_DEPTH_COMPONENT32F);
+  if (splatDepth_) bytes += static_cast<size_t>(splatColor_.width) * splatColor_.height * bytesPerTexel(GL_DEPTH_COMPONENT32F);
   add(splatColor_);
   if (classes_) bytes += static_cast<size_t>(hypotheses_.width) * hypotheses_.height * bytesPerTexel(GL_STENCIL_INDEX8);
   add(hypotheses_);

@@ -1,8 +1,9 @@
 #pragma once
-// The 6-DoF renderer on GLES 3.0 (DESIGN.md "The rendering pipeline"), per eye and per chosen panorama: splat into a
-// binned depth buffer (points grown by the closing radius: its min filter), then its max filter and the reduce to
-// eye pixels in one pass into that hypothesis's channel; the lookup and merge, one program per class of eye pixels
-// under the stencil; push-pull hole filling; the sRGB image at the output size. Nothing is read back unless asked.
+// The 6-DoF renderer on GLES 3.0 (DESIGN.md "The rendering pipeline"), per eye: splat each chosen panorama into a
+// binned target with points grown by the closing radius (the closing's min filter), then its max filter and the
+// reduce to eye pixels in one pass (all hypotheses at once, or one at a time: RenderSettings::splatTargets); the
+// lookup and merge, one program per class of eye pixels under the stencil; push-pull hole filling; the sRGB image at
+// the output size. Nothing is read back unless asked.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -25,7 +26,7 @@ namespace sosvr::gles {
 
 /// What one eye's render cost and produced.
 struct EyeStats {
-  std::map<std::string, double> stageMs;  ///< splat, closing, merge, holefill, resolve
+  std::map<std::string, double> stageMs;  ///< splat, closing, merge, holefill, resolve (only for a scaled eye)
   double holeFraction = 0.0;              ///< of eye pixels, before filling
   double wallMs = 0.0;                    ///< CPU wall time from the first command to the GPU finishing
   int tilesDrawn = 0, tilesCulled = 0, tilesFarField = 0;
@@ -63,6 +64,7 @@ class SosRenderer {
  private:
   std::vector<std::string> mergeDefines(const RenderSettings& settings, const char* mergeClass) const;
   const Program& splatProgram(SplatTargets targets);
+  void setDepthDecoding(const Program& program) const;
   void ensureTargets(SplatTargets targets, int eyeWidth, int eyeHeight, int binnedWidth, int binnedHeight, int outputWidth,
                      int outputHeight);
   void drawFullscreen(const RenderTarget& target) const;
@@ -77,7 +79,6 @@ class SosRenderer {
   VertexArray vao_{NoCreate};
   Texture2D splatDepth_{NoCreate};                 // binned, DEPTH_COMPONENT32F, cleared per hypothesis
   RenderTarget splatColor_;                        // packed: RGBA32F distances, a hypothesis per channel (else no colour)
-  int binnedWidth_ = 0, binnedHeight_ = 0;
   Renderbuffer classes_{NoCreate};                 // STENCIL_INDEX8 at eye size: the merge's pixel classes
   RenderTarget hypotheses_;                        // RGBA32F, the closed distance of hypothesis slot k in channel k
   RenderTarget mergeColor_;                        // RGBA16F, a = covered; shares a framebuffer with mergeDistance_
@@ -88,6 +89,7 @@ class SosRenderer {
   std::vector<RenderTarget> counts_;
   std::unique_ptr<StageTimer> timer_;
   int outputWidth_ = 0, outputHeight_ = 0;
+  int largestPoint_ = 1;  // GL_ALIASED_POINT_SIZE_RANGE's upper end
 };
 
 }  // namespace sosvr::gles

@@ -50,7 +50,7 @@ void stereoFrame(benchmark::State& state, RenderSettings settings) {
     std::map<std::string, double> stages;
     for (const Pose& e : eyes) {
       const auto stats = w.renderer->renderEye(EyeCamera{e, Fov::symmetricDegrees(100, 110), 1344, 1600}, settings);
-      for (const auto& [name, ms] : stats.stageMs) stages[name] += ms;
+      for (const auto& [stage, ms] : stats.stageMs) stages[gles::stageName(stage)] += ms;
     }
     return stages;
   };

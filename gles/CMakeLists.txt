@@ -1,20 +1,29 @@
 add_library(sos_gles STATIC
   src/buffer.cpp
   src/capabilities.cpp
+  src/closing_pass.cpp
+  src/count_reduction.cpp
   src/debug.cpp
   src/distortion_pass.cpp
-  src/panel_pass.cpp
   src/extensions.cpp
+  src/eye_stats.cpp
+  src/eye_targets.cpp
+  src/floor_pass.cpp
+  src/fragment_counter.cpp
   src/framebuffer.cpp
   src/gpu_dataset.cpp
   src/gl_error.cpp
+  src/hole_fill_pass.cpp
+  src/merge_pass.cpp
+  src/panel_pass.cpp
   src/program.cpp
-  src/program_cache.cpp
   src/query.cpp
   src/readback.cpp
   src/render_target.cpp
+  src/resolve_pass.cpp
   src/shader_sources.cpp
   src/sos_renderer.cpp
+  src/splat_pass.cpp
   src/sos_uniforms.cpp
   src/stage_timer.cpp
   src/texture.cpp
@@ -28,15 +37,17 @@ target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 gl
 # Every file here is also validated offline as GLSL ES 3.00 (see tests/).
 set(SOSVR_SHADER_FILES
   shaders/close_reduce.frag
+  shaders/count_fragment.frag
+  shaders/count_reduce.frag
   shaders/depth_decoding.glsl
   shaders/distortion.frag
   shaders/distortion.vert
   shaders/eye_projection.glsl
+  shaders/eye_ray.glsl
   shaders/floor.frag
   shaders/fullscreen.vert
   shaders/geometry_check.frag
   shaders/hole_composite.frag
-  shaders/hole_count.frag
   shaders/hole_pull.frag
   shaders/hole_push.frag
   shaders/panel.frag

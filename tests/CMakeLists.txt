@@ -104,7 +104,8 @@ sosvr_add_test(gles_gl_test LABEL gl SOURCES
 target_compile_definitions(gles_gl_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 sosvr_add_test(renderer_gl_test LABEL gl SOURCES
-  gles/sos_renderer_gltest.cpp)
+  gles/sos_renderer_gltest.cpp
+  gles/work_counting_gltest.cpp)
 
 # The command-line contract: exit codes and the one-line messages. CLI_ABSENT, when set, names a path that must not
 # exist after the command.

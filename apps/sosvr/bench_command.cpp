@@ -1,6 +1,7 @@
 // `sosvr bench`: the speed/accuracy trade. Sweeps the knobs at a fixed stereo pose on a 4096×2048 SOS at 1344×1600 per
 // eye; per run the median frame and stage GPU times after warm-up and the PSNR against ground truth; marks the Pareto
-// front; measures the floor (one sampling pass per panorama) in the same run.
+// front; measures the floor (one sampling pass per panorama) in the same run; counts each run's work per stage in one
+// more, untimed frame.
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -22,6 +23,8 @@
 #include "sosvr/core/render_mode.hpp"
 #include "sosvr/core/render_presets.hpp"
 #include "sosvr/gles/capabilities.hpp"
+#include "sosvr/gles/floor_pass.hpp"
+#include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/platform/egl_context.hpp"
 
@@ -46,6 +49,7 @@ struct Run {
   RenderSettings settings;
   double frameMs = 0.0, psnr = 0.0;
   std::map<std::string, double> stagesMs;
+  std::map<std::string, gles::StageWork> work;  ///< per stage, a stereo frame's (empty where the driver cannot count)
   std::size_t targetBytes = 0;  ///< render targets after this run's frames
   bool pareto = false;
   std::string preset;           ///< the preset this run measures, if any
@@ -119,6 +123,23 @@ nlohmann::json knobsJson(const RenderSettings& s) {
           {"pixel_classes", s.classifyPixels}};
 }
 
+nlohmann::json workJson(const std::map<std::string, gles::StageWork>& work) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [stage, w] : work)
+    out[stage] = {{"fragments", w.fragments}, {"draws", w.draws}, {"bytes_written", w.bytesWritten}, {"bytes_read", w.bytesRead}};
+  return out;
+}
+
+// One stereo frame with the renderer counting, summed over the eyes per stage.
+std::map<std::string, gles::StageWork> countWork(gles::SosRenderer& renderer, const std::vector<EyeCamera>& eyes, const RenderSettings& s) {
+  std::map<std::string, gles::StageWork> work;
+  renderer.setCountWork(true);
+  for (const auto& eye : eyes)
+    for (const auto& [stage, w] : renderer.renderEye(eye, s).work) work[gles::stageName(stage)] += w;
+  renderer.setCountWork(false);
+  return work;
+}
+
 void plotRuns(const std::vector<Run>& runs, double floorMs, const std::string& renderer, const std::vector<std::string>& paths);
 
 // Re-plots saved results (the JSON of an earlier run) without measuring again.
@@ -144,6 +165,28 @@ int replot(const BenchOptions& o) {
     throw Error(o.fromJson + ": not a sosvr bench result (" + std::string(e.what()) + ")");
   }
   return 0;
+}
+
+// The work table for the default and the presets: what a stereo frame shades and moves, and the memory traffic that
+// is at 90 frames per second (to set against a headset SoC's bandwidth).
+void printWork(const std::vector<Run>& runs) {
+  std::printf("\nwork per stereo frame (counted; bytes at most, see EyeStats):\n");
+  std::printf("| run | stage | fragments M | draws | written MB | read MB |\n| --- | --- | --- | --- | --- | --- |\n");
+  for (const auto& run : runs) {
+    if (run.name != "default" && run.preset.empty()) continue;
+    gles::StageWork total;
+    for (const gles::Stage s : gles::kStages) {
+      const auto it = run.work.find(gles::stageName(s));
+      if (it == run.work.end()) continue;
+      const gles::StageWork& w = it->second;
+      total += w;
+      std::printf("| %s | %s | %.1f | %llu | %.0f | %.0f |\n", run.name.c_str(), gles::stageName(s), w.fragments / 1e6,
+                  static_cast<unsigned long long>(w.draws), w.bytesWritten / 1e6, w.bytesRead / 1e6);
+    }
+    std::printf("| %s | all (at 90 Hz: %.1f GB/s) | %.1f | %llu | %.0f | %.0f |\n", run.name.c_str(),
+                90.0 * static_cast<double>(total.bytesWritten + total.bytesRead) / 1e9, total.fragments / 1e6,
+                static_cast<unsigned long long>(total.draws), total.bytesWritten / 1e6, total.bytesRead / 1e6);
+  }
 }
 
 int runBench(const BenchOptions& o) {
@@ -183,6 +226,7 @@ int runBench(const BenchOptions& o) {
   }
 
   std::vector<Run> runs = sweep(o.quick);
+  const bool counting = gles::FragmentCounter::supported();
   {
     ProgressBar bar("bench");
     for (size_t r = 0; r < runs.size(); ++r) {
@@ -195,8 +239,8 @@ int runBench(const BenchOptions& o) {
         std::map<std::string, double> perStage;
         for (size_t e = 0; e < eyes.size(); ++e) {
           const gles::EyeStats stats = renderer.renderEye(eyes[e], run.settings);
-          for (const auto& [name, ms] : stats.stageMs) perStage[name] += ms;
-          frame += stats.stageMs.count("unattributed") ? stats.wallMs : stats.totalMs();
+          for (const auto& [stage, ms] : stats.stageMs) perStage[gles::stageName(stage)] += ms;
+          frame += stats.frameMs();
           if (rep == 0) psnrSum += psnr(renderer.readColor(), truth[e]);
         }
         if (rep < 0) continue;
@@ -207,13 +251,15 @@ int runBench(const BenchOptions& o) {
       for (const auto& [name, values] : stages) run.stagesMs[name] = median(values);
       run.psnr = psnrSum / static_cast<double>(eyes.size());
       run.targetBytes = renderer.targetMemoryBytes();
+      if (counting) run.work = countWork(renderer, eyes, run.settings);
       bar.update((r + 1.0) / runs.size());
     }
   }
   std::vector<double> floors;
+  gles::FloorPass floor(gpu);
   for (int rep = 0; rep < o.repeats + 1; ++rep) {
     double f = 0.0;
-    for (const auto& eye : eyes) f += renderer.renderFloor(eye);
+    for (const auto& eye : eyes) f += floor.render(eye);
     if (rep > 0) floors.push_back(f);
   }
   const double floorMs = median(floors);
@@ -227,11 +273,15 @@ int runBench(const BenchOptions& o) {
   std::printf("| run | frame ms | x floor | PSNR dB | splat | closing | merge | holefill | resolve | targets MB | front |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& run : runs) {
-    auto stage = [&](const char* s) { const auto it = run.stagesMs.find(s); return it == run.stagesMs.end() ? 0.0 : it->second; };
-    std::printf("| %s | %.0f | %.1f | %.2f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %s |\n", run.name.c_str(), run.frameMs,
-                run.frameMs / floorMs, run.psnr, stage("splat"), stage("closing"), stage("merge"), stage("holefill"), stage("resolve"),
-                run.targetBytes / 1e6, run.pareto ? "yes" : "");
+    std::printf("| %s | %.0f | %.1f | %.2f |", run.name.c_str(), run.frameMs, run.frameMs / floorMs, run.psnr);
+    for (const gles::Stage s : gles::kStages) {
+      const auto it = run.stagesMs.find(gles::stageName(s));
+      std::printf(" %.0f |", it == run.stagesMs.end() ? 0.0 : it->second);
+    }
+    std::printf(" %.0f | %s |\n", run.targetBytes / 1e6, run.pareto ? "yes" : "");
   }
+  if (counting) printWork(runs);
+  else std::printf("work not counted: this driver lacks GL_EXT_float_blend\n");
   std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame; stage times %s\n", floorMs,
               renderer.timingMethod());
 
@@ -244,7 +294,7 @@ int runBench(const BenchOptions& o) {
     for (const auto& run : runs) {
       doc["runs"].push_back({{"name", run.name}, {"knobs", knobsJson(run.settings)}, {"frame_ms", run.frameMs},
                              {"stages_ms", run.stagesMs}, {"psnr", run.psnr}, {"pareto", run.pareto},
-                             {"target_bytes", run.targetBytes}});
+                             {"target_bytes", run.targetBytes}, {"work", workJson(run.work)}});
       if (!run.preset.empty())
         doc["presets"].push_back({{"name", run.preset}, {"knobs", knobsJson(run.settings)}, {"frame_ms", run.frameMs},
                                   {"frame_over_floor", run.frameMs / floorMs}, {"psnr", run.psnr}, {"target_bytes", run.targetBytes}});
@@ -272,8 +322,10 @@ void plotRuns(const std::vector<Run>& runs, double floorMs, const std::string& r
     fig.panels.push_back({"PSNR against frame time (" + renderer.substr(0, renderer.find(' ')) + ")", "stereo frame time (ms, log)",
                           "PSNR vs ground truth (dB)", {all, pareto, floorLine}, {}, "#ff7f0e", true});
     PlotPanel bars{"Default settings: time per stage", "stage", "ms per stereo frame", {}, {}, "#ff7f0e", false};
-    for (const char* s : {"splat", "closing", "merge", "holefill", "resolve"})
+    for (const gles::Stage stage : gles::kStages) {
+      const char* s = gles::stageName(stage);
       bars.bars.push_back({s, runs[0].stagesMs.count(s) ? runs[0].stagesMs.at(s) : 0.0});
+    }
     fig.panels.push_back(bars);
     for (const auto& path : paths) {
       writeFigure(path, fig);

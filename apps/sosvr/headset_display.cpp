@@ -62,7 +62,7 @@ double HeadsetDisplay::showStimulus(const Pose& head, RenderMode mode, const Ren
   const auto eyes = eyePoses(head, mode);
   double ms = 0.0;
   for (int side = 0; side < 2; ++side) {
-    ms += renderer_.renderEye(eyeCamera(eyes[static_cast<size_t>(side)], side), settings).totalMs();
+    ms += renderer_.renderEye(eyeCamera(eyes[static_cast<size_t>(side)], side), settings).frameMs();
     if (side == 0) beginFrame();
     present(side, renderer_.outputTexture());
   }

@@ -211,19 +211,16 @@ int runRender(const RenderOptions& o) {
     for (int e : eyes) {
       const EyeCamera eye{poses[static_cast<size_t>(e)], distortion ? meshes[static_cast<size_t>(e)].eye_fov : fov, width, height};
       const gles::EyeStats stats = renderer.renderEye(eye, settings);
-      frameTotal += stats.totalMs();
+      frameTotal += stats.frameMs();
       holeFractions.push_back(stats.holeFraction);
       const char* side = e == 0 ? "left" : "right";
       std::printf("%s%s%s:", frames[f].name.c_str(), frames[f].name.empty() ? "" : " ", side);
-      if (stats.stageMs.count("unattributed")) {
+      if (!stats.stagesAttributed) {
         std::printf(" (stages not separated: the driver's timer was inconsistent, as on a first frame)");
       } else {
-        for (const char* stage : {"splat", "closing", "merge", "holefill", "resolve"}) {
-          const auto it = stats.stageMs.find(stage);
-          std::printf(" %s %.1f", stage, it == stats.stageMs.end() ? 0.0 : it->second);
-        }
+        for (const gles::Stage stage : gles::kStages) std::printf(" %s %.1f", gles::stageName(stage), stats.stageMsOf(stage));
       }
-      std::printf(" = %.1f ms, holes %.4f%%%s", stats.totalMs(), 100.0 * stats.holeFraction, stale ? ", stale pose" : "");
+      std::printf(" = %.1f ms, holes %.4f%%%s", stats.frameMs(), 100.0 * stats.holeFraction, stale ? ", stale pose" : "");
       if (distortion) {
         screenFramebuffer.bind();
         const int half = viewer->screen_width_px / 2;

@@ -27,8 +27,8 @@ struct Buffer {
 };
 
 // 1a: forward depth warp of one panorama into the binned target, nearest distance kept. The target has a guard band
-// of `guard` pixels on every side, so splats centred just outside the image still reach it (as on the GPU, where a
-// point whose centre leaves the viewport is dropped whole).
+// of `guard` pixels on every side, so splats centred just outside the image still reach it; a point centred beyond
+// the band is dropped whole, which changes no pixel read (splatGuardPixels).
 Buffer splat(const SosDataset& dataset, int k, const EyeCamera& binned, const RenderSettings& s, double farDistance, int guard) {
   const SosParams& params = dataset.manifest.params;
   const PanoramaId id = kPanoramas[static_cast<size_t>(k)];
@@ -167,7 +167,7 @@ RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& outputEy
   binned.height *= b;
   const double farDistance = farFieldDistance(params, eye);
   const std::vector<int> chosen = selectHypotheses(params, eye.pose, s.hypotheses);
-  const int guard = s.maxPointSize / 2 + s.closingRadius + 1;  // as the GLES renderer
+  const int guard = splatGuardPixels(s.maxPointSize, s.closingRadius);
 
   std::vector<Buffer> hypotheses;
   for (int k : chosen)

@@ -44,6 +44,8 @@ int splatPointSize(double sampleAngle, double d, double t, double xn, double yn,
   return static_cast<int>(std::min<double>(maxSize, std::ceil(pixels)));
 }
 
+int splatGuardPixels(int maxPointSize, int closingRadius) { return maxPointSize / 2 + 2 * closingRadius + 1; }
+
 double depthSampleAngle(int width, int height, double elevation, int factor) {
   return factor * std::max(2.0 * std::numbers::pi / width * std::cos(elevation), std::numbers::pi / height);
 }

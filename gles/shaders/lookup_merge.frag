@@ -13,6 +13,7 @@
 #include "panorama_sampling.glsl"
 #include "no_distance.glsl"
 #include "depth_decoding.glsl"
+#include "eye_ray.glsl"
 
 #define kClassFar 0
 #define kClassAll 1
@@ -150,9 +151,7 @@ Candidate evaluateFar(highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama,
 }
 
 void main() {
-  vec2 tangent = vec2(uTangents.x + gl_FragCoord.x / uSize.x * (uTangents.y - uTangents.x),
-                      uTangents.z - gl_FragCoord.y / uSize.y * (uTangents.z - uTangents.w));
-  vec3 ray = normalize(uEyeToWorld * normalize(vec3(tangent, -1.0)));
+  vec3 ray = eyeRay(uEyeToWorld, uTangents, uSize, gl_FragCoord.xy);
   // Elevation through atan, not asin: llvmpipe's asin is good to only ~1e-4 rad.
   vec2 direction = vec2(atan(ray.x, -ray.z), atan(ray.y, length(ray.xz)));
   vec4 t = texelFetch(uHypotheses, ivec2(gl_FragCoord.xy), 0);

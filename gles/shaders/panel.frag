@@ -1,6 +1,7 @@
 // A flat panel in the world (the rating screen), seen by one eye: each eye pixel's ray meets the panel's plane or
 // passes it; behind the panel is a plain background. The eye ray follows DESIGN.md's camera model.
 precision highp float;
+#include "eye_ray.glsl"
 
 uniform mat3 uEyeToWorld;   // eye orientation
 uniform vec4 uTangents;     // tan(left), tan(right), tan(up), tan(down)
@@ -14,10 +15,7 @@ uniform vec3 uBackground;   // linear colour
 layout(location = 0) out vec4 oColor;
 
 void main() {
-  // Target row 0 is the image's top row, as every eye target here.
-  vec2 pixel = gl_FragCoord.xy / uSize;
-  vec3 local = vec3(mix(uTangents.x, uTangents.y, pixel.x), mix(uTangents.z, uTangents.w, pixel.y), -1.0);
-  vec3 ray = uEyeToWorld * normalize(local);
+  vec3 ray = eyeRay(uEyeToWorld, uTangents, uSize, gl_FragCoord.xy);
   vec3 normal = cross(uHalfRight, uHalfUp);
   float facing = dot(ray, normal);
   vec3 colour = uBackground;

@@ -4,7 +4,13 @@
 
 namespace sosvr::gles {
 
-DistortionPass::DistortionPass() : program_(buildProgram("distortion.vert", "distortion.frag")) { program_.setLabel("distortion"); }
+DistortionPass::DistortionPass()
+    : program_(buildProgram("distortion.vert", "distortion.frag")),
+      eye_(program_, "uEye"),
+      encodeSrgb_(program_, "uEncodeSrgb"),
+      flipY_(program_, "uFlipY") {
+  program_.setLabel("distortion");
+}
 
 DistortionPass::Mesh DistortionPass::upload(std::span<const float> vertices, std::span<const uint32_t> indices) const {
   assert(vertices.size() % 8 == 0);
@@ -37,9 +43,9 @@ void DistortionPass::draw(const Mesh& mesh, const Texture2D& eye, int x, int y, 
   glDisable(GL_BLEND);
   program_.use();
   eye.bind(0);
-  program_.set("uEye", 0);
-  program_.set("uFlipY", rowZeroAtTop ? -1.0f : 1.0f);
-  program_.set("uEncodeSrgb", encodeSrgb ? 1 : 0);
+  eye_.set(0);
+  flipY_.set(rowZeroAtTop ? -1.0f : 1.0f);
+  encodeSrgb_.set(encodeSrgb ? 1 : 0);
   mesh.vao.bind();
   glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);

@@ -23,7 +23,15 @@ Texture2D uploadPanelImage(const ColorImage& image) {
   return texture;
 }
 
-PanelPass::PanelPass() : program_(buildProgram("fullscreen.vert", "panel.frag")), vao_() {
+PanelPass::PanelPass()
+    : program_(buildProgram("fullscreen.vert", "panel.frag")),
+      eye_(program_),
+      centre_(program_, "uCentre"),
+      halfRight_(program_, "uHalfRight"),
+      halfUp_(program_, "uHalfUp"),
+      background_(program_, "uBackground"),
+      panel_(program_, "uPanel"),
+      vao_() {
   program_.setLabel("panel");
   vao_.setLabel("panel (attribute-less)");
 }
@@ -36,16 +44,13 @@ void PanelPass::render(const EyeCamera& eye, const WorldPanel& panel, const Text
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   program_.use();
-  program_.set("uEyeToWorld", glm::mat3(glm::mat3_cast(eye.pose.orientation)));
-  program_.set("uTangents", glm::vec4(std::tan(eye.fov.angleLeft), std::tan(eye.fov.angleRight), std::tan(eye.fov.angleUp),
-                                      std::tan(eye.fov.angleDown)));
-  program_.set("uSize", glm::vec2(eye.width, eye.height));
-  program_.set("uCentre", glm::vec3(panel.centre - eye.pose.position));  // subtracted in double
-  program_.set("uHalfRight", glm::vec3(panel.halfRight));
-  program_.set("uHalfUp", glm::vec3(panel.halfUp));
-  program_.set("uBackground", background);
+  eye_.set(eye);
+  centre_.set(glm::vec3(panel.centre - eye.pose.position));  // subtracted in double
+  halfRight_.set(glm::vec3(panel.halfRight));
+  halfUp_.set(glm::vec3(panel.halfUp));
+  background_.set(background);
   image.bind(0);
-  program_.set("uPanel", 0);
+  panel_.set(0);
   vao_.bind();
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);

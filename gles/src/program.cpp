@@ -1,5 +1,10 @@
 #include "sosvr/gles/program.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <regex>
+#include <sstream>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "sosvr/gles/debug.hpp"
@@ -25,7 +30,37 @@ std::string programLog(GLuint program) {
   return trimmed(log);
 }
 
+std::string hex(GLenum value) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%04X", value);
+  return text;
+}
+
+bool isSamplerType(GLenum type) {
+  switch (type) {
+    case GL_SAMPLER_2D: case GL_SAMPLER_3D: case GL_SAMPLER_CUBE: case GL_SAMPLER_2D_SHADOW: case GL_SAMPLER_2D_ARRAY:
+    case GL_INT_SAMPLER_2D: case GL_UNSIGNED_INT_SAMPLER_2D: case GL_SAMPLER_2D_ARRAY_SHADOW: case GL_SAMPLER_CUBE_SHADOW:
+      return true;
+    default:
+      return false;
+  }
+}
+
 }  // namespace
+
+std::vector<std::string> declaredUniforms(const std::vector<std::string>& sources) {
+  // `uniform [precision] Type name[N];` at file scope; block comments are not used around declarations here.
+  static const std::regex declaration(R"(^\s*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+))");
+  std::vector<std::string> names;
+  for (const std::string& source : sources) {
+    std::istringstream lines(source);
+    std::string line;
+    std::smatch match;
+    while (std::getline(lines, line))
+      if (std::regex_search(line, match, declaration)) names.push_back(match[1]);
+  }
+  return names;
+}
 
 Shader::Shader(GLenum stage) : handle_(glCreateShader(stage)) {}
 
@@ -46,19 +81,56 @@ bool Shader::compile(const std::string& source, std::string& log) {
 
 Program::Program() : handle_(glCreateProgram()) {}
 
-GLint Program::uniform(std::string_view name) const { return glGetUniformLocation(id(), std::string(name).c_str()); }
+void uploadUniform(GLint location, int value) { glUniform1i(location, value); }
+void uploadUniform(GLint location, float value) { glUniform1f(location, value); }
+void uploadUniform(GLint location, const glm::vec2& v) { glUniform2fv(location, 1, glm::value_ptr(v)); }
+void uploadUniform(GLint location, const glm::vec3& v) { glUniform3fv(location, 1, glm::value_ptr(v)); }
+void uploadUniform(GLint location, const glm::vec4& v) { glUniform4fv(location, 1, glm::value_ptr(v)); }
+void uploadUniform(GLint location, const glm::ivec2& v) { glUniform2iv(location, 1, glm::value_ptr(v)); }
+void uploadUniform(GLint location, const glm::mat3& m) { glUniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(m)); }
+void uploadUniform(GLint location, const glm::mat4& m) { glUniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(m)); }
 
-void Program::set(std::string_view name, int value) const { glUniform1i(uniform(name), value); }
-void Program::set(std::string_view name, float value) const { glUniform1f(uniform(name), value); }
-void Program::set(std::string_view name, const glm::vec2& v) const { glUniform2fv(uniform(name), 1, glm::value_ptr(v)); }
-void Program::set(std::string_view name, const glm::vec3& v) const { glUniform3fv(uniform(name), 1, glm::value_ptr(v)); }
-void Program::set(std::string_view name, const glm::vec4& v) const { glUniform4fv(uniform(name), 1, glm::value_ptr(v)); }
-void Program::set(std::string_view name, const glm::ivec2& v) const { glUniform2iv(uniform(name), 1, glm::value_ptr(v)); }
-void Program::set(std::string_view name, const glm::mat3& m) const {
-  glUniformMatrix3fv(uniform(name), 1, GL_FALSE, glm::value_ptr(m));
+void Program::set(std::string_view name, int value) const { uploadUniform(uniformLocation(name, GL_INT), value); }
+void Program::set(std::string_view name, float value) const { uploadUniform(uniformLocation(name, GL_FLOAT), value); }
+void Program::set(std::string_view name, const glm::vec2& v) const { uploadUniform(uniformLocation(name, GL_FLOAT_VEC2), v); }
+void Program::set(std::string_view name, const glm::vec3& v) const { uploadUniform(uniformLocation(name, GL_FLOAT_VEC3), v); }
+void Program::set(std::string_view name, const glm::vec4& v) const { uploadUniform(uniformLocation(name, GL_FLOAT_VEC4), v); }
+void Program::set(std::string_view name, const glm::ivec2& v) const { uploadUniform(uniformLocation(name, GL_INT_VEC2), v); }
+void Program::set(std::string_view name, const glm::mat3& m) const { uploadUniform(uniformLocation(name, GL_FLOAT_MAT3), m); }
+void Program::set(std::string_view name, const glm::mat4& m) const { uploadUniform(uniformLocation(name, GL_FLOAT_MAT4), m); }
+
+void Program::describeUniforms(std::string_view label, const std::vector<std::string>& sources) {
+  label_ = label;
+  declared_ = declaredUniforms(sources);
+  active_.clear();
+  GLint count = 0, longest = 0;
+  glGetProgramiv(id(), GL_ACTIVE_UNIFORMS, &count);
+  glGetProgramiv(id(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+  std::string name(static_cast<size_t>(std::max(longest, 1)), '\0');
+  for (GLint i = 0; i < count; ++i) {
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(id(), static_cast<GLuint>(i), longest, &length, &size, &type, name.data());
+    std::string key = name.substr(0, static_cast<size_t>(length));
+    if (key.ends_with("[0]")) key.resize(key.size() - 3);
+    active_[key] = ActiveUniform{type};
+  }
 }
-void Program::set(std::string_view name, const glm::mat4& m) const {
-  glUniformMatrix4fv(uniform(name), 1, GL_FALSE, glm::value_ptr(m));
+
+GLint Program::uniformLocation(std::string_view name, GLenum glType) const {
+  std::string_view element = name;  // "uPanorama[2]" -> "uPanorama"
+  if (element.ends_with(']')) element = element.substr(0, element.rfind('['));
+  const std::string_view base = element.substr(0, element.find_first_of(".["));
+  if (std::find(declared_.begin(), declared_.end(), base) == declared_.end())
+    throw GlError("uniform '" + std::string(name) + "' is not declared in " + label_);
+  if (const auto it = active_.find(element); it != active_.end()) {
+    const GLenum type = it->second.type;
+    const bool fits = type == glType || (glType == GL_INT && (type == GL_BOOL || isSamplerType(type)));
+    if (!fits)
+      throw GlError("uniform '" + std::string(name) + "' of " + label_ + " has GL type 0x" + hex(type) + ", set as 0x" + hex(glType));
+  }
+  return glGetUniformLocation(id(), std::string(name).c_str());
 }
 
 Program& Program::setLabel(std::string_view label) {
@@ -105,7 +177,9 @@ ProgramBuild tryBuildProgram(std::string_view vertexFile, std::string_view fragm
   }
   glDetachShader(program.id(), vertex.id());
   glDetachShader(program.id(), fragment.id());
-  program.setLabel(std::string(vertexFile) + "+" + std::string(fragmentFile));
+  const std::string label = std::string(vertexFile) + " + " + std::string(fragmentFile);
+  program.setLabel(label);
+  program.describeUniforms(label, {vertexSource.source, fragmentSource.source});
   out.program = std::move(program);
   out.ok = true;
   return out;

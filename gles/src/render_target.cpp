@@ -23,6 +23,12 @@ std::size_t RenderTarget::bytes() const {
   return texture ? static_cast<std::size_t>(width) * height * bytesPerTexel(texture.internalFormat()) : 0;
 }
 
+void drawFullscreenInto(const RenderTarget& target) {
+  target.framebuffer.bind();
+  glViewport(0, 0, target.width, target.height);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
 RenderTarget makeRenderTarget(GLenum format, int width, int height, const char* label, GLenum filter) {
   RenderTarget t;
   t.texture = Texture2D();

@@ -1,8 +1,21 @@
 #include "sosvr/gles/sos_uniforms.hpp"
 
+#include <cmath>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "sosvr/gles/gpu_dataset.hpp"
+
 namespace sosvr::gles {
 
-void setSosGeometry(const Program& program, const std::string& uniformName, const SosParams& params) {
+SosGeometryUniforms::SosGeometryUniforms(const Program& program, const std::string& name)
+    : radius_(program, name + ".radius"),
+      halfHeight_(program, name + ".halfHeight"),
+      poleMergeFrom_(program, name + ".poleMergeFrom"),
+      poleMergeTo_(program, name + ".poleMergeTo"),
+      profile_(program, name + ".profile") {}
+
+void SosGeometryUniforms::set(const SosParams& params) const {
   // Must match the kSosProfile* constants of sos_geometry.glsl.
   int profile = 0;
   switch (params.profile) {
@@ -10,11 +23,27 @@ void setSosGeometry(const Program& program, const std::string& uniformName, cons
     case RadiusProfile::Constant: profile = 1; break;
     case RadiusProfile::PoleMerge: profile = 2; break;
   }
-  program.set(uniformName + ".radius", static_cast<float>(params.radius));
-  program.set(uniformName + ".halfHeight", static_cast<float>(params.halfHeight));
-  program.set(uniformName + ".profile", profile);
-  program.set(uniformName + ".poleMergeFrom", static_cast<float>(params.poleMergeFrom));
-  program.set(uniformName + ".poleMergeTo", static_cast<float>(params.poleMergeTo));
+  radius_.set(static_cast<float>(params.radius));
+  halfHeight_.set(static_cast<float>(params.halfHeight));
+  profile_.set(profile);
+  poleMergeFrom_.set(static_cast<float>(params.poleMergeFrom));
+  poleMergeTo_.set(static_cast<float>(params.poleMergeTo));
+}
+
+void DepthDecodingUniform::set(const GpuSosDataset& dataset) const {
+  if (dataset.depthFormat() == GpuDepthFormat::InverseU16)
+    inverseDepth_.set(glm::vec2(static_cast<float>(dataset.inverseScale()), static_cast<float>(dataset.inverseOffset())));
+}
+
+glm::vec4 fovTangents(const Fov& fov) {
+  return {static_cast<float>(std::tan(fov.angleLeft)), static_cast<float>(std::tan(fov.angleRight)),
+          static_cast<float>(std::tan(fov.angleUp)), static_cast<float>(std::tan(fov.angleDown))};
+}
+
+void EyeRayUniforms::set(const EyeCamera& eye) const {
+  eyeToWorld_.set(glm::mat3(glm::mat3_cast(glm::quat(eye.pose.orientation))));
+  tangents_.set(fovTangents(eye.fov));
+  size_.set(glm::vec2(eye.width, eye.height));
 }
 
 }  // namespace sosvr::gles

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
 #include "scratch_folder.hpp"
@@ -100,6 +102,38 @@ TEST(GlObjects, CompileFailureNamesTheFileAndCarriesTheDriverLog) {
   EXPECT_EQ(build.message.find('\n'), std::string::npos) << build.message;
   EXPECT_FALSE(build.log.empty());
   EXPECT_THROW(buildProgram("fullscreen.vert", "no_such.frag"), GlError);
+}
+
+// Uniforms are checked when a pass locates them: a misspelt name fails then, with the program named, rather than
+// setting nothing at draw time; so does a value of the wrong type. A declared uniform that a variant leaves unused
+// (compiled out) is fine and ignored.
+TEST(GlObjects, UniformsAreCheckedWhenLocated) {
+  const Program program = buildProgram("fullscreen.vert", "geometry_check.frag");
+  EXPECT_GE(Uniform<int>(program, "uDirection").location(), 0);
+  EXPECT_GE(Uniform<float>(program, "uSos.radius").location(), 0);
+  EXPECT_GE(Uniform<int>(program, "uInput").location(), 0);  // a sampler takes a texture unit
+  try {
+    Uniform<int>(program, "uDirecton");
+    ADD_FAILURE() << "a misspelt uniform was accepted";
+  } catch (const GlError& e) {
+    EXPECT_EQ(std::string(e.what()), "uniform 'uDirecton' is not declared in fullscreen.vert + geometry_check.frag");
+  }
+  EXPECT_THROW(Uniform<float>(program, "uDirection"), GlError);   // an int set as a float
+  EXPECT_THROW(Uniform<glm::vec3>(program, "uPanorama"), GlError);  // a vec2 set as a vec3
+  EXPECT_THROW(program.set("uNoSuchThing", 1), GlError);           // the by-name setter checks the same way
+
+  // depth_decoding.glsl declares uInverseDepth only for DEPTH_U16; with float depth it is compiled out.
+  const Program floatDepth = buildProgram("fullscreen.vert", "lookup_merge.frag", {"MERGE_CLASS kClassFar"});
+  EXPECT_EQ(Uniform<glm::vec2>(floatDepth, "uInverseDepth").location(), -1);
+  EXPECT_EQ(Uniform<int>(floatDepth, "uHypotheses").location(), -1);  // the far-field class never reads it
+  EXPECT_GE(Uniform<glm::vec2>(floatDepth, "uPanorama[3]").location(), 0);
+  EXPECT_THROW(Uniform<glm::vec2>(floatDepth, "uPanoramas[3]"), GlError);
+  EXPECT_NO_GL_ERROR();
+}
+
+TEST(GlObjects, DeclaredUniformsAreReadFromTheSources) {
+  EXPECT_EQ(declaredUniforms({"uniform highp sampler2D uA;\n  uniform SosGeometry uSos;\nuniform vec2 uP[4];\n// uniform int uNot\n"}),
+            (std::vector<std::string>{"uA", "uSos", "uP"}));
 }
 
 // A mistake in a shader file, edited in SOSVR_SHADER_DIR without a rebuild, is reported at its own file and line,

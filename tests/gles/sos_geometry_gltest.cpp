@@ -38,7 +38,7 @@ std::vector<glm::vec4> evaluateOnGpu(const SosParams& params, PanoramaId id, int
   program.use();
   input.bind(0);
   program.set("uInput", 0);
-  setSosGeometry(program, "uSos", params);
+  SosGeometryUniforms(program, "uSos").set(params);
   program.set("uPanorama", panoramaVector(id));
   program.set("uDirection", direction);
   VertexArray vao;

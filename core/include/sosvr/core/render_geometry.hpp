@@ -28,6 +28,13 @@ double pixelAngle(const EyeCamera& eye);
 /// 1 + xn² + yn² off axis.
 int splatPointSize(double sampleAngle, double d, double t, double xn, double yn, double pixelsPerTangent, int maxSize);
 
+/// The guard band around the binned splat target, in binned pixels per side: an eye pixel's closed value depends on
+/// splat values up to 2·radius binned pixels beyond it (min then max filter), and a splat reaches maxPointSize / 2
+/// beyond its centre, so no point centred outside the band can change a pixel that is read. That makes the result
+/// the same whether a driver drops a wide point whose centre leaves the viewport (the GLES 3.0 rule) or clips its
+/// fragments (Mesa's llvmpipe).
+int splatGuardPixels(int maxPointSize, int closingRadius);
+
 /// The angle between neighbouring depth samples with downsampling `factor` on a depth panorama of `grid`:
 /// max(2π/w·cos φ, π/h)·factor.
 double depthSampleAngle(int width, int height, double elevation, int factor);

@@ -30,7 +30,7 @@ struct RenderSettings {
   bool skipFarField = true;      ///< resolve tiles whose parallax is below half an eye pixel by direction alone
   int maxPointSize = 16;         ///< largest splat, in binned pixels
   SplatTargets splatTargets = SplatTargets::Packed;
-  bool classifyPixels = true;    ///< merge each class of eye pixels (far field, one hypothesis, the rest) with its own program (exact)
+  bool classifyPixels = true;    ///< merge each class of eye pixels (far field, the rest) with its own program (exact)
 
   int binFactor() const { return binning == Binning::Half ? 2 : 1; }
   /// Throws sosvr::Error naming the knob when a value is out of range.

@@ -38,7 +38,9 @@ class DistortionPass {
             bool encodeSrgb = false) const;
 
  private:
-  Program program_{NoCreate};
+  Program program_;
+  Uniform<int> eye_, encodeSrgb_;
+  Uniform<float> flipY_;
 };
 
 }  // namespace sosvr::gles

@@ -7,7 +7,8 @@
 #include "sosvr/core/eye_camera.hpp"
 #include "sosvr/core/image.hpp"
 #include "sosvr/gles/program.hpp"
-#include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/render_target.hpp"
+#include "sosvr/gles/sos_uniforms.hpp"
 #include "sosvr/gles/texture.hpp"
 #include "sosvr/gles/vertex_array.hpp"
 
@@ -35,7 +36,10 @@ class PanelPass {
   const RenderTarget& target() const { return target_; }
 
  private:
-  Program program_{NoCreate};
+  Program program_;
+  EyeRayUniforms eye_;
+  Uniform<glm::vec3> centre_, halfRight_, halfUp_, background_;
+  Uniform<int> panel_;
   VertexArray vao_{NoCreate};
   RenderTarget target_;
 };

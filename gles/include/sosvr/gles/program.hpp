@@ -1,6 +1,8 @@
 #pragma once
 // Shaders and programs built from embedded files. A failed compile or link comes back with the file's name and the
-// driver's trimmed log.
+// driver's trimmed log. Uniforms are found by name once, when a pass builds its program: a name that neither shader
+// declares, or a value of the wrong type, throws there (Uniform<T>), never a silent no-op at draw time.
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,8 +46,14 @@ class Program {
   GLuint id() const { return handle_.id(); }
   explicit operator bool() const { return static_cast<bool>(handle_); }
   void use() const { glUseProgram(id()); }
-  GLint uniform(std::string_view name) const;
 
+  /// The location of uniform `name` ("uSos.radius", "uPanorama[2]"), checked against the program: throws GlError when
+  /// neither shader declares it (a misspelt name) or when it is active with a GL type other than `glType` (an int
+  /// also fits a bool or a sampler). A declared uniform the compiler dropped (unused in this variant) gives -1, which
+  /// GL ignores.
+  GLint uniformLocation(std::string_view name, GLenum glType) const;
+
+  /// Sets a uniform looked up by name now (checked as uniformLocation): for one-off uses; a pass keeps Uniform<T>s.
   void set(std::string_view name, int value) const;
   void set(std::string_view name, float value) const;
   void set(std::string_view name, const glm::vec2& value) const;
@@ -56,10 +64,58 @@ class Program {
   void set(std::string_view name, const glm::mat4& value) const;
   Program& setLabel(std::string_view label);
 
+  /// Records what uniformLocation checks against: the base names the sources declare and the linked program's
+  /// active uniforms. tryBuildProgram calls it after linking.
+  void describeUniforms(std::string_view label, const std::vector<std::string>& sources);
+
  private:
-  friend struct ProgramBuild;
+  struct ActiveUniform {
+    GLenum type = 0;
+  };
   Handle<ProgramDeleter> handle_;
+  std::string label_;
+  std::vector<std::string> declared_;              // base names of `uniform` declarations in the sources
+  std::map<std::string, ActiveUniform, std::less<>> active_;  // by name, "[0]" of arrays dropped
 };
+
+/// The GL type a uniform of C++ type T has.
+template <class T>
+constexpr GLenum uniformGlType();
+template <> constexpr GLenum uniformGlType<int>() { return GL_INT; }
+template <> constexpr GLenum uniformGlType<float>() { return GL_FLOAT; }
+template <> constexpr GLenum uniformGlType<glm::vec2>() { return GL_FLOAT_VEC2; }
+template <> constexpr GLenum uniformGlType<glm::vec3>() { return GL_FLOAT_VEC3; }
+template <> constexpr GLenum uniformGlType<glm::vec4>() { return GL_FLOAT_VEC4; }
+template <> constexpr GLenum uniformGlType<glm::ivec2>() { return GL_INT_VEC2; }
+template <> constexpr GLenum uniformGlType<glm::mat3>() { return GL_FLOAT_MAT3; }
+template <> constexpr GLenum uniformGlType<glm::mat4>() { return GL_FLOAT_MAT4; }
+
+/// Uploads `value` to `location` of the program in use.
+void uploadUniform(GLint location, int value);
+void uploadUniform(GLint location, float value);
+void uploadUniform(GLint location, const glm::vec2& value);
+void uploadUniform(GLint location, const glm::vec3& value);
+void uploadUniform(GLint location, const glm::vec4& value);
+void uploadUniform(GLint location, const glm::ivec2& value);
+void uploadUniform(GLint location, const glm::mat3& value);
+void uploadUniform(GLint location, const glm::mat4& value);
+
+/// A uniform of type T in one program, located once (Program::uniformLocation's checks apply then); set() uploads to
+/// the program in use.
+template <class T>
+class Uniform {
+ public:
+  Uniform() = default;
+  Uniform(const Program& program, std::string_view name) : location_(program.uniformLocation(name, uniformGlType<T>())) {}
+  void set(const T& value) const { uploadUniform(location_, value); }
+  GLint location() const { return location_; }
+
+ private:
+  GLint location_ = -1;
+};
+
+/// The base names of the file-scope `uniform` declarations in GLSL sources ("uSos" for `uniform SosGeometry uSos;`).
+std::vector<std::string> declaredUniforms(const std::vector<std::string>& sources);
 
 /// The outcome of building a program: `ok` with the program, or a one-line message ("shader does not compile:
 /// splat.vert:12: 'x' undeclared (and 2 more errors)") and the driver's whole log.

@@ -1,6 +1,7 @@
 #pragma once
 // A texture and the framebuffer that renders into it, and what such targets cost in memory.
 #include <cstddef>
+#include <cstdint>
 
 #include "sosvr/gles/framebuffer.hpp"
 #include "sosvr/gles/texture.hpp"
@@ -14,7 +15,12 @@ struct RenderTarget {
 
   /// Bytes of the texture (0 when empty).
   std::size_t bytes() const;
+  std::uint64_t pixels() const { return static_cast<std::uint64_t>(width) * height; }
 };
+
+/// Binds `target` with a viewport over all of it and draws the full-screen triangle (fullscreen.vert) with the
+/// program in use.
+void drawFullscreenInto(const RenderTarget& target);
 
 /// A `format` texture of width × height (clamped, `filter`ed) with a complete framebuffer on it; throws GlError.
 RenderTarget makeRenderTarget(GLenum format, int width, int height, const char* label, GLenum filter = GL_NEAREST);

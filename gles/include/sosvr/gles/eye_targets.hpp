@@ -1,0 +1,50 @@
+#pragma once
+// The render targets of one eye, owned in one place and handed to the passes: allocated for a layout (sizes and splat
+// layout) and kept while it holds, so a steady stream of frames allocates nothing.
+#include <cstddef>
+#include <vector>
+
+#include "sosvr/core/render_settings.hpp"
+#include "sosvr/gles/framebuffer.hpp"
+#include "sosvr/gles/render_target.hpp"
+#include "sosvr/gles/texture.hpp"
+
+namespace sosvr::gles {
+
+/// The sizes one eye renders at: the internal eye (eye-scaled), the binned splat target around it (guard band
+/// included) and the output.
+struct EyeLayout {
+  int eyeWidth = 0, eyeHeight = 0;
+  int bin = 1;    ///< binned pixels per eye pixel, per axis
+  int guard = 0;  ///< binned pixels of guard band on each side
+  int outputWidth = 0, outputHeight = 0;
+  SplatTargets splatTargets = SplatTargets::Packed;
+
+  int binnedWidth() const { return eyeWidth * bin + 2 * guard; }
+  int binnedHeight() const { return eyeHeight * bin + 2 * guard; }
+  bool scaled() const { return outputWidth != eyeWidth || outputHeight != eyeHeight; }
+  std::size_t eyePixels() const { return static_cast<std::size_t>(eyeWidth) * eyeHeight; }
+};
+
+struct EyeTargets {
+  /// Allocates what `layout` needs and was not already there; throws GlError when the driver refuses a target.
+  void ensure(const EyeLayout& layout);
+  /// Bytes held, from the formats allocated.
+  std::size_t bytes() const;
+
+  EyeLayout layout;
+  Texture2D splatDepth{NoCreate};  // binned, DEPTH_COMPONENT32F, cleared per hypothesis
+  RenderTarget splat;              // packed: RGBA32F distances, a hypothesis per channel (sequential: depth only)
+  Renderbuffer classes{NoCreate};  // STENCIL_INDEX8 at eye size: the merge's pixel classes
+  RenderTarget hypotheses;         // RGBA32F, the closed distance of hypothesis slot k in channel k
+  RenderTarget merge;              // RGBA16F colour, a = covered; its framebuffer also writes mergeDistance
+  Texture2D mergeDistance{NoCreate};
+  std::vector<RenderTarget> pyramid, pulled;  // push-pull levels (level 0 is the merge itself, never stored)
+  RenderTarget composite;          // only when the eye is scaled (the resolve reads it)
+  RenderTarget output;             // sRGB8 at the output size
+
+ private:
+  bool allocated_ = false;
+};
+
+}  // namespace sosvr::gles

@@ -1,0 +1,40 @@
+#pragma once
+// 3. Push-pull hole filling and the composite: the merge's coverage pushed down a pyramid (weighted by distance, so
+// the background fills a hole rather than the occluder), pulled back up, and composited over the holes, written
+// straight into the sRGB8 output when the eye is unscaled (else into the composite the resolve reads).
+#include "sosvr/gles/eye_stats.hpp"
+#include "sosvr/gles/eye_targets.hpp"
+#include "sosvr/gles/program_variants.hpp"
+
+namespace sosvr::gles {
+
+class HoleFillPass {
+ public:
+  /// Builds the programs; throws GlError with the driver's log on failure.
+  HoleFillPass();
+
+  /// Fills (when `fill`) and composites targets.merge into targets.output or targets.composite.
+  StageWork draw(EyeTargets& targets, bool fill);
+
+ private:
+  struct Push {
+    explicit Push(Program p) : program(std::move(p)), color(program, "uColor"), distance(program, "uDistance"), fine(program, "uFine") {}
+    Program program;
+    Uniform<int> color, distance, fine;
+  };
+  struct Pull {
+    explicit Pull(Program p) : program(std::move(p)), fine(program, "uFine"), coarse(program, "uCoarse") {}
+    Program program;
+    Uniform<int> fine, coarse;
+  };
+  struct Composite {
+    explicit Composite(Program p) : program(std::move(p)), color(program, "uColor"), coarse(program, "uCoarse"), fill(program, "uFill") {}
+    Program program;
+    Uniform<int> color, coarse, fill;
+  };
+  ProgramVariants<Push> push_{"fullscreen.vert", "hole_push.frag"};
+  ProgramVariants<Pull> pull_{"fullscreen.vert", "hole_pull.frag"};
+  ProgramVariants<Composite> composite_{"fullscreen.vert", "hole_composite.frag"};
+};
+
+}  // namespace sosvr::gles

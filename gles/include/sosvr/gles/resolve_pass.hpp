@@ -1,0 +1,23 @@
+#pragma once
+// The scaled eye's last step: the composite (eye-scaled, RGBA16F) resampled bilinearly to the sRGB8 output.
+#include "sosvr/gles/eye_stats.hpp"
+#include "sosvr/gles/eye_targets.hpp"
+#include "sosvr/gles/program_variants.hpp"
+
+namespace sosvr::gles {
+
+class ResolvePass {
+ public:
+  ResolvePass();
+  StageWork draw(EyeTargets& targets);
+
+ private:
+  struct Bound {
+    explicit Bound(Program p) : program(std::move(p)), image(program, "uImage") {}
+    Program program;
+    Uniform<int> image;
+  };
+  ProgramVariants<Bound> resolve_{"fullscreen.vert", "resolve.frag"};
+};
+
+}  // namespace sosvr::gles

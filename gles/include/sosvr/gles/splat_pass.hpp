@@ -1,0 +1,64 @@
+#pragma once
+// 1a. The forward depth warp: one point per (downsampled) depth sample of a panorama's tiles that can reach the eye,
+// sized as core's splatPointSize and grown by the closing radius (the closing's min filter is this depth test),
+// into the splat target: packed (this hypothesis's channel of the RGBA32F target) or sequential (the depth buffer
+// alone).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sosvr/core/eye_camera.hpp"
+#include "sosvr/core/render_settings.hpp"
+#include "sosvr/gles/count_reduction.hpp"
+#include "sosvr/gles/eye_stats.hpp"
+#include "sosvr/gles/eye_targets.hpp"
+#include "sosvr/gles/fragment_counter.hpp"
+#include "sosvr/gles/gpu_dataset.hpp"
+#include "sosvr/gles/program_variants.hpp"
+#include "sosvr/gles/sos_uniforms.hpp"
+#include "sosvr/gles/tile_culling.hpp"
+
+namespace sosvr::gles {
+
+class SplatPass {
+ public:
+  /// Builds the default variant; throws GlError with the driver's log on failure.
+  explicit SplatPass(const GpuSosDataset& dataset);
+
+  /// What one hypothesis's splat drew.
+  struct Result {
+    StageWork work;  ///< fragments only when counted
+    TileSelection tiles;
+  };
+
+  /// Splats panorama `k` as hypothesis `slot` into `targets.splat` for `eye` (the internal eye; the target is its
+  /// binned twin with the guard band). Slot 0 of a packed target clears every channel first. With `counter`, the same
+  /// points are drawn once more into it, so the result counts the fragments they rasterize.
+  Result draw(EyeTargets& targets, const EyeCamera& eye, int k, int slot, const RenderSettings& s, double farDistance,
+              FragmentCounter* counter = nullptr, CountReduction* reduction = nullptr);
+
+ private:
+  struct Bound {
+    explicit Bound(Program p);
+    Program program;
+    SosGeometryUniforms sos;
+    DepthDecodingUniform depthDecoding;
+    Uniform<glm::vec2> panorama;
+    Uniform<int> depth, factor, tileSize, tilesX, skipFar;
+    Uniform<glm::ivec2> depthSize, sampleGrid;
+    Uniform<glm::mat3> worldToEye;
+    Uniform<glm::vec3> eyePosition;
+    Uniform<glm::vec4> tangents;
+    Uniform<glm::vec2> size, offset;
+    Uniform<float> farDistance, maxPointSize, grow;
+  };
+  const Bound& prepare(ProgramVariants<Bound>& variants, SplatTargets targets, const EyeCamera& binned, float guard, int k,
+                       const TileGrid& grid, const RenderSettings& s, double farDistance);
+
+  const GpuSosDataset& dataset_;
+  std::vector<std::string> depthDefines_;
+  ProgramVariants<Bound> splat_{"splat.vert", "splat.frag"};
+  ProgramVariants<Bound> count_{"splat.vert", "count_fragment.frag"};
+};
+
+}  // namespace sosvr::gles

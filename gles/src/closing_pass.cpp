@@ -1,0 +1,47 @@
+#include "sosvr/gles/closing_pass.hpp"
+
+#include "sosvr/gles/no_distance.hpp"
+
+namespace sosvr::gles {
+
+ClosingPass::ClosingPass() { variants_.get({"RADIUS 2", "BIN 2", "PACKED"}); }
+
+void ClosingPass::clear(EyeTargets& targets) const {
+  targets.hypotheses.framebuffer.bind();
+  const GLfloat empty[4] = {kNoDistance, kNoDistance, kNoDistance, kNoDistance};
+  const GLint noClass = 0;
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glStencilMask(0xFF);
+  glClearBufferfv(GL_COLOR, 0, empty);
+  glClearBufferiv(GL_STENCIL, 0, &noClass);
+}
+
+StageWork ClosingPass::draw(EyeTargets& targets, int closingRadius, int slot) {
+  const EyeLayout& layout = targets.layout;
+  const bool packed = layout.splatTargets == SplatTargets::Packed;
+  std::vector<std::string> defines = {"RADIUS " + std::to_string(closingRadius), "BIN " + std::to_string(layout.bin)};
+  if (packed) defines.emplace_back("PACKED");
+  const Bound& b = variants_.get(defines);
+  b.program.use();
+  (packed ? targets.splat.texture : targets.splatDepth).bind(0);
+  b.splat.set(0);
+  b.offset.set(layout.guard);
+  if (slot >= 0) glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, kFiniteClass, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glStencilMask(0xFF);
+  targets.hypotheses.framebuffer.bind();
+  glViewport(0, 0, layout.eyeWidth, layout.eyeHeight);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_STENCIL_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  // Per eye pixel: the (bin + 2r)² window of splat texels; out: the hypotheses' written channels and the stencil (at
+  // most: an empty pixel is discarded).
+  const std::uint64_t span = static_cast<std::uint64_t>(layout.bin + 2 * closingRadius);
+  const std::uint64_t texelIn = packed ? bytesPerTexel(GL_RGBA32F) : bytesPerTexel(GL_DEPTH_COMPONENT32F);
+  const std::uint64_t texelOut = (slot >= 0 ? 4 : bytesPerTexel(GL_RGBA32F)) + bytesPerTexel(GL_STENCIL_INDEX8);
+  return drawWork(layout.eyePixels(), texelOut, span * span * texelIn);
+}
+
+}  // namespace sosvr::gles

@@ -1,0 +1,25 @@
+#include "sosvr/gles/fragment_counter.hpp"
+
+#include "sosvr/gles/extensions.hpp"
+
+namespace sosvr::gles {
+
+bool FragmentCounter::supported() { return hasGlExtension("GL_EXT_color_buffer_float") && hasGlExtension("GL_EXT_float_blend"); }
+
+void FragmentCounter::begin(int width, int height) {
+  if (target_.width != width || target_.height != height) target_ = makeRenderTarget(GL_R32F, width, height, "fragment count");
+  target_.framebuffer.bind();
+  glViewport(0, 0, width, height);
+  const GLfloat zero[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glBlendEquation(GL_FUNC_ADD);
+}
+
+std::uint64_t FragmentCounter::end(CountReduction& reduction) {
+  glDisable(GL_BLEND);
+  return static_cast<std::uint64_t>(reduction.count(target_.texture, CountReduction::Source::Values));
+}
+
+}  // namespace sosvr::gles

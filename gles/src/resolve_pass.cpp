@@ -1,0 +1,16 @@
+#include "sosvr/gles/resolve_pass.hpp"
+
+namespace sosvr::gles {
+
+ResolvePass::ResolvePass() { resolve_.get(); }
+
+StageWork ResolvePass::draw(EyeTargets& targets) {
+  const Bound& b = resolve_.get();
+  b.program.use();
+  targets.composite.texture.bind(0);
+  b.image.set(0);
+  drawFullscreenInto(targets.output);
+  return drawWork(targets.output.pixels(), bytesPerTexel(GL_SRGB8_ALPHA8), 4 * bytesPerTexel(GL_RGBA16F));
+}
+
+}  // namespace sosvr::gles

@@ -1,0 +1,132 @@
+// The renderer's counted work (EyeStats::work, what `sosvr bench --json` reports): each stage's fragments against an
+// independent count, the classes covering every pixel exactly once, and counting changing no pixel.
+#include <cmath>
+#include <cstdint>
+
+#include <gtest/gtest.h>
+
+#include "gl_test_context.hpp"
+#include "gles/render_fixture.hpp"
+#include "sosvr/core/panorama_grid.hpp"
+#include "sosvr/core/reference_renderer.hpp"
+#include "sosvr/core/render_geometry.hpp"
+#include "sosvr/core/sos_mapping.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+
+namespace sosvr::gles {
+namespace {
+
+using test::testEye;
+
+Pose poseLooking(const glm::dvec3& position, double yaw, double pitch) {
+  return Pose{position, glm::angleAxis(yaw, glm::dvec3(0, 1, 0)) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0))};
+}
+
+// The fragments GL rasterizes for the splat of panorama k, counted in double on the CPU: every point as core sizes
+// it, grown by twice the closing radius, its pixels those whose centres lie in its square, clipped to the binned
+// target with its guard band. A point centred outside the target is dropped whole under GLES 3.0's rule
+// (`dropOutside`); Mesa's llvmpipe clips its fragments instead. Either way no pixel read changes (splatGuardPixels).
+std::uint64_t cpuSplatFragments(const SosDataset& dataset, int k, const EyeCamera& eye, const RenderSettings& s, double farDistance,
+                                bool dropOutside) {
+  const SosParams& params = dataset.manifest.params;
+  const DepthImage& depth = dataset.panoramas[static_cast<size_t>(k)].depth;
+  const PanoramaGrid grid{depth.width, depth.height};
+  const int bin = s.binFactor(), guard = splatGuardPixels(s.maxPointSize, s.closingRadius), factor = s.depthDownsample;
+  EyeCamera binned = eye;
+  binned.width *= bin;
+  binned.height *= bin;
+  const double tl = std::tan(binned.fov.angleLeft), tr = std::tan(binned.fov.angleRight);
+  const double tu = std::tan(binned.fov.angleUp), td = std::tan(binned.fov.angleDown);
+  const int targetWidth = binned.width + 2 * guard, targetHeight = binned.height + 2 * guard;
+  std::uint64_t fragments = 0;
+  for (int i = 0; i * factor < depth.height; ++i)
+    for (int j = 0; j * factor < depth.width; ++j) {
+      const int x = std::min(j * factor + factor / 2, depth.width - 1), y = std::min(i * factor + factor / 2, depth.height - 1);
+      const double d = depth.at(x, y);
+      if (!std::isfinite(d) || (s.skipFarField && d > farDistance)) continue;
+      const double el = grid.elevation(y + 0.5);
+      const auto p = binned.project(forwardMap(params, kPanoramas[static_cast<size_t>(k)], grid.azimuth(x + 0.5), el, 1.0 / d));
+      if (!p) continue;
+      const double xn = tl + p->x / binned.width * (tr - tl), yn = tu - p->y / binned.height * (tu - td);
+      const int size = splatPointSize(depthSampleAngle(depth.width, depth.height, el, factor), d, p->distance, xn, yn,
+                                      binned.width / (tr - tl), s.maxPointSize) + 2 * s.closingRadius;
+      const double gx = p->x + guard, gy = p->y + guard;
+      if (dropOutside && (gx < 0.0 || gy < 0.0 || gx > targetWidth || gy > targetHeight)) continue;
+      const int x0 = static_cast<int>(std::ceil(gx - 0.5 * size - 0.5)), y0 = static_cast<int>(std::ceil(gy - 0.5 * size - 0.5));
+      const int columns = std::min(x0 + size, targetWidth) - std::max(x0, 0), rows = std::min(y0 + size, targetHeight) - std::max(y0, 0);
+      if (columns > 0 && rows > 0) fragments += static_cast<std::uint64_t>(columns) * rows;
+    }
+  return fragments;
+}
+
+// Float32 geometry moves a square's edge by a pixel where a centre lands within rounding of a pixel boundary (see
+// kGlVersusReferenceDb in sos_renderer_gltest): measured up to 1.2e-4 apart on llvmpipe; the two clipping rules are
+// 0.3–4 % apart here, so the bound tells them apart.
+constexpr double kSplatCountTolerance = 1e-3;
+
+TEST(WorkCounting, SplatFragmentsMatchTheRasterizedSquares) {
+  if (!FragmentCounter::supported()) GTEST_SKIP() << "no GL_EXT_float_blend";
+  const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")));
+  SosRenderer renderer(gpu);
+  renderer.setCountWork(true);
+  for (const Pose& pose : {poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2), poseLooking({-0.1, 0.05, 0.0}, 2.5, -1.2)}) {
+    for (int radius : {2, 0}) {
+      RenderSettings s;
+      s.closingRadius = radius;
+      s.maxPointSize = 16;
+      s.depthDownsample = 4;  // larger points: more of them reach past the target's edge
+      const EyeCamera eye = testEye(pose);
+      const EyeStats stats = renderer.renderEye(eye, s);
+      double dropped = 0.0, clipped = 0.0;
+      for (int k : selectHypotheses(gpu.params(), eye.pose, s.hypotheses)) {
+        const double far = farFieldDistance(gpu.params(), eye);
+        dropped += static_cast<double>(cpuSplatFragments(gpu.quantizedReference(), k, eye, s, far, true));
+        clipped += static_cast<double>(cpuSplatFragments(gpu.quantizedReference(), k, eye, s, far, false));
+      }
+      const double counted = static_cast<double>(stats.work.at(Stage::Splat).fragments);
+      ASSERT_GT(dropped, 0.0);
+      const double off = std::min(std::abs(counted / dropped - 1.0), std::abs(counted / clipped - 1.0));
+      EXPECT_LT(off, kSplatCountTolerance) << "radius " << radius << ": counted " << counted << ", dropped " << dropped
+                                           << ", clipped " << clipped;
+      EXPECT_GT(stats.work.at(Stage::Splat).bytesWritten, 0u);
+    }
+  }
+  EXPECT_NO_GL_ERROR();
+}
+
+TEST(WorkCounting, ClassesCoverEveryPixelOnceAndCountingChangesNoPixel) {
+  if (!FragmentCounter::supported()) GTEST_SKIP() << "no GL_EXT_float_blend";
+  const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("outdoor")));
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(poseLooking({0.1, 0.02, 0.05}, 1.0, 0.3));
+  const std::uint64_t pixels = static_cast<std::uint64_t>(eye.width) * eye.height;
+  for (const bool classify : {true, false})
+    for (const SplatTargets targets : {SplatTargets::Packed, SplatTargets::Sequential}) {
+      RenderSettings s;
+      s.classifyPixels = classify;
+      s.splatTargets = targets;
+      renderer.setCountWork(false);
+      EXPECT_TRUE(renderer.renderEye(eye, s).work.empty());
+      const ColorImage plain = renderer.readColor();
+      renderer.setCountWork(true);
+      const EyeStats stats = renderer.renderEye(eye, s);
+      EXPECT_EQ(renderer.readColor().rgb, plain.rgb);
+      const StageWork& merge = stats.work.at(Stage::Merge);
+      EXPECT_EQ(merge.fragments, pixels) << "far-field and full classes together shade each pixel once";
+      EXPECT_EQ(merge.draws, classify ? 2u : 1u);
+      const std::uint64_t closings = targets == SplatTargets::Packed ? 1 : 4;
+      EXPECT_EQ(stats.work.at(Stage::Closing).fragments, closings * pixels);
+      EXPECT_EQ(stats.work.at(Stage::Closing).draws, closings);
+      EXPECT_GE(stats.work.at(Stage::HoleFill).fragments, pixels);  // the composite, and the pyramid's levels
+      EXPECT_EQ(stats.work.count(Stage::Resolve), 0u);              // unscaled: no resolve
+    }
+  RenderSettings scaled;
+  scaled.eyeScale = 0.5;
+  const EyeStats stats = renderer.renderEye(eye, scaled);
+  EXPECT_EQ(stats.work.at(Stage::Resolve).fragments, pixels);
+  EXPECT_EQ(stats.work.at(Stage::Merge).fragments, pixels / 4);
+  EXPECT_NO_GL_ERROR();
+}
+
+}  // namespace
+}  // namespace sosvr::gles

@@ -10,6 +10,7 @@ add_library(sos_core STATIC
   src/head_motion.cpp
   src/image_io.cpp
   src/json_fields.cpp
+  src/knob_table.cpp
   src/metrics.cpp
   src/panorama_grid.cpp
   src/panorama_sampling.cpp

@@ -16,6 +16,7 @@
 #include "sosvr/core/builtin_scenes.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/image_io.hpp"
+#include "sosvr/core/knob_table.hpp"
 #include "sosvr/core/metrics.hpp"
 #include "sosvr/core/plot.hpp"
 #include "sosvr/core/quality_summary.hpp"
@@ -116,12 +117,8 @@ std::vector<Run> sweep(bool quick) {
   return runs;
 }
 
-nlohmann::json knobsJson(const RenderSettings& s) {
-  return {{"depth_downsample", s.depthDownsample}, {"binning", std::string(binningName(s.binning))}, {"closing_radius", s.closingRadius},
-          {"filter", std::string(lookupFilterName(s.filter))}, {"hypotheses", s.hypotheses}, {"eye_scale", s.eyeScale},
-          {"refine", s.refineIterations}, {"splat_targets", std::string(splatTargetsName(s.splatTargets))},
-          {"pixel_classes", s.classifyPixels}};
-}
+// The knobs as the knob table writes them: every row, by name.
+nlohmann::json knobsJsonOf(const RenderSettings& s) { return nlohmann::json::parse(knobsJson(s)); }
 
 nlohmann::json workJson(const std::map<std::string, gles::StageWork>& work) {
   nlohmann::json out = nlohmann::json::object();
@@ -292,11 +289,11 @@ int runBench(const BenchOptions& o) {
                       {"target_bytes", runs[0].targetBytes}};
     doc["presets"] = nlohmann::json::array();
     for (const auto& run : runs) {
-      doc["runs"].push_back({{"name", run.name}, {"knobs", knobsJson(run.settings)}, {"frame_ms", run.frameMs},
+      doc["runs"].push_back({{"name", run.name}, {"knobs", knobsJsonOf(run.settings)}, {"frame_ms", run.frameMs},
                              {"stages_ms", run.stagesMs}, {"psnr", run.psnr}, {"pareto", run.pareto},
                              {"target_bytes", run.targetBytes}, {"work", workJson(run.work)}});
       if (!run.preset.empty())
-        doc["presets"].push_back({{"name", run.preset}, {"knobs", knobsJson(run.settings)}, {"frame_ms", run.frameMs},
+        doc["presets"].push_back({{"name", run.preset}, {"knobs", knobsJsonOf(run.settings)}, {"frame_ms", run.frameMs},
                                   {"frame_over_floor", run.frameMs / floorMs}, {"psnr", run.psnr}, {"target_bytes", run.targetBytes}});
     }
     doc["renderer"] = caps.renderer;

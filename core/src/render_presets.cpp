@@ -2,43 +2,34 @@
 
 #include <array>
 #include <string>
+#include <utility>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/core/knob_table.hpp"
 
 namespace sosvr {
 
 namespace {
 
-RenderSettings balancedSettings() {
-  RenderSettings s;
-  s.binning = Binning::Integer;
-  s.filter = LookupFilter::Bilinear;
-  s.eyeScale = 0.75;
-  return s;
-}
-
-RenderSettings fastSettings() {
-  RenderSettings s;
-  s.binning = Binning::Integer;
-  s.depthDownsample = 2;
-  s.closingRadius = 1;
-  s.filter = LookupFilter::Bilinear;
-  s.eyeScale = 0.5;
-  return s;
-}
-
-const std::array<RenderPreset, 3> kPresets = {{
-    {"quality", "the paper's algorithm", RenderSettings{}},
-    {"balanced", "integer binning, bilinear lookup, eye scale 0.75", balancedSettings()},
-    {"fast", "integer binning, depth/2, closing 1, bilinear lookup, eye scale 0.5", fastSettings()},
-}};
+// Each preset is a row of knob values over the defaults, named as in the knob table.
+constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
+    {"binning", "integer"}, {"filter", "bilinear"}, {"eye_scale", "0.75"}};
+constexpr std::pair<std::string_view, std::string_view> kFast[] = {
+    {"binning", "integer"}, {"depth_downsample", "2"}, {"closing_radius", "1"}, {"filter", "bilinear"}, {"eye_scale", "0.5"}};
 
 }  // namespace
 
-std::span<const RenderPreset> renderPresets() { return kPresets; }
+std::span<const RenderPreset> renderPresets() {
+  static const std::array<RenderPreset, 3> presets = {{
+      {"quality", "the paper's algorithm", RenderSettings{}},
+      {"balanced", "integer binning, bilinear lookup, eye scale 0.75", knobsFromPairs(kBalanced)},
+      {"fast", "integer binning, depth/2, closing 1, bilinear lookup, eye scale 0.5", knobsFromPairs(kFast)},
+  }};
+  return presets;
+}
 
 const RenderPreset& renderPreset(std::string_view name) {
-  for (const auto& p : kPresets)
+  for (const auto& p : renderPresets())
     if (p.name == name) return p;
   throw Error("unknown preset '" + std::string(name) + "' (expected quality, balanced or fast)");
 }

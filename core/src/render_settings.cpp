@@ -4,20 +4,11 @@
 #include <string>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/core/knob_table.hpp"
 
 namespace sosvr {
 
-void RenderSettings::validate() const {
-  if (depthDownsample != 1 && depthDownsample != 2 && depthDownsample != 4)
-    throw Error("depth downsampling must be 1, 2 or 4 (got " + std::to_string(depthDownsample) + ")");
-  if (closingRadius < 0 || closingRadius > 16) throw Error("closing radius must be 0..16 binned pixels");
-  if (hypotheses != 1 && hypotheses != 2 && hypotheses != 4) throw Error("hypotheses must be 4, 2 or 1");
-  if (!(eyeScale > 0.0 && eyeScale <= 1.0)) throw Error("eye scale must be in (0, 1]");
-  if (!std::isfinite(beta) || beta < 0.0) throw Error("beta must be a finite number >= 0");
-  if (!std::isfinite(depthTolerance) || depthTolerance < 0.0) throw Error("depth tolerance must be >= 0");
-  if (maxPointSize < 1 || maxPointSize > 64) throw Error("max point size must be 1..64");
-  if (refineIterations < 0 || refineIterations > 8) throw Error("refine iterations must be 0..8");
-}
+void RenderSettings::validate() const { validateKnobs(*this); }
 
 std::string_view binningName(Binning b) { return b == Binning::Half ? "half" : "integer"; }
 

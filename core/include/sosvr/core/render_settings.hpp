@@ -33,7 +33,7 @@ struct RenderSettings {
   bool classifyPixels = true;    ///< merge each class of eye pixels (far field, the rest) with its own program (exact)
 
   int binFactor() const { return binning == Binning::Half ? 2 : 1; }
-  /// Throws sosvr::Error naming the knob when a value is out of range.
+  /// Throws sosvr::Error naming the knob when a value is out of its range in the knob table (knob_table.hpp).
   void validate() const;
 };
 

@@ -1,0 +1,109 @@
+// The knob table: every row parses its own text, validates, and round-trips through JSON at its default and at every
+// other value it allows; out-of-range values are named by knob and flag; presets are rows of it.
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/knob_table.hpp"
+#include "sosvr/core/render_presets.hpp"
+
+namespace sosvr {
+namespace {
+
+// Values of a row other than its default: every choice, or the ends of its range and a point inside.
+std::vector<std::string> otherValues(const Knob& knob) {
+  switch (knob.kind) {
+    case Knob::Kind::Integer:
+    case Knob::Kind::Choice:
+      if (!knob.choices.empty()) return {knob.choices.begin(), knob.choices.end()};
+      return {std::to_string(static_cast<int>(knob.low)), std::to_string(static_cast<int>(knob.high)),
+              std::to_string(static_cast<int>((knob.low + knob.high) / 2))};
+    case Knob::Kind::Real: {
+      std::vector<std::string> out = {"0.3125", std::to_string(knob.high)};
+      if (!knob.lowOpen) out.push_back("0");
+      return out;
+    }
+    case Knob::Kind::Switch: return {"true", "false"};
+  }
+  return {};
+}
+
+std::string errorOf(auto&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(KnobTable, EveryRowParsesValidatesAndRoundTripsThroughJson) {
+  std::set<std::string> names, flags;
+  const RenderSettings defaults;
+  for (const Knob& knob : knobTable()) {
+    EXPECT_TRUE(names.insert(std::string(knob.name)).second) << knob.name;
+    EXPECT_TRUE(flags.insert(std::string(knob.flag)).second) << knob.flag;
+    EXPECT_TRUE(knob.flag.starts_with("--")) << knob.flag;
+    EXPECT_FALSE(knob.help.empty()) << knob.name;
+    EXPECT_EQ(&knobNamed(knob.name), &knob);
+    EXPECT_EQ(&knobNamed(knob.flag), &knob);
+    EXPECT_TRUE(knobAccepts(knob, knob.get(defaults))) << knob.name << " default " << knob.get(defaults);
+    for (const std::string& value : otherValues(knob)) {
+      RenderSettings s;
+      ASSERT_NO_THROW(setKnob(s, knob, value)) << knob.name << " = " << value;
+      EXPECT_NO_THROW(s.validate()) << knob.name << " = " << value;
+      const RenderSettings back = knobsFromJson(knobsJson(s));
+      for (const Knob& other : knobTable()) EXPECT_EQ(other.get(back), other.get(s)) << knob.name << " = " << value << ": " << other.name;
+    }
+  }
+  // The JSON has exactly the table's keys, and the default settings come back as they went.
+  EXPECT_EQ(describeKnobs(knobsFromJson(knobsJson(defaults))), describeKnobs(defaults));
+  EXPECT_EQ(knobsJson(defaults).find("\"eye_scale\":1"), knobsJson(defaults).find("\"eye_scale\""));
+}
+
+TEST(KnobTable, OutOfRangeValuesAreNamedByKnobAndFlag) {
+  RenderSettings s;
+  EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("eye_scale"), "0"); }), "eye_scale (--eye-scale) must be in (0, 1], not '0'");
+  EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("--depth-downsample"), "3"); }),
+            "depth_downsample (--depth-downsample) must be 1, 2 or 4, not '3'");
+  EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("closing_radius"), "2.5"); }), "closing_radius (--closing-radius) must be 0 to 16, not '2.5'");
+  EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("filter"), "lanczos"); }), "filter (--filter) must be nearest, bilinear or bicubic, not 'lanczos'");
+  EXPECT_FALSE(knobAccepts(knobNamed("beta"), "nan"));
+  EXPECT_FALSE(knobAccepts(knobNamed("beta"), "inf"));
+  EXPECT_FALSE(knobAccepts(knobNamed("beta"), "-1"));
+  EXPECT_FALSE(knobAccepts(knobNamed("hole_fill"), "yes"));
+  // validate() reads the same table: a field set out of range in code is caught by the same words.
+  s.maxPointSize = 0;
+  EXPECT_EQ(errorOf([&] { s.validate(); }), "max_point_size (--max-point-size) must be 1 to 64, not '0'");
+  s = RenderSettings{};
+  s.eyeScale = 1.5;
+  EXPECT_EQ(errorOf([&] { s.validate(); }), "eye_scale (--eye-scale) must be in (0, 1], not '1.5'");
+  EXPECT_NE(errorOf([] { knobNamed("--no-such-knob"); }).find("unknown knob '--no-such-knob'"), std::string::npos);
+}
+
+TEST(KnobTable, JsonWithUnknownKeysOrWrongTypesIsRejected) {
+  EXPECT_NE(errorOf([] { knobsFromJson(R"({"eyescale": 0.5})"); }).find("unknown knob 'eyescale'"), std::string::npos);
+  EXPECT_EQ(errorOf([] { knobsFromJson(R"({"hypotheses": "4"})"); }), "hypotheses (--hypotheses) must be 1, 2 or 4, not '\"4\"'");
+  EXPECT_EQ(errorOf([] { knobsFromJson(R"({"hole_fill": 1})"); }), "hole_fill (--no-hole-fill) must be true or false, not '1'");
+  EXPECT_EQ(errorOf([] { knobsFromJson("[1]"); }), "knobs: expected a JSON object of knob names");
+  EXPECT_NE(errorOf([] { knobsFromJson("{"); }).find("knobs: not JSON"), std::string::npos);
+  const RenderSettings s = knobsFromJson(R"({"eye_scale": 0.5, "binning": "integer", "cull_tiles": false})");
+  EXPECT_EQ(s.eyeScale, 0.5);
+  EXPECT_EQ(s.binning, Binning::Integer);
+  EXPECT_FALSE(s.cullTiles);
+  EXPECT_EQ(s.hypotheses, RenderSettings{}.hypotheses);
+}
+
+TEST(KnobTable, PresetsAreRowsOfTheTable) {
+  for (const RenderPreset& p : renderPresets()) {
+    EXPECT_NO_THROW(p.settings.validate()) << p.name;
+    EXPECT_EQ(describeKnobs(knobsFromJson(knobsJson(p.settings))), describeKnobs(p.settings)) << p.name;
+  }
+  EXPECT_EQ(describeKnobs(renderPreset("quality").settings), describeKnobs(RenderSettings{}));
+}
+
+}  // namespace
+}  // namespace sosvr

@@ -178,7 +178,7 @@ sosvr_add_cli_test(render_beyond_viewport gl 1 "GL_MAX_VIEWPORT_DIMS"
 sosvr_add_cli_test(render_bad_dataset cpu 1 "sos.json: file not found" render --sos ${CLI_OUT} --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --scene NAME" render --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_bad_knob cpu 2 "--depth-downsample" render --scene room --depth-downsample 3)
-sosvr_add_cli_test(render_bad_eye_scale cpu 2 "--eye-scale: must be in [(]0, 1[]], not .0\\.01x" render --scene room --eye-scale 0.01x)
+sosvr_add_cli_test(render_bad_eye_scale cpu 2 "--eye-scale: must be in .0, 1., not .0\\.01x" render --scene room --eye-scale 0.01x)
 sosvr_add_cli_test(render_bad_max_point_size cpu 2 "--max-point-size: must be 1 to 64, not .65" render --scene room --max-point-size 65)
 set(CLI_ABSENT ${CLI_OUT}/render_frames)
 sosvr_add_cli_test(render_bad_trajectory cpu 1 "bad_poses.csv:2: invalid pose"

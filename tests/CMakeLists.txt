@@ -32,7 +32,8 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/knob_table_test.cpp
   core/render_presets_test.cpp
   core/sos_mapping_test.cpp
-  core/sos_params_test.cpp)
+  core/sos_params_test.cpp
+  core/srgb_test.cpp)
 
 sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/blender_import_test.cpp
@@ -187,8 +188,8 @@ unset(CLI_ABSENT)
 
 # A shader edited into a compile error (SOSVR_SHADER_DIR): one line naming file and line, exit 1.
 file(MAKE_DIRECTORY ${CLI_OUT}/broken_shaders)
-file(WRITE ${CLI_OUT}/broken_shaders/resolve.frag "// resolve, edited\nout vec4 oColor;\nvoid main() { oColor = undeclaredThing; }\n")
-sosvr_add_cli_test(render_shader_compile_error gl 1 "^sosvr render: shader does not compile: resolve.frag:3: `undeclaredThing' undeclared *$"
+file(WRITE ${CLI_OUT}/broken_shaders/hole_composite.frag "// composite, edited\nout vec4 oColor;\nvoid main() { oColor = undeclaredThing; }\n")
+sosvr_add_cli_test(render_shader_compile_error gl 1 "^sosvr render: shader does not compile: hole_composite.frag:3: `undeclaredThing' undeclared *$"
   render --scene room --scene-size 64x32 --size 16x16 --eye left)
 set_tests_properties(cli.render_shader_compile_error PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_OUT}/broken_shaders)
 

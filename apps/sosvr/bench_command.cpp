@@ -2,7 +2,11 @@
 // eye; per run the median frame and stage GPU times after warm-up and the PSNR against ground truth; marks the Pareto
 // front; measures the floor (one sampling pass per panorama) in the same run; counts each run's work per stage in one
 // more, untimed frame.
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -23,6 +27,7 @@
 #include "sosvr/core/ray_tracer.hpp"
 #include "sosvr/core/render_mode.hpp"
 #include "sosvr/core/render_presets.hpp"
+#include "sosvr/core/sos_dataset.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/floor_pass.hpp"
 #include "sosvr/gles/fragment_counter.hpp"
@@ -43,6 +48,31 @@ struct BenchOptions {
   std::string json;
   std::vector<std::string> plots;
   std::string fromJson;
+};
+
+// Launch to first frame, phase by phase (wall time, milliseconds).
+struct Startup {
+  double decodeMs = 0.0, convertMs = 0.0, uploadMs = 0.0, compileMs = 0.0, firstFrameMs = 0.0;
+};
+
+// A folder of its own under the system's temporary folder, removed with everything in it when it goes.
+class TemporaryFolder {
+ public:
+  TemporaryFolder() {
+    path_ = std::filesystem::temp_directory_path() / ("sosvr-bench-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TemporaryFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
 };
 
 struct Run {
@@ -192,23 +222,32 @@ int runBench(const BenchOptions& o) {
   const Scene scene = makeBuiltinScene(o.sos.empty() ? o.scene : std::string(kDefaultScene));
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-  SosDataset dataset;
-  std::optional<Scene> truthScene;
-  if (!o.sos.empty()) {
-    dataset = readSosDataset(o.sos);
-    if (dataset.manifest.scene.empty()) throw Error(o.sos + ": bench needs a dataset made from a built-in scene (for its ground truth)");
-    truthScene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
-  } else {
+  // Start-up is measured as a launch sees it, from files: a traced SOS is written to a temporary folder first.
+  std::optional<TemporaryFolder> written;
+  std::filesystem::path source = o.sos;
+  if (o.sos.empty()) {
     const auto [sw, sh] = parseSize(o.sosSize);
     ProgressBar bar("tracing " + o.scene);
     TraceOptions trace;
     trace.samplesPerAxis = 1;
     trace.progress = [&](double f) { bar.update(f); };
-    dataset = traceSos(scene, SosParams{}, sw, sh, trace);
-    truthScene = scene;
+    written.emplace();
+    source = written->path() / "sos";
+    writeSosDataset(source, traceSos(scene, SosParams{}, sw, sh, trace));
   }
+  Startup startup;
+  SosReadTimes readTimes;
+  const SosDataset dataset = readSosDataset(source, &readTimes);
+  if (dataset.manifest.scene.empty()) throw Error(o.sos + ": bench needs a dataset made from a built-in scene (for its ground truth)");
+  const Scene truthScene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
   const gles::GpuSosDataset gpu(dataset);
+  const auto compileStart = std::chrono::steady_clock::now();
   gles::SosRenderer renderer(gpu);
+  glFinish();
+  startup.decodeMs = readTimes.decodeMs;
+  startup.convertMs = readTimes.convertMs + gpu.uploadTimes().convertMs;
+  startup.uploadMs = gpu.uploadTimes().uploadMs;
+  startup.compileMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - compileStart).count();
   Pose head;
   head.position = {0.05, 0.02, -0.03};
   head.orientation = glm::angleAxis(0.3, glm::dvec3(0, 1, 0));
@@ -219,7 +258,12 @@ int runBench(const BenchOptions& o) {
     eyes.push_back(EyeCamera{p, Fov::symmetricDegrees(100, 110), width, height});
     TraceOptions trace;
     trace.samplesPerAxis = 2;
-    truth.push_back(traceEyeView(*truthScene, eyes.back(), trace).color);
+    truth.push_back(traceEyeView(truthScene, eyes.back(), trace).color);
+  }
+  {
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& eye : eyes) renderer.renderEye(eye, RenderSettings{});
+    startup.firstFrameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
 
   std::vector<Run> runs = sweep(o.quick);
@@ -281,6 +325,8 @@ int runBench(const BenchOptions& o) {
   else std::printf("work not counted: this driver lacks GL_EXT_float_blend\n");
   std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame; stage times %s\n", floorMs,
               renderer.timingMethod());
+  std::printf("start-up from files: decode %.0f ms, convert %.0f ms, upload %.0f ms, compile %.0f ms, first stereo frame %.0f ms\n",
+              startup.decodeMs, startup.convertMs, startup.uploadMs, startup.compileMs, startup.firstFrameMs);
 
   if (!o.json.empty()) {
     nlohmann::json doc;
@@ -297,6 +343,8 @@ int runBench(const BenchOptions& o) {
                                   {"frame_over_floor", run.frameMs / floorMs}, {"psnr", run.psnr}, {"target_bytes", run.targetBytes}});
     }
     doc["renderer"] = caps.renderer;
+    doc["startup_ms"] = {{"decode", startup.decodeMs}, {"convert", startup.convertMs}, {"upload", startup.uploadMs},
+                         {"compile", startup.compileMs}, {"first_frame", startup.firstFrameMs}};
     writeJsonFile(o.json, doc);
   }
   plotRuns(runs, floorMs, caps.renderer, o.plots);

@@ -91,7 +91,7 @@ int runEvalStored(const EvalOptions& o) {
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   gles::requireRendererCapabilities();
   const gles::GpuSosDataset gpu(dataset);
-  gles::SosRenderer renderer(gpu);
+  gles::SosRenderer renderer(gpu, settings);
   const auto start = std::chrono::steady_clock::now();
   std::vector<ViewQuality> views;
   nlohmann::json doc;
@@ -127,7 +127,7 @@ void lean(const EvalOptions& o, const std::vector<std::string>& scenes, const Re
   for (size_t si = 0; si < scenes.size(); ++si) {
     const Scene scene = makeBuiltinScene(scenes[si]);
     const gles::GpuSosDataset gpu(datasets[si]);
-    gles::SosRenderer renderer(gpu);
+    gles::SosRenderer renderer(gpu, settings);
     const auto views = randomViewpoints(kPerStep, o.seed + si, params, ViewpointRegion::Volume);
     for (const Pose& v : views) {
       const double a = std::atan2(v.position.x, -v.position.z);
@@ -192,7 +192,7 @@ int runEval(const EvalOptions& o) {
       trace.samplesPerAxis = o.gtSamples;
       datasets.push_back(traceSos(scene, params, sw, sh, trace));
       const gles::GpuSosDataset gpu(datasets.back());
-      gles::SosRenderer renderer(gpu);
+      gles::SosRenderer renderer(gpu, settings);
       std::vector<ViewQuality> views;
       const auto poses = randomViewpoints(perScene, o.seed + si, params, region);
       for (size_t k = 0; k < poses.size(); ++k) {

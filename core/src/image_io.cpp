@@ -12,6 +12,7 @@
 
 #include "bounded_memory_reader.hpp"
 #include "captured_stderr.hpp"
+#include "sosvr/core/parallel_rows.hpp"
 #include "exr_header_check.hpp"
 #include "image_limits.hpp"
 #include "sosvr/core/error.hpp"
@@ -195,15 +196,43 @@ auto withLibraryMessages(Decode decode) -> decltype(decode()) {
   }
 }
 
+DecodedImage decodeUncaptured(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
+  OpenedImage opened = openImage(bytes, name, limits);
+  const int channels = opened.input->spec().nchannels;
+  if (channels > 4) throw Error(name + ": " + std::to_string(channels) + " channels (at most 4 supported)");
+  return readAllChannels(opened, name);
+}
+
 }  // namespace
 
 DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
-  return withLibraryMessages([&] {
-    OpenedImage opened = openImage(bytes, name, limits);
-    const int channels = opened.input->spec().nchannels;
-    if (channels > 4) throw Error(name + ": " + std::to_string(channels) + " channels (at most 4 supported)");
-    return readAllChannels(opened, name);
+  return withLibraryMessages([&] { return decodeUncaptured(bytes, name, limits); });
+}
+
+std::vector<DecodedImage> decodeImageFiles(const std::vector<std::filesystem::path>& paths, const ImageLimits& limits) {
+  std::vector<DecodedImage> images(paths.size());
+  std::vector<std::exception_ptr> failures(paths.size());
+  CapturedStderr captured;
+  parallelRows(static_cast<int>(paths.size()), 0, [&](int i) {
+    const auto& path = paths[static_cast<size_t>(i)];
+    try {
+      images[static_cast<size_t>(i)] = decodeUncaptured(readFileBytes(path), path.string(), limits);
+    } catch (...) {
+      failures[static_cast<size_t>(i)] = std::current_exception();
+    }
   });
+  const auto failed = std::count_if(failures.begin(), failures.end(), [](const auto& f) { return static_cast<bool>(f); });
+  for (const auto& failure : failures) {
+    if (!failure) continue;
+    try {
+      std::rethrow_exception(failure);
+    } catch (const Error& e) {
+      const std::string said = lastLine(captured.take());
+      if (failed > 1 || said.empty()) throw;
+      throw Error(std::string(e.what()) + " - " + said);
+    }
+  }
+  return images;
 }
 
 std::vector<std::string> readImageChannelNames(std::span<const std::byte> bytes, const std::string& name) {

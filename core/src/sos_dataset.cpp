@@ -1,11 +1,15 @@
 #include "sosvr/core/sos_dataset.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <fstream>
 #include <vector>
 
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/image_io.hpp"
+#include "sosvr/core/parallel_rows.hpp"
 #include "sosvr/core/sos_mapping.hpp"
 #include "sosvr/core/staging_directory.hpp"
 
@@ -40,6 +44,21 @@ bool integerFactorApart(int colorW, int colorH, int depthW, int depthH) {
   return depthW % colorW == 0 && depthH % colorH == 0 && depthW / colorW == depthH / colorH;
 }
 
+// Runs work(i) for the eight images on parallel threads; the first failure in image order is thrown, so the message
+// does not depend on which thread finished first.
+void forEachImage(const std::function<void(size_t)>& work) {
+  std::array<std::exception_ptr, 8> failures;
+  parallelRows(8, 0, [&](int i) {
+    try {
+      work(static_cast<size_t>(i));
+    } catch (...) {
+      failures[static_cast<size_t>(i)] = std::current_exception();
+    }
+  });
+  for (const auto& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 void validateSosDataset(const SosDataset& dataset, const std::string& where) {
@@ -71,22 +90,33 @@ void validateSosDataset(const SosDataset& dataset, const std::string& where) {
   }
 }
 
-SosDataset readSosDataset(const fs::path& folder) {
+SosDataset readSosDataset(const fs::path& folder, SosReadTimes* times) {
   const std::string where = folder.string();
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) throw Error(where + ": dataset folder not found");
   const fs::path manifestPath = folder / "sos.json";
   SosDataset dataset;
   dataset.manifest = parseSosManifest(readFileBytes(manifestPath), manifestPath.string());
+  // Eight independent files: image 2k is panorama k's colour, 2k + 1 its depth.
+  std::array<fs::path, 8> paths;
   for (size_t i = 0; i < 4; ++i) {
-    const auto& files = dataset.manifest.panoramas[i];
-    const fs::path colorPath = folder / files.color, depthPath = folder / files.depth;
-    dataset.panoramas[i].color = toColorImage(decodeImage(readFileBytes(colorPath), colorPath.string()), colorPath.string());
-    dataset.panoramas[i].depth =
-        decodeDepth(decodeImage(readFileBytes(depthPath), depthPath.string()), dataset.manifest.depthEncoding,
-                    depthPath.string());
+    paths[2 * i] = folder / dataset.manifest.panoramas[i].color;
+    paths[2 * i + 1] = folder / dataset.manifest.panoramas[i].depth;
   }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<DecodedImage> decoded = decodeImageFiles(std::vector<fs::path>(paths.begin(), paths.end()));
+  const auto decodedAt = std::chrono::steady_clock::now();
+  forEachImage([&](size_t i) {
+    PanoramaImages& p = dataset.panoramas[i / 2];
+    if (i % 2 == 0) p.color = toColorImage(decoded[i], paths[i].string());
+    else p.depth = decodeDepth(decoded[i], dataset.manifest.depthEncoding, paths[i].string());
+    decoded[i] = DecodedImage{};
+  });
   validateSosDataset(dataset, where);
+  if (times) {
+    times->decodeMs = std::chrono::duration<double, std::milli>(decodedAt - start).count();
+    times->convertMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - decodedAt).count();
+  }
   return dataset;
 }
 

@@ -4,7 +4,15 @@
 
 namespace sosvr::gles {
 
-ClosingPass::ClosingPass() { variants_.get({"RADIUS 2", "BIN 2", "PACKED"}); }
+ClosingPass::ClosingPass(const RenderSettings& expected) {
+  variants_.get(defines(expected.closingRadius, expected.binFactor(), expected.splatTargets));
+}
+
+std::vector<std::string> ClosingPass::defines(int closingRadius, int bin, SplatTargets targets) {
+  std::vector<std::string> out = {"RADIUS " + std::to_string(closingRadius), "BIN " + std::to_string(bin)};
+  if (targets == SplatTargets::Packed) out.emplace_back("PACKED");
+  return out;
+}
 
 void ClosingPass::clear(EyeTargets& targets) const {
   targets.hypotheses.framebuffer.bind();
@@ -19,9 +27,7 @@ void ClosingPass::clear(EyeTargets& targets) const {
 StageWork ClosingPass::draw(EyeTargets& targets, int closingRadius, int slot) {
   const EyeLayout& layout = targets.layout;
   const bool packed = layout.splatTargets == SplatTargets::Packed;
-  std::vector<std::string> defines = {"RADIUS " + std::to_string(closingRadius), "BIN " + std::to_string(layout.bin)};
-  if (packed) defines.emplace_back("PACKED");
-  const Bound& b = variants_.get(defines);
+  const Bound& b = variants_.get(defines(closingRadius, layout.bin, layout.splatTargets));
   b.program.use();
   (packed ? targets.splat.texture : targets.splatDepth).bind(0);
   b.splat.set(0);

@@ -1,9 +1,11 @@
 #include "sosvr/gles/gpu_dataset.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "sosvr/core/parallel_rows.hpp"
 #include "sosvr/core/srgb.hpp"
 #include "sosvr/gles/gl_error.hpp"
 
@@ -41,7 +43,9 @@ const TileGrid& GpuPanorama::tilesFor(int factor) const {
 }
 
 GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat)
-    : params_(dataset.manifest.params), depthFormat_(depthFormat), quantized_(dataset) {
+    : params_(dataset.manifest.params), depthFormat_(depthFormat) {
+  const auto start = std::chrono::steady_clock::now();
+  quantized_.manifest = dataset.manifest;
   takeGlErrors();
   // 16-bit inverse depth over [nearest finite depth, ∞): the step in 1/d is uniform, so the parallax error a code
   // step causes is the same at every distance.
@@ -52,38 +56,52 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
   inverseScale_ = 1.0 / encoding.near / 65535.0;
   inverseOffset_ = 0.0;
 
+  // What the textures hold, converted on parallel threads (a panorama each), then uploaded from this thread (GL's).
+  // Three bytes per colour texel (GL_SRGB8): the sampler decodes to linear, and a 4096×2048 SOS fits the memory
+  // budget. quantized_ keeps the same values as CPU images (sRGB-quantized colour, u16-quantized depth).
+  const bool inverse = depthFormat == GpuDepthFormat::InverseU16;
+  std::array<std::vector<std::uint8_t>, 4> rgb;
+  std::array<std::vector<std::uint16_t>, 4> codes;
+  parallelRows(4, 0, [&](int row) {
+    const auto k = static_cast<size_t>(row);
+    const PanoramaImages& src = dataset.panoramas[k];
+    PanoramaImages& quantized = quantized_.panoramas[k];
+    quantized.color = ColorImage(src.color.width, src.color.height);
+    quantized.depth = inverse ? DepthImage(src.depth.width, src.depth.height) : src.depth;
+    rgb[k].resize(src.color.rgb.size());
+    for (size_t i = 0; i < rgb[k].size(); ++i) quantized.color.rgb[i] = srgb8ToLinear(rgb[k][i] = linearToSrgb8(src.color.rgb[i]));
+    if (inverse) {
+      codes[k].resize(src.depth.values.size());
+      for (size_t i = 0; i < codes[k].size(); ++i) {
+        codes[k][i] = encodeInverseU16(src.depth.values[i], encoding);
+        quantized.depth.values[i] = codes[k][i] == 0 ? INFINITY : static_cast<float>(1.0 / (codes[k][i] * inverseScale_ + inverseOffset_));
+      }
+    }
+    for (size_t f = 0; f < kDepthFactors.size(); ++f) panoramas_[k].tiles[f] = buildTiles(quantized.depth, kDepthFactors[f]);
+  });
+  const auto converted = std::chrono::steady_clock::now();
   for (size_t k = 0; k < 4; ++k) {
     const PanoramaImages& src = dataset.panoramas[k];
     GpuPanorama& gpu = panoramas_[k];
-    // Three bytes per texel (GL_SRGB8): the sampler decodes to linear, and a 4096×2048 SOS fits the memory budget.
-    std::vector<std::uint8_t> rgb(src.color.rgb.size());
-    for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = linearToSrgb8(src.color.rgb[i]);
     gpu.color = Texture2D();
     gpu.color.allocate(GL_SRGB8, src.color.width, src.color.height)
-        .setImage(0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data())
+        .setImage(0, GL_RGB, GL_UNSIGNED_BYTE, rgb[k].data())
         .setFilter(GL_NEAREST, GL_NEAREST)
         .setLabel("sos colour");
-    memoryBytes_ += rgb.size();
-    // What the GPU holds, as CPU images: sRGB-quantized colour and (for u16) quantized depth.
-    for (size_t i = 0; i < rgb.size(); ++i) quantized_.panoramas[k].color.rgb[i] = srgb8ToLinear(rgb[i]);
-
+    memoryBytes_ += rgb[k].size();
     gpu.depth = Texture2D();
-    if (depthFormat == GpuDepthFormat::InverseU16) {
-      std::vector<std::uint16_t> codes(src.depth.values.size());
-      for (size_t i = 0; i < codes.size(); ++i) {
-        codes[i] = encodeInverseU16(src.depth.values[i], encoding);
-        quantized_.panoramas[k].depth.values[i] =
-            codes[i] == 0 ? INFINITY : static_cast<float>(1.0 / (codes[i] * inverseScale_ + inverseOffset_));
-      }
-      gpu.depth.allocate(GL_R16UI, src.depth.width, src.depth.height).setImage(0, GL_RED_INTEGER, GL_UNSIGNED_SHORT, codes.data());
-      memoryBytes_ += codes.size() * 2;
+    if (inverse) {
+      gpu.depth.allocate(GL_R16UI, src.depth.width, src.depth.height).setImage(0, GL_RED_INTEGER, GL_UNSIGNED_SHORT, codes[k].data());
+      memoryBytes_ += codes[k].size() * 2;
     } else {
       gpu.depth.allocate(GL_R32F, src.depth.width, src.depth.height).setImage(0, GL_RED, GL_FLOAT, src.depth.values.data());
       memoryBytes_ += src.depth.values.size() * 4;
     }
     gpu.depth.setFilter(GL_NEAREST, GL_NEAREST).setLabel("sos depth");
-    for (size_t f = 0; f < kDepthFactors.size(); ++f) gpu.tiles[f] = buildTiles(quantized_.panoramas[k].depth, kDepthFactors[f]);
   }
+  glFinish();  // the upload's time is the driver's copy, not a deferred one
+  times_.convertMs = std::chrono::duration<double, std::milli>(converted - start).count();
+  times_.uploadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - converted).count();
   const std::string errors = takeGlErrors();
   if (!errors.empty()) throw GlError("uploading the SOS dataset to the GPU failed: " + errors);
 }

@@ -2,10 +2,12 @@
 
 namespace sosvr::gles {
 
-HoleFillPass::HoleFillPass() {
-  push_.get({"FIRST"});
-  push_.get();
-  pull_.get();
+HoleFillPass::HoleFillPass(const RenderSettings& expected) {
+  if (expected.holeFill) {
+    push_.get({"FIRST"});
+    push_.get();
+    pull_.get();
+  }
   composite_.get();
 }
 

@@ -42,9 +42,10 @@ MergePass::Bound::Bound(Program p)
   }
 }
 
-MergePass::MergePass(const GpuSosDataset& dataset) : dataset_(dataset) {
+MergePass::MergePass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset) {
   if (dataset.depthFormat() == GpuDepthFormat::InverseU16) depthDefines_.emplace_back("DEPTH_U16");
-  for (const char* c : {"kClassFar", "kClassAll"}) variants_.get(defines(RenderSettings{}, c));
+  if (expected.classifyPixels) variants_.get(defines(expected, "kClassFar"));
+  variants_.get(defines(expected, "kClassAll"));
 }
 
 std::vector<std::string> MergePass::defines(const RenderSettings& s, const char* mergeClass) const {

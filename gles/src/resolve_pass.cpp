@@ -2,7 +2,9 @@
 
 namespace sosvr::gles {
 
-ResolvePass::ResolvePass() { resolve_.get(); }
+ResolvePass::ResolvePass(const RenderSettings& expected) {
+  if (expected.eyeScale < 1.0) resolve_.get();
+}
 
 StageWork ResolvePass::draw(EyeTargets& targets) {
   const Bound& b = resolve_.get();

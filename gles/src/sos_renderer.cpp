@@ -13,8 +13,23 @@
 
 namespace sosvr::gles {
 
-SosRenderer::SosRenderer(const GpuSosDataset& dataset)
-    : dataset_(dataset), splat_(dataset), merge_(dataset), timer_(std::make_unique<StageTimer>()) {
+namespace {
+
+const RenderSettings& validated(const RenderSettings& s) {
+  s.validate();
+  return s;
+}
+
+}  // namespace
+
+SosRenderer::SosRenderer(const GpuSosDataset& dataset, const RenderSettings& expected)
+    : dataset_(dataset),
+      splat_(dataset, validated(expected)),
+      closing_(expected),
+      merge_(dataset, expected),
+      holeFill_(expected),
+      resolve_(expected),
+      timer_(std::make_unique<StageTimer>()) {
   GLfloat pointRange[2] = {1.0f, 1.0f};
   glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, pointRange);
   largestPoint_ = static_cast<int>(pointRange[1]);

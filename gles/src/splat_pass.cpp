@@ -30,19 +30,21 @@ SplatPass::Bound::Bound(Program p)
       maxPointSize(program, "uMaxPointSize"),
       grow(program, "uGrow") {}
 
-SplatPass::SplatPass(const GpuSosDataset& dataset) : dataset_(dataset) {
+SplatPass::SplatPass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset) {
   if (dataset.depthFormat() == GpuDepthFormat::InverseU16) depthDefines_.emplace_back("DEPTH_U16");
-  std::vector<std::string> packed = depthDefines_;
-  packed.emplace_back("PACKED");
-  splat_.get(packed);  // the default now, so that a broken driver fails at construction rather than mid-frame
+  splat_.get(defines(expected.splatTargets));  // now, so that a broken driver fails at construction rather than mid-frame
+}
+
+std::vector<std::string> SplatPass::defines(SplatTargets targets) const {
+  std::vector<std::string> out = depthDefines_;
+  if (targets == SplatTargets::Packed) out.emplace_back("PACKED");
+  return out;
 }
 
 const SplatPass::Bound& SplatPass::prepare(ProgramVariants<Bound>& variants, SplatTargets targets, const EyeCamera& binned,
                                            float guard, int k, const TileGrid& grid, const RenderSettings& s,
                                            double farDistance) {
-  std::vector<std::string> defines = depthDefines_;
-  if (targets == SplatTargets::Packed) defines.emplace_back("PACKED");
-  const Bound& b = variants.get(defines);
+  const Bound& b = variants.get(defines(targets));
   const GpuPanorama& pano = dataset_.panorama(k);
   b.program.use();
   b.sos.set(dataset_.params());

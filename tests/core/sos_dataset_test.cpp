@@ -156,6 +156,22 @@ TEST_F(BadDataset, TruncatedExr) {
   expectError("top_right_depth.exr", "top_right_depth.exr: ");
 }
 
+// The eight files decode in parallel; where several are bad, the message is always the first's in kPanoramas order
+// (colour before depth), never whichever thread failed first.
+TEST_F(BadDataset, SeveralBadFilesNameTheFirstEveryTime) {
+  test::writeText(folder() / "bottom_right_depth.png", "garbage");
+  test::writeText(folder() / "top_right.png", "garbage");
+  fs::remove(folder() / "bottom_left.png");
+  for (int run = 0; run < 5; ++run) expectError("top_right.png", "not a readable image");
+  SosReadTimes times;
+  fs::remove(folder() / "top_right.png");
+  EXPECT_THROW(readSosDataset(folder(), &times), Error);
+  writeSosDataset(folder(), test::syntheticDataset(16, 8));
+  readSosDataset(folder(), &times);
+  EXPECT_GT(times.decodeMs, 0.0);
+  EXPECT_GE(times.convertMs, 0.0);
+}
+
 TEST_F(BadDataset, GarbageImage) {
   test::writeText(folder() / "bottom_left.png", "this is not a png at all");
   expectError("bottom_left.png", "not a readable image");

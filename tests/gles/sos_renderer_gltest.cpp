@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 #include <numbers>
 
@@ -9,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_test_context.hpp"
+#include "scratch_folder.hpp"
 #include "gles/render_fixture.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/metrics.hpp"
@@ -389,6 +392,26 @@ TEST(SosRenderer, RejectsSizesBeyondTheViewportAndInvalidKnobs) {
   EXPECT_THROW(renderer.renderEye(testEye(Pose{}), bad), Error);
   EXPECT_NO_THROW(renderer.renderEye(testEye(Pose{}), RenderSettings{}));
   EXPECT_NO_GL_ERROR();
+}
+
+// Construction compiles the programs the expected settings use and no others (start-up time): a broken resolve shader
+// (SOSVR_SHADER_DIR) stops only a renderer that expects a scaled eye, and the other fails on its first scaled frame.
+TEST(SosRenderer, CompilesOnlyTheProgramsItsSettingsUse) {
+  Scene stars;
+  stars.build();
+  const GpuSosDataset gpu(traceSos(stars, SosParams{}, 64, 32, test::traceOptions(1)));
+  const test::ScratchFolder scratch;
+  std::ofstream(scratch.path() / "resolve.frag") << "out vec4 oColor;\nvoid main() { oColor = broken; }\n";
+  ::setenv("SOSVR_SHADER_DIR", scratch.path().c_str(), 1);
+  RenderSettings scaled;
+  scaled.eyeScale = 0.5;
+  EXPECT_THROW(SosRenderer(gpu, scaled), GlError);
+  SosRenderer unscaled(gpu);
+  EXPECT_NO_THROW(unscaled.renderEye(testEye(Pose{}), RenderSettings{}));
+  EXPECT_THROW(unscaled.renderEye(testEye(Pose{}), scaled), GlError);
+  ::unsetenv("SOSVR_SHADER_DIR");
+  EXPECT_NO_THROW(unscaled.renderEye(testEye(Pose{}), scaled));
+  takeGlErrors();
 }
 
 TEST(GpuSosDataset, A4096By2048SosFitsTheMemoryBudget) {

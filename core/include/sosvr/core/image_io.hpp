@@ -43,6 +43,11 @@ std::vector<std::byte> readFileBytes(const std::filesystem::path& path);
 /// Throws sosvr::Error for an unknown format, a bad or truncated file, or an oversized header.
 DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits = {});
 
+/// Reads and decodes several files on parallel threads (one stderr capture around them all, so that decoding is not
+/// serialized): results in `paths` order. A failure throws decodeImage's message for the first failing file in that
+/// order, with the library's own last line only when that file alone failed (it cannot be told whose it was otherwise).
+std::vector<DecodedImage> decodeImageFiles(const std::vector<std::filesystem::path>& paths, const ImageLimits& limits = {});
+
 /// The channel names of an image in memory (its header only), e.g. "ViewLayer.Combined.R" in a multilayer EXR.
 std::vector<std::string> readImageChannelNames(std::span<const std::byte> bytes, const std::string& name);
 

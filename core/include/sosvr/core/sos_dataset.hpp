@@ -27,10 +27,18 @@ struct SosDataset {
   int depthHeight() const { return panoramas[0].depth.height; }
 };
 
-/// Reads `folder/sos.json` and its eight images. Throws sosvr::Error with one line naming the file and the problem:
-/// a missing or unreadable file, a truncated image, wrong channel count, panoramas of different sizes, colour and depth
-/// sizes not an integer factor apart, NaN, negative or zero depth, or anything parseSosManifest rejects.
-SosDataset readSosDataset(const std::filesystem::path& folder);
+/// Wall time of readSosDataset's phases, milliseconds: reading and decoding the eight files (in parallel), and
+/// converting them to linear colour and distances (in parallel), validation included.
+struct SosReadTimes {
+  double decodeMs = 0.0;
+  double convertMs = 0.0;
+};
+
+/// Reads `folder/sos.json` and its eight images, decoding them on parallel threads. Throws sosvr::Error with one line
+/// naming the file and the problem: a missing or unreadable file, a truncated image, wrong channel count, panoramas of
+/// different sizes, colour and depth sizes not an integer factor apart, NaN, negative or zero depth, or anything
+/// parseSosManifest rejects; where several files are bad, the first in kPanoramas order (colour before depth).
+SosDataset readSosDataset(const std::filesystem::path& folder, SosReadTimes* times = nullptr);
 
 /// Throws sosvr::Error naming the first inconsistency of sizes or depth values (what readSosDataset checks after
 /// decoding); `where` prefixes every message.

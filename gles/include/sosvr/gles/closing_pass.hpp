@@ -16,8 +16,8 @@ inline constexpr GLint kFiniteClass = 1;
 
 class ClosingPass {
  public:
-  /// Builds the default variant; throws GlError with the driver's log on failure.
-  ClosingPass();
+  /// Builds the variant `expected` uses; throws GlError with the driver's log on failure.
+  explicit ClosingPass(const RenderSettings& expected);
 
   /// Clears the hypotheses and their stencil classes; once per eye, before the first draw.
   void clear(EyeTargets& targets) const;
@@ -31,6 +31,7 @@ class ClosingPass {
     Program program;
     Uniform<int> splat, offset;
   };
+  static std::vector<std::string> defines(int closingRadius, int bin, SplatTargets targets);
   ProgramVariants<Bound> variants_{"fullscreen.vert", "close_reduce.frag"};
 };
 

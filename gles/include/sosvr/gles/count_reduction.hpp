@@ -20,7 +20,7 @@ class CountReduction {
     Values,    ///< the sum of r
   };
 
-  /// Builds the programs; throws GlError with the driver's log on failure.
+  /// Builds the hole count's programs; throws GlError with the driver's log on failure.
   CountReduction();
 
   /// The count over `input` (its whole size). Binds its own framebuffers and program; the caller's vertex array is used.

@@ -39,6 +39,13 @@ struct GpuPanorama {
   const TileGrid& tilesFor(int factor) const;
 };
 
+/// Wall time of the upload's phases, milliseconds: converting to the texture formats (and the tile bounds), on
+/// parallel threads, and handing the textures to the driver.
+struct GpuUploadTimes {
+  double convertMs = 0.0;
+  double uploadMs = 0.0;
+};
+
 class GpuSosDataset {
  public:
   /// Uploads every panorama; throws GlError when the driver refuses a texture (out of memory, too large).
@@ -54,6 +61,7 @@ class GpuSosDataset {
   const SosDataset& quantizedReference() const { return quantized_; }
   /// Bytes of texture memory held (colour + depth).
   std::size_t memoryBytes() const { return memoryBytes_; }
+  const GpuUploadTimes& uploadTimes() const { return times_; }
 
  private:
   SosParams params_;
@@ -62,6 +70,7 @@ class GpuSosDataset {
   double inverseScale_ = 0.0, inverseOffset_ = 0.0;
   SosDataset quantized_;
   std::size_t memoryBytes_ = 0;
+  GpuUploadTimes times_;
 };
 
 }  // namespace sosvr::gles

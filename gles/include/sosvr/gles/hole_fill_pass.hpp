@@ -10,8 +10,8 @@ namespace sosvr::gles {
 
 class HoleFillPass {
  public:
-  /// Builds the programs; throws GlError with the driver's log on failure.
-  HoleFillPass();
+  /// Builds the programs `expected` uses; throws GlError with the driver's log on failure.
+  explicit HoleFillPass(const RenderSettings& expected);
 
   /// Fills (when `fill`) and composites targets.merge into targets.output or targets.composite.
   StageWork draw(EyeTargets& targets, bool fill);

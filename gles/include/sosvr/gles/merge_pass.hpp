@@ -18,8 +18,8 @@ namespace sosvr::gles {
 
 class MergePass {
  public:
-  /// Builds the default variants; throws GlError with the driver's log on failure.
-  explicit MergePass(const GpuSosDataset& dataset);
+  /// Builds the variants `expected` uses; throws GlError with the driver's log on failure.
+  MergePass(const GpuSosDataset& dataset, const RenderSettings& expected);
 
   /// Merges the hypotheses of panoramas `chosen` (slot order) into targets.merge for `eye`. With `reduction`, the
   /// far-field class is counted first, so the work's fragments are exact; without, they are left 0.

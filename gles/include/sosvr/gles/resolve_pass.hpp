@@ -8,7 +8,8 @@ namespace sosvr::gles {
 
 class ResolvePass {
  public:
-  ResolvePass();
+  /// Builds the program when `expected` scales the eye (else on first use); throws GlError with the driver's log.
+  explicit ResolvePass(const RenderSettings& expected);
   StageWork draw(EyeTargets& targets);
 
  private:

@@ -29,8 +29,9 @@ namespace sosvr::gles {
 
 class SosRenderer {
  public:
-  /// Builds the passes' default programs for the dataset's depth format; throws GlError with the driver's log on failure.
-  explicit SosRenderer(const GpuSosDataset& dataset);
+  /// Builds the programs `expected` uses for the dataset's depth format (other settings compile their variants on
+  /// first use); throws GlError with the driver's log on failure.
+  explicit SosRenderer(const GpuSosDataset& dataset, const RenderSettings& expected = {});
 
   /// Renders one eye (its size is the output size). Throws sosvr::Error for invalid settings or a size beyond
   /// GL_MAX_VIEWPORT_DIMS.

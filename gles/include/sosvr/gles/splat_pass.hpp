@@ -22,8 +22,8 @@ namespace sosvr::gles {
 
 class SplatPass {
  public:
-  /// Builds the default variant; throws GlError with the driver's log on failure.
-  explicit SplatPass(const GpuSosDataset& dataset);
+  /// Builds the variant `expected` uses; throws GlError with the driver's log on failure.
+  SplatPass(const GpuSosDataset& dataset, const RenderSettings& expected);
 
   /// What one hypothesis's splat drew.
   struct Result {
@@ -52,6 +52,7 @@ class SplatPass {
     Uniform<glm::vec2> size, offset;
     Uniform<float> farDistance, maxPointSize, grow;
   };
+  std::vector<std::string> defines(SplatTargets targets) const;
   const Bound& prepare(ProgramVariants<Bound>& variants, SplatTargets targets, const EyeCamera& binned, float guard, int k,
                        const TileGrid& grid, const RenderSettings& s, double farDistance);
 

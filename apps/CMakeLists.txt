@@ -1,4 +1,5 @@
 add_executable(sosvr
+  sosvr/analyze_command.cpp
   sosvr/bench_command.cpp
   sosvr/cli_values.cpp
   sosvr/eval_command.cpp

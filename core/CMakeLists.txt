@@ -10,6 +10,7 @@ add_library(sos_core STATIC
   src/head_motion.cpp
   src/image_io.cpp
   src/json_fields.cpp
+  src/knob_sweep.cpp
   src/knob_table.cpp
   src/metrics.cpp
   src/panorama_grid.cpp
@@ -28,6 +29,7 @@ add_library(sos_core STATIC
   src/render_presets.cpp
   src/render_settings.cpp
   src/scene.cpp
+  src/scene_requirements.cpp
   src/scene_shading.cpp
   src/sos_dataset.cpp
   src/sos_manifest.cpp

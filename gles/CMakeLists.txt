@@ -14,6 +14,7 @@ add_library(sos_gles STATIC
   src/gpu_dataset.cpp
   src/gl_error.cpp
   src/hole_fill_pass.cpp
+  src/knob_measurement.cpp
   src/merge_pass.cpp
   src/panel_pass.cpp
   src/program.cpp

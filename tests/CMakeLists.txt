@@ -31,6 +31,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/render_mode_test.cpp
   core/knob_table_test.cpp
   core/render_presets_test.cpp
+  core/scene_requirements_test.cpp
   core/sos_mapping_test.cpp
   core/sos_params_test.cpp
   core/srgb_test.cpp)
@@ -203,6 +204,12 @@ sosvr_add_cli_test(eval_stored_ground_truth gl 0 "view_0000 .* overall .*2 store
 sosvr_add_cli_test(eval_stored_below_bound gl 1 "mean PSNR .* dB is below --min-psnr 99.00 dB"
   eval --sos ${CLI_OUT}/room --min-psnr 99)
 set_tests_properties(cli.eval_stored_ground_truth cli.eval_stored_below_bound PROPERTIES DEPENDS cli.make_scene_writes_dataset_and_ground_truth)
+# sosvr analyze: what the room dataset needs at a small eye, and the cheapest setting within the loss.
+sosvr_add_cli_test(analyze_room gl 0 "needs 6-DoF.*cheapest within 0.50 dB of the paper default: "
+  analyze --sos ${CLI_OUT}/room --size 32x32 --views 1 --json ${CLI_OUT}/analyze.json)
+sosvr_add_cli_test(analyze_unwritable_json cpu 1 "sosvr analyze: .*no_such_folder/a.json: cannot be written: folder .*no_such_folder does not exist"
+  analyze --sos ${CLI_OUT}/room --json ${CLI_OUT}/no_such_folder/a.json)
+set_tests_properties(cli.analyze_room cli.analyze_unwritable_json PROPERTIES DEPENDS cli.make_scene_writes_dataset_and_ground_truth)
 sosvr_add_cli_test(make_scene_without_ground_truth cpu 0 "wrote .*room_plain" make-scene --scene room --out ${CLI_OUT}/room_plain --size 32x16 --samples 1)
 sosvr_add_cli_test(eval_stored_needs_ground_truth cpu 1 "room_plain: no ground_truth/ folder" eval --sos ${CLI_OUT}/room_plain)
 set_tests_properties(cli.eval_stored_needs_ground_truth PROPERTIES DEPENDS cli.make_scene_without_ground_truth)
@@ -223,6 +230,8 @@ sosvr_add_cli_test(bench_quick gl 0 "default .*fastest .*floor .* ms per stereo 
   bench --sos-size 128x64 --size 40x48 --repeats 1 --quick --json ${CLI_OUT}/bench.json --plot ${CLI_OUT}/bench.png)
 sosvr_add_cli_test(bench_bad_plot gl 1 "plots are written as .svg or .png"
   bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --plot ${CLI_OUT}/bench.gif)
+sosvr_add_cli_test(bench_unwritable_json cpu 1 "sosvr bench: .*no_such_folder/b.json: cannot be written: folder .*no_such_folder does not exist"
+  bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --json ${CLI_OUT}/no_such_folder/b.json)
 file(MAKE_DIRECTORY ${CLI_OUT}/twice)
 add_test(NAME cli.eval_is_deterministic_for_a_seed
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"

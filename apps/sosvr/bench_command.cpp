@@ -20,6 +20,7 @@
 #include "sosvr/core/builtin_scenes.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/image_io.hpp"
+#include "sosvr/core/knob_sweep.hpp"
 #include "sosvr/core/knob_table.hpp"
 #include "sosvr/core/metrics.hpp"
 #include "sosvr/core/plot.hpp"
@@ -88,62 +89,13 @@ struct Run {
 
 std::vector<Run> sweep(bool quick) {
   std::vector<Run> runs;
-  auto add = [&](const char* name, void (*change)(RenderSettings&)) {
-    RenderSettings s;
-    change(s);
+  for (const KnobPoint& point : knobSweep(quick)) {
     Run run;
-    run.name = name;
-    run.settings = s;
-    runs.push_back(run);
-  };
-  add("default", [](RenderSettings&) {});
-  add("integer binning", [](RenderSettings& s) { s.binning = Binning::Integer; });
-  add("depth/2", [](RenderSettings& s) { s.depthDownsample = 2; });
-  add("depth/4", [](RenderSettings& s) { s.depthDownsample = 4; });
-  add("hypotheses 2", [](RenderSettings& s) { s.hypotheses = 2; });
-  add("hypotheses 1", [](RenderSettings& s) { s.hypotheses = 1; });
-  add("eye scale 0.5", [](RenderSettings& s) { s.eyeScale = 0.5; });
-  add("fastest", [](RenderSettings& s) {
-    s.binning = Binning::Integer, s.depthDownsample = 4, s.closingRadius = 1, s.filter = LookupFilter::Nearest;
-    s.hypotheses = 1, s.eyeScale = 0.5;
-  });
-  add("sequential splat targets", [](RenderSettings& s) { s.splatTargets = SplatTargets::Sequential; });
-  for (const RenderPreset& preset : renderPresets()) {
-    Run run;
-    run.name = "preset " + std::string(preset.name);
-    run.settings = preset.settings;
-    run.preset = preset.name;
+    run.name = point.name;
+    run.settings = point.settings;
+    run.preset = point.preset;
     runs.push_back(run);
   }
-  if (quick) return runs;
-  // Combinations, so that the front is dense rather than one knob at a time around the default.
-  add("integer, bilinear", [](RenderSettings& s) { s.binning = Binning::Integer, s.filter = LookupFilter::Bilinear; });
-  add("integer, depth/2, bilinear", [](RenderSettings& s) {
-    s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear;
-  });
-  add("eye 0.75, integer", [](RenderSettings& s) { s.eyeScale = 0.75, s.binning = Binning::Integer; });
-  add("eye 0.5, integer, bilinear", [](RenderSettings& s) { s.eyeScale = 0.5, s.binning = Binning::Integer, s.filter = LookupFilter::Bilinear; });
-  add("eye 0.5, integer, depth/2, nearest, closing 1", [](RenderSettings& s) {
-    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
-  });
-  add("eye 0.5, 2 hypotheses, integer, depth/2, bilinear", [](RenderSettings& s) {
-    s.eyeScale = 0.5, s.hypotheses = 2, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear;
-  });
-  add("eye 0.35, integer, depth/4, bilinear, closing 1", [](RenderSettings& s) {
-    s.eyeScale = 0.35, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
-  });
-  add("eye 0.25, integer, depth/4, nearest, closing 1", [](RenderSettings& s) {
-    s.eyeScale = 0.25, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
-  });
-  add("closing 1", [](RenderSettings& s) { s.closingRadius = 1; });
-  add("closing 3", [](RenderSettings& s) { s.closingRadius = 3; });
-  add("nearest", [](RenderSettings& s) { s.filter = LookupFilter::Nearest; });
-  add("bilinear", [](RenderSettings& s) { s.filter = LookupFilter::Bilinear; });
-  add("eye scale 0.75", [](RenderSettings& s) { s.eyeScale = 0.75; });
-  add("refine 1", [](RenderSettings& s) { s.refineIterations = 1; });
-  add("fast: integer, depth/2, 2 hypotheses", [](RenderSettings& s) {
-    s.binning = Binning::Integer, s.depthDownsample = 2, s.hypotheses = 2;
-  });
   return runs;
 }
 
@@ -217,7 +169,12 @@ void printWork(const std::vector<Run>& runs) {
 }
 
 int runBench(const BenchOptions& o) {
+  for (const auto& plot : o.plots) {
+    requirePlotFormat(plot);
+    requireWritableOutput(plot);
+  }
   if (!o.fromJson.empty()) return replot(o);
+  if (!o.json.empty()) requireWritableOutput(o.json);
   const auto [width, height] = parseSize(o.size);
   const Scene scene = makeBuiltinScene(o.sos.empty() ? o.scene : std::string(kDefaultScene));
   const platform::HeadlessContext context = platform::HeadlessContext::create();

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -68,6 +69,20 @@ void writeTextFile(const std::string& path, const std::string& text) {
     out << text;
     if (!out) throw Error(path + ": write failed");
   });
+}
+
+void requireWritableOutput(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) throw Error(path + ": is a folder, not a file to write");
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(folder, ec)) throw Error(path + ": cannot be written: folder " + folder.string() + " does not exist");
+  const fs::path probe = folder / ("." + target.filename().string() + ".sosvr-probe");
+  std::ofstream test(probe);
+  if (!test) throw Error(path + ": cannot be written: folder " + folder.string() + " is not writable");
+  test.close();
+  fs::remove(probe, ec);
 }
 
 void writeJsonFile(const std::string& path, const nlohmann::json& doc) { writeTextFile(path, doc.dump(2) + "\n"); }

@@ -18,6 +18,10 @@ Fov parseFovDegrees(const std::string& text);
 /// A positive length in meters or "inf".
 double parseDistanceOrInf(const std::string& text);
 
+/// Checks before any work that `path` can be written: its folder exists and takes a new file there (one is created
+/// and removed). Throws sosvr::Error naming the path as given otherwise.
+void requireWritableOutput(const std::string& path);
+
 /// Writes `text` all or nothing (a hidden temporary renamed into place).
 void writeTextFile(const std::string& path, const std::string& text);
 /// writeTextFile of `doc` as indented JSON.

@@ -15,6 +15,7 @@ struct Command {
   CommandRun run;
 };
 
+Command addAnalyzeCommand(CLI::App& parent);    ///< `sosvr analyze`
 Command addBenchCommand(CLI::App& parent);      ///< `sosvr bench`
 Command addEvalCommand(CLI::App& parent);       ///< `sosvr eval`
 Command addHmdCommand(CLI::App& parent);        ///< `sosvr hmd …`

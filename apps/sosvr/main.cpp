@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "sosvr 0.1.0");
 
   const std::vector<sosvr::app::Command> commands = {
+      sosvr::app::addAnalyzeCommand(app),
       sosvr::app::addBenchCommand(app),
       sosvr::app::addEvalCommand(app),
       sosvr::app::addHmdCommand(app),

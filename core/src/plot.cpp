@@ -237,8 +237,13 @@ void writeFigure(const std::filesystem::path& path, const Figure& f) {
     for (size_t i = 0; i < f.panels.size(); ++i) drawPanel(canvas, f.panels[i], static_cast<double>(i) * f.panelWidth, f.panelWidth, height);
     writeFileAtomically(path, [&](const std::filesystem::path& p) { canvas.write(p); });
   } else {
-    throw Error(path.string() + ": plots are written as .svg or .png");
+    requirePlotFormat(path);
   }
+}
+
+void requirePlotFormat(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext != ".svg" && ext != ".png") throw Error(path.string() + ": plots are written as .svg or .png");
 }
 
 }  // namespace sosvr

@@ -40,5 +40,7 @@ struct Figure {
 
 /// Writes `.svg` or `.png`; throws sosvr::Error for another extension or a failed write.
 void writeFigure(const std::filesystem::path& path, const Figure& figure);
+/// Throws writeFigure's error for a path it would refuse by its extension (checked before the work that plots).
+void requirePlotFormat(const std::filesystem::path& path);
 
 }  // namespace sosvr

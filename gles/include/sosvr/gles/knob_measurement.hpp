@@ -1,0 +1,28 @@
+#pragma once
+// Points of the knob space measured on given views: frame time and PSNR against each view's truth, and the cheapest
+// point that stays within a loss of the paper default's quality (`sosvr analyze`).
+#include <functional>
+#include <vector>
+
+#include "sosvr/core/eye_camera.hpp"
+#include "sosvr/core/image.hpp"
+#include "sosvr/core/knob_sweep.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+
+namespace sosvr::gles {
+
+struct MeasuredKnobPoint {
+  KnobPoint point;
+  double frameMs = 0.0;  ///< median of one eye's frame time over the views, each rendered twice after a warm-up
+  double psnr = 0.0;     ///< mean over the views, dB
+};
+
+/// Renders every point at every eye (`truths[i]` is eye i's linear colour); `progress` gets the finished fraction.
+std::vector<MeasuredKnobPoint> measureKnobPoints(SosRenderer& renderer, const std::vector<EyeCamera>& eyes,
+                                                 const std::vector<ColorImage>& truths, const std::vector<KnobPoint>& points,
+                                                 const std::function<void(double)>& progress = {});
+
+/// The fastest point whose PSNR is at most `maxLossDb` below the first point's (the reference, the paper default).
+const MeasuredKnobPoint& cheapestWithin(const std::vector<MeasuredKnobPoint>& measured, double maxLossDb);
+
+}  // namespace sosvr::gles

@@ -1,0 +1,39 @@
+#include "sosvr/gles/knob_measurement.hpp"
+
+#include <algorithm>
+
+#include "sosvr/core/metrics.hpp"
+#include "sosvr/core/quality_summary.hpp"
+
+namespace sosvr::gles {
+
+std::vector<MeasuredKnobPoint> measureKnobPoints(SosRenderer& renderer, const std::vector<EyeCamera>& eyes,
+                                                 const std::vector<ColorImage>& truths, const std::vector<KnobPoint>& points,
+                                                 const std::function<void(double)>& progress) {
+  std::vector<MeasuredKnobPoint> out;
+  for (size_t p = 0; p < points.size(); ++p) {
+    MeasuredKnobPoint m{points[p]};
+    renderer.renderEye(eyes.front(), m.point.settings);  // compiles this point's variants
+    std::vector<double> times;
+    double psnrSum = 0.0;
+    for (size_t e = 0; e < eyes.size(); ++e) {
+      times.push_back(renderer.renderEye(eyes[e], m.point.settings).frameMs());
+      psnrSum += psnr(renderer.readColor(), truths[e]);
+      times.push_back(renderer.renderEye(eyes[e], m.point.settings).frameMs());  // twice: the machine is noisy
+    }
+    m.frameMs = median(times);
+    m.psnr = psnrSum / static_cast<double>(eyes.size());
+    out.push_back(m);
+    if (progress) progress((p + 1.0) / static_cast<double>(points.size()));
+  }
+  return out;
+}
+
+const MeasuredKnobPoint& cheapestWithin(const std::vector<MeasuredKnobPoint>& measured, double maxLossDb) {
+  const MeasuredKnobPoint* best = &measured.front();
+  for (const auto& m : measured)
+    if (m.psnr >= measured.front().psnr - maxLossDb && m.frameMs < best->frameMs) best = &m;
+  return *best;
+}
+
+}  // namespace sosvr::gles

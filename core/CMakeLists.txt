@@ -9,6 +9,7 @@ add_library(sos_core STATIC
   src/ground_truth.cpp
   src/head_motion.cpp
   src/image_io.cpp
+  src/interruption.cpp
   src/json_fields.cpp
   src/knob_sweep.cpp
   src/knob_table.cpp

@@ -204,6 +204,40 @@ sosvr_add_cli_test(eval_stored_ground_truth gl 0 "view_0000 .* overall .*2 store
 sosvr_add_cli_test(eval_stored_below_bound gl 1 "mean PSNR .* dB is below --min-psnr 99.00 dB"
   eval --sos ${CLI_OUT}/room --min-psnr 99)
 set_tests_properties(cli.eval_stored_ground_truth cli.eval_stored_below_bound PROPERTIES DEPENDS cli.make_scene_writes_dataset_and_ground_truth)
+# An implausible SOS length (a unit slip) is one warning line, at make-scene and whenever the dataset is read; it loads.
+sosvr_add_cli_test(make_scene_implausible_radius cpu 0 "wrote .*room_huge.*sosvr: warning: radius 300 m is beyond 10 m .SOS lengths are metres"
+  make-scene --scene room --out ${CLI_OUT}/room_huge --size 32x16 --samples 1 --radius 300)
+sosvr_add_cli_test(render_implausible_radius gl 0 "sosvr: warning: .*room_huge: radius 300 m is beyond 10 m .SOS lengths are metres"
+  render --sos ${CLI_OUT}/room_huge --size 16x16 --eye left --out ${CLI_OUT}/room_huge.png)
+set_tests_properties(cli.render_implausible_radius PROPERTIES DEPENDS cli.make_scene_implausible_radius)
+# Outputs are checked before any work: a missing folder or a format that cannot be written fails at once, naming the
+# path as the user gave it (never a hidden staging name).
+sosvr_add_cli_test(render_out_missing_folder gl 1 "sosvr render: .*no_such_folder/x.png: cannot be written: folder .*no_such_folder does not exist"
+  render --scene room --scene-size 64x32 --size 16x16 --out ${CLI_OUT}/no_such_folder/x.png)
+sosvr_add_cli_test(render_out_unknown_format gl 1 "sosvr render: .*/x.xyz: cannot write this format"
+  render --scene room --scene-size 64x32 --size 16x16 --out ${CLI_OUT}/x.xyz)
+sosvr_add_cli_test(eval_json_missing_folder cpu 1 "sosvr eval: .*no_such_folder/e.json: cannot be written"
+  eval --scene room --viewpoints 1 --size 16x16 --sos-size 64x32 --json ${CLI_OUT}/no_such_folder/e.json)
+sosvr_add_cli_test(eval_lean_unknown_format cpu 1 "sosvr eval: .*lean.gif: plots are written as .svg or .png"
+  eval --scene room --viewpoints 1 --size 16x16 --sos-size 64x32 --lean ${CLI_OUT}/lean.gif)
+sosvr_add_cli_test(soak_json_missing_folder cpu 1 "sosvr soak: .*no_such_folder/s.json: cannot be written"
+  soak --frames 3 --warmup 1 --size 16x16 --json ${CLI_OUT}/no_such_folder/s.json)
+sosvr_add_cli_test(hmd_record_missing_folder cpu 1 "sosvr hmd: .*no_such_folder/r.soshid: cannot be written"
+  hmd record --out ${CLI_OUT}/no_such_folder/r.soshid --seconds 1)
+sosvr_add_cli_test(study_plan_missing_folder cpu 1 "sosvr study: .*no_such_folder/plan.csv: cannot be written"
+  study plan --out ${CLI_OUT}/no_such_folder/plan.csv)
+file(WRITE ${CLI_OUT}/a_file "not a folder\n")
+set(CLI_ABSENT ${CLI_OUT}/a_file/ds)
+sosvr_add_cli_test(make_scene_out_under_a_file cpu 1 "sosvr make-scene: .*a_file"
+  make-scene --scene room --size 32x16 --samples 1 --out ${CLI_OUT}/a_file/ds)
+unset(CLI_ABSENT)
+
+# SIGTERM and SIGINT part-way through a trajectory render: nothing staged is left, the previous output stays.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME cli.render_interrupted COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_render.sh $<TARGET_FILE:sosvr> ${CLI_OUT}/interrupted)
+  set_tests_properties(cli.render_interrupted PROPERTIES LABELS gl TIMEOUT 180)
+endif()
+
 # sosvr analyze: what the room dataset needs at a small eye, and the cheapest setting within the loss.
 sosvr_add_cli_test(analyze_room gl 0 "needs 6-DoF.*cheapest within 0.50 dB of the paper default: "
   analyze --sos ${CLI_OUT}/room --size 32x32 --views 1 --json ${CLI_OUT}/analyze.json)

@@ -47,7 +47,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   if (!o.json.empty()) requireWritableOutput(o.json);
   const auto [width, height] = parseSize(o.size);
   const Fov fov = parseFovDegrees(o.fov);
-  const SosDataset dataset = readSosDataset(o.sos);
+  const SosDataset dataset = readSosDatasetWarning(o.sos);
   const SceneRequirements need = analyzeSceneRequirements(dataset, EyeCamera{Pose{}, fov, width, height});
   const SosParams& params = dataset.manifest.params;
 

@@ -194,7 +194,7 @@ int runBench(const BenchOptions& o) {
   }
   Startup startup;
   SosReadTimes readTimes;
-  const SosDataset dataset = readSosDataset(source, &readTimes);
+  const SosDataset dataset = readSosDatasetWarning(source.string(), &readTimes);
   if (dataset.manifest.scene.empty()) throw Error(o.sos + ": bench needs a dataset made from a built-in scene (for its ground truth)");
   const Scene truthScene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
   const gles::GpuSosDataset gpu(dataset);

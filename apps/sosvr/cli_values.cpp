@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +70,17 @@ void writeTextFile(const std::string& path, const std::string& text) {
     out << text;
     if (!out) throw Error(path + ": write failed");
   });
+}
+
+void warnImplausible(const SosDataset& dataset, const std::string& where) {
+  for (const std::string& line : dataset.manifest.params.plausibilityWarnings())
+    std::fprintf(stderr, "sosvr: warning: %s: %s\n", where.c_str(), line.c_str());
+}
+
+SosDataset readSosDatasetWarning(const std::string& folder, SosReadTimes* times) {
+  SosDataset dataset = readSosDataset(folder, times);
+  warnImplausible(dataset, (std::filesystem::path(folder) / "sos.json").string());
+  return dataset;
 }
 
 void requireWritableOutput(const std::string& path) {

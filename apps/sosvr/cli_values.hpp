@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sosvr/core/eye_camera.hpp"
+#include "sosvr/core/sos_dataset.hpp"
 
 namespace sosvr::app {
 
@@ -17,6 +18,12 @@ std::pair<int, int> parseSize(const std::string& text);
 Fov parseFovDegrees(const std::string& text);
 /// A positive length in meters or "inf".
 double parseDistanceOrInf(const std::string& text);
+
+/// One warning line on stderr per implausible SOS length of `dataset` (SosParams::plausibilityWarnings), naming `where`.
+void warnImplausible(const SosDataset& dataset, const std::string& where);
+/// readSosDataset, then one warning line on stderr per implausible SOS length (SosParams::plausibilityWarnings),
+/// naming the manifest: the dataset still loads.
+SosDataset readSosDatasetWarning(const std::string& folder, SosReadTimes* times = nullptr);
 
 /// Checks before any work that `path` can be written: its folder exists and takes a new file there (one is created
 /// and removed). Throws sosvr::Error naming the path as given otherwise.

@@ -82,7 +82,7 @@ int checkBounds(const EvalOptions& o, const QualitySummary& overall) {
 // --sos DIR: the dataset's stored ground truth (make-scene --gt-*, import-blender), each view at its own eye pose.
 int runEvalStored(const EvalOptions& o) {
   const RenderSettings settings = o.knobs.settings();
-  const SosDataset dataset = readSosDataset(o.sos);
+  const SosDataset dataset = readSosDatasetWarning(o.sos);
   const std::filesystem::path folder = std::filesystem::path(o.sos) / "ground_truth";
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec))
@@ -162,6 +162,13 @@ void lean(const EvalOptions& o, const std::vector<std::string>& scenes, const Re
 }
 
 int runEval(const EvalOptions& o) {
+  // Outputs are checked before any work.
+  if (!o.json.empty()) requireWritableOutput(o.json);
+  if (!o.lean.empty()) {
+    requirePlotFormat(o.lean);
+    requireWritableOutput(o.lean);
+  }
+  if (!o.leanJson.empty()) requireWritableOutput(o.leanJson);
   if (!o.sos.empty()) return runEvalStored(o);
   if (o.all == !o.scene.empty()) throw Error("give --scene NAME, --all or --sos DIR");
   const RenderSettings settings = o.knobs.settings();

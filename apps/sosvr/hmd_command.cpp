@@ -1,8 +1,6 @@
 // `sosvr hmd list | record | replay | pose | decode`: HID headsets and trackers — what is connected, capturing a
 // session, replaying one through its driver and the fusion, the pose stream as a trajectory, one report decoded.
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -12,6 +10,7 @@
 
 #include "cli_values.hpp"
 #include "command.hpp"
+#include "sosvr/core/interruption.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/image_io.hpp"
 #include "sosvr/core/trajectory.hpp"
@@ -46,8 +45,8 @@ struct HmdOptions {
   bool salvage = false;
 };
 
-std::atomic<bool> interrupted{false};
-extern "C" void onInterrupt(int) { interrupted = true; }
+// Ctrl-C ends a recording or a pose stream early and keeps what was captured (main installed the handler).
+bool interrupted() { return interruptSignal() != 0; }
 
 int list(const HmdOptions& o) {
   HidapiTransport transport;
@@ -86,14 +85,14 @@ void printStats(const HmdPoseSource& source) {
 
 int record(const HmdOptions& o) {
   if (o.out.empty()) throw Error("--out FILE is required");
+  requireWritableOutput(o.out);
   HmdSourceOptions options;
   options.driver = o.driver;
   options.record_path = o.out;
-  std::signal(SIGINT, onInterrupt);
   auto source = HmdPoseSource::open(o.device, options);
   std::printf("recording %s to %s for %.1f s (Ctrl-C stops early)\n", source->description().c_str(), o.out.c_str(), o.seconds);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.seconds);
-  while (!interrupted && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  while (!interrupted() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   printStats(*source);
   source.reset();  // stops the device thread; every record is already flushed
   std::printf("wrote %s\n", o.out.c_str());
@@ -160,10 +159,9 @@ int pose(const HmdOptions& o) {
   const bool replay = o.hmd.starts_with("replay:");
   const double seconds = replay ? source->durationSeconds() : o.seconds;
   const int frames = static_cast<int>(std::floor(seconds * o.rate)) + 1;
-  std::signal(SIGINT, onInterrupt);
   std::vector<TrajectorySample> samples;
   int stale = 0;
-  for (int k = 0; k < frames && !interrupted; ++k) {
+  for (int k = 0; k < frames && !interrupted(); ++k) {
     const double t = k / o.rate;
     if (!replay) {  // live: wait for the frame's time, then ask for the pose now
       const double wait = t - source->elapsedSeconds();

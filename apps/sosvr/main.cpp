@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "sosvr/core/interruption.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"sosvr: six-degrees-of-freedom rendering from Stacked OmniStereo captures (GLES 3.0)", "sosvr"};
@@ -38,10 +39,14 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  sosvr::installInterruptHandlers();
   for (const auto& command : commands) {
     if (!command.options->parsed()) continue;
     try {
       return command.run();
+    } catch (const sosvr::Interrupted& e) {
+      std::fprintf(stderr, "sosvr %s: %s\n", command.options->get_name().c_str(), e.what());
+      return e.exitCode();
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sosvr %s: %s\n", command.options->get_name().c_str(), e.what());
       return 1;

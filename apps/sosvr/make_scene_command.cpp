@@ -58,6 +58,7 @@ int runMakeScene(const MakeSceneOptions& o) {
   params.halfHeight = o.halfHeight;
   params.profile = parseRadiusProfile(o.profile);
   params.validate();
+  for (const std::string& line : params.plausibilityWarnings()) std::fprintf(stderr, "sosvr: warning: %s\n", line.c_str());
   DepthEncoding encoding;
   encoding.type = parseDepthEncodingType(o.depthEncoding);
   if (encoding.type == DepthEncodingType::InverseU16) {

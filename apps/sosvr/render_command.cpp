@@ -132,6 +132,15 @@ int runRender(const RenderOptions& o) {
   const bool live = headset && !o.hmd.starts_with("replay:");
   const std::vector<Frame> frames = headset ? framesFromHmd(o, *headset) : framesFrom(o);
   const bool series = frames.size() > 1 || !o.trajectory.empty() || headset;
+  // A frame folder is staged now (its parent created or refused before any tracing or GL work).
+  std::optional<StagingDirectory> staging;
+  if (!o.out.empty() && series) staging.emplace(o.out);
+  if (!o.out.empty() && !series) {
+    // One image (per eye): its folder and format are checked now, not after the render.
+    const fs::path out(o.out);
+    requireWritableOutput(o.out);
+    if (!out.extension().empty()) requireImageFormat(out);
+  }
 
   std::optional<Scene> scene;
   SosDataset dataset;
@@ -144,6 +153,7 @@ int runRender(const RenderOptions& o) {
     dataset = traceSos(*scene, SosParams{}, sw, sh, trace);
   } else {
     dataset = readDatasetOrBlenderRender(o.sos);
+    warnImplausible(dataset, o.sos);
     if (o.gt) {
       if (dataset.manifest.scene.empty())
         throw Error(o.sos + ": --gt needs a dataset made from a built-in scene (sos.json has no \"scene\")");
@@ -183,8 +193,6 @@ int runRender(const RenderOptions& o) {
               caps.renderer.c_str(), dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0,
               std::string(renderModeName(mode)).c_str(), width, height, o.knobs.describe().c_str());
 
-  std::optional<StagingDirectory> staging;
-  if (!o.out.empty() && series) staging.emplace(o.out);
   std::vector<int> eyes;
   if (o.eye == "left" || o.eye == "both") eyes.push_back(0);
   if (o.eye == "right" || o.eye == "both") eyes.push_back(1);

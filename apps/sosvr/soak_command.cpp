@@ -48,6 +48,7 @@ int runSoak(const SoakOptions& o) {
   const auto [width, height] = parseSize(o.size);
   const auto [sceneWidth, sceneHeight] = parseSize(o.sceneSize);
   if (o.warmup >= o.frames) throw Error("--warmup must be smaller than --frames");
+  if (!o.json.empty()) requireWritableOutput(o.json);
   const Scene scene = makeBuiltinScene(o.scene);
   const SosDataset dataset = traceSos(scene, SosParams{}, sceneWidth, sceneHeight);
   const platform::HeadlessContext context = platform::HeadlessContext::create();

@@ -36,7 +36,18 @@ struct StudyOptions {
   StudyRunOptions run;
 };
 
+// The outputs a study tool writes, checked before it reads or computes anything.
+void requireOutputs(const StudyOptions& o) {
+  if (!o.out.empty()) requireWritableOutput(o.out);
+  if (!o.json.empty()) requireWritableOutput(o.json);
+  if (!o.plot.empty()) {
+    requirePlotFormat(o.plot);
+    requireWritableOutput(o.plot);
+  }
+}
+
 int plan(const StudyOptions& o) {
+  requireOutputs(o);
   const std::string csv = formatStudyPlanCsv(makeStudyPlan(o.subjects, o.seed, o.timing));
   if (o.out.empty()) std::fputs(csv.c_str(), stdout);
   else writeTextFile(o.out, csv), std::printf("wrote %s: %d subjects x 30 trials\n", o.out.c_str(), o.subjects);
@@ -44,6 +55,7 @@ int plan(const StudyOptions& o) {
 }
 
 int analyze(const StudyOptions& o) {
+  requireOutputs(o);
   std::vector<StudyRating> ratings;  // one file per subject's session, or one for all
   for (const auto& file : o.ratings) {
     const auto more = parseStudyRatingsCsv(readFileBytes(file), file);
@@ -96,6 +108,7 @@ PlotPanel histogram(const std::string& title, const std::string& xLabel, const s
 }
 
 int headStatsCommand(const StudyOptions& o) {
+  requireOutputs(o);
   std::vector<std::vector<TrajectorySample>> all;
   for (const auto& f : o.trajectories) all.push_back(parseTrajectoryCsv(readFileBytes(f), f));
   const HeadStats s = headStats(all);
@@ -114,6 +127,7 @@ int headStatsCommand(const StudyOptions& o) {
 
 int headSynth(const StudyOptions& o) {
   if (o.out.empty()) throw Error("--out FILE is required");
+  requireOutputs(o);
   const auto motion = synthesizeHeadMotion(o.seconds, o.seed, o.resetEvery);
   writeTextFile(o.out, formatTrajectoryCsv(motion, false));
   const HeadStats s = headStats({motion});

@@ -123,7 +123,7 @@ int runStudy(const StudyRunOptions& o) {
     std::unique_ptr<gles::GpuSosDataset> gpu;
     std::unique_ptr<gles::SosRenderer> renderer;
     if (!o.sos.empty()) {
-      const SosDataset dataset = readSosDataset(o.sos);
+      const SosDataset dataset = readSosDatasetWarning(o.sos);
       context = std::make_unique<platform::HeadlessContext>(platform::HeadlessContext::create());
       gpu = std::make_unique<gles::GpuSosDataset>(dataset);
       renderer = std::make_unique<gles::SosRenderer>(*gpu);
@@ -141,7 +141,7 @@ int runStudy(const StudyRunOptions& o) {
     display.viewer = viewer;
     display.eyeScale = o.eyeScale;
     display.vsync = o.vsync;
-    HeadsetDisplay headsetDisplay(display, readSosDataset(o.sos));
+    HeadsetDisplay headsetDisplay(display, readSosDatasetWarning(o.sos));
     auto title = [&](const StudyTrial& t, const char* what) {
       headsetDisplay.setTitle("sosvr study: subject " + std::to_string(o.subject) + ", trial " + std::to_string(t.trial) + " of " +
                               std::to_string(trials.size()) + ": " + what);

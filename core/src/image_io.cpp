@@ -209,6 +209,13 @@ DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& na
   return withLibraryMessages([&] { return decodeUncaptured(bytes, name, limits); });
 }
 
+void requireImageFormat(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".exr") return;
+  if (!OIIO::ImageOutput::create(path.string()))
+    throw Error(path.string() + ": cannot write this format (an image is written as .png, .exr, .tif or .jpg)");
+}
+
 std::vector<DecodedImage> decodeImageFiles(const std::vector<std::filesystem::path>& paths, const ImageLimits& limits) {
   std::vector<DecodedImage> images(paths.size());
   std::vector<std::exception_ptr> failures(paths.size());

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/core/interruption.hpp"
 #include "sosvr/core/panorama_grid.hpp"
 #include "sosvr/core/parallel_rows.hpp"
 
@@ -27,6 +28,7 @@ PanoramaImages tracePanorama(const Scene& scene, const SosParams& params, Panora
   parallelRows(
       height, options.threads,
       [&](int i) {
+        throwIfInterrupted();
         for (int j = 0; j < width; ++j) {
           const double centreAz = grid.azimuth(j + 0.5), centreEl = grid.elevation(i + 0.5);
           double distance = 0.0;
@@ -74,6 +76,7 @@ EyeView traceEyeView(const Scene& scene, const EyeCamera& camera, const TraceOpt
   parallelRows(
       camera.height, options.threads,
       [&](int v) {
+        throwIfInterrupted();
         for (int u = 0; u < camera.width; ++u) {
           double distance = 0.0;
           const glm::dvec3 centre = scene.radiance(eye, camera.pixelRay(u, v), &distance);

@@ -1,6 +1,7 @@
 #include "sosvr/core/sos_params.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "sosvr/core/error.hpp"
 
@@ -20,6 +21,22 @@ RadiusProfile parseRadiusProfile(std::string_view name) {
   if (name == "constant") return RadiusProfile::Constant;
   if (name == "pole_merge") return RadiusProfile::PoleMerge;
   throw Error("unknown radius profile '" + std::string(name) + "' (expected cosine, constant or pole_merge)");
+}
+
+std::vector<std::string> SosParams::plausibilityWarnings() const {
+  auto metres = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return std::string(text);
+  };
+  std::vector<std::string> out;
+  constexpr double kLargest = 10.0;
+  if (radius > kLargest) out.push_back("radius " + metres(radius) + " m is beyond 10 m (SOS lengths are metres)");
+  if (halfHeight > kLargest) out.push_back("half_height " + metres(halfHeight) + " m is beyond 10 m (SOS lengths are metres)");
+  if (halfHeight > 10.0 * radius && radius > 0.0)
+    out.push_back("half_height " + metres(halfHeight) + " m is more than 10 times the radius " + metres(radius) +
+                  " m (SOS lengths are metres)");
+  return out;
 }
 
 void SosParams::validate() const {

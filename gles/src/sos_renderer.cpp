@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/core/interruption.hpp"
 #include "sosvr/core/reference_renderer.hpp"
 #include "sosvr/core/render_geometry.hpp"
 #include "sosvr/gles/gl_error.hpp"
@@ -66,6 +67,7 @@ EyeLayout SosRenderer::layoutFor(const EyeCamera& outputEye, const EyeCamera& ey
 }
 
 EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings& s) {
+  throwIfInterrupted();  // a frame is the unit of work a signal stops at
   s.validate();
   outputEye.fov.validate();
   const SosParams& params = dataset_.params();

@@ -46,6 +46,29 @@ TEST(SosParams, RejectsNegativeOrNonFiniteSizes) {
   EXPECT_EQ(validationMessage(p), "valid");
 }
 
+// A unit slip (centimetres or millimetres written as metres) is valid geometry but almost never meant: one warning
+// line per suspicious value, naming it and the unit; the paper's rig and a plain panorama (ρ = 0) raise none.
+TEST(SosParams, ImplausibleLengthsAreWarnedAboutNotRejected) {
+  EXPECT_TRUE(SosParams{}.plausibilityWarnings().empty());
+  SosParams plain;
+  plain.radius = 0.0;
+  EXPECT_TRUE(plain.plausibilityWarnings().empty());
+  SosParams p;
+  p.radius = 300.0;
+  EXPECT_NO_THROW(p.validate());
+  EXPECT_EQ(p.plausibilityWarnings(), (std::vector<std::string>{"radius 300 m is beyond 10 m (SOS lengths are metres)"}));
+  p = SosParams{};
+  p.halfHeight = 1e9;
+  EXPECT_EQ(p.plausibilityWarnings(), (std::vector<std::string>{"half_height 1e+09 m is beyond 10 m (SOS lengths are metres)",
+                                                                "half_height 1e+09 m is more than 10 times the radius 0.2 m (SOS lengths are metres)"}));
+  p = SosParams{};
+  p.radius = 0.01;  // 1 cm: half_height 0.1 m is 10x it: still fine; 0.11 m is not
+  EXPECT_TRUE(p.plausibilityWarnings().empty());
+  p.halfHeight = 0.11;
+  ASSERT_EQ(p.plausibilityWarnings().size(), 1u);
+  EXPECT_NE(p.plausibilityWarnings()[0].find("more than 10 times the radius 0.01 m"), std::string::npos);
+}
+
 TEST(SosParams, RejectsUnknownProfiles) {
   EXPECT_EQ(parseRadiusProfile("pole_merge"), RadiusProfile::PoleMerge);
   try {

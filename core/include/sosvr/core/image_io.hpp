@@ -36,6 +36,9 @@ struct DecodedImage {
   std::vector<float> samples;  ///< integer formats normalized to [0, 1]
 };
 
+/// Throws sosvr::Error("<path>: cannot write this format …") unless the extension is one an image can be written as.
+void requireImageFormat(const std::filesystem::path& path);
+
 /// Reads a whole file; throws sosvr::Error("<path>: …") when it is missing or unreadable.
 std::vector<std::byte> readFileBytes(const std::filesystem::path& path);
 

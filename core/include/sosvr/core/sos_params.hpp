@@ -3,6 +3,7 @@
 #include <numbers>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sosvr {
 
@@ -25,6 +26,10 @@ struct SosParams {
   /// Throws sosvr::Error with a line naming the bad field when ρ or λ is negative or not finite, or the pole-merge
   /// angles are not 0 ≤ from < to ≤ π/2.
   void validate() const;
+
+  /// Lines for values that are valid but unlikely to be meant (a unit slip): radius or half_height beyond 10 m, or
+  /// half_height more than 10× the radius. Empty when nothing looks wrong.
+  std::vector<std::string> plausibilityWarnings() const;
 
   /// The ray-origin radius r(φ) for elevation φ ∈ [−π/2, π/2].
   double rayOriginRadius(double elevation) const;

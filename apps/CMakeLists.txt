@@ -2,6 +2,7 @@ add_executable(sosvr
   sosvr/analyze_command.cpp
   sosvr/bench_command.cpp
   sosvr/cli_values.cpp
+  sosvr/compare_command.cpp
   sosvr/eval_command.cpp
   sosvr/headset_display.cpp
   sosvr/hmd_command.cpp

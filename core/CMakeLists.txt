@@ -41,7 +41,10 @@ add_library(sos_core STATIC
   src/study.cpp
   src/study_session.cpp
   src/trajectory.cpp
-  src/viewpoints.cpp)
+  src/view_metrics.cpp
+  src/view_quality.cpp
+  src/viewpoints.cpp
+  src/yuv_image.cpp)
 add_library(sosvr::core ALIAS sos_core)
 target_include_directories(sos_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sos_core

@@ -48,9 +48,11 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/sos_dataset_test.cpp
   core/study_test.cpp
   core/trajectory_test.cpp
+  core/view_metrics_test.cpp
   core/viewpoints_test.cpp)
 
-target_link_libraries(core_dataset_test PRIVATE PkgConfig::OIIO)  # writes a multilayer EXR for the channel reader
+target_link_libraries(core_dataset_test PRIVATE PkgConfig::OIIO)
+target_compile_definitions(core_dataset_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # writes a multilayer EXR for the channel reader
 
 sosvr_add_test(gles_cpu_test LABEL cpu SOURCES
   gles/handle_test.cpp
@@ -210,6 +212,16 @@ sosvr_add_cli_test(make_scene_implausible_radius cpu 0 "wrote .*room_huge.*sosvr
 sosvr_add_cli_test(render_implausible_radius gl 0 "sosvr: warning: .*room_huge: radius 300 m is beyond 10 m .SOS lengths are metres"
   render --sos ${CLI_OUT}/room_huge --size 16x16 --eye left --out ${CLI_OUT}/room_huge.png)
 set_tests_properties(cli.render_implausible_radius PROPERTIES DEPENDS cli.make_scene_implausible_radius)
+# sosvr compare: the field's metrics on an image pair (the reference software's values: tests/data/metrics).
+sosvr_add_cli_test(compare_png_pair cpu 0 "PSNR-YCbCr +44.350779 dB.*IV-PSNR +52.404592 dB"
+  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_gt.png ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_sosvr.png --json ${CLI_OUT}/compare.json)
+sosvr_add_cli_test(compare_erp_pair cpu 0 "WS-PSNR-YCbCr +37.051182 dB.*IV-PSNR .ERP. +46.728310 dB"
+  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/erp_ref.png ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/erp_jpeg30.png --erp)
+sosvr_add_cli_test(compare_sizes_differ cpu 1 "sosvr compare: images differ in size: 384x384 and 512x256"
+  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_gt.png ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/erp_ref.png)
+sosvr_add_cli_test(compare_short_yuv cpu 1 "sosvr compare: .*room0_gt.png: .* bytes, but one 64x64 yuv444p frame is 12288"
+  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_gt.png ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_sosvr.png --yuv 64x64)
+
 # Outputs are checked before any work: a missing folder or a format that cannot be written fails at once, naming the
 # path as the user gave it (never a hidden staging name).
 sosvr_add_cli_test(render_out_missing_folder gl 1 "sosvr render: .*no_such_folder/x.png: cannot be written: folder .*no_such_folder does not exist"

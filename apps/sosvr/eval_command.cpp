@@ -50,17 +50,18 @@ nlohmann::json toJson(const QualitySummary& s) {
   return {{"psnr_mean", s.psnrMean}, {"psnr_median", s.psnrMedian}, {"psnr_p5", s.psnrP5}, {"ssim_mean", s.ssimMean},
           {"hole_fraction_mean", s.holeFractionMean}, {"hole_fraction_max", s.holeFractionMax},
           {"distance_error_median", s.distanceErrorMedian}, {"distance_error_p90", s.distanceErrorP90},
-          {"far_field_mismatch_mean", s.farFieldMismatchMean}, {"viewpoints", s.viewpoints}};
+          {"far_field_mismatch_mean", s.farFieldMismatchMean}, {"ivpsnr_mean", s.ivpsnrMean}, {"edge_psnr_mean", s.edgePsnrMean},
+          {"interior_psnr_mean", s.interiorPsnrMean}, {"viewpoints", s.viewpoints}};
 }
 
 void printHeader() {
-  std::printf("| view      | views  | PSNR dB  | median   | p5       | SSIM   | holes     | max holes | dist err  | p90 err   | far-field |\n");
-  std::printf("| --------- | ------ | -------- | -------- | -------- | ------ | --------- | --------- | --------- | --------- | --------- |\n");
+  std::printf("| view      | views  | PSNR dB  | median   | p5       | IV-PSNR  | edge dB  | SSIM   | holes     | max holes | dist err  | p90 err   | far-field |\n");
+  std::printf("| --------- | ------ | -------- | -------- | -------- | -------- | -------- | ------ | --------- | --------- | --------- | --------- | --------- |\n");
 }
 
 void printRow(const std::string& name, const QualitySummary& s) {
-  std::printf("| %-9s | %6d | %8.2f | %8.2f | %8.2f | %6.4f | %8.4f%% | %8.4f%% | %8.4f%% | %8.4f%% | %8.4f%% |\n", name.c_str(),
-              s.viewpoints, s.psnrMean, s.psnrMedian, s.psnrP5, s.ssimMean, 100 * s.holeFractionMean, 100 * s.holeFractionMax,
+  std::printf("| %-9s | %6d | %8.2f | %8.2f | %8.2f | %8.2f | %8.2f | %6.4f | %8.4f%% | %8.4f%% | %8.4f%% | %8.4f%% | %8.4f%% |\n", name.c_str(),
+              s.viewpoints, s.psnrMean, s.psnrMedian, s.psnrP5, s.ivpsnrMean, s.edgePsnrMean, s.ssimMean, 100 * s.holeFractionMean, 100 * s.holeFractionMax,
               100 * s.distanceErrorMedian, 100 * s.distanceErrorP90, 100 * s.farFieldMismatchMean);
 }
 

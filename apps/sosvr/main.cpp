@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   const std::vector<sosvr::app::Command> commands = {
       sosvr::app::addAnalyzeCommand(app),
       sosvr::app::addBenchCommand(app),
+      sosvr::app::addCompareCommand(app),
       sosvr::app::addEvalCommand(app),
       sosvr::app::addHmdCommand(app),
       sosvr::app::addImportBlenderCommand(app),

@@ -15,6 +15,7 @@
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/image_io.hpp"
 #include "sosvr/core/metrics.hpp"
+#include "sosvr/core/view_quality.hpp"
 #include "sosvr/core/ray_tracer.hpp"
 #include "sosvr/core/quality_summary.hpp"
 #include "sosvr/core/render_mode.hpp"
@@ -197,7 +198,7 @@ int runRender(const RenderOptions& o) {
   if (o.eye == "left" || o.eye == "both") eyes.push_back(0);
   if (o.eye == "right" || o.eye == "both") eyes.push_back(1);
 
-  std::vector<double> frameMs, psnrs, ssims, holeFractions;
+  std::vector<double> frameMs, psnrs, ssims, ivpsnrs, holeFractions;
   std::vector<ColorImage> errorMaps;
   int staleFrames = 0;
   for (size_t f = 0; f < frames.size(); ++f) {
@@ -240,10 +241,12 @@ int runRender(const RenderOptions& o) {
         TraceOptions trace;
         trace.samplesPerAxis = o.gtSamples;
         const EyeView truth = traceEyeView(*scene, eye, trace);
-        psnrs.push_back(psnr(*color, truth.color));
+        const ViewQuality q = colorQuality(*color, truth);
+        psnrs.push_back(q.psnr);
+        ssims.push_back(q.ssim);
+        ivpsnrs.push_back(q.ivpsnr);
         if (o.errorMap && !o.out.empty()) errorMaps.push_back(errorMap(*color, truth.color));
-        ssims.push_back(ssim(*color, truth.color));
-        std::printf(", PSNR %.2f dB, SSIM %.4f", psnrs.back(), ssims.back());
+        std::printf(", PSNR %.2f dB, SSIM %.4f, IV-PSNR %.2f dB, edge PSNR %.2f dB", q.psnr, q.ssim, q.ivpsnr, q.edgePsnr);
       }
       std::printf("\n");
       if (!o.out.empty() && !distortion) {
@@ -286,9 +289,10 @@ int runRender(const RenderOptions& o) {
   std::printf("%zu frame(s), %zu eye(s) each: median %.1f ms per frame (after the first), mean holes %.4f%%", frames.size(),
               eyes.size(), median(steady), 100.0 * meanHoles);
   if (!psnrs.empty()) {
-    double meanPsnr = 0.0, meanSsim = 0.0;
-    for (size_t i = 0; i < psnrs.size(); ++i) meanPsnr += psnrs[i] / psnrs.size(), meanSsim += ssims[i] / ssims.size();
-    std::printf(", mean PSNR %.2f dB, mean SSIM %.4f against ground truth", meanPsnr, meanSsim);
+    double meanPsnr = 0.0, meanSsim = 0.0, meanIv = 0.0;
+    for (size_t i = 0; i < psnrs.size(); ++i)
+      meanPsnr += psnrs[i] / psnrs.size(), meanSsim += ssims[i] / ssims.size(), meanIv += ivpsnrs[i] / ivpsnrs.size();
+    std::printf(", mean PSNR %.2f dB, mean SSIM %.4f, mean IV-PSNR %.2f dB against ground truth", meanPsnr, meanSsim, meanIv);
   }
   std::printf("\n");
   if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());

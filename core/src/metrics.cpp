@@ -61,6 +61,30 @@ ColorImage errorMap(const ColorImage& a, const ColorImage& b, double gain) {
   return out;
 }
 
+std::vector<std::uint8_t> depthEdgeMask(const DepthImage& truth, int radius, double relative) {
+  const int w = truth.width, h = truth.height;
+  auto at = [&](int x, int y) { return static_cast<double>(truth.values[static_cast<size_t>(y) * w + x]); };
+  auto apart = [&](double a, double b) {
+    if (std::isinf(a) || std::isinf(b)) return std::isinf(a) != std::isinf(b);
+    return std::abs(a - b) > relative * std::min(a, b);
+  };
+  std::vector<std::uint8_t> discontinuity(static_cast<size_t>(w) * h, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool right = x + 1 < w && apart(at(x, y), at(x + 1, y)), down = y + 1 < h && apart(at(x, y), at(x, y + 1));
+      if (right) discontinuity[static_cast<size_t>(y) * w + x] = discontinuity[static_cast<size_t>(y) * w + x + 1] = 1;
+      if (down) discontinuity[static_cast<size_t>(y) * w + x] = discontinuity[static_cast<size_t>(y + 1) * w + x] = 1;
+    }
+  std::vector<std::uint8_t> mask(discontinuity.size(), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!discontinuity[static_cast<size_t>(y) * w + x]) continue;
+      for (int v = std::max(0, y - radius); v <= std::min(h - 1, y + radius); ++v)
+        for (int u = std::max(0, x - radius); u <= std::min(w - 1, x + radius); ++u) mask[static_cast<size_t>(v) * w + u] = 1;
+    }
+  return mask;
+}
+
 double ssim(const ColorImage& a, const ColorImage& b) {
   requireSameSize(a, b);
   const int w = a.width, h = a.height;
@@ -70,7 +94,11 @@ double ssim(const ColorImage& a, const ColorImage& b) {
     for (size_t i = 0; i < y.size(); ++i) y[i] = 0.2126 * v[i * 3] + 0.7152 * v[i * 3 + 1] + 0.0722 * v[i * 3 + 2];
     return y;
   };
-  const std::vector<double> x = luma(a), y = luma(b);
+  return ssimOfPlanes(luma(a), luma(b), w, h);
+}
+
+double ssimOfPlanes(const std::vector<double>& x, const std::vector<double>& y, int w, int h) {
+  if (x.size() != y.size() || x.size() != static_cast<size_t>(w) * h) throw Error("SSIM: fields of different sizes");
   constexpr int kRadius = 5;
   double kernel[2 * kRadius + 1], total = 0.0;
   for (int i = -kRadius; i <= kRadius; ++i) total += kernel[i + kRadius] = std::exp(-i * i / (2.0 * 1.5 * 1.5));

@@ -27,7 +27,11 @@ QualitySummary summarize(const std::vector<ViewQuality>& views) {
   s.viewpoints = static_cast<int>(views.size());
   if (views.empty()) return s;
   std::vector<double> psnrs, distanceMedians, distanceP90s;
+  int edgeViews = 0, interiorViews = 0;
   for (const auto& v : views) {
+    s.ivpsnrMean += std::min(v.ivpsnr, kPsnrCap);
+    if (!std::isnan(v.edgePsnr)) s.edgePsnrMean += std::min(v.edgePsnr, kPsnrCap), ++edgeViews;
+    if (!std::isnan(v.interiorPsnr)) s.interiorPsnrMean += std::min(v.interiorPsnr, kPsnrCap), ++interiorViews;
     distanceMedians.push_back(v.distanceErrorMedian);
     distanceP90s.push_back(v.distanceErrorP90);
     s.farFieldMismatchMean += v.farFieldMismatch;
@@ -40,6 +44,9 @@ QualitySummary summarize(const std::vector<ViewQuality>& views) {
   }
   const double n = static_cast<double>(views.size());
   s.psnrMean /= n;
+  s.ivpsnrMean /= n;
+  s.edgePsnrMean = edgeViews ? s.edgePsnrMean / edgeViews : 0.0;
+  s.interiorPsnrMean = interiorViews ? s.interiorPsnrMean / interiorViews : 0.0;
   s.ssimMean /= n;
   s.holeFractionMean /= n;
   s.farFieldMismatchMean /= n;

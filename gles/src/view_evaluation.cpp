@@ -1,6 +1,7 @@
 #include "sosvr/gles/view_evaluation.hpp"
 
 #include "sosvr/core/metrics.hpp"
+#include "sosvr/core/view_quality.hpp"
 
 namespace sosvr::gles {
 
@@ -14,7 +15,8 @@ ViewQuality evaluateView(SosRenderer& renderer, const Scene& scene, const EyeCam
 ViewQuality evaluateView(SosRenderer& renderer, const EyeView& truth, const EyeCamera& eye, const RenderSettings& settings) {
   const EyeStats stats = renderer.renderEye(eye, settings);
   const ColorImage rendered = renderer.readColor();
-  ViewQuality q{psnr(rendered, truth.color), ssim(rendered, truth.color), stats.holeFraction};
+  ViewQuality q = colorQuality(rendered, truth);
+  q.holeFraction = stats.holeFraction;
   const std::vector<std::uint8_t> holes = renderer.readHoles();
   const DistanceAgreement agreement = compareDistances(renderer.readDistance(), truth.distance, &holes);
   std::vector<double> errors(agreement.relativeErrors.begin(), agreement.relativeErrors.end());

@@ -16,6 +16,12 @@ double psnr(const ColorImage& a, const ColorImage& b, const std::vector<std::uin
 /// Mean SSIM (Wang et al. 2004: 11×11 Gaussian window, σ = 1.5, K1 = 0.01, K2 = 0.03) on the sRGB-encoded luma
 /// (Rec. 709 weights).
 double ssim(const ColorImage& a, const ColorImage& b);
+/// 1 for the pixels within `radius` pixels (square) of a depth discontinuity of `truth`: 4-neighbours whose distances
+/// differ by more than `relative` of the nearer, or of which one is infinite. Object boundaries, where the
+/// renderer's artifacts live (edge PSNR is PSNR over them).
+std::vector<std::uint8_t> depthEdgeMask(const DepthImage& truth, int radius = 2, double relative = 0.05);
+/// SSIM of two single-channel fields of w×h values in [0, 1] (the same Gaussian window as ssim above).
+double ssimOfPlanes(const std::vector<double>& x, const std::vector<double>& y, int w, int h);
 
 /// Where two images differ: the mean absolute difference of the sRGB-encoded channels, times `gain`, in a black →
 /// red → yellow → white ramp (so a 1/gain difference is white).

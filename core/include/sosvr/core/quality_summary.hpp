@@ -13,6 +13,9 @@ struct ViewQuality {
   double distanceErrorMedian = 0.0;  ///< median relative error |d − d_true| / d_true
   double distanceErrorP90 = 0.0;     ///< its 90th percentile (silhouettes live here)
   double farFieldMismatch = 0.0;     ///< fraction of non-hole pixels where exactly one of the two is infinite
+  double ivpsnr = 0.0;               ///< IV-PSNR (dB) on BT.709 Y'CbCr of the sRGB codes (view_metrics.hpp)
+  double edgePsnr = 0.0;             ///< PSNR over the pixels within 2 px of a depth discontinuity; NaN when none
+  double interiorPsnr = 0.0;         ///< PSNR over the rest; NaN when none
 };
 
 /// Per scene or overall; the JSON keys of `sosvr eval`.
@@ -23,6 +26,8 @@ struct QualitySummary {
   double distanceErrorMedian = 0.0;  ///< median over views of each view's median relative distance error
   double distanceErrorP90 = 0.0;     ///< median over views of each view's 90th percentile
   double farFieldMismatchMean = 0.0;
+  double ivpsnrMean = 0.0;
+  double edgePsnrMean = 0.0, interiorPsnrMean = 0.0;  ///< over the views that have such pixels
   int viewpoints = 0;
 };
 

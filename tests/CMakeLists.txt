@@ -1,8 +1,11 @@
 include(GoogleTest)
 
-# Test time limits scale under an emulator (arm64 on qemu runs GL work 8-55x slower than native).
+# Test time limits scale under an emulator (arm64 on qemu runs GL work 8-55x slower than native) and under the
+# sanitizers (SOSVR_FUZZ builds with ASan and UBSan: about 3x slower), and the long CLI runs shrink by the same factor.
 if(CMAKE_CROSSCOMPILING_EMULATOR)
   set(SOSVR_TIME_FACTOR 15)
+elseif(SOSVR_FUZZ)
+  set(SOSVR_TIME_FACTOR 3)
 else()
   set(SOSVR_TIME_FACTOR 1)
 endif()
@@ -117,7 +120,7 @@ sosvr_add_test(renderer_gl_test LABEL gl SOURCES
 function(sosvr_add_cli_test name label expected_code regex)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" "-DARGS=${ARGN}" -DEXPECTED_CODE=${expected_code}
-            "-DEXPECTED_REGEX=${regex}" "-DABSENT=${CLI_ABSENT}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+            "-DEXPECTED_REGEX=${regex}" "-DABSENT=${CLI_ABSENT}" -DTIME_FACTOR=${SOSVR_TIME_FACTOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT ${SOSVR_CLI_TIMEOUT})
   # Every misuse and malformed input becomes a row of the bad-input matrix (docs/bad-input.md, checked below).
   if(NOT expected_code EQUAL 0)

@@ -10,6 +10,8 @@ if(ABSENT)
 endif()
 if(EMULATOR)
   set(limit 1800)  # GL work under qemu is 8-55x slower than native
+elseif(TIME_FACTOR)
+  math(EXPR limit "100 * ${TIME_FACTOR}")  # the sanitizers' slow-down (tests/CMakeLists.txt)
 else()
   set(limit 100)
 endif()

@@ -30,7 +30,7 @@ namespace {
 struct AnalyzeOptions {
   std::string sos;
   std::string size = "1344x1600";
-  std::string fov = "-50,50,55,-55";
+  std::string fov = kDefaultEyeFovDegrees;
   double maxLoss = 0.5;
   int views = 4;
   std::uint64_t seed = 1;

@@ -212,7 +212,7 @@ int runBench(const BenchOptions& o) {
   std::vector<EyeCamera> eyes;
   std::vector<ColorImage> truth;
   for (const Pose& p : poses) {
-    eyes.push_back(EyeCamera{p, Fov::symmetricDegrees(100, 110), width, height});
+    eyes.push_back(EyeCamera{p, defaultEyeFov(), width, height});
     TraceOptions trace;
     trace.samplesPerAxis = 2;
     truth.push_back(traceEyeView(truthScene, eyes.back(), trace).color);

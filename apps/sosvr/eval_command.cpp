@@ -240,7 +240,7 @@ Command addEvalCommand(CLI::App& parent) {
       ->capture_default_str()->check(CLI::IsMember({"volume", "head90"}));
   sub->add_option("--json", o->json, "Also write the summary as JSON");
   sub->add_option("--size", o->size, "Eye size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
-  sub->add_option("--fov", o->fov, "Field of view L,R,U,D (degrees)")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
+  sub->add_option("--fov", o->fov, "Field of view L,R,U,D (degrees); 90 degrees square by default, unlike the other commands' headset eye: at eval's default sizes eye and panorama then sample the sphere equally densely")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
   sub->add_option("--sos-size", o->sosSize, "Panorama size WxH traced per scene")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
   sub->add_option("--gt-samples", o->gtSamples, "Ground truth and SOS: NxN samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
   sub->add_option("--lean", o->lean, "Also plot quality against the eye's distance from the centre (.svg or .png)")->excludes(sos);

@@ -39,7 +39,7 @@ struct MakeSceneOptions {
   std::string gtRegion = "volume";
   std::string gtPoses;
   std::string gtSize = "1344x1600";
-  std::string gtFov = "-50,50,55,-55";
+  std::string gtFov = kDefaultEyeFovDegrees;
 };
 
 int listScenes() {

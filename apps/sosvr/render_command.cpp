@@ -48,7 +48,7 @@ struct RenderOptions {
   double ipd = kDefaultIpd;
   std::string eye = "both";
   std::string size = "1344x1600";
-  std::string fov = "-50,50,55,-55";
+  std::string fov = kDefaultEyeFovDegrees;
   std::string out;
   bool depth = false;
   bool holes = false;

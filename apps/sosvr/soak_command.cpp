@@ -70,7 +70,7 @@ int runSoak(const SoakOptions& o) {
   for (int f = 0; f < o.frames; ++f) {
     double ms = 0.0;
     for (const Pose& eye : eyePoses(motion[static_cast<size_t>(f)].pose, RenderMode::Stereo6Dof))
-      ms += renderer.renderEye(EyeCamera{eye, Fov::symmetricDegrees(100, 110), width, height}, RenderSettings{}).frameMs();
+      ms += renderer.renderEye(EyeCamera{eye, defaultEyeFov(), width, height}, RenderSettings{}).frameMs();
     const std::string errors = gles::takeGlErrors();
     if (!errors.empty()) {
       ++polledErrors;

@@ -131,7 +131,7 @@ int runStudy(const StudyRunOptions& o) {
     hooks.onFrame = [&](const StimulusRecord& record, int frame) {
       if (!renderer || frame % o.renderEvery != 0) return;
       for (const Pose& eye : eyePoses(record.trajectory.back().pose, static_cast<RenderMode>(record.mode)))
-        renderMs += renderer->renderEye(EyeCamera{eye, Fov::symmetricDegrees(100, 110), width, height}, RenderSettings{}).frameMs();
+        renderMs += renderer->renderEye(EyeCamera{eye, defaultEyeFov(), width, height}, RenderSettings{}).frameMs();
       ++rendered;
     };
     runStudySession(trials, *poses, hooks, result);

@@ -22,6 +22,12 @@ struct Fov {
   void validate() const;
 };
 
+/// The default eye field of view, 100° × 110° (L,R,U,D = −50°, 50°, 55°, −55°): a DK2/CV1-class headset's eye, used by
+/// render, make-scene's ground truth, bench, soak, analyze and the study. (eval's default is 90° square: there eye
+/// and test panorama sample the sphere equally densely, so resampling rather than resolution is measured.)
+inline constexpr const char* kDefaultEyeFovDegrees = "-50,50,55,-55";
+inline Fov defaultEyeFov() { return Fov::symmetricDegrees(100.0, 110.0); }
+
 /// Where a point lands in an eye image: continuous pixel coordinates (pixel (u, v) has its centre at (u + 0.5, v + 0.5))
 /// and the Euclidean distance from the eye (∞ for points at infinity).
 struct EyeProjection {

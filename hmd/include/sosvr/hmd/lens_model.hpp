@@ -3,7 +3,8 @@
 //   panotools  r_u = r_d · (d + c·r_d + b·r_d² + a·r_d³)     screen → image, as OpenHMD's universal shader
 //   cardboard  r_d = r_u · (1 + k1·r_u² + k2·r_u⁴)            image → screen, as the Cardboard SDK
 // r_d is where a point lies on the screen, r_u where it appears in the undistorted (eye-buffer) image. Each model is
-// explicit one way; the other way is solved numerically (Newton inside a bisection bracket), as Cardboard does.
+// explicit one way; the other way is solved numerically (Newton inside a bisection bracket: it cannot leave the
+// bracket, where the Cardboard SDK's secant iteration for the same inversion can).
 #include <array>
 
 namespace sosvr::hmd {

@@ -345,6 +345,12 @@ math(EXPR SOAK_FRAMES "2000 / ${SOSVR_TIME_FACTOR}")
 sosvr_add_cli_test(soak_small gl 0 "${SOAK_FRAMES} stereo frames at 32x32 .* 0 GL errors"
   soak --frames ${SOAK_FRAMES} --warmup 100 --size 32x32 --scene-size 128x64 --max-gl-errors 0 --max-rss-growth-kb 1024
   --json ${CLI_OUT}/soak.json)
+if(SOSVR_FUZZ)
+  # ASan keeps freed memory in quarantine (256 MB) to catch use after free: it shows up as resident memory growing
+  # for as long as it fills, which is the sanitizer's retention, not the renderer's (measured: +2.9 MB over 300
+  # frames with it, +12 kB without). The plain suite measures the real growth.
+  set_tests_properties(cli.soak_small PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::quarantine_size_mb=0")
+endif()
 sosvr_add_cli_test(soak_bad_warmup cpu 1 "--warmup must be smaller than --frames" soak --frames 10 --warmup 10)
 
 # sosvr hmd (fixtures: tests/data/make_rift_capture.py writes them from the documented format)

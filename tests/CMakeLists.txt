@@ -38,6 +38,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/sos_mapping_test.cpp
   core/sos_params_test.cpp
   core/srgb_test.cpp)
+target_link_libraries(core_geometry_test PRIVATE nlohmann_json::nlohmann_json)  # the knob table's JSON
 
 sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/blender_import_test.cpp
@@ -54,7 +55,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/view_metrics_test.cpp
   core/viewpoints_test.cpp)
 
-target_link_libraries(core_dataset_test PRIVATE PkgConfig::OIIO)
+target_link_libraries(core_dataset_test PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
 target_compile_definitions(core_dataset_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # writes a multilayer EXR for the channel reader
 
 sosvr_add_test(gles_cpu_test LABEL cpu SOURCES

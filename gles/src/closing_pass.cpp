@@ -37,9 +37,7 @@ StageWork ClosingPass::draw(EyeTargets& targets, int closingRadius, int slot) {
   glStencilFunc(GL_ALWAYS, kFiniteClass, 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glStencilMask(0xFF);
-  targets.hypotheses.framebuffer.bind();
-  glViewport(0, 0, layout.eyeWidth, layout.eyeHeight);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  drawFullscreenInto(targets.hypotheses);
   glDisable(GL_STENCIL_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   // Per eye pixel: the (bin + 2r)² window of splat texels; out: the hypotheses' written channels and the stencil (at

@@ -42,9 +42,7 @@ double CountReduction::count(const Texture2D& input, Source source) {
     bound.program.use();
     bound.input.set(0);
     from->bind(0);
-    levels[i].framebuffer.bind();
-    glViewport(0, 0, levels[i].width, levels[i].height);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    drawFullscreenInto(levels[i]);
     from = &levels[i].texture;
   }
   float value[4] = {0, 0, 0, 0};

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/knob_table.hpp"
@@ -61,7 +62,12 @@ TEST(KnobTable, EveryRowParsesValidatesAndRoundTripsThroughJson) {
   }
   // The JSON has exactly the table's keys, and the default settings come back as they went.
   EXPECT_EQ(describeKnobs(knobsFromJson(knobsJson(defaults))), describeKnobs(defaults));
-  EXPECT_EQ(knobsJson(defaults).find("\"eye_scale\":1"), knobsJson(defaults).find("\"eye_scale\""));
+  const nlohmann::json doc = nlohmann::json::parse(knobsJson(defaults));
+  EXPECT_EQ(doc.size(), knobTable().size());
+  for (const Knob& knob : knobTable()) EXPECT_TRUE(doc.contains(std::string(knob.name))) << knob.name;
+  EXPECT_EQ(doc.at("eye_scale"), 1.0);
+  EXPECT_EQ(doc.at("binning"), "half");
+  EXPECT_EQ(doc.at("hole_fill"), true);
 }
 
 TEST(KnobTable, OutOfRangeValuesAreNamedByKnobAndFlag) {

@@ -1,15 +1,18 @@
 // SOS geometry in float32: the GLSL twin of core's sos_mapping / panorama_grid (DESIGN.md "The SOS mapping").
 // Points are homogeneous vec4 (xyz / w; w = 0 is a point at infinity) so that d = infinity stays exact.
+// The radius profile is compiled in (SOS_PROFILE, one of the kSosProfile* below; sos_uniforms.cpp's datasetDefines):
+// a software rasterizer, like a GPU's SIMT warp, runs every side of a branch on a uniform, and pole_merge's 24-step
+// bisection then cost every dataset's inverse map (measured: 45% of the merge). The ray maps exist only where
+// SOS_PROFILE is defined; the pixel <-> angle conversions always do.
 
 const float kSosPi = 3.14159265358979;
-const int kSosProfileCosine = 0;
-const int kSosProfileConstant = 1;
-const int kSosProfilePoleMerge = 2;
+#define kSosProfileCosine 0
+#define kSosProfileConstant 1
+#define kSosProfilePoleMerge 2
 
 struct SosGeometry {
   float radius;      // rho
   float halfHeight;  // lambda
-  int profile;
   float poleMergeFrom;  // radians
   float poleMergeTo;    // radians
 };
@@ -28,6 +31,7 @@ vec2 sosPixelOf(vec2 size, float azimuth, float elevation) {
   return vec2(x >= size.x ? x - size.x : x, (0.5 * kSosPi - elevation) / kSosPi * size.y);
 }
 
+#ifdef SOS_PROFILE
 vec3 sosRayDirection(float azimuth, float elevation) {
   float c = cos(elevation);
   return vec3(c * sin(azimuth), sin(elevation), -c * cos(azimuth));
@@ -36,12 +40,18 @@ vec3 sosRayDirection(float azimuth, float elevation) {
 vec3 sosHorizontalRight(float azimuth) { return vec3(cos(azimuth), 0.0, sin(azimuth)); }
 
 float sosRayOriginRadius(SosGeometry g, float elevation) {
-  if (g.profile == kSosProfileCosine) return g.radius * cos(elevation);
-  if (g.profile == kSosProfileConstant) return g.radius;
+#if SOS_PROFILE == kSosProfileCosine
+  return g.radius * cos(elevation);
+#elif SOS_PROFILE == kSosProfileConstant
+  return g.radius;
+#elif SOS_PROFILE == kSosProfilePoleMerge
   float a = abs(elevation);
   if (a <= g.poleMergeFrom) return g.radius;
   if (a >= g.poleMergeTo) return 0.0;
   return g.radius * cos(0.5 * kSosPi * (a - g.poleMergeFrom) / (g.poleMergeTo - g.poleMergeFrom));
+#else
+#error "SOS_PROFILE must be kSosProfileCosine, kSosProfileConstant or kSosProfilePoleMerge"
+#endif
 }
 
 // panorama = (eye e, plane s), each -1 or +1.
@@ -75,15 +85,14 @@ vec4 sosInverseMap(SosGeometry g, vec2 panorama, vec4 point) {
   float w = point.w / n;
   float horizontal2 = u.x * u.x + u.z * u.z;
   float rho = g.radius * w;
-  if (g.profile == kSosProfileCosine) {
-    float b = horizontal2 + rho * rho + u.y * u.y;
-    float denom = b + sqrt(max(0.0, b * b - 4.0 * rho * rho * horizontal2));
-    return sosFinishInverse(u, horizontal2, w, panorama.x, rho * sqrt(horizontal2 * 2.0 / denom));
-  }
-  if (g.profile == kSosProfileConstant) {
-    if (horizontal2 < rho * rho) return vec4(0.0);
-    return sosFinishInverse(u, horizontal2, w, panorama.x, rho);
-  }
+#if SOS_PROFILE == kSosProfileCosine
+  float b = horizontal2 + rho * rho + u.y * u.y;
+  float denom = b + sqrt(max(0.0, b * b - 4.0 * rho * rho * horizontal2));
+  return sosFinishInverse(u, horizontal2, w, panorama.x, rho * sqrt(horizontal2 * 2.0 / denom));
+#elif SOS_PROFILE == kSosProfileConstant
+  if (horizontal2 < rho * rho) return vec4(0.0);
+  return sosFinishInverse(u, horizontal2, w, panorama.x, rho);
+#else
   // pole_merge: bisection on elevation, as core's inverseBisection; 24 halvings reach float resolution of pi/2.
   float phi = 0.0;
   if (u.y != 0.0) {
@@ -101,4 +110,6 @@ vec4 sosInverseMap(SosGeometry g, vec2 panorama, vec4 point) {
   float r = sosRayOriginRadius(g, phi) * w;
   if (horizontal2 < r * r * (1.0 - 1e-5)) return vec4(0.0);
   return sosFinishInverse(u, horizontal2, w, panorama.x, min(r, sqrt(horizontal2)));
+#endif
 }
+#endif  // SOS_PROFILE

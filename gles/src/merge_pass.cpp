@@ -42,14 +42,13 @@ MergePass::Bound::Bound(Program p)
   }
 }
 
-MergePass::MergePass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset) {
-  if (dataset.depthFormat() == GpuDepthFormat::InverseU16) depthDefines_.emplace_back("DEPTH_U16");
+MergePass::MergePass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset), datasetDefines_(datasetDefines(dataset)) {
   if (expected.classifyPixels) variants_.get(defines(expected, "kClassFar"));
   variants_.get(defines(expected, "kClassAll"));
 }
 
 std::vector<std::string> MergePass::defines(const RenderSettings& s, const char* mergeClass) const {
-  std::vector<std::string> out = depthDefines_;
+  std::vector<std::string> out = datasetDefines_;
   out.push_back("HYPOTHESES " + std::to_string(s.hypotheses));
   out.push_back("REFINE " + std::to_string(s.refineIterations));
   out.push_back(std::string("FILTER ") + (s.filter == LookupFilter::Nearest    ? "kFilterNearest"

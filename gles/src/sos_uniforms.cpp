@@ -1,6 +1,7 @@
 #include "sosvr/gles/sos_uniforms.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -12,22 +13,28 @@ SosGeometryUniforms::SosGeometryUniforms(const Program& program, const std::stri
     : radius_(program, name + ".radius"),
       halfHeight_(program, name + ".halfHeight"),
       poleMergeFrom_(program, name + ".poleMergeFrom"),
-      poleMergeTo_(program, name + ".poleMergeTo"),
-      profile_(program, name + ".profile") {}
+      poleMergeTo_(program, name + ".poleMergeTo") {}
 
 void SosGeometryUniforms::set(const SosParams& params) const {
-  // Must match the kSosProfile* constants of sos_geometry.glsl.
-  int profile = 0;
-  switch (params.profile) {
-    case RadiusProfile::Cosine: profile = 0; break;
-    case RadiusProfile::Constant: profile = 1; break;
-    case RadiusProfile::PoleMerge: profile = 2; break;
-  }
   radius_.set(static_cast<float>(params.radius));
   halfHeight_.set(static_cast<float>(params.halfHeight));
-  profile_.set(profile);
   poleMergeFrom_.set(static_cast<float>(params.poleMergeFrom));
   poleMergeTo_.set(static_cast<float>(params.poleMergeTo));
+}
+
+std::string sosProfileDefine(RadiusProfile profile) {
+  switch (profile) {
+    case RadiusProfile::Cosine: return "SOS_PROFILE kSosProfileCosine";
+    case RadiusProfile::Constant: return "SOS_PROFILE kSosProfileConstant";
+    case RadiusProfile::PoleMerge: return "SOS_PROFILE kSosProfilePoleMerge";
+  }
+  throw std::invalid_argument("unknown radius profile");
+}
+
+std::vector<std::string> datasetDefines(const GpuSosDataset& dataset) {
+  std::vector<std::string> out{sosProfileDefine(dataset.params().profile)};
+  if (dataset.depthFormat() == GpuDepthFormat::InverseU16) out.emplace_back("DEPTH_U16");
+  return out;
 }
 
 void DepthDecodingUniform::set(const GpuSosDataset& dataset) const {

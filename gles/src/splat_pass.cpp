@@ -30,13 +30,12 @@ SplatPass::Bound::Bound(Program p)
       maxPointSize(program, "uMaxPointSize"),
       grow(program, "uGrow") {}
 
-SplatPass::SplatPass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset) {
-  if (dataset.depthFormat() == GpuDepthFormat::InverseU16) depthDefines_.emplace_back("DEPTH_U16");
+SplatPass::SplatPass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset), datasetDefines_(datasetDefines(dataset)) {
   splat_.get(defines(expected.splatTargets));  // now, so that a broken driver fails at construction rather than mid-frame
 }
 
 std::vector<std::string> SplatPass::defines(SplatTargets targets) const {
-  std::vector<std::string> out = depthDefines_;
+  std::vector<std::string> out = datasetDefines_;
   if (targets == SplatTargets::Packed) out.emplace_back("PACKED");
   return out;
 }

@@ -18,11 +18,15 @@
 #include "sosvr/gles/program.hpp"
 #include "sosvr/gles/query.hpp"
 #include "sosvr/gles/shader_sources.hpp"
+#include "sosvr/gles/sos_uniforms.hpp"
 #include "sosvr/gles/texture.hpp"
 #include "sosvr/gles/vertex_array.hpp"
 
 namespace sosvr::gles {
 namespace {
+
+// The ray maps of sos_geometry.glsl are compiled for one radius profile.
+const std::string kCosine = sosProfileDefine(RadiusProfile::Cosine);
 
 TEST(GlObjects, CreateAndDeleteRealNames) {
   GLuint textureId = 0;
@@ -87,7 +91,7 @@ TEST(GlObjects, FramebufferCompletenessIsCheckedAndNamed) {
 }
 
 TEST(GlObjects, ShaderBuildsFromEmbeddedFiles) {
-  const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag");
+  const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag", {kCosine});
   EXPECT_TRUE(build.ok) << build.message;
   EXPECT_TRUE(build.program);
 }
@@ -95,7 +99,7 @@ TEST(GlObjects, ShaderBuildsFromEmbeddedFiles) {
 TEST(GlObjects, CompileFailureNamesTheFileAndCarriesTheDriverLog) {
   // A define that breaks the source (vec4 becomes int): the error is named at the line of fullscreen.vert that uses
   // it, with the driver's words, on one line; the whole log is kept.
-  const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag", {"vec4 int"});
+  const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag", {kCosine, "vec4 int"});
   EXPECT_FALSE(build.ok);
   EXPECT_FALSE(build.program);
   EXPECT_EQ(build.message, "shader does not compile: fullscreen.vert:7: too many parameters to `int' constructor");
@@ -108,7 +112,7 @@ TEST(GlObjects, CompileFailureNamesTheFileAndCarriesTheDriverLog) {
 // setting nothing at draw time; so does a value of the wrong type. A declared uniform that a variant leaves unused
 // (compiled out) is fine and ignored.
 TEST(GlObjects, UniformsAreCheckedWhenLocated) {
-  const Program program = buildProgram("fullscreen.vert", "geometry_check.frag");
+  const Program program = buildProgram("fullscreen.vert", "geometry_check.frag", {kCosine});
   EXPECT_GE(Uniform<int>(program, "uDirection").location(), 0);
   EXPECT_GE(Uniform<float>(program, "uSos.radius").location(), 0);
   EXPECT_GE(Uniform<int>(program, "uInput").location(), 0);  // a sampler takes a texture unit
@@ -123,7 +127,7 @@ TEST(GlObjects, UniformsAreCheckedWhenLocated) {
   EXPECT_THROW(program.set("uNoSuchThing", 1), GlError);           // the by-name setter checks the same way
 
   // depth_decoding.glsl declares uInverseDepth only for DEPTH_U16; with float depth it is compiled out.
-  const Program floatDepth = buildProgram("fullscreen.vert", "lookup_merge.frag", {"MERGE_CLASS kClassFar"});
+  const Program floatDepth = buildProgram("fullscreen.vert", "lookup_merge.frag", {kCosine, "MERGE_CLASS kClassFar"});
   EXPECT_EQ(Uniform<glm::vec2>(floatDepth, "uInverseDepth").location(), -1);
   EXPECT_EQ(Uniform<int>(floatDepth, "uHypotheses").location(), -1);  // the far-field class never reads it
   EXPECT_GE(Uniform<glm::vec2>(floatDepth, "uPanorama[3]").location(), 0);
@@ -142,14 +146,14 @@ TEST(GlObjects, CompileFailureIsTracedToTheFileAndLineThroughIncludes) {
   const sosvr::test::ScratchFolder scratch;
   const auto& dir = scratch.path();
   std::string geometry(embeddedShaderSource("sos_geometry.glsl"));
-  const size_t line17 = [&] { size_t at = 0; for (int k = 1; k < 17; ++k) at = geometry.find('\n', at) + 1; return at; }();
-  geometry.insert(line17, "float sosBroken() { return undeclaredThing; }\n");  // becomes line 17
+  const size_t line19 = [&] { size_t at = 0; for (int k = 1; k < 19; ++k) at = geometry.find('\n', at) + 1; return at; }();
+  geometry.insert(line19, "float sosBroken() { return undeclaredThing; }\n");  // becomes line 19, after the struct
   std::ofstream(dir / "sos_geometry.glsl") << geometry;
   ::setenv("SOSVR_SHADER_DIR", dir.c_str(), 1);
-  const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag");
+  const ProgramBuild build = tryBuildProgram("fullscreen.vert", "geometry_check.frag", {kCosine});
   ::unsetenv("SOSVR_SHADER_DIR");
   EXPECT_FALSE(build.ok);
-  EXPECT_EQ(build.message, "shader does not compile: sos_geometry.glsl:17: `undeclaredThing' undeclared (and 1 more error)") << build.log;
+  EXPECT_EQ(build.message, "shader does not compile: sos_geometry.glsl:19: `undeclaredThing' undeclared (and 1 more error)") << build.log;
 }
 
 TEST(GlObjects, ExtensionMaskHidesExtensions) {

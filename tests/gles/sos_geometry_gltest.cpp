@@ -34,7 +34,7 @@ std::vector<glm::vec4> evaluateOnGpu(const SosParams& params, PanoramaId id, int
   output.allocate(GL_RGBA32F, kSide, kSide);
   Framebuffer fbo;
   fbo.attach(GL_COLOR_ATTACHMENT0, output).requireComplete("geometry check target");
-  const Program program = buildProgram("fullscreen.vert", "geometry_check.frag");
+  const Program program = buildProgram("fullscreen.vert", "geometry_check.frag", {sosProfileDefine(params.profile)});
   program.use();
   input.bind(0);
   program.set("uInput", 0);

@@ -42,7 +42,7 @@ class MergePass {
   std::vector<std::string> defines(const RenderSettings& s, const char* mergeClass) const;
 
   const GpuSosDataset& dataset_;
-  std::vector<std::string> depthDefines_;
+  std::vector<std::string> datasetDefines_;
   ProgramVariants<Bound> variants_{"fullscreen.vert", "lookup_merge.frag"};
 };
 

@@ -2,6 +2,7 @@
 // Uniforms that several programs share: core's SOS parameters as a `SosGeometry` (sos_geometry.glsl), the dataset's
 // depth decoding (depth_decoding.glsl), and an eye's camera for eyeRay() (eye_ray.glsl).
 #include <string>
+#include <vector>
 
 #include "sosvr/core/eye_camera.hpp"
 #include "sosvr/core/sos_mapping.hpp"
@@ -12,7 +13,7 @@ namespace sosvr::gles {
 
 class GpuSosDataset;
 
-/// `<name>.radius` … `.poleMergeTo` of a program.
+/// `<name>.radius` … `.poleMergeTo` of a program (the profile is compiled in: sosProfileDefine).
 class SosGeometryUniforms {
  public:
   SosGeometryUniforms() = default;
@@ -21,8 +22,14 @@ class SosGeometryUniforms {
 
  private:
   Uniform<float> radius_, halfHeight_, poleMergeFrom_, poleMergeTo_;
-  Uniform<int> profile_;
 };
+
+/// The shader define that compiles a radius profile's maps into sos_geometry.glsl ("SOS_PROFILE kSosProfile…").
+std::string sosProfileDefine(RadiusProfile profile);
+
+/// What every program that reads a dataset is compiled with: its radius profile and, for 16-bit inverse depth,
+/// DEPTH_U16 (depth_decoding.glsl).
+std::vector<std::string> datasetDefines(const GpuSosDataset& dataset);
 
 /// `uInverseDepth` where the dataset stores 16-bit inverse depth (set from the dataset's scale and offset).
 class DepthDecodingUniform {

@@ -57,7 +57,7 @@ class SplatPass {
                        const TileGrid& grid, const RenderSettings& s, double farDistance);
 
   const GpuSosDataset& dataset_;
-  std::vector<std::string> depthDefines_;
+  std::vector<std::string> datasetDefines_;
   ProgramVariants<Bound> splat_{"splat.vert", "splat.frag"};
   ProgramVariants<Bound> count_{"splat.vert", "count_fragment.frag"};
 };

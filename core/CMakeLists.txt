@@ -15,6 +15,7 @@ add_library(sos_core STATIC
   src/knob_table.cpp
   src/metrics.cpp
   src/panorama_grid.cpp
+  src/panorama_pyramid.cpp
   src/panorama_sampling.cpp
   src/parallel_rows.cpp
   src/plot.cpp

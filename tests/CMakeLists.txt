@@ -30,6 +30,7 @@ endfunction()
 sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/eye_camera_test.cpp
   core/panorama_grid_test.cpp
+  core/panorama_pyramid_test.cpp
   core/pose_test.cpp
   core/render_mode_test.cpp
   core/knob_table_test.cpp
@@ -113,6 +114,7 @@ sosvr_add_test(gles_gl_test LABEL gl SOURCES
 target_compile_definitions(gles_gl_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 sosvr_add_test(renderer_gl_test LABEL gl SOURCES
+  gles/footprint_gltest.cpp
   gles/sos_renderer_gltest.cpp
   gles/work_counting_gltest.cpp)
 

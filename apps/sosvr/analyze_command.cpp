@@ -75,7 +75,8 @@ int runAnalyze(const AnalyzeOptions& o) {
     const Scene scene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
     const platform::HeadlessContext context = platform::HeadlessContext::create();
     const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-    const gles::GpuSosDataset gpu(dataset);
+    const std::vector<KnobPoint> points = knobSweep(!o.thorough);
+    const gles::GpuSosDataset gpu(dataset, gles::colorLevelsFor(points));
     gles::SosRenderer renderer(gpu);
     std::vector<EyeCamera> eyes;
     std::vector<ColorImage> truths;
@@ -92,7 +93,7 @@ int runAnalyze(const AnalyzeOptions& o) {
     std::vector<gles::MeasuredKnobPoint> measured;
     {
       ProgressBar bar("measuring");
-      measured = gles::measureKnobPoints(renderer, eyes, truths, knobSweep(!o.thorough), [&](double f) { bar.update(f); });
+      measured = gles::measureKnobPoints(renderer, eyes, truths, points, [&](double f) { bar.update(f); });
     }
     const double reference = measured.front().psnr;
     std::printf("\n%d views inside the volume (seed %llu), one eye each:\n", o.views, static_cast<unsigned long long>(o.seed));

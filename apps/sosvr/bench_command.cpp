@@ -224,11 +224,24 @@ int runBench(const BenchOptions& o) {
   }
 
   std::vector<Run> runs = sweep(o.quick);
+  // Footprint runs read a colour mip chain: a second upload and renderer for them, so that startup_ms and every other
+  // run measure the paper default's textures.
+  std::unique_ptr<gles::GpuSosDataset> gpuWithLevels;
+  std::unique_ptr<gles::SosRenderer> rendererWithLevels;
+  auto rendererFor = [&](const RenderSettings& s) -> gles::SosRenderer& {
+    if (gles::colorLevelsFor(s) == gles::ColorLevels::Base) return renderer;
+    if (!rendererWithLevels) {
+      gpuWithLevels = std::make_unique<gles::GpuSosDataset>(dataset, gles::ColorLevels::MipChain);
+      rendererWithLevels = std::make_unique<gles::SosRenderer>(*gpuWithLevels, s);
+    }
+    return *rendererWithLevels;
+  };
   const bool counting = gles::FragmentCounter::supported();
   {
     ProgressBar bar("bench");
     for (size_t r = 0; r < runs.size(); ++r) {
       Run& run = runs[r];
+      gles::SosRenderer& runRenderer = rendererFor(run.settings);
       std::vector<double> frames;
       std::map<std::string, std::vector<double>> stages;
       double psnrSum = 0.0;
@@ -236,10 +249,10 @@ int runBench(const BenchOptions& o) {
         double frame = 0.0;
         std::map<std::string, double> perStage;
         for (size_t e = 0; e < eyes.size(); ++e) {
-          const gles::EyeStats stats = renderer.renderEye(eyes[e], run.settings);
+          const gles::EyeStats stats = runRenderer.renderEye(eyes[e], run.settings);
           for (const auto& [stage, ms] : stats.stageMs) perStage[gles::stageName(stage)] += ms;
           frame += stats.frameMs();
-          if (rep == 0) psnrSum += psnr(renderer.readColor(), truth[e]);
+          if (rep == 0) psnrSum += psnr(runRenderer.readColor(), truth[e]);
         }
         if (rep < 0) continue;
         frames.push_back(frame);
@@ -248,8 +261,8 @@ int runBench(const BenchOptions& o) {
       run.frameMs = median(frames);
       for (const auto& [name, values] : stages) run.stagesMs[name] = median(values);
       run.psnr = psnrSum / static_cast<double>(eyes.size());
-      run.targetBytes = renderer.targetMemoryBytes();
-      if (counting) run.work = countWork(renderer, eyes, run.settings);
+      run.targetBytes = runRenderer.targetMemoryBytes();
+      if (counting) run.work = countWork(runRenderer, eyes, run.settings);
       bar.update((r + 1.0) / runs.size());
     }
   }

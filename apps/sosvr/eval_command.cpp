@@ -91,7 +91,7 @@ int runEvalStored(const EvalOptions& o) {
   const GroundTruthIndex index = readGroundTruthIndex(folder);
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   gles::requireRendererCapabilities();
-  const gles::GpuSosDataset gpu(dataset);
+  const gles::GpuSosDataset gpu(dataset, gles::colorLevelsFor(settings));
   gles::SosRenderer renderer(gpu, settings);
   const auto start = std::chrono::steady_clock::now();
   std::vector<ViewQuality> views;
@@ -127,7 +127,7 @@ void lean(const EvalOptions& o, const std::vector<std::string>& scenes, const Re
   int n = 0;
   for (size_t si = 0; si < scenes.size(); ++si) {
     const Scene scene = makeBuiltinScene(scenes[si]);
-    const gles::GpuSosDataset gpu(datasets[si]);
+    const gles::GpuSosDataset gpu(datasets[si], gles::colorLevelsFor(settings));
     gles::SosRenderer renderer(gpu, settings);
     const auto views = randomViewpoints(kPerStep, o.seed + si, params, ViewpointRegion::Volume);
     for (const Pose& v : views) {
@@ -199,7 +199,7 @@ int runEval(const EvalOptions& o) {
       TraceOptions trace;
       trace.samplesPerAxis = o.gtSamples;
       datasets.push_back(traceSos(scene, params, sw, sh, trace));
-      const gles::GpuSosDataset gpu(datasets.back());
+      const gles::GpuSosDataset gpu(datasets.back(), gles::colorLevelsFor(settings));
       gles::SosRenderer renderer(gpu, settings);
       std::vector<ViewQuality> views;
       const auto poses = randomViewpoints(perScene, o.seed + si, params, region);

@@ -164,7 +164,8 @@ int runRender(const RenderOptions& o) {
 
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-  const gles::GpuSosDataset gpu(dataset, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16);
+  const gles::GpuSosDataset gpu(dataset, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16,
+                               gles::colorLevelsFor(settings));
   gles::SosRenderer renderer(gpu, settings);
   if (headset) std::printf("head poses: %s, %zu frames at %.0f Hz\n", headset->description().c_str(), frames.size(), o.hmdRate);
   // Predistortion: one mesh per eye, each eye rendered with the FOV its lens shows, both drawn onto the screen.

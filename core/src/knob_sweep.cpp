@@ -23,6 +23,7 @@ std::vector<KnobPoint> knobSweep(bool quick) {
     s.hypotheses = 1, s.eyeScale = 0.5;
   });
   add("sequential splat targets", [](RenderSettings& s) { s.splatTargets = SplatTargets::Sequential; });
+  add("footprint trilinear", [](RenderSettings& s) { s.footprint = Footprint::Trilinear; });
   for (const RenderPreset& preset : renderPresets()) {
     runs.push_back({"preset " + std::string(preset.name), preset.settings, std::string(preset.name)});
   }
@@ -52,6 +53,9 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   add("bilinear", [](RenderSettings& s) { s.filter = LookupFilter::Bilinear; });
   add("eye scale 0.75", [](RenderSettings& s) { s.eyeScale = 0.75; });
   add("refine 1", [](RenderSettings& s) { s.refineIterations = 1; });
+  add("eye 0.5, integer, bilinear, footprint", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.binning = Binning::Integer, s.filter = LookupFilter::Bilinear, s.footprint = Footprint::Trilinear;
+  });
   add("fast: integer, depth/2, 2 hypotheses", [](RenderSettings& s) {
     s.binning = Binning::Integer, s.depthDownsample = 2, s.hypotheses = 2;
   });

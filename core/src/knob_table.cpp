@@ -54,8 +54,8 @@ bool switchOf(std::string_view text) {
 std::string switchText(bool on) { return on ? "true" : "false"; }
 
 // Built on first use (not at static initialisation: the presets read it from another file's statics).
-const std::array<Knob, 15>& knobRows() {
-  static const std::array<Knob, 15> rows = {{
+const std::array<Knob, 16>& knobRows() {
+  static const std::array<Knob, 16> rows = {{
     {"depth_downsample", "--depth-downsample", Kind::Integer, {"1", "2", "4"}, 1, 4, false,
      "Splat every n-th depth sample per axis (fewer, larger points)",
      [](const RenderSettings& s) { return std::to_string(s.depthDownsample); },
@@ -70,6 +70,11 @@ const std::array<Knob, 15>& knobRows() {
     {"filter", "--filter", Kind::Choice, {"nearest", "bilinear", "bicubic"}, 0, 0, false, "Colour lookup filter",
      [](const RenderSettings& s) { return std::string(lookupFilterName(s.filter)); },
      [](RenderSettings& s, std::string_view t) { s.filter = parseLookupFilter(t); }},
+    {"footprint", "--footprint", Kind::Choice, {"off", "trilinear"}, 0, 0, false,
+     "Colour read at the eye pixel's footprint: off (the panorama itself, the paper's) or trilinear (the mip chain "
+     "where a pixel covers more than two texels; a third more colour memory, 8 more colour reads per hypothesis)",
+     [](const RenderSettings& s) { return std::string(footprintName(s.footprint)); },
+     [](RenderSettings& s, std::string_view t) { s.footprint = parseFootprint(t); }},
     {"hypotheses", "--hypotheses", Kind::Integer, {"1", "2", "4"}, 1, 4, false, "Panoramas used: 4, or the nearest 2 or 1",
      [](const RenderSettings& s) { return std::to_string(s.hypotheses); },
      [](RenderSettings& s, std::string_view t) { s.hypotheses = integerOf(t); }},

@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "sosvr/core/error.hpp"
 #include "sosvr/core/panorama_grid.hpp"
 #include "sosvr/core/panorama_sampling.hpp"
 #include "sosvr/core/render_geometry.hpp"
@@ -159,6 +160,10 @@ EyeCamera scaledEye(const EyeCamera& eye, double eyeScale) {
 
 RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& outputEye, const RenderSettings& s) {
   s.validate();
+  // A footprint lookup takes its level from screen-space derivatives (a 2 x 2 quad's), which a per-pixel reference
+  // does not have; its effect is measured against ground truth instead.
+  if (s.footprint != Footprint::Off)
+    throw Error("the CPU reference reads level 0 only: footprint " + std::string(footprintName(s.footprint)) + " is GLES-only");
   const SosParams& params = dataset.manifest.params;
   const EyeCamera eye = scaledEye(outputEye, s.eyeScale);
   const int b = s.binFactor();

@@ -42,4 +42,18 @@ LookupFilter parseLookupFilter(std::string_view name) {
   throw Error("unknown lookup filter '" + std::string(name) + "' (expected nearest, bilinear or bicubic)");
 }
 
+std::string_view footprintName(Footprint f) {
+  switch (f) {
+    case Footprint::Off: return "off";
+    case Footprint::Trilinear: return "trilinear";
+  }
+  return "off";
+}
+
+Footprint parseFootprint(std::string_view name) {
+  if (name == "off") return Footprint::Off;
+  if (name == "trilinear") return Footprint::Trilinear;
+  throw Error("unknown footprint '" + std::string(name) + "' (expected off or trilinear)");
+}
+
 }  // namespace sosvr

@@ -51,6 +51,15 @@ uniform int uSkipFar;
 #ifndef REFINE
 #define REFINE 0
 #endif
+// FOOTPRINT (RenderSettings::footprint): whether a lookup reads the colour panoramas' mip chain.
+#define kFootprintOff 0
+#define kFootprintTrilinear 1
+#ifndef FOOTPRINT
+#define FOOTPRINT kFootprintOff
+#endif
+#if FOOTPRINT != kFootprintOff
+uniform int uColorLevels;  // levels of the colour textures' mip chains
+#endif
 
 layout(location = 0) out vec4 oColor;     // linear rgb, a = 1 covered / 0 hole
 layout(location = 1) out float oDistance; // merged distance, kNoDistance for far field and holes
@@ -120,9 +129,54 @@ void locateFar(inout Candidate c, DEPTH_SAMPLER depth, vec2 direction) {
   c.clean = far00 && far10 && far01 && far11;
 }
 
-void readColor(inout Candidate c, highp sampler2D color, vec2 panorama, vec2 angles) {
+#if FOOTPRINT != kFootprintOff
+// A lookup's screen-space derivative in level-0 texels, made a measure of solid angle: across the azimuth seam a
+// neighbour's x is a whole width away (unwrapped), and an x texel spans cos(elevation) of a y texel's angle (the
+// equirectangular map is oversampled in x towards the poles; GL's rule on raw texels would blur the pole in y).
+vec2 angularTexels(vec2 d, vec2 xy, vec2 size) {
+  float unwrapped = d.x - size.x * floor(d.x / size.x + 0.5);
+  return vec2(unwrapped * 2.0 * size.y / size.x * sin(kSosPi * xy.y / size.y), d.y);
+}
+
+// The level a lookup reads: log2 of the level-0 texels an eye pixel covers there, from its screen-space derivatives
+// in angular texels (GL's isotropic rule: the longer axis), less one. The chain is box-filtered and each level is then read through
+// the hardware's bilinear filter, which widens it again: the level whose texel is half the footprint measured best
+// against 8 x 8 supersampled truth (study, room, outdoor at 5 texels per eye pixel: 23.3, 38.2, 30.2 dB; at the
+// footprint itself 21.3, 37.6, 27.7; a quarter of it 22.8, 39.2, 29.6; level 0 alone 18.8, 28.6, 25.4).
+// Where the quad's neighbour on an axis read another surface (its distance differs beyond the tolerance, or it is far field, or its
+// inverse map failed) that axis's derivative spans the edge, not the pixel: the direction's is used instead.
+// `directionFootprint2` = squared lengths of the direction lookup's derivatives, per axis.
+float footprintLod(vec2 xy, float t, bool valid, vec2 size, vec2 directionFootprint2) {
+  vec2 dx = angularTexels(dFdx(xy), xy, size), dy = angularTexels(dFdy(xy), xy, size);
+  float invalid = valid ? 0.0 : 1.0;
+  bool sameX = abs(dFdx(t)) <= uTolerance * t && dFdx(invalid) == 0.0;
+  bool sameY = abs(dFdy(t)) <= uTolerance * t && dFdy(invalid) == 0.0;
+  float rx = sameX ? dot(dx, dx) : directionFootprint2.x;
+  float ry = sameY ? dot(dy, dy) : directionFootprint2.y;
+  return 0.5 * log2(max(max(rx, ry), 1e-12)) - 1.0;
+}
+
+// The hardware's trilinear filter at the footprint's level, on normalised coordinates, blended in from level 0's own
+// read over the first level so that nothing steps where the footprint crosses two texels. (The filter knob's taps
+// are not used at coarser levels: llvmpipe takes one explicit level per 2 x 2 quad, and texel coordinates computed
+// for another level would read the wrong texels; normalised ones stay right at any level.)
+vec3 sampleFootprint(highp sampler2D color, vec2 xy, float lod) {
+  vec3 level0 = samplePanorama(color, xy, FILTER);
+  vec3 prefiltered = textureLod(color, xy / vec2(textureSize(color, 0)), clamp(lod, 0.0, float(uColorLevels - 1))).rgb;
+  return mix(level0, prefiltered, clamp(lod, 0.0, 1.0));
+}
+#endif
+
+// Called in uniform control flow (every pixel of a quad reaches it), so that the footprint's derivatives exist.
+void readColor(inout Candidate c, highp sampler2D color, vec2 panorama, vec2 angles, vec2 directionFootprint2) {
   c.origin = sosRayOrigin(uSos, panorama, angles.x, angles.y);
-  c.color = samplePanorama(color, sosPixelOf(vec2(textureSize(color, 0)), angles.x, angles.y), FILTER);
+  vec2 xy = sosPixelOf(vec2(textureSize(color, 0)), angles.x, angles.y);
+#if FOOTPRINT == kFootprintOff
+  c.color = samplePanorama(color, xy, FILTER);
+#else
+  float lod = footprintLod(xy, c.t, c.valid, vec2(textureSize(color, 0)), directionFootprint2);
+  c.color = sampleFootprint(color, xy, lod);
+#endif
 }
 
 Candidate emptyCandidate() {
@@ -134,19 +188,20 @@ Candidate emptyCandidate() {
 }
 
 // Hypothesis t of a panorama: located by inverse map or by direction, then one colour read either way.
-Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray, vec2 direction) {
+Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec3 ray, vec2 direction,
+                   vec2 directionFootprint2) {
   Candidate c = emptyCandidate();
   vec2 angles = direction;
   if (t < kEmpty) locateFinite(c, angles, t, depth, panorama, ray);
   else locateFar(c, depth, direction);
-  readColor(c, color, panorama, angles);
+  readColor(c, color, panorama, angles, directionFootprint2);
   return c;
 }
 
-Candidate evaluateFar(highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec2 direction) {
+Candidate evaluateFar(highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec2 direction, vec2 directionFootprint2) {
   Candidate c = emptyCandidate();
   locateFar(c, depth, direction);
-  readColor(c, color, panorama, direction);
+  readColor(c, color, panorama, direction, directionFootprint2);
   return c;
 }
 
@@ -155,24 +210,32 @@ void main() {
   // Elevation through atan, not asin: llvmpipe's asin is good to only ~1e-4 rad.
   vec2 direction = vec2(atan(ray.x, -ray.z), atan(ray.y, length(ray.xz)));
   vec4 t = texelFetch(uHypotheses, ivec2(gl_FragCoord.xy), 0);
+#if FOOTPRINT != kFootprintOff
+  vec2 size0 = vec2(textureSize(uColor0, 0));  // every panorama has one size
+  vec2 directionXY = sosPixelOf(size0, direction.x, direction.y);
+  vec2 ddx = angularTexels(dFdx(directionXY), directionXY, size0), ddy = angularTexels(dFdy(directionXY), directionXY, size0);
+  vec2 f2 = vec2(dot(ddx, ddx), dot(ddy, ddy));
+#else
+  vec2 f2 = vec2(0.0);
+#endif
   Candidate c[HYPOTHESES];
 #if MERGE_CLASS == kClassFar
-  c[0] = evaluateFar(uColor0, uDepth0, uPanorama[0], direction);
+  c[0] = evaluateFar(uColor0, uDepth0, uPanorama[0], direction, f2);
 #if HYPOTHESES > 1
-  c[1] = evaluateFar(uColor1, uDepth1, uPanorama[1], direction);
+  c[1] = evaluateFar(uColor1, uDepth1, uPanorama[1], direction, f2);
 #endif
 #if HYPOTHESES > 2
-  c[2] = evaluateFar(uColor2, uDepth2, uPanorama[2], direction);
-  c[3] = evaluateFar(uColor3, uDepth3, uPanorama[3], direction);
+  c[2] = evaluateFar(uColor2, uDepth2, uPanorama[2], direction, f2);
+  c[3] = evaluateFar(uColor3, uDepth3, uPanorama[3], direction, f2);
 #endif
 #else
-  c[0] = evaluate(t.x, uColor0, uDepth0, uPanorama[0], ray, direction);
+  c[0] = evaluate(t.x, uColor0, uDepth0, uPanorama[0], ray, direction, f2);
 #if HYPOTHESES > 1
-  c[1] = evaluate(t.y, uColor1, uDepth1, uPanorama[1], ray, direction);
+  c[1] = evaluate(t.y, uColor1, uDepth1, uPanorama[1], ray, direction, f2);
 #endif
 #if HYPOTHESES > 2
-  c[2] = evaluate(t.z, uColor2, uDepth2, uPanorama[2], ray, direction);
-  c[3] = evaluate(t.w, uColor3, uDepth3, uPanorama[3], ray, direction);
+  c[2] = evaluate(t.z, uColor2, uDepth2, uPanorama[2], ray, direction, f2);
+  c[3] = evaluate(t.w, uColor3, uDepth3, uPanorama[3], ray, direction, f2);
 #endif
 #endif
   float nearest = kNoDistance;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sosvr/core/panorama_pyramid.hpp"
 #include "sosvr/core/parallel_rows.hpp"
 #include "sosvr/core/srgb.hpp"
 #include "sosvr/gles/gl_error.hpp"
@@ -42,8 +43,12 @@ const TileGrid& GpuPanorama::tilesFor(int factor) const {
   return tiles[0];
 }
 
-GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat)
-    : params_(dataset.manifest.params), depthFormat_(depthFormat) {
+ColorLevels colorLevelsFor(const RenderSettings& settings) {
+  return settings.footprint == Footprint::Off ? ColorLevels::Base : ColorLevels::MipChain;
+}
+
+GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat, ColorLevels colorLevels)
+    : params_(dataset.manifest.params), depthFormat_(depthFormat), colorLevels_(colorLevels) {
   const auto start = std::chrono::steady_clock::now();
   quantized_.manifest = dataset.manifest;
   takeGlErrors();
@@ -61,6 +66,7 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
   // budget. quantized_ keeps the same values as CPU images (sRGB-quantized colour, u16-quantized depth).
   const bool inverse = depthFormat == GpuDepthFormat::InverseU16;
   std::array<std::vector<std::uint8_t>, 4> rgb;
+  std::array<std::vector<std::vector<std::uint8_t>>, 4> coarser;  // levels 1 … N, sRGB codes
   std::array<std::vector<std::uint16_t>, 4> codes;
   parallelRows(4, 0, [&](int row) {
     const auto k = static_cast<size_t>(row);
@@ -70,6 +76,12 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
     quantized.depth = inverse ? DepthImage(src.depth.width, src.depth.height) : src.depth;
     rgb[k].resize(src.color.rgb.size());
     for (size_t i = 0; i < rgb[k].size(); ++i) quantized.color.rgb[i] = srgb8ToLinear(rgb[k][i] = linearToSrgb8(src.color.rgb[i]));
+    // The chain averages the quantized base (what level 0 holds), in linear light.
+    if (colorLevels == ColorLevels::MipChain)
+      for (const ColorImage& level : coarserLevels(quantized.color)) {
+        std::vector<std::uint8_t>& codes8 = coarser[k].emplace_back(level.rgb.size());
+        for (size_t i = 0; i < codes8.size(); ++i) codes8[i] = linearToSrgb8(level.rgb[i]);
+      }
     if (inverse) {
       codes[k].resize(src.depth.values.size());
       for (size_t i = 0; i < codes[k].size(); ++i) {
@@ -84,11 +96,18 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
     const PanoramaImages& src = dataset.panoramas[k];
     GpuPanorama& gpu = panoramas_[k];
     gpu.color = Texture2D();
-    gpu.color.allocate(GL_SRGB8, src.color.width, src.color.height)
+    gpu.color.allocate(GL_SRGB8, src.color.width, src.color.height, 1 + static_cast<int>(coarser[k].size()))
         .setImage(0, GL_RGB, GL_UNSIGNED_BYTE, rgb[k].data())
         .setFilter(GL_NEAREST, GL_NEAREST)
         .setLabel("sos colour");
     memoryBytes_ += rgb[k].size();
+    for (size_t level = 0; level < coarser[k].size(); ++level) {
+      gpu.color.setImage(static_cast<int>(level) + 1, GL_RGB, GL_UNSIGNED_BYTE, coarser[k][level].data());
+      memoryBytes_ += coarser[k][level].size();
+    }
+    // texelFetch ignores the sampler; the footprint lookup's textureLod filters trilinearly, wrapping the azimuth
+    // seam and clamping at the poles.
+    if (!coarser[k].empty()) gpu.color.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR).setWrap(GL_REPEAT, GL_CLAMP_TO_EDGE);
     gpu.depth = Texture2D();
     if (inverse) {
       gpu.depth.allocate(GL_R16UI, src.depth.width, src.depth.height).setImage(0, GL_RED_INTEGER, GL_UNSIGNED_SHORT, codes[k].data());

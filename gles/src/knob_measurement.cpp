@@ -29,6 +29,12 @@ std::vector<MeasuredKnobPoint> measureKnobPoints(SosRenderer& renderer, const st
   return out;
 }
 
+ColorLevels colorLevelsFor(const std::vector<KnobPoint>& points) {
+  for (const KnobPoint& p : points)
+    if (colorLevelsFor(p.settings) == ColorLevels::MipChain) return ColorLevels::MipChain;
+  return ColorLevels::Base;
+}
+
 const MeasuredKnobPoint& cheapestWithin(const std::vector<MeasuredKnobPoint>& measured, double maxLossDb) {
   const MeasuredKnobPoint* best = &measured.front();
   for (const auto& m : measured)

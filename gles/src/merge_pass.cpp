@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sosvr/core/error.hpp"
+
 #include "sosvr/gles/closing_pass.hpp"
 #include "sosvr/gles/no_distance.hpp"
 
@@ -33,7 +35,8 @@ MergePass::Bound::Bound(Program p)
       skipFar(program, "uSkipFar"),
       beta(program, "uBeta"),
       tolerance(program, "uTolerance"),
-      farDistance(program, "uFarDistance") {
+      farDistance(program, "uFarDistance"),
+      colorLevels(program, "uColorLevels") {
   for (int slot = 0; slot < 4; ++slot) {
     const std::string n = std::to_string(slot);
     panorama[static_cast<size_t>(slot)] = Uniform<glm::vec2>(program, "uPanorama[" + n + "]");
@@ -43,6 +46,7 @@ MergePass::Bound::Bound(Program p)
 }
 
 MergePass::MergePass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset), datasetDefines_(datasetDefines(dataset)) {
+  requireColorLevels(expected);
   if (expected.classifyPixels) variants_.get(defines(expected, "kClassFar"));
   variants_.get(defines(expected, "kClassAll"));
 }
@@ -55,11 +59,19 @@ std::vector<std::string> MergePass::defines(const RenderSettings& s, const char*
                                           : s.filter == LookupFilter::Bilinear ? "kFilterBilinear"
                                                                                : "kFilterBicubic"));
   out.push_back(std::string("MERGE_CLASS ") + mergeClass);
+  out.push_back(std::string("FOOTPRINT ") + (s.footprint == Footprint::Off ? "kFootprintOff" : "kFootprintTrilinear"));
   return out;
+}
+
+void MergePass::requireColorLevels(const RenderSettings& s) const {
+  if (s.footprint != Footprint::Off && dataset_.colorLevels() != ColorLevels::MipChain)
+    throw Error("footprint " + std::string(footprintName(s.footprint)) +
+                " reads the colour mip chain, but the dataset was uploaded without it (GpuSosDataset: ColorLevels::MipChain)");
 }
 
 StageWork MergePass::draw(EyeTargets& targets, const EyeCamera& eye, const RenderSettings& s, const std::vector<int>& chosen,
                           double farDistance, CountReduction* reduction) {
+  requireColorLevels(s);
   const SosParams& params = dataset_.params();
   const std::uint64_t farPixels =
       reduction && s.classifyPixels ? static_cast<std::uint64_t>(reduction->count(targets.hypotheses.texture, CountReduction::Source::FarField)) : 0;
@@ -90,13 +102,16 @@ StageWork MergePass::draw(EyeTargets& targets, const EyeCamera& eye, const Rende
     b.tolerance.set(static_cast<float>(s.depthTolerance));
     b.farDistance.set(static_cast<float>(std::min<double>(farDistance, kFiniteLimit)));
     b.skipFar.set(s.skipFarField ? 1 : 0);
+    b.colorLevels.set(dataset_.panorama(chosen[0]).color.levels());
     glDrawArrays(GL_TRIANGLES, 0, 3);
   };
   // Texel reads per fragment: per hypothesis its depth (4 by direction; up to 5 per refinement step by inverse map)
   // and the filter's colour taps; the whole merge also reads the hypotheses; a classified draw tests the stencil.
   const std::uint64_t depthTexel = bytesPerTexel(dataset_.panorama(chosen[0]).depth.internalFormat());
   const std::uint64_t colorTexel = bytesPerTexel(dataset_.panorama(chosen[0]).color.internalFormat());
-  const std::uint64_t taps = static_cast<std::uint64_t>(filterTaps(s.filter)) * colorTexel;
+  // The footprint lookup adds one trilinear read (2 levels x 4 texels) to the filter's taps.
+  const std::uint64_t footprintTaps = s.footprint == Footprint::Trilinear ? 8 : 0;
+  const std::uint64_t taps = (static_cast<std::uint64_t>(filterTaps(s.filter)) + footprintTaps) * colorTexel;
   const std::uint64_t hyp = static_cast<std::uint64_t>(s.hypotheses);
   const std::uint64_t stencil = s.classifyPixels ? bytesPerTexel(GL_STENCIL_INDEX8) : 0;
   const std::uint64_t farIn = stencil + hyp * (4 * depthTexel + taps);

@@ -18,6 +18,7 @@ Texture2D& Texture2D::allocate(GLenum internalFormat, int width, int height, int
   width_ = width;
   height_ = height;
   internalFormat_ = internalFormat;
+  levels_ = levels;
   return *this;
 }
 

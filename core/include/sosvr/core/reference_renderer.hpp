@@ -20,6 +20,7 @@ struct RenderedEye {
 };
 
 /// Renders `eye` (its size is the output size; settings.eyeScale renders smaller and the result stays at that size).
+/// Throws sosvr::Error for a footprint lookup (GLES-only: its level comes from screen-space derivatives).
 RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& eye, const RenderSettings& settings);
 
 /// The eye actually rendered for an output eye and an eye scale: same pose and field of view, size scaled.

@@ -14,12 +14,19 @@ enum class Binning { Half, Integer };
 enum class SplatTargets { Packed, Sequential };
 /// How colour is read from a panorama in the lookup pass.
 enum class LookupFilter { Nearest, Bilinear, Bicubic };
+/// Which resolution of a panorama the lookup reads. Off (the paper's): the panorama itself, whatever an eye pixel
+/// covers of it. Trilinear: where an eye pixel covers more than two texels (from the lookup's screen-space
+/// derivatives, in angle: the seam unwrapped, x texels shrunk by cos(elevation)), the hardware's trilinear filter of
+/// the colour mip chain at that footprint, blended in from level 0's filtered read; elsewhere level 0 alone, exactly
+/// as off. (A single rounded level read with the filter's taps measured 1.3 dB below off: it steps.)
+enum class Footprint { Off, Trilinear };
 
 struct RenderSettings {
   int depthDownsample = 1;       ///< 1, 2 or 4: splat every n-th depth sample per axis (fewer, larger points)
   Binning binning = Binning::Half;
   int closingRadius = 2;         ///< morphological closing radius in binned pixels (0: none)
   LookupFilter filter = LookupFilter::Bicubic;
+  Footprint footprint = Footprint::Off;
   int hypotheses = 4;            ///< 4, or the 2 or 1 panoramas whose vantage is nearest the eye
   double eyeScale = 1.0;         ///< internal resolution relative to the output, (0, 1]
   double beta = 25.0;            ///< softmax sharpness (1/m) of the view-dependent blend
@@ -43,5 +50,7 @@ std::string_view splatTargetsName(SplatTargets targets);
 SplatTargets parseSplatTargets(std::string_view name);  ///< "packed" or "sequential"
 std::string_view lookupFilterName(LookupFilter filter);
 LookupFilter parseLookupFilter(std::string_view name);   ///< "nearest", "bilinear" or "bicubic"
+std::string_view footprintName(Footprint footprint);
+Footprint parseFootprint(std::string_view name);         ///< "off" or "trilinear"
 
 }  // namespace sosvr

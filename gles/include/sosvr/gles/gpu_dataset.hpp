@@ -7,12 +7,18 @@
 #include <vector>
 
 #include "sosvr/core/depth_encoding.hpp"
+#include "sosvr/core/render_settings.hpp"
 #include "sosvr/core/sos_dataset.hpp"
 #include "sosvr/gles/texture.hpp"
 
 namespace sosvr::gles {
 
 enum class GpuDepthFormat { InverseU16, Float };
+/// Whether the colour textures carry their mip chain (for RenderSettings::footprint; a third more colour memory).
+enum class ColorLevels { Base, MipChain };
+
+/// The colour levels the settings read: the chain only where a footprint lookup needs it.
+ColorLevels colorLevelsFor(const RenderSettings& settings);
 
 /// Depth bounds of one tile of (downsampled) depth samples.
 struct DepthTile {
@@ -49,11 +55,15 @@ struct GpuUploadTimes {
 class GpuSosDataset {
  public:
   /// Uploads every panorama; throws GlError when the driver refuses a texture (out of memory, too large).
-  GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat = GpuDepthFormat::InverseU16);
+  GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat = GpuDepthFormat::InverseU16,
+                ColorLevels colorLevels = ColorLevels::Base);
+  GpuSosDataset(const SosDataset& dataset, ColorLevels colorLevels)
+      : GpuSosDataset(dataset, GpuDepthFormat::InverseU16, colorLevels) {}
 
   const SosParams& params() const { return params_; }
   const GpuPanorama& panorama(int k) const { return panoramas_[static_cast<size_t>(k)]; }
   GpuDepthFormat depthFormat() const { return depthFormat_; }
+  ColorLevels colorLevels() const { return colorLevels_; }
   /// inverse_u16 on the GPU: 1/d = code·scale + offset.
   double inverseScale() const { return inverseScale_; }
   double inverseOffset() const { return inverseOffset_; }
@@ -66,6 +76,7 @@ class GpuSosDataset {
  private:
   SosParams params_;
   GpuDepthFormat depthFormat_;
+  ColorLevels colorLevels_;
   std::array<GpuPanorama, 4> panoramas_;
   double inverseScale_ = 0.0, inverseOffset_ = 0.0;
   SosDataset quantized_;

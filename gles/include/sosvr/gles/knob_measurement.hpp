@@ -22,6 +22,9 @@ std::vector<MeasuredKnobPoint> measureKnobPoints(SosRenderer& renderer, const st
                                                  const std::vector<ColorImage>& truths, const std::vector<KnobPoint>& points,
                                                  const std::function<void(double)>& progress = {});
 
+/// The colour levels a sweep reads: the mip chain where any point's footprint lookup needs it.
+ColorLevels colorLevelsFor(const std::vector<KnobPoint>& points);
+
 /// The fastest point whose PSNR is at most `maxLossDb` below the first point's (the reference, the paper default).
 const MeasuredKnobPoint& cheapestWithin(const std::vector<MeasuredKnobPoint>& measured, double maxLossDb);
 

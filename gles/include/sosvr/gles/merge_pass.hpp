@@ -38,8 +38,12 @@ class MergePass {
     std::array<Uniform<int>, 4> color, depth;
     Uniform<int> hypotheses, skipFar;
     Uniform<float> beta, tolerance, farDistance;
+    Uniform<int> colorLevels;
   };
   std::vector<std::string> defines(const RenderSettings& s, const char* mergeClass) const;
+
+  /// Throws sosvr::Error where the settings' footprint needs colour levels the dataset does not hold.
+  void requireColorLevels(const RenderSettings& s) const;
 
   const GpuSosDataset& dataset_;
   std::vector<std::string> datasetDefines_;

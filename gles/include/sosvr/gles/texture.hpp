@@ -22,6 +22,7 @@ class Texture2D {
   int width() const { return width_; }
   int height() const { return height_; }
   GLenum internalFormat() const { return internalFormat_; }
+  int levels() const { return levels_; }
 
   /// Allocates `levels` levels of `internalFormat` (leaves the texture bound to unit 0's GL_TEXTURE_2D).
   Texture2D& allocate(GLenum internalFormat, int width, int height, int levels = 1);
@@ -39,6 +40,7 @@ class Texture2D {
   int width_ = 0;
   int height_ = 0;
   GLenum internalFormat_ = 0;
+  int levels_ = 0;
 };
 
 }  // namespace sosvr::gles

@@ -12,6 +12,9 @@ namespace sosvr {
 namespace {
 
 // Each preset is a row of knob values over the defaults, named as in the knob table.
+// Quality is the paper's algorithm plus the footprint-aware lookup, which changes no pixel where an eye pixel covers
+// under two texels (the headset's eye on a 4096-wide SOS) and removes the lookup's aliasing where it covers more.
+constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}};
 constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
     {"binning", "integer"}, {"filter", "bilinear"}, {"eye_scale", "0.75"}};
 constexpr std::pair<std::string_view, std::string_view> kFast[] = {
@@ -21,7 +24,7 @@ constexpr std::pair<std::string_view, std::string_view> kFast[] = {
 
 std::span<const RenderPreset> renderPresets() {
   static const std::array<RenderPreset, 3> presets = {{
-      {"quality", "the paper's algorithm", RenderSettings{}},
+      {"quality", "the paper's algorithm with the footprint-aware lookup", knobsFromPairs(kQuality)},
       {"balanced", "integer binning, bilinear lookup, eye scale 0.75", knobsFromPairs(kBalanced)},
       {"fast", "integer binning, depth/2, closing 1, bilinear lookup, eye scale 0.5", knobsFromPairs(kFast)},
   }};

@@ -108,7 +108,10 @@ TEST(KnobTable, PresetsAreRowsOfTheTable) {
     EXPECT_NO_THROW(p.settings.validate()) << p.name;
     EXPECT_EQ(describeKnobs(knobsFromJson(knobsJson(p.settings))), describeKnobs(p.settings)) << p.name;
   }
-  EXPECT_EQ(describeKnobs(renderPreset("quality").settings), describeKnobs(RenderSettings{}));
+  RenderSettings quality = renderPreset("quality").settings;
+  EXPECT_EQ(quality.footprint, Footprint::Trilinear);
+  quality.footprint = Footprint::Off;
+  EXPECT_EQ(describeKnobs(quality), describeKnobs(RenderSettings{}));  // otherwise the paper's algorithm
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ TEST(RenderPresets, EveryPresetIsValidAndNamedOnce) {
 TEST(RenderPresets, QualityIsThePapersAlgorithmAndTheOthersTradeResolutionForTime) {
   const RenderSettings paper;
   const RenderSettings& quality = renderPreset("quality").settings;
+  EXPECT_EQ(quality.footprint, Footprint::Trilinear);  // the paper's algorithm, with the lookup's aliasing removed
   EXPECT_EQ(quality.depthDownsample, paper.depthDownsample);
   EXPECT_EQ(quality.binning, paper.binning);
   EXPECT_EQ(quality.closingRadius, paper.closingRadius);

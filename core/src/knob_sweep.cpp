@@ -24,6 +24,16 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   });
   add("sequential splat targets", [](RenderSettings& s) { s.splatTargets = SplatTargets::Sequential; });
   add("footprint trilinear", [](RenderSettings& s) { s.footprint = Footprint::Trilinear; });
+  // Combinations with all four hypotheses between balanced and fastest, where the front was empty.
+  add("eye 0.75, integer, depth/2, bilinear", [](RenderSettings& s) {
+    s.eyeScale = 0.75, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear;
+  });
+  add("eye 0.5, integer, depth/4, bilinear, closing 1", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
+  });
+  add("eye 0.35, integer, depth/4, nearest, closing 1", [](RenderSettings& s) {
+    s.eyeScale = 0.35, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
+  });
   for (const RenderPreset& preset : renderPresets()) {
     runs.push_back({"preset " + std::string(preset.name), preset.settings, std::string(preset.name)});
   }
@@ -44,6 +54,9 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   add("eye 0.35, integer, depth/4, bilinear, closing 1", [](RenderSettings& s) {
     s.eyeScale = 0.35, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
   });
+  add("eye 0.5, integer, depth/2, bilinear, footprint", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear, s.footprint = Footprint::Trilinear;
+  });
   add("eye 0.25, integer, depth/4, nearest, closing 1", [](RenderSettings& s) {
     s.eyeScale = 0.25, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
   });
@@ -53,9 +66,6 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   add("bilinear", [](RenderSettings& s) { s.filter = LookupFilter::Bilinear; });
   add("eye scale 0.75", [](RenderSettings& s) { s.eyeScale = 0.75; });
   add("refine 1", [](RenderSettings& s) { s.refineIterations = 1; });
-  add("eye 0.5, integer, bilinear, footprint", [](RenderSettings& s) {
-    s.eyeScale = 0.5, s.binning = Binning::Integer, s.filter = LookupFilter::Bilinear, s.footprint = Footprint::Trilinear;
-  });
   add("fast: integer, depth/2, 2 hypotheses", [](RenderSettings& s) {
     s.binning = Binning::Integer, s.depthDownsample = 2, s.hypotheses = 2;
   });

@@ -141,7 +141,7 @@ vec2 angularTexels(vec2 d, vec2 xy, vec2 size) {
 // The level a lookup reads: log2 of the level-0 texels an eye pixel covers there, from its screen-space derivatives
 // in angular texels (GL's isotropic rule: the longer axis), less one. The chain is box-filtered and each level is then read through
 // the hardware's bilinear filter, which widens it again: the level whose texel is half the footprint measured best
-// against 8 x 8 supersampled truth (study, room, outdoor at 5 texels per eye pixel: 23.3, 38.2, 30.2 dB; at the
+// against 8 x 8 supersampled truth (study, room, outdoor at 3-10 texels per eye pixel: 23.3, 38.2, 30.2 dB; at the
 // footprint itself 21.3, 37.6, 27.7; a quarter of it 22.8, 39.2, 29.6; level 0 alone 18.8, 28.6, 25.4).
 // Where the quad's neighbour on an axis read another surface (its distance differs beyond the tolerance, or it is far field, or its
 // inverse map failed) that axis's derivative spans the edge, not the pixel: the direction's is used instead.
@@ -160,10 +160,14 @@ float footprintLod(vec2 xy, float t, bool valid, vec2 size, vec2 directionFootpr
 // read over the first level so that nothing steps where the footprint crosses two texels. (The filter knob's taps
 // are not used at coarser levels: llvmpipe takes one explicit level per 2 x 2 quad, and texel coordinates computed
 // for another level would read the wrong texels; normalised ones stay right at any level.)
+// Where no pixel of a SIMD group covers two texels the trilinear read is skipped, so the knob costs nothing where it
+// changes nothing (a branch that no lane takes is not run, on llvmpipe as on a GPU; the explicit level needs no
+// derivatives inside it).
 vec3 sampleFootprint(highp sampler2D color, vec2 xy, float lod) {
   vec3 level0 = samplePanorama(color, xy, FILTER);
-  vec3 prefiltered = textureLod(color, xy / vec2(textureSize(color, 0)), clamp(lod, 0.0, float(uColorLevels - 1))).rgb;
-  return mix(level0, prefiltered, clamp(lod, 0.0, 1.0));
+  if (!(lod > 0.0)) return level0;
+  vec3 prefiltered = textureLod(color, xy / vec2(textureSize(color, 0)), min(lod, float(uColorLevels - 1))).rgb;
+  return mix(level0, prefiltered, min(lod, 1.0));
 }
 #endif
 

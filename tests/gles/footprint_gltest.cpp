@@ -57,21 +57,21 @@ TEST(FootprintLookup, ChangesNothingWhereAPixelCoversUnderTwoTexels) {
   EXPECT_NO_GL_ERROR();
 }
 
-// A panorama 8× finer than the eye (2048 px per 360° against 64 px per 90°: 5 texels per eye pixel): level 0 alone
-// aliases, the footprint lookup averages what the pixel covers. Against 8 x 8 supersampled truth, over views that
+// A panorama 8× finer than the eye (1024 px per 360° against 32 px per 90°: 3 to 10 texels per eye pixel, corner to
+// centre): level 0 alone aliases, the footprint lookup averages what the pixel covers. Against 8 x 8 supersampled truth, over views that
 // look at the horizon, up and down, it must gain at least 2 dB in every scene tried (measured on llvmpipe: study
-// 18.75 -> 23.31, room 28.56 -> 38.15, outdoor 25.39 -> 30.16 dB).
+// 17.52 -> 22.35, room 28.33 -> 37.74, outdoor 23.37 -> 29.25 dB).
 TEST(FootprintLookup, ComesCloserToSupersampledTruthWhereThePanoramaIsFinerThanTheEye) {
   for (const char* name : {"study", "room", "outdoor"}) {
     const Scene scene = makeBuiltinScene(name);
-    const SosDataset dataset = traceSos(scene, SosParams{}, 2048, 1024, test::traceOptions(1));
+    const SosDataset dataset = traceSos(scene, SosParams{}, 1024, 512, test::traceOptions(1));
     const GpuSosDataset gpu(dataset, ColorLevels::MipChain);
     SosRenderer renderer(gpu, withFootprint());
     double plainDb = 0.0, footprintDb = 0.0;
     const glm::dvec3 at(0.05, 0.01, -0.04);
     const std::vector<Pose> poses = {poseLooking(at, 0.4, 0.0), poseLooking(at, 2.2, 0.7), poseLooking(at, -2.0, -0.6)};
     for (const Pose& pose : poses) {
-      const EyeCamera eye = test::testEye(pose, 64);
+      const EyeCamera eye = test::testEye(pose, 32);
       const ColorImage truth = traceEyeView(scene, eye, test::traceOptions(8)).color;
       renderer.renderEye(eye, RenderSettings{});
       plainDb += psnr(renderer.readColor(), truth) / static_cast<double>(poses.size());

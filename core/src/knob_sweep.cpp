@@ -31,8 +31,8 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   add("eye 0.5, integer, depth/4, bilinear, closing 1", [](RenderSettings& s) {
     s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
   });
-  add("eye 0.35, integer, depth/4, nearest, closing 1", [](RenderSettings& s) {
-    s.eyeScale = 0.35, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
+  add("eye 0.5, integer, depth/2, bilinear, closing 1 (fast before)", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
   });
   for (const RenderPreset& preset : renderPresets()) {
     runs.push_back({"preset " + std::string(preset.name), preset.settings, std::string(preset.name)});

@@ -17,8 +17,9 @@ namespace {
 constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}};
 constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
     {"binning", "integer"}, {"filter", "bilinear"}, {"eye_scale", "0.75"}};
+// Fast is the fastest point of the measured front at 24 dB or more (sosvr bench --quick: 3.4x the floor, 24.4 dB).
 constexpr std::pair<std::string_view, std::string_view> kFast[] = {
-    {"binning", "integer"}, {"depth_downsample", "2"}, {"closing_radius", "1"}, {"filter", "bilinear"}, {"eye_scale", "0.5"}};
+    {"binning", "integer"}, {"depth_downsample", "4"}, {"closing_radius", "1"}, {"filter", "nearest"}, {"eye_scale", "0.35"}};
 
 }  // namespace
 
@@ -26,7 +27,7 @@ std::span<const RenderPreset> renderPresets() {
   static const std::array<RenderPreset, 3> presets = {{
       {"quality", "the paper's algorithm with the footprint-aware lookup", knobsFromPairs(kQuality)},
       {"balanced", "integer binning, bilinear lookup, eye scale 0.75", knobsFromPairs(kBalanced)},
-      {"fast", "integer binning, depth/2, closing 1, bilinear lookup, eye scale 0.5", knobsFromPairs(kFast)},
+      {"fast", "integer binning, depth/4, closing 1, nearest lookup, eye scale 0.35", knobsFromPairs(kFast)},
   }};
   return presets;
 }

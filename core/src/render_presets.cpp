@@ -13,11 +13,12 @@ namespace {
 
 // Each preset is a row of knob values over the defaults, named as in the knob table.
 // Quality is the paper's algorithm plus the footprint-aware lookup, which changes no pixel where an eye pixel covers
-// under two texels (the headset's eye on a 4096-wide SOS) and removes the lookup's aliasing where it covers more.
+// under two texels (nearly all of the headset's eye on a 4096-wide SOS) and removes the lookup's aliasing where it
+// covers more.
 constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}};
 constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
     {"binning", "integer"}, {"filter", "bilinear"}, {"eye_scale", "0.75"}};
-// Fast is the fastest point of the measured front at 24 dB or more (sosvr bench --quick: 3.4x the floor, 24.4 dB).
+// Fast is the fastest point of the measured front at 24 dB or more (sosvr bench --quick: 3.1-3.4x the floor, 24.4 dB).
 constexpr std::pair<std::string_view, std::string_view> kFast[] = {
     {"binning", "integer"}, {"depth_downsample", "4"}, {"closing_radius", "1"}, {"filter", "nearest"}, {"eye_scale", "0.35"}};
 

@@ -57,9 +57,6 @@ uniform int uSkipFar;
 #ifndef FOOTPRINT
 #define FOOTPRINT kFootprintOff
 #endif
-#if FOOTPRINT != kFootprintOff
-uniform int uColorLevels;  // levels of the colour textures' mip chains
-#endif
 
 layout(location = 0) out vec4 oColor;     // linear rgb, a = 1 covered / 0 hole
 layout(location = 1) out float oDistance; // merged distance, kNoDistance for far field and holes
@@ -139,12 +136,13 @@ vec2 angularTexels(vec2 d, vec2 xy, vec2 size) {
 }
 
 // The level a lookup reads: log2 of the level-0 texels an eye pixel covers there, from its screen-space derivatives
-// in angular texels (GL's isotropic rule: the longer axis), less one. The chain is box-filtered and each level is then read through
-// the hardware's bilinear filter, which widens it again: the level whose texel is half the footprint measured best
+// in angular texels (GL's isotropic rule: the longer axis), less one. The chain is box-filtered and each level is
+// then read through the hardware's bilinear filter, which widens it again: the level whose texel is half the
+// footprint measured best
 // against 8 x 8 supersampled truth (study, room, outdoor at 3-10 texels per eye pixel: 23.3, 38.2, 30.2 dB; at the
 // footprint itself 21.3, 37.6, 27.7; a quarter of it 22.8, 39.2, 29.6; level 0 alone 18.8, 28.6, 25.4).
-// Where the quad's neighbour on an axis read another surface (its distance differs beyond the tolerance, or it is far field, or its
-// inverse map failed) that axis's derivative spans the edge, not the pixel: the direction's is used instead.
+// Where the quad's neighbour on an axis read another surface (its distance differs beyond the tolerance, or it is far
+// field, or its inverse map failed) that axis's derivative spans the edge, not the pixel: the direction's is used.
 // `directionFootprint2` = squared lengths of the direction lookup's derivatives, per axis.
 float footprintLod(vec2 xy, float t, bool valid, vec2 size, vec2 directionFootprint2) {
   vec2 dx = angularTexels(dFdx(xy), xy, size), dy = angularTexels(dFdy(xy), xy, size);
@@ -162,11 +160,11 @@ float footprintLod(vec2 xy, float t, bool valid, vec2 size, vec2 directionFootpr
 // for another level would read the wrong texels; normalised ones stay right at any level.)
 // Where no pixel of a SIMD group covers two texels the trilinear read is skipped, so the knob costs nothing where it
 // changes nothing (a branch that no lane takes is not run, on llvmpipe as on a GPU; the explicit level needs no
-// derivatives inside it).
+// derivatives inside it; GL clamps it to the chain's last level).
 vec3 sampleFootprint(highp sampler2D color, vec2 xy, float lod) {
   vec3 level0 = samplePanorama(color, xy, FILTER);
   if (!(lod > 0.0)) return level0;
-  vec3 prefiltered = textureLod(color, xy / vec2(textureSize(color, 0)), min(lod, float(uColorLevels - 1))).rgb;
+  vec3 prefiltered = textureLod(color, xy / vec2(textureSize(color, 0)), lod).rgb;
   return mix(level0, prefiltered, min(lod, 1.0));
 }
 #endif

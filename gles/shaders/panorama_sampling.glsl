@@ -1,6 +1,5 @@
 // Panorama reads at continuous coordinates, as core's panorama_sampling: wrap across the azimuth seam, clamp at the
-// poles; nearest, bilinear or Catmull-Rom bicubic (16 taps, clamped at 0); at one mip level (coordinates in that
-// level's texels) or at level 0.
+// poles; nearest, bilinear or Catmull-Rom bicubic (16 taps, clamped at 0).
 
 const int kFilterNearest = 0;
 const int kFilterBilinear = 1;
@@ -12,8 +11,8 @@ ivec2 panoramaTexel(ivec2 size, int x, int y) {
   return ivec2(wrapped, clamp(y, 0, size.y - 1));
 }
 
-vec3 fetchPanorama(highp sampler2D image, ivec2 size, int x, int y, int level) {
-  return texelFetch(image, panoramaTexel(size, x, y), level).rgb;
+vec3 fetchPanorama(highp sampler2D image, ivec2 size, int x, int y) {
+  return texelFetch(image, panoramaTexel(size, x, y), 0).rgb;
 }
 
 vec4 cubicWeights(float f) {
@@ -22,16 +21,15 @@ vec4 cubicWeights(float f) {
   return vec4(-0.5 * f3 + f2 - 0.5 * f, 1.5 * f3 - 2.5 * f2 + 1.0, -1.5 * f3 + 2.0 * f2 + 0.5 * f, 0.5 * f3 - 0.5 * f2);
 }
 
-vec3 samplePanoramaLevel(highp sampler2D image, vec2 xy, int filterMode, int level) {
-  ivec2 size = textureSize(image, level);
-  if (filterMode == kFilterNearest) return fetchPanorama(image, size, int(floor(xy.x)), int(floor(xy.y)), level);
+vec3 samplePanorama(highp sampler2D image, vec2 xy, int filterMode) {
+  ivec2 size = textureSize(image, 0);
+  if (filterMode == kFilterNearest) return fetchPanorama(image, size, int(floor(xy.x)), int(floor(xy.y)));
   vec2 s = xy - 0.5;
   ivec2 base = ivec2(floor(s));
   vec2 f = s - vec2(base);
   if (filterMode == kFilterBilinear) {
-    vec3 top = mix(fetchPanorama(image, size, base.x, base.y, level), fetchPanorama(image, size, base.x + 1, base.y, level), f.x);
-    vec3 bottom = mix(fetchPanorama(image, size, base.x, base.y + 1, level),
-                      fetchPanorama(image, size, base.x + 1, base.y + 1, level), f.x);
+    vec3 top = mix(fetchPanorama(image, size, base.x, base.y), fetchPanorama(image, size, base.x + 1, base.y), f.x);
+    vec3 bottom = mix(fetchPanorama(image, size, base.x, base.y + 1), fetchPanorama(image, size, base.x + 1, base.y + 1), f.x);
     return mix(top, bottom, f.y);
   }
   vec4 wx = cubicWeights(f.x);
@@ -43,11 +41,9 @@ vec3 samplePanoramaLevel(highp sampler2D image, vec2 xy, int filterMode, int lev
   vec3 sum = vec3(0.0);
   for (int j = 0; j < 4; ++j) {
     int y = clamp(base.y - 1 + j, 0, size.y - 1);
-    vec3 row = wx.x * texelFetch(image, ivec2(columns.x, y), level).rgb + wx.y * texelFetch(image, ivec2(columns.y, y), level).rgb +
-               wx.z * texelFetch(image, ivec2(columns.z, y), level).rgb + wx.w * texelFetch(image, ivec2(columns.w, y), level).rgb;
+    vec3 row = wx.x * texelFetch(image, ivec2(columns.x, y), 0).rgb + wx.y * texelFetch(image, ivec2(columns.y, y), 0).rgb +
+               wx.z * texelFetch(image, ivec2(columns.z, y), 0).rgb + wx.w * texelFetch(image, ivec2(columns.w, y), 0).rgb;
     sum += wy[j] * row;
   }
   return max(sum, vec3(0.0));
 }
-
-vec3 samplePanorama(highp sampler2D image, vec2 xy, int filterMode) { return samplePanoramaLevel(image, xy, filterMode, 0); }

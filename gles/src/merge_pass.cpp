@@ -35,8 +35,7 @@ MergePass::Bound::Bound(Program p)
       skipFar(program, "uSkipFar"),
       beta(program, "uBeta"),
       tolerance(program, "uTolerance"),
-      farDistance(program, "uFarDistance"),
-      colorLevels(program, "uColorLevels") {
+      farDistance(program, "uFarDistance") {
   for (int slot = 0; slot < 4; ++slot) {
     const std::string n = std::to_string(slot);
     panorama[static_cast<size_t>(slot)] = Uniform<glm::vec2>(program, "uPanorama[" + n + "]");
@@ -102,7 +101,6 @@ StageWork MergePass::draw(EyeTargets& targets, const EyeCamera& eye, const Rende
     b.tolerance.set(static_cast<float>(s.depthTolerance));
     b.farDistance.set(static_cast<float>(std::min<double>(farDistance, kFiniteLimit)));
     b.skipFar.set(s.skipFarField ? 1 : 0);
-    b.colorLevels.set(dataset_.panorama(chosen[0]).color.levels());
     glDrawArrays(GL_TRIANGLES, 0, 3);
   };
   // Texel reads per fragment: per hypothesis its depth (4 by direction; up to 5 per refinement step by inverse map)

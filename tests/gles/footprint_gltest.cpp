@@ -37,7 +37,7 @@ double largestDifference(const ColorImage& a, const ColorImage& b) {
 }
 
 // At the fixture's matched sampling (128 px per 90° against 512 per 360°) an eye pixel covers about 1.3 texels, so
-// every lookup reads level 0 and the result is off's, to float rounding (the blend weight of level 1 is exactly 0).
+// every lookup reads level 0 alone and the result is off's, to float rounding.
 // Looking straight back puts the azimuth seam (θ = ±π) down the middle of the view: a neighbour's x a whole width
 // away would read as a footprint of 512 texels and blur that column. Looking at the zenith and the nadir, where an x
 // texel shrinks to nothing, a footprint counted in raw texels would blur the pole; counted in angle it does not.

@@ -38,7 +38,6 @@ class MergePass {
     std::array<Uniform<int>, 4> color, depth;
     Uniform<int> hypotheses, skipFar;
     Uniform<float> beta, tolerance, farDistance;
-    Uniform<int> colorLevels;
   };
   std::vector<std::string> defines(const RenderSettings& s, const char* mergeClass) const;
 

@@ -65,13 +65,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       driver->onReport(report, hostNs, sink);
       driver->onTick(device, hostNs);
       if (!decoded && driverParses(name, report)) {
-        (void)decodeReportJson(name, report, {1.0, 1.0});
+        (void)decodeReportJson(name, report);
         decoded = true;
       }
       at += 1 + length;
     }
     // The whole input as one report: the driver's parser on it, and the decoder's rejection.
-    sosvr::fuzz::expectOnlyErrors([&] { decodeReportJson(name, input, {1.0, 1.0}); });
+    sosvr::fuzz::expectOnlyErrors([&] { decodeReportJson(name, input); });
   }
   (void)parseViveRangeModes(input);  // the driver reads its ranges from the device at open, not from the input
   sosvr::fuzz::expectOnlyErrors([&] { parseHexBytes(std::string_view(reinterpret_cast<const char*>(data), size)); });

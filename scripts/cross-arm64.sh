@@ -13,7 +13,7 @@ PACKAGES="
   cmake ninja-build pkg-config glslang-tools libglm-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core xvfb
   g++-aarch64-linux-gnu qemu-user
   libegl-dev:arm64 libgles-dev:arm64 libgl1-mesa-dri:arm64
-  libopenimageio-dev:arm64 libhidapi-dev:arm64 libusb-1.0-0-dev:arm64
+  libopenimageio-dev:arm64 libhidapi-dev:arm64 libusb-1.0-0-dev:arm64 zlib1g-dev:arm64
   libgtest-dev:arm64 libgmock-dev:arm64
   libx11-dev:arm64 libxrandr-dev:arm64
 "

@@ -8,7 +8,7 @@ set -eu
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-60}
 [ $# -gt 0 ] && shift
-TARGETS=${*:-"fuzz_blender_manifest fuzz_capture fuzz_csv fuzz_hid_reports fuzz_image fuzz_knobs_json fuzz_raw_yuv fuzz_sos_manifest fuzz_viewer_profile"}
+TARGETS=${*:-"fuzz_blender_manifest fuzz_capture fuzz_csv fuzz_hid_reports fuzz_image fuzz_knobs_json fuzz_raw_yuv fuzz_sos_manifest fuzz_usbmon fuzz_viewer_profile"}
 
 SOSVR_WITH_CLANG=1 ./scripts/setup.sh
 

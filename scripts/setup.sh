@@ -6,7 +6,7 @@ PACKAGES="
   cmake ninja-build pkg-config g++
   libegl-dev libgles-dev libgl1-mesa-dri
   libglm-dev libopenimageio-dev nlohmann-json3-dev
-  libhidapi-dev libusb-1.0-0-dev
+  libhidapi-dev libusb-1.0-0-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev
   glslang-tools umockdev

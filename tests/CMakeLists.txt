@@ -69,7 +69,8 @@ sosvr_add_test(hmd_test LABEL cpu SOURCES
   hmd/distortion_test.cpp
   hmd/fault_injection_test.cpp
   hmd/fusion_test.cpp
-  hmd/packet_test.cpp)
+  hmd/packet_test.cpp
+  hmd/usbmon_test.cpp)
 target_compile_definitions(hmd_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(hmd_test PRIVATE nlohmann_json::nlohmann_json)
 
@@ -358,6 +359,31 @@ sosvr_add_cli_test(soak_bad_warmup cpu 1 "--warmup must be smaller than --frames
 
 # sosvr hmd (fixtures: tests/data/make_rift_capture.py writes them from the documented format)
 set(HMD_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# A real Vive's usbmon capture (tests/data/hid/README.md): imported once, then replayed and used for decoding.
+set(VIVE_PCAP ${HMD_DATA}/hid/vive_cal.pcap.gz)
+set(VIVE_REPORT "200801d2e00c073300cafff5ff44512c6aa90001dee004072c00cefff3ffb30c2d6aaa0801dce0fc062100d5fff5ff22c82d6aab")
+sosvr_add_cli_test(hmd_import_usbmon cpu 0
+  "device 1:62 .*HTC Vive headset IMU: the device whose reports the vive driver decodes: 20569 of 36881.*36881 input reports .*59 feature answers .*4 feature reports sent.*wrote .*vive.soshid: 36944 records, usbmon:1-62 28de:2000, 22.66 s"
+  hmd import-usbmon ${VIVE_PCAP} --driver vive --out ${CLI_OUT}/vive.soshid)
+set_tests_properties(cli.hmd_import_usbmon PROPERTIES FIXTURES_SETUP vive_capture)
+sosvr_add_cli_test(hmd_replay_imported_vive cpu 0
+  "vive driver, 28de:2000 HTC Vive headset IMU, 22.66 s.*20569 reports .*22075 samples, 171 dropped, 0 malformed.*configuration of LHR-D8EC5307.*98[0-9]\\.[0-9] samples/s.*\\|a\\| 9\\.81"
+  hmd replay ${CLI_OUT}/vive.soshid --json ${CLI_OUT}/vive_replay.json)
+sosvr_add_cli_test(hmd_decode_vive_with_its_capture cpu 0 "\"scales\":\"ranges .*configuration of LHR-D8EC5307: accel scale"
+  hmd decode --driver vive --capture ${CLI_OUT}/vive.soshid ${VIVE_REPORT})
+set_tests_properties(cli.hmd_replay_imported_vive cli.hmd_decode_vive_with_its_capture PROPERTIES FIXTURES_REQUIRED vive_capture)
+sosvr_add_cli_test(hmd_decode_vive_default cpu 0 "\"scales\":\"ranges .*the default, 8192 counts per g at rest.*uncalibrated"
+  hmd decode --driver vive ${VIVE_REPORT})
+sosvr_add_cli_test(hmd_import_usbmon_ambiguous cpu 1 "vive_cal.pcap.gz: 2 devices sent reports: choose with --device N, --vid-pid or --driver"
+  hmd import-usbmon ${VIVE_PCAP} --out ${CLI_OUT}/ambiguous.soshid)
+sosvr_add_cli_test(hmd_import_usbmon_no_descriptors cpu 1 "holds no device descriptors .*choose with --device N or --driver"
+  hmd import-usbmon ${VIVE_PCAP} --vid-pid 28de:2000 --out ${CLI_OUT}/vidpid.soshid)
+sosvr_add_cli_test(hmd_import_usbmon_not_a_pcap cpu 1 "rift_turn.soshid: byte 0: not a pcap or pcapng file"
+  hmd import-usbmon ${HMD_DATA}/rift_turn.soshid --out ${CLI_OUT}/not_pcap.soshid)
+sosvr_add_cli_test(hmd_import_usbmon_unwritable cpu 1 "sosvr hmd: .*no_such_folder/v.soshid: cannot be written"
+  hmd import-usbmon ${VIVE_PCAP} --driver vive --out ${CLI_OUT}/no_such_folder/v.soshid)
+sosvr_add_cli_test(hmd_import_usbmon_bad_vid_pid cpu 1 "--vid-pid 'vive': expected VID:PID in hex"
+  hmd import-usbmon ${VIVE_PCAP} --vid-pid vive --out ${CLI_OUT}/bad_vidpid.soshid)
 set(RIFT_REPORT "0b00000102002409e80300000000005fb4000000009c4000003fec78000000000000000000000000000000000000000000000000000000000000000000000000")
 sosvr_add_cli_test(hmd_decode_rift cpu 0 "\"report_id\":11.*\"samples\":\\[\\{\"accel\":\\[0\\.0,9\\.8,0\\.0\\],\"gyro\":\\[0\\.5,0\\.0,-0\\.25\\]"
   hmd decode --driver rift ${RIFT_REPORT})

@@ -1,5 +1,6 @@
-// `sosvr hmd list | record | replay | pose | decode`: HID headsets and trackers — what is connected, capturing a
-// session, replaying one through its driver and the fusion, the pose stream as a trajectory, one report decoded.
+// `sosvr hmd list | record | import-usbmon | replay | pose | decode`: HID headsets and trackers — what is connected,
+// capturing a session (or importing a usbmon capture of one), replaying it through its driver and the fusion, the
+// pose stream as a trajectory, one report decoded.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,9 +19,12 @@
 #include "sosvr/hmd/device_session.hpp"
 #include "sosvr/hmd/hidapi_transport.hpp"
 #include "sosvr/hmd/hmd_pose_source.hpp"
+#include "sosvr/hmd/inflate.hpp"
 #include "sosvr/hmd/replay_transport.hpp"
 #include "sosvr/hmd/report_json.hpp"
-#include "sosvr/hmd/vive_packet.hpp"
+#include "sosvr/hmd/sample_statistics.hpp"
+#include "sosvr/hmd/usbmon_import.hpp"
+#include "sosvr/hmd/vive_scales.hpp"
 
 namespace sosvr::app {
 
@@ -40,7 +44,10 @@ struct HmdOptions {
   std::string hmd;
   double rate = 90.0;
   std::string hex;
-  std::string viveRanges = "1,1";
+  std::string viveRanges;
+  std::string scalesCapture;
+  int usbDevice = -1;
+  std::string vidPid;
   bool noNeck = false;
   bool salvage = false;
 };
@@ -116,7 +123,8 @@ int replay(const HmdOptions& o) {
   ReplayTransport transport(std::move(capture));
   ImuPoseSource imu(0);
   TrackerPoseSource tracker(0);
-  SampleSink& sink = driverName == "tracker" ? static_cast<SampleSink&>(tracker) : static_cast<SampleSink&>(imu);
+  ImuSampleStatistics imuStats(imu);
+  SampleSink& sink = driverName == "tracker" ? static_cast<SampleSink&>(tracker) : static_cast<SampleSink&>(imuStats);
   DeviceSession session(transport, {device.path}, makeDriver(driverName), sink);
   while (stepReplay(session)) {
     if (session.stats().opens == 0 && !session.stats().last_error.empty()) throw Error(o.capture + ": " + session.stats().last_error);
@@ -133,17 +141,24 @@ int replay(const HmdOptions& o) {
               static_cast<unsigned long long>(d.samples), static_cast<unsigned long long>(d.dropped_samples),
               static_cast<unsigned long long>(d.malformed), static_cast<unsigned long long>(d.other_reports),
               static_cast<unsigned long long>(s.opens), static_cast<unsigned long long>(s.disconnects));
+  if (!d.calibration.empty()) std::printf("  %s\n", d.calibration.c_str());
   if (!d.last_error.empty()) std::printf("  last malformed report: %s\n", d.last_error.c_str());
   if (droppedTail > 0) std::printf("  salvaged: dropped the last %zu bytes: a cut record\n", droppedTail);
   std::printf("  final orientation: yaw %.2f°, pitch %.2f°, roll %.2f°", ypr.x, ypr.y, ypr.z);
   nlohmann::json doc = {{"capture", o.capture}, {"driver", driverName}, {"duration_s", duration}, {"reports", d.reports},
                         {"samples", d.samples}, {"dropped_samples", d.dropped_samples}, {"malformed", d.malformed},
                         {"opens", s.opens}, {"disconnects", s.disconnects}, {"final_yaw_pitch_roll_deg", {ypr.x, ypr.y, ypr.z}}};
+  if (!d.calibration.empty()) doc["calibration"] = d.calibration;
   if (driverName != "tracker") {
     const ImuFusion fusion = imu.fusion();
-    const glm::dvec3 b = fusion.gyroBias();
+    const glm::dvec3 b = fusion.gyroBias(), a = imuStats.meanAccel(), g = imuStats.meanGyro();
     std::printf(", gyro bias learnt at rest (%.4f, %.4f, %.4f) rad/s", b.x, b.y, b.z);
+    std::printf("\n  %.1f samples/s; mean accel (%.4f, %.4f, %.4f) m/s² (|a| %.4f), mean gyro (%.4f, %.4f, %.4f) rad/s", imuStats.rateHz(),
+                a.x, a.y, a.z, glm::length(a), g.x, g.y, g.z);
     doc["gyro_bias_rad_s"] = {b.x, b.y, b.z};
+    doc["sample_rate_hz"] = imuStats.rateHz();
+    doc["mean_accel_m_s2"] = {a.x, a.y, a.z};
+    doc["mean_gyro_rad_s"] = {g.x, g.y, g.z};
   }
   std::printf("\n");
   if (!o.jsonPath.empty()) writeJsonFile(o.jsonPath, doc);
@@ -179,15 +194,96 @@ int pose(const HmdOptions& o) {
   return 0;
 }
 
+// The Vive scales decode uses: a capture's feature answers (what the device said), else --vive-ranges, else the
+// default ranges (uncalibrated).
+ViveImuScales decodeScales(const HmdOptions& o) {
+  ViveImuScales scales;
+  if (!o.scalesCapture.empty()) {
+    ReplayTransport transport(readCaptureFile(o.scalesCapture));
+    const auto device = transport.open(transport.recordedDevice().path);
+    try {
+      scales = readViveImuScales(*device);
+    } catch (const HidError& e) {
+      throw Error(o.scalesCapture + ": " + e.what());
+    }
+  }
+  if (!o.viveRanges.empty()) {
+    int gyro = 0, accel = 0;
+    char tail = 0;
+    if (std::sscanf(o.viveRanges.c_str(), "%d,%d%c", &gyro, &accel, &tail) != 2) throw Error("--vive-ranges: expected G,A");
+    const auto parsed = parseViveRangeModes(std::vector<uint8_t>{kViveRangeModesReportId, static_cast<uint8_t>(gyro), static_cast<uint8_t>(accel)});
+    if (!parsed || gyro < 0 || accel < 0) throw Error("--vive-ranges: " + (parsed ? std::string("modes are 0 ... 4") : parsed.error()));
+    scales.ranges = parsed.value();
+    scales.ranges_source = ViveImuScales::Source::Given;
+  }
+  return scales;
+}
+
 int decode(const HmdOptions& o) {
   const std::vector<uint8_t> bytes = parseHexBytes(o.hex);
-  ViveImuRanges ranges;
-  int gyro = 0, accel = 0;
-  if (std::sscanf(o.viveRanges.c_str(), "%d,%d", &gyro, &accel) != 2) throw Error("--vive-ranges: expected G,A");
-  const auto parsed = parseViveRangeModes(std::vector<uint8_t>{kViveRangeModesReportId, static_cast<uint8_t>(gyro), static_cast<uint8_t>(accel)});
-  if (!parsed || gyro < 0 || accel < 0) throw Error("--vive-ranges: " + (parsed ? std::string("modes are 0 ... 4") : parsed.error()));
-  ranges = parsed.value();
-  std::printf("%s\n", decodeReportJson(o.driver, bytes, ranges).c_str());
+  std::printf("%s\n", decodeReportJson(o.driver, bytes, decodeScales(o)).c_str());
+  return 0;
+}
+
+std::pair<uint16_t, uint16_t> parseVidPid(const std::string& text) {
+  unsigned vid = 0, pid = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%x:%x%c", &vid, &pid, &tail) != 2 || vid > 0xFFFF || pid > 0xFFFF)
+    throw Error("--vid-pid '" + text + "': expected VID:PID in hex, e.g. 28de:2000");
+  return {static_cast<uint16_t>(vid), static_cast<uint16_t>(pid)};
+}
+
+std::string countsText(const std::map<uint8_t, size_t>& counts, const char* what) {
+  std::string out;
+  for (const auto& [key, count] : counts) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%s%s 0x%02x ×%zu", out.empty() ? "" : ",", out.empty() ? what : "", key, count);
+    out += text;
+  }
+  return out;
+}
+
+int importUsbmonCommand(const HmdOptions& o) {
+  if (o.out.empty()) throw Error("--out FILE is required");
+  requireWritableOutput(o.out);
+  const std::vector<std::byte> file = readFileBytes(o.capture);
+  std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(file.data()), file.size());
+  std::vector<uint8_t> inflated;
+  if (isGzip(bytes)) {
+    auto unpacked = inflateBytes(bytes, size_t{1} << 31);
+    if (!unpacked) throw Error(o.capture + ": " + unpacked.error());
+    inflated = unpacked.value();
+    bytes = inflated;
+  }
+  const UsbmonCapture capture = parseUsbmonCapture(bytes, o.capture);
+  UsbmonSelection selection;
+  if (o.usbDevice >= 0) selection.device = o.usbDevice;
+  if (!o.vidPid.empty()) selection.vid_pid = parseVidPid(o.vidPid);
+  selection.driver = o.driver;
+  const UsbmonImport imported = importUsbmon(capture, selection, o.capture);
+  writeFileAtomically(o.out, [&](const std::filesystem::path& staging) {
+    CaptureWriter writer(staging.string(), imported.capture.device);
+    for (const CaptureRecord& r : imported.capture.records) writer.append(r.type, r.time_ns, r.payload);
+  });
+  const auto& records = imported.capture.records;
+  const HidDeviceInfo& device = imported.capture.device;
+  const double span = capture.events.size() < 2 ? 0.0 : (capture.events.back().time_ns - capture.events.front().time_ns) * 1e-9;
+  std::printf("%s: %s, link type %d, %zu records over %.2f s, %zu devices\n", o.capture.c_str(), capture.format.c_str(),
+              capture.link_type, capture.events.size(), span, imported.devices.size());
+  std::printf("  device %s%s%s: %s\n", imported.chosen.label().c_str(), device.product.empty() ? "" : ", ", device.product.c_str(),
+              imported.reason.c_str());
+  size_t inputs = 0;
+  for (const auto& [endpoint, count] : imported.input_by_endpoint) inputs += count;
+  size_t answers = 0;
+  for (const auto& [id, count] : imported.feature_answers) answers += count;
+  std::printf("  %zu input reports (%s), %zu feature answers (%s), %zu feature reports sent\n", inputs,
+              countsText(imported.input_by_endpoint, "endpoint").c_str(), answers,
+              countsText(imported.feature_answers, "id").c_str(), imported.feature_sent);
+  std::printf("  skipped: %zu events of other devices, %zu refused and %zu unanswered feature requests, %zu cancelled reads, %zu other transfers\n",
+              imported.other_devices, imported.failed_requests, imported.unanswered_requests, imported.cancelled_reads,
+              imported.other_transfers);
+  std::printf("wrote %s: %zu records, %s %s, %.2f s\n", o.out.c_str(), records.size(), device.path.c_str(),
+              vidPidText(device.vendor_id, device.product_id).c_str(), records.empty() ? 0.0 : records.back().time_ns * 1e-9);
   return 0;
 }
 
@@ -195,7 +291,7 @@ int decode(const HmdOptions& o) {
 
 Command addHmdCommand(CLI::App& parent) {
   auto o = std::make_shared<HmdOptions>();
-  CLI::App* sub = parent.add_subcommand("hmd", "HID headsets and trackers: list, record, replay, pose, decode");
+  CLI::App* sub = parent.add_subcommand("hmd", "HID headsets and trackers: list, record, import-usbmon, replay, pose, decode");
   sub->require_subcommand(1);
   const auto drivers = CLI::IsMember({"rift", "vive", "tracker"});
 
@@ -208,6 +304,13 @@ Command addHmdCommand(CLI::App& parent) {
   recordCmd->add_option("--device", o->device, "device (the first supported one) or device:PATH")->capture_default_str();
   recordCmd->add_option("--driver", o->driver, "Driver, when the VID/PID is not a known one")->check(drivers);
   recordCmd->add_option("--seconds", o->seconds, "How long")->capture_default_str()->check(CLI::Range(0.1, 86400.0));
+
+  CLI::App* importCmd = sub->add_subcommand("import-usbmon", "Turn a Linux usbmon capture (pcap or pcapng, .gz too) of a device into a capture file");
+  importCmd->add_option("pcap", o->capture, "usbmon capture (tcpdump -i usbmonN -w FILE, or Wireshark)")->required()->check(CLI::ExistingFile);
+  importCmd->add_option("--out", o->out, "Capture file to write (.soshid)")->required();
+  importCmd->add_option("--device", o->usbDevice, "usbmon device number (tcpdump and Wireshark show it as bus.device.endpoint)")->check(CLI::Range(0, 127));
+  importCmd->add_option("--vid-pid", o->vidPid, "VID:PID in hex (needs the device descriptor in the capture)");
+  importCmd->add_option("--driver", o->driver, "Take the device whose reports this driver decodes (and name its VID/PID)")->check(drivers);
 
   CLI::App* replayCmd = sub->add_subcommand("replay", "Run a capture through its driver and the fusion; print what it held");
   replayCmd->add_option("capture", o->capture, "Capture file")->required()->check(CLI::ExistingFile);
@@ -227,11 +330,13 @@ Command addHmdCommand(CLI::App& parent) {
   CLI::App* decodeCmd = sub->add_subcommand("decode", "Decode one input report given as hex into JSON in SI units");
   decodeCmd->add_option("--driver", o->driver, "rift, vive or tracker")->required()->check(drivers);
   decodeCmd->add_option("report", o->hex, "The report's bytes in hex, report id first (spaces, commas and 0x allowed)")->required();
-  decodeCmd->add_option("--vive-ranges", o->viveRanges, "Vive gyro,accel range modes 0-4: the device's own come from its feature report 1 (sosvr hmd replay reads them); the default is a guess")->capture_default_str();
+  decodeCmd->add_option("--capture", o->scalesCapture, "Vive: take the ranges and the calibration from what the device answered in this capture (.soshid)")->check(CLI::ExistingFile);
+  decodeCmd->add_option("--vive-ranges", o->viveRanges, "Vive gyro,accel range modes 0-4 (default 1,1: ±500 °/s, ±4 g, which a real headset at rest shows: 8192 counts per g)");
 
-  return {sub, [o, listCmd, recordCmd, replayCmd, poseCmd] {  // decode is what remains (require_subcommand)
+  return {sub, [o, listCmd, recordCmd, importCmd, replayCmd, poseCmd] {  // decode is what remains (require_subcommand)
             if (listCmd->parsed()) return list(*o);
             if (recordCmd->parsed()) return record(*o);
+            if (importCmd->parsed()) return importUsbmonCommand(*o);
             if (replayCmd->parsed()) return replay(*o);
             if (poseCmd->parsed()) return pose(*o);
             return decode(*o);

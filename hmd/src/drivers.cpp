@@ -7,6 +7,7 @@
 #include "sosvr/hmd/rift_packet.hpp"
 #include "sosvr/hmd/tracker_packet.hpp"
 #include "sosvr/hmd/vive_packet.hpp"
+#include "sosvr/hmd/vive_scales.hpp"
 
 namespace sosvr::hmd {
 
@@ -85,11 +86,8 @@ class ViveDriver : public Driver {
   std::string_view name() const override { return "vive"; }
 
   void onOpen(HidDevice& device, int64_t) override {
-    std::array<uint8_t, kViveRangeModesReportSize> buffer{kViveRangeModesReportId};
-    const size_t n = device.getFeatureReport(buffer);
-    const auto ranges = parseViveRangeModes(std::span(buffer).first(n));
-    if (!ranges) throw HidError(HidError::Kind::Io, device.info().path + ": " + ranges.error());
-    ranges_ = ranges.value();
+    scales_ = readViveImuScales(device);
+    stats_.calibration = scales_.describe();
     clock_ = TickUnwrapper(32, 1e9 / kViveTickHz);
     mapper_.reset();
     haveSequence_ = false;
@@ -100,21 +98,28 @@ class ViveDriver : public Driver {
     if (!parsed) return;
     std::array<int, 3> order{};
     const int fresh = viveNewSamples(*parsed, haveSequence_, lastSequence_, order);
+    if (fresh == 0) return;
+    std::array<int64_t, 3> deviceNs{};
     for (int k = 0; k < fresh; ++k) {
       const auto& s = parsed->samples[order[k]];
       if (haveSequence_) stats_.dropped_samples += static_cast<uint8_t>(s.sequence - lastSequence_ - 1);
       haveSequence_ = true;
       lastSequence_ = s.sequence;
-      const int64_t deviceNs = clock_.unwrapNs(s.time_ticks);
-      sink.onImuSample({mapper_.toHostNs(deviceNs, receivedNs), viveAccelToHead(s.accel_raw, ranges_), viveGyroToHead(s.gyro_raw, ranges_)});
+      deviceNs[k] = clock_.unwrapNs(s.time_ticks);
+    }
+    // One clock offset per report, from its newest sample (it arrived with the report), so that the samples keep
+    // their device spacing: mapping each alone would stamp all of a report's samples with its arrival time.
+    const int64_t offset = mapper_.toHostNs(deviceNs[fresh - 1], receivedNs) - deviceNs[fresh - 1];
+    for (int k = 0; k < fresh; ++k) {
+      const auto& s = parsed->samples[order[k]];
+      sink.onImuSample({deviceNs[k] + offset, viveAccelToHead(s.accel_raw, scales_.ranges, scales_.calibration),
+                        viveGyroToHead(s.gyro_raw, scales_.ranges, scales_.calibration)});
       ++stats_.samples;
     }
   }
 
-  const ViveImuRanges& ranges() const { return ranges_; }
-
  private:
-  ViveImuRanges ranges_;
+  ViveImuScales scales_;
   TickUnwrapper clock_{32, 1e9 / kViveTickHz};
   DeviceClockMapper mapper_;
   bool haveSequence_ = false;
@@ -170,6 +175,13 @@ std::unique_ptr<Driver> makeDriver(std::string_view name) {
 }
 
 std::vector<std::string> driverNames() { return {"rift", "vive", "tracker"}; }
+
+bool driverAcceptsReport(std::string_view driver, std::span<const uint8_t> report) {
+  if (driver == "rift") return static_cast<bool>(parseRiftSensorReport(report));
+  if (driver == "vive") return static_cast<bool>(parseViveImuReport(report));
+  if (driver == "tracker") return static_cast<bool>(parseTrackerReport(report));
+  throw Error("unknown driver '" + std::string(driver) + "' (choose rift, vive or tracker)");
+}
 
 std::span<const KnownDevice> knownDevices() { return kKnownDevices; }
 

@@ -1,6 +1,7 @@
 #include "sosvr/hmd/replay_transport.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -17,6 +18,7 @@ struct ReplayTransport::State {
   int64_t startNs = -1;  ///< steady clock at the first open (RealTime pacing)
   int64_t lastTimeNs = 0;
   std::vector<CaptureRecord> sent;
+  std::array<size_t, 256> nextAnswer{};  ///< per feature report id: the record after the last answer given
   mutable std::mutex mutex;
 
   int64_t captureNow() const { return startNs < 0 ? 0 : steadyNowNs() - startNs; }
@@ -79,14 +81,16 @@ class ReplayDevice : public HidDevice {
     const uint8_t id = buffer[0];
     const auto& records = s.capture.records;
     auto matches = [id](const CaptureRecord& r) { return r.type == CaptureRecordType::FeatureGet && r.payload[0] == id; };
-    // The answer recorded next (what the device said at this point), else the last one recorded before it.
-    auto it = std::find_if(records.begin() + static_cast<std::ptrdiff_t>(s.cursor), records.end(), matches);
-    if (it == records.end()) {
-      const auto back = std::find_if(records.rbegin() + static_cast<std::ptrdiff_t>(records.size() - s.cursor), records.rend(), matches);
-      if (back == records.rend())
-        throw HidError(HidError::Kind::Io, "the capture holds no answer to feature report " + std::to_string(id));
-      it = back.base() - 1;
-    }
+    auto firstFrom = [&](size_t from) { return std::find_if(records.begin() + static_cast<std::ptrdiff_t>(from), records.end(), matches); };
+    // Answers of one id are given in the order recorded (a configuration read in chunks asks the same id many
+    // times), starting from the first at the read position: what the device said at this point. When they run out,
+    // the recorded ones are given again from the first: a device asked again after a reconnect says the same.
+    size_t& next = s.nextAnswer[id];
+    auto it = firstFrom(std::max(s.cursor, next));
+    if (it == records.end()) it = firstFrom(next);
+    if (it == records.end()) it = firstFrom(0);
+    if (it == records.end()) throw HidError(HidError::Kind::Io, "the capture holds no answer to feature report " + std::to_string(id));
+    next = static_cast<size_t>(it - records.begin()) + 1;
     const size_t n = std::min(buffer.size(), it->payload.size());
     std::memcpy(buffer.data(), it->payload.data(), n);
     return n;

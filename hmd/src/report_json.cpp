@@ -24,7 +24,7 @@ T orThrow(const ParseResult<T>& parsed) {
 
 }  // namespace
 
-std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> report, const ViveImuRanges& viveRanges) {
+std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> report, const ViveImuScales& vive) {
   nlohmann::json out;
   if (driver == "rift") {
     const RiftSensorReport r = orThrow(parseRiftSensorReport(report));
@@ -40,11 +40,11 @@ std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> r
   } else if (driver == "vive") {
     const ViveImuReport r = orThrow(parseViveImuReport(report));
     out = {{"report_id", kViveImuReportId}, {"timestamp_us", r.samples[0].time_ticks / 48.0},
-           {"ranges", {{"gyro_rad_s", viveRanges.gyro_rad_s}, {"accel_m_s2", viveRanges.accel_m_s2}}}};
+           {"ranges", {{"gyro_rad_s", vive.ranges.gyro_rad_s}, {"accel_m_s2", vive.ranges.accel_m_s2}}}, {"scales", vive.describe()}};
     out["samples"] = nlohmann::json::array();
     for (const auto& s : r.samples)
-      out["samples"].push_back({{"accel", vec(viveAccelToHead(s.accel_raw, viveRanges))},
-                                {"gyro", vec(viveGyroToHead(s.gyro_raw, viveRanges))},
+      out["samples"].push_back({{"accel", vec(viveAccelToHead(s.accel_raw, vive.ranges, vive.calibration))},
+                                {"gyro", vec(viveGyroToHead(s.gyro_raw, vive.ranges, vive.calibration))},
                                 {"time_ticks", s.time_ticks},
                                 {"timestamp_us", s.time_ticks / 48.0},
                                 {"sequence", s.sequence}});

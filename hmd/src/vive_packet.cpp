@@ -42,14 +42,24 @@ ParseResult<ViveImuRanges> parseViveRangeModes(std::span<const uint8_t> b) {
   return R::ok({std::numbers::pi / 180.0 * (250 << gyro), kStandardGravity * (2 << accel)});
 }
 
-glm::dvec3 viveAccelToHead(const std::array<int16_t, 3>& raw, const ViveImuRanges& ranges) {
-  const double scale = ranges.accel_m_s2 / 32768.0;
-  return {-scale * raw[0], -scale * raw[2], -scale * raw[1]};
+ViveImuRanges viveDefaultRanges() { return parseViveRangeModes(std::array<uint8_t, 3>{kViveRangeModesReportId, 1, 1}).value(); }
+
+namespace {
+
+// Calibrated in the IMU's axes, then turned into the head frame.
+glm::dvec3 calibratedToHead(const std::array<int16_t, 3>& raw, double fullScale, const glm::dvec3& scale, const glm::dvec3& bias) {
+  const glm::dvec3 imu = fullScale / 32768.0 * scale * glm::dvec3(raw[0], raw[1], raw[2]) - bias;
+  return {-imu.x, -imu.z, -imu.y};
 }
 
-glm::dvec3 viveGyroToHead(const std::array<int16_t, 3>& raw, const ViveImuRanges& ranges) {
-  const double scale = ranges.gyro_rad_s / 32768.0;
-  return {-scale * raw[0], -scale * raw[2], -scale * raw[1]};
+}  // namespace
+
+glm::dvec3 viveAccelToHead(const std::array<int16_t, 3>& raw, const ViveImuRanges& ranges, const ViveImuCalibration& c) {
+  return calibratedToHead(raw, ranges.accel_m_s2, c.accel_scale, c.accel_bias);
+}
+
+glm::dvec3 viveGyroToHead(const std::array<int16_t, 3>& raw, const ViveImuRanges& ranges, const ViveImuCalibration& c) {
+  return calibratedToHead(raw, ranges.gyro_rad_s, c.gyro_scale, c.gyro_bias);
 }
 
 int viveNewSamples(const ViveImuReport& report, bool haveLast, uint8_t lastSequence, std::array<int, 3>& order) {

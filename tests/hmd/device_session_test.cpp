@@ -156,14 +156,28 @@ TEST(HmdPoseSource, BadSpecsAndCapturesSayWhat) {
   const auto path = scratch.path() / "unknown.soshid";
   test::writeCapture(unknown, path);
   EXPECT_EQ(openError("replay:" + path.string()), "no driver knows device 1234:5678 (give --driver rift, vive or tracker)");
-  // A Vive capture without the range report the driver needs at open.
+  // A Vive capture whose range report is malformed: the device said something wrong, and the message says what.
   Capture vive;
   vive.device.path = "/dev/hidraw2";
   vive.device.vendor_id = 0x28de;
   vive.device.product_id = 0x2000;
+  test::addRecord(vive, CaptureRecordType::FeatureGet, 0, {0x01, 5, 1});
   test::writeCapture(vive, path);
-  const std::string noRanges = openError("replay:" + path.string());
-  EXPECT_NE(noRanges.find("no answer to feature report 1"), std::string::npos) << noRanges;
+  EXPECT_EQ(openError("replay:" + path.string()), "replay:" + path.string() + ": /dev/hidraw2: Vive range modes 5/1 are outside 0 ... 4");
+}
+
+TEST(HmdPoseSource, AViveThatDoesNotSayItsRangesOpensWithTheDefaultAndSaysSo) {
+  Capture vive;
+  vive.device.path = "/dev/hidraw2";
+  vive.device.vendor_id = 0x28de;
+  vive.device.product_id = 0x2000;
+  const test::ScratchFolder scratch;
+  const auto path = scratch.path() / "vive.soshid";
+  test::writeCapture(vive, path);
+  const auto source = HmdPoseSource::open("replay:" + path.string());
+  const std::string calibration = source->driverStats().calibration;
+  EXPECT_EQ(calibration.find("ranges ±500 °/s, ±4 g (feature report 1 not answered: the default"), 0u) << calibration;
+  EXPECT_NE(calibration.find("no configuration read (feature report 16 not answered): uncalibrated"), std::string::npos) << calibration;
 }
 
 /// A device that never sends anything and makes every read wait its whole timeout (a stalled headset).

@@ -191,14 +191,14 @@ TEST(TrackerPacket, InvalidPartsHoldTheIdentity) {
 
 TEST(ReportJson, RiftDecodesToSiUnits) {
   const auto report = test::riftReport(3, 1000, {{{0.0, 9.8, 0.0}, {0.0, 1.0, 0.0}}});
-  const auto json = nlohmann::json::parse(decodeReportJson("rift", report, {}));
+  const auto json = nlohmann::json::parse(decodeReportJson("rift", report));
   EXPECT_EQ(json["report_id"], 11);
   EXPECT_EQ(json["timestamp_us"], 1000);
   ASSERT_EQ(json["samples"].size(), 1u);
   EXPECT_NEAR(json["samples"][0]["accel"][1].get<double>(), 9.8, 1e-9);
   EXPECT_NEAR(json["samples"][0]["gyro"][1].get<double>(), 1.0, 1e-9);
-  EXPECT_THROW(decodeReportJson("rift", std::vector<uint8_t>{0x0B, 0}, {}), Error);
-  EXPECT_THROW(decodeReportJson("psvr", report, {}), Error);
+  EXPECT_THROW(decodeReportJson("rift", std::vector<uint8_t>{0x0B, 0}), Error);
+  EXPECT_THROW(decodeReportJson("psvr", report), Error);
 }
 
 TEST(ReportJson, HexParsingAcceptsCommonSpellingsAndNamesBadCharacters) {

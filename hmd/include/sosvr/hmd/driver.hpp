@@ -29,6 +29,7 @@ struct DriverStats {
   uint64_t malformed = 0;        ///< reports of the driver's id that failed to parse
   uint64_t other_reports = 0;    ///< reports with another id (ignored)
   std::string last_error;
+  std::string calibration;       ///< where the SI scales came from, one line, set at open (empty: fixed by the format)
 };
 
 class Driver {
@@ -50,6 +51,9 @@ class Driver {
 /// "rift", "vive" or "tracker"; throws sosvr::Error naming the choices otherwise.
 std::unique_ptr<Driver> makeDriver(std::string_view name);
 std::vector<std::string> driverNames();
+
+/// Whether `report` is one the named driver decodes (its id, size and fields): how a capture's device is recognised.
+bool driverAcceptsReport(std::string_view driver, std::span<const uint8_t> report);
 
 /// A supported device model.
 struct KnownDevice {

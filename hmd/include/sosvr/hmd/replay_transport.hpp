@@ -1,7 +1,8 @@
 #pragma once
 // A HidTransport that plays a capture back: enumeration shows the recorded device (and nothing while it was
 // unplugged), reads return the recorded input reports with their recorded host times, feature requests get the
-// recorded answers. The same drivers run on it as on hidapi, which is what makes captures useful for tests.
+// recorded answers, in their order. The same drivers run on it as on hidapi, which is what makes captures useful for
+// tests.
 #include <memory>
 #include <vector>
 

@@ -7,12 +7,13 @@
 #include <string_view>
 #include <vector>
 
-#include "sosvr/hmd/vive_packet.hpp"
+#include "sosvr/hmd/vive_scales.hpp"
 
 namespace sosvr::hmd {
 
-/// Throws sosvr::Error with the parser's reason for a report the driver rejects, or for an unknown driver.
-std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> report, const ViveImuRanges& viveRanges);
+/// Throws sosvr::Error with the parser's reason for a report the driver rejects, or for an unknown driver. Vive
+/// reports are scaled and calibrated with `vive` (its JSON says where those came from, under "scales").
+std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> report, const ViveImuScales& vive = {});
 
 /// Hex text ("0b 00 01…", "0x0b,0x00", "0b0001…") to bytes; throws sosvr::Error naming the offending character.
 std::vector<uint8_t> parseHexBytes(std::string_view text);

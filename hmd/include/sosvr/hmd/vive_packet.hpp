@@ -36,14 +36,26 @@ struct ViveImuRanges {
   double accel_m_s2 = 0.0;   ///< ± full scale
 };
 
+/// The ranges a Vive headset runs at when it does not answer feature report 0x01: modes 1 and 1, ±500 °/s and ±4 g.
+/// Evidence: a real headset at rest reads 8161 counts (median; 8132–8191) of accelerometer, i.e. 8192 per g
+/// (docs/hmd.md); with its own calibration that is 9.8105 m/s². Monado's default is the same.
+ViveImuRanges viveDefaultRanges();
+
+/// The device's own calibration from its configuration (vive_config.hpp), in the IMU's axes, applied as Monado's
+/// driver does: value = full_scale / 32768 · scale · raw − bias (bias in m/s² and rad/s).
+struct ViveImuCalibration {
+  glm::dvec3 accel_scale{1.0}, accel_bias{0.0};
+  glm::dvec3 gyro_scale{1.0}, gyro_bias{0.0};
+};
+
 ParseResult<ViveImuReport> parseViveImuReport(std::span<const uint8_t> report);
 /// Feature report 0x01 as returned by hid_get_feature_report (id first; 64 bytes, or more with padding).
 ParseResult<ViveImuRanges> parseViveRangeModes(std::span<const uint8_t> report);
 
-/// A raw sample in SI units, with the IMU's axes turned into the head frame (x right, y up, z back): the MPU's
-/// (x, y, z) read as (−x, −z, −y), as ouvrt does.
-glm::dvec3 viveAccelToHead(const std::array<int16_t, 3>& raw, const ViveImuRanges& ranges);
-glm::dvec3 viveGyroToHead(const std::array<int16_t, 3>& raw, const ViveImuRanges& ranges);
+/// A raw sample in SI units, calibrated, with the IMU's axes turned into the head frame (x right, y up, z back): the
+/// MPU's (x, y, z) read as (−x, −z, −y), as ouvrt does.
+glm::dvec3 viveAccelToHead(const std::array<int16_t, 3>& raw, const ViveImuRanges& ranges, const ViveImuCalibration& calibration = {});
+glm::dvec3 viveGyroToHead(const std::array<int16_t, 3>& raw, const ViveImuRanges& ranges, const ViveImuCalibration& calibration = {});
 
 /// The indices of the samples newer than `lastSequence`, oldest first (all three when `haveLast` is false).
 /// Sequence numbers are consecutive modulo 256.

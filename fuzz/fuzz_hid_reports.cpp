@@ -10,20 +10,20 @@
 #include "fuzz_target.hpp"
 #include "sosvr/hmd/driver.hpp"
 #include "sosvr/hmd/report_json.hpp"
-#include "sosvr/hmd/rift_packet.hpp"
-#include "sosvr/hmd/tracker_packet.hpp"
 #include "sosvr/hmd/vive_packet.hpp"
 
 namespace {
 
 using namespace sosvr::hmd;
 
-// A device that answers the Vive's range request and accepts keep-alives; the drivers need one at open.
+// A device that answers the Vive's range request, refuses its configuration read (fuzz_usbmon fuzzes that parser)
+// and accepts keep-alives; the drivers need one at open.
 class NullDevice : public HidDevice {
  public:
   const HidDeviceInfo& info() const override { return info_; }
   ReadResult read(std::span<uint8_t>, int) override { return {}; }
   size_t getFeatureReport(std::span<uint8_t> buffer) override {
+    if (buffer[0] != kViveRangeModesReportId) throw HidError(HidError::Kind::Io, "no such feature report");
     const std::array<uint8_t, 3> ranges{kViveRangeModesReportId, 1, 1};
     std::copy(ranges.begin(), ranges.end(), buffer.begin());
     return ranges.size();
@@ -33,12 +33,6 @@ class NullDevice : public HidDevice {
  private:
   HidDeviceInfo info_;
 };
-
-bool driverParses(std::string_view driver, std::span<const uint8_t> report) {
-  if (driver == "rift") return static_cast<bool>(parseRiftSensorReport(report));
-  if (driver == "vive") return static_cast<bool>(parseViveImuReport(report));
-  return static_cast<bool>(parseTrackerReport(report));
-}
 
 struct Sink : SampleSink {
   double checksum = 0.0;
@@ -64,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       hostNs += 1'000'000;
       driver->onReport(report, hostNs, sink);
       driver->onTick(device, hostNs);
-      if (!decoded && driverParses(name, report)) {
+      if (!decoded && driverAcceptsReport(name, report)) {
         (void)decodeReportJson(name, report);
         decoded = true;
       }

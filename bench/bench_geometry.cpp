@@ -4,8 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "sosvr/core/panorama_grid.hpp"
-#include "sosvr/core/sos_mapping.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "sosvr/core/metrics.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
 
 namespace {
 

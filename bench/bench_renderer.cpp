@@ -7,9 +7,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "sosvr/core/builtin_scenes.hpp"
-#include "sosvr/core/ray_tracer.hpp"
-#include "sosvr/core/render_mode.hpp"
+#include "sosvr/core/render/render_mode.hpp"
+#include "sosvr/core/scenes/builtin_scenes.hpp"
+#include "sosvr/core/scenes/ray_tracer.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/platform/egl_context.hpp"
 

@@ -2,8 +2,8 @@
 // make a dataset. README quotes the medians.
 #include <benchmark/benchmark.h>
 
-#include "sosvr/core/builtin_scenes.hpp"
-#include "sosvr/core/ray_tracer.hpp"
+#include "sosvr/core/scenes/builtin_scenes.hpp"
+#include "sosvr/core/scenes/ray_tracer.hpp"
 
 namespace {
 

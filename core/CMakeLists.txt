@@ -1,53 +1,58 @@
+# core, grouped by area (the folders are the same in include/sosvr/core/ and src/): geometry (the SOS mapping, eye
+# cameras, poses, panorama grids and sampling), data (images, datasets and their manifests, CSV, trajectories, Blender
+# import, staging and interruption), scenes (the analytic scenes, their ray tracer and ground truth, viewpoints),
+# render (the CPU reference renderer, render modes, the knob table, settings and presets), metrics (view metrics and
+# quality summaries, plots), study (plans, sessions, the rating screen, head motion). One library; no GL.
 add_library(sos_core STATIC
-  src/blender_import.cpp
-  src/builtin_scenes.cpp
-  src/captured_stderr.cpp
-  src/csv.cpp
-  src/depth_encoding.cpp
-  src/exr_header_check.cpp
-  src/eye_camera.cpp
-  src/ground_truth.cpp
-  src/head_motion.cpp
-  src/image_io.cpp
-  src/interruption.cpp
-  src/json_fields.cpp
-  src/knob_sweep.cpp
-  src/knob_table.cpp
-  src/metrics.cpp
-  src/panorama_grid.cpp
-  src/panorama_pyramid.cpp
-  src/panorama_sampling.cpp
-  src/parallel_rows.cpp
-  src/plot.cpp
-  src/pose.cpp
-  src/procedural.cpp
-  src/quality_summary.cpp
-  src/rating_prompt.cpp
-  src/rating_screen.cpp
-  src/ray_tracer.cpp
-  src/reference_renderer.cpp
-  src/render_geometry.cpp
-  src/render_mode.cpp
-  src/render_presets.cpp
-  src/render_settings.cpp
-  src/scene.cpp
-  src/scene_requirements.cpp
-  src/scene_shading.cpp
-  src/sos_dataset.cpp
-  src/sos_manifest.cpp
-  src/sos_mapping.cpp
-  src/sos_params.cpp
-  src/srgb.cpp
-  src/staging_directory.cpp
-  src/study.cpp
-  src/study_session.cpp
-  src/trajectory.cpp
-  src/view_metrics.cpp
-  src/view_quality.cpp
-  src/viewpoints.cpp
-  src/yuv_image.cpp)
+  src/data/blender_import.cpp
+  src/data/captured_stderr.cpp
+  src/data/csv.cpp
+  src/data/depth_encoding.cpp
+  src/data/exr_header_check.cpp
+  src/data/image_io.cpp
+  src/data/interruption.cpp
+  src/data/json_fields.cpp
+  src/data/sos_dataset.cpp
+  src/data/sos_manifest.cpp
+  src/data/staging_directory.cpp
+  src/data/trajectory.cpp
+  src/data/yuv_image.cpp
+  src/geometry/eye_camera.cpp
+  src/geometry/panorama_grid.cpp
+  src/geometry/panorama_pyramid.cpp
+  src/geometry/panorama_sampling.cpp
+  src/geometry/pose.cpp
+  src/geometry/render_geometry.cpp
+  src/geometry/sos_mapping.cpp
+  src/geometry/sos_params.cpp
+  src/geometry/srgb.cpp
+  src/metrics/metrics.cpp
+  src/metrics/plot.cpp
+  src/metrics/quality_summary.cpp
+  src/metrics/view_metrics.cpp
+  src/metrics/view_quality.cpp
+  src/render/knob_sweep.cpp
+  src/render/knob_table.cpp
+  src/render/parallel_rows.cpp
+  src/render/reference_renderer.cpp
+  src/render/render_mode.cpp
+  src/render/render_presets.cpp
+  src/render/render_settings.cpp
+  src/render/scene_requirements.cpp
+  src/scenes/builtin_scenes.cpp
+  src/scenes/ground_truth.cpp
+  src/scenes/procedural.cpp
+  src/scenes/ray_tracer.cpp
+  src/scenes/scene.cpp
+  src/scenes/scene_shading.cpp
+  src/scenes/viewpoints.cpp
+  src/study/head_motion.cpp
+  src/study/rating_prompt.cpp
+  src/study/rating_screen.cpp
+  src/study/study.cpp
+  src/study/study_session.cpp)
 add_library(sosvr::core ALIAS sos_core)
-target_include_directories(sos_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(sos_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sos_core
   PUBLIC glm::glm
   PRIVATE sosvr_warnings PkgConfig::OIIO nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,7 +1,7 @@
 // The CSV parsers: head trajectories, study plans and study ratings, all on the same input.
 #include "fuzz_target.hpp"
-#include "sosvr/core/study.hpp"
-#include "sosvr/core/trajectory.hpp"
+#include "sosvr/core/data/trajectory.hpp"
+#include "sosvr/core/study/study.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto bytes = sosvr::fuzz::asBytes(data, size);

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "fuzz_target.hpp"
-#include "sosvr/core/image_io.hpp"
+#include "sosvr/core/data/image_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;

@@ -2,7 +2,7 @@
 #include <string_view>
 
 #include "fuzz_target.hpp"
-#include "sosvr/core/knob_table.hpp"
+#include "sosvr/core/render/knob_table.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   sosvr::fuzz::expectOnlyErrors([&] {

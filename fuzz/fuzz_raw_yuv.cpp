@@ -1,8 +1,8 @@
 // Raw planar YUV frames (sosvr compare --yuv) and the metrics over them: the first two bytes choose a size of 1..32
 // per axis, the third the layout; the rest is the frame. Only sosvr::Error; the window search stays inside any size.
 #include "fuzz_target.hpp"
-#include "sosvr/core/view_metrics.hpp"
-#include "sosvr/core/yuv_image.hpp"
+#include "sosvr/core/data/yuv_image.hpp"
+#include "sosvr/core/metrics/view_metrics.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 3) return 0;

@@ -9,8 +9,8 @@
 #include <limits>
 #include <numbers>
 
+#include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/image_io.hpp"
 
 namespace sosvr::app {
 

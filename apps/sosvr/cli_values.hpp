@@ -7,8 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/sos_dataset.hpp"
+#include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
 
 namespace sosvr::app {
 

@@ -9,10 +9,10 @@
 
 #include "cli_values.hpp"
 #include "command.hpp"
-#include "sosvr/core/image_io.hpp"
-#include "sosvr/core/metrics.hpp"
-#include "sosvr/core/view_metrics.hpp"
-#include "sosvr/core/yuv_image.hpp"
+#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/data/yuv_image.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
+#include "sosvr/core/metrics/view_metrics.hpp"
 
 namespace sosvr::app {
 

@@ -6,10 +6,10 @@
 #include <optional>
 #include <vector>
 
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/render_mode.hpp"
-#include "sosvr/core/render_settings.hpp"
-#include "sosvr/core/sos_dataset.hpp"
+#include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/render/render_mode.hpp"
+#include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/gles/distortion_pass.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/panel_pass.hpp"

@@ -11,10 +11,10 @@
 
 #include "cli_values.hpp"
 #include "command.hpp"
-#include "sosvr/core/interruption.hpp"
+#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/data/interruption.hpp"
+#include "sosvr/core/data/trajectory.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/image_io.hpp"
-#include "sosvr/core/trajectory.hpp"
 #include "sosvr/hmd/capture_file.hpp"
 #include "sosvr/hmd/device_session.hpp"
 #include "sosvr/hmd/hidapi_transport.hpp"

@@ -6,9 +6,9 @@
 
 #include "command.hpp"
 #include "progress_bar.hpp"
-#include "sosvr/core/blender_import.hpp"
+#include "sosvr/core/data/blender_import.hpp"
+#include "sosvr/core/data/staging_directory.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/staging_directory.hpp"
 
 namespace sosvr::app {
 

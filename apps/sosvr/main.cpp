@@ -6,7 +6,7 @@
 #include <string>
 
 #include "command.hpp"
-#include "sosvr/core/interruption.hpp"
+#include "sosvr/core/data/interruption.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"sosvr: six-degrees-of-freedom rendering from Stacked OmniStereo captures (GLES 3.0)", "sosvr"};

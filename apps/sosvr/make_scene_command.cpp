@@ -7,13 +7,13 @@
 #include "cli_values.hpp"
 #include "command.hpp"
 #include "progress_bar.hpp"
-#include "sosvr/core/builtin_scenes.hpp"
+#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/data/staging_directory.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/ground_truth.hpp"
-#include "sosvr/core/image_io.hpp"
-#include "sosvr/core/ray_tracer.hpp"
-#include "sosvr/core/staging_directory.hpp"
-#include "sosvr/core/viewpoints.hpp"
+#include "sosvr/core/scenes/builtin_scenes.hpp"
+#include "sosvr/core/scenes/ground_truth.hpp"
+#include "sosvr/core/scenes/ray_tracer.hpp"
+#include "sosvr/core/scenes/viewpoints.hpp"
 
 namespace sosvr::app {
 

@@ -1,7 +1,7 @@
 #include "render_knobs.hpp"
 
-#include "sosvr/core/knob_table.hpp"
-#include "sosvr/core/render_presets.hpp"
+#include "sosvr/core/render/knob_table.hpp"
+#include "sosvr/core/render/render_presets.hpp"
 
 namespace sosvr::app {
 

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "sosvr/core/render_settings.hpp"
+#include "sosvr/core/render/render_settings.hpp"
 
 namespace sosvr::app {
 

@@ -9,13 +9,13 @@
 
 #include "cli_values.hpp"
 #include "command.hpp"
+#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/data/trajectory.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/head_motion.hpp"
-#include "sosvr/core/image_io.hpp"
-#include "sosvr/core/plot.hpp"
-#include "sosvr/core/render_mode.hpp"
-#include "sosvr/core/study.hpp"
-#include "sosvr/core/trajectory.hpp"
+#include "sosvr/core/metrics/plot.hpp"
+#include "sosvr/core/render/render_mode.hpp"
+#include "sosvr/core/study/head_motion.hpp"
+#include "sosvr/core/study/study.hpp"
 #include "study_run.hpp"
 
 namespace sosvr::app {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "sosvr/core/panorama_pyramid.hpp"
-#include "sosvr/core/parallel_rows.hpp"
-#include "sosvr/core/srgb.hpp"
+#include "sosvr/core/geometry/panorama_pyramid.hpp"
+#include "sosvr/core/geometry/srgb.hpp"
+#include "sosvr/core/render/parallel_rows.hpp"
 #include "sosvr/gles/gl_error.hpp"
 
 namespace sosvr::gles {

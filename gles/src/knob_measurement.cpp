@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "sosvr/core/metrics.hpp"
-#include "sosvr/core/quality_summary.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
+#include "sosvr/core/metrics/quality_summary.hpp"
 
 namespace sosvr::gles {
 

@@ -5,7 +5,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "sosvr/core/srgb.hpp"
+#include "sosvr/core/geometry/srgb.hpp"
 
 namespace sosvr::gles {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sosvr/core/srgb.hpp"
+#include "sosvr/core/geometry/srgb.hpp"
 
 namespace sosvr::gles {
 

@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "sosvr/core/data/interruption.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/interruption.hpp"
-#include "sosvr/core/reference_renderer.hpp"
-#include "sosvr/core/render_geometry.hpp"
+#include "sosvr/core/geometry/render_geometry.hpp"
+#include "sosvr/core/render/reference_renderer.hpp"
 #include "sosvr/gles/gl_error.hpp"
 #include "sosvr/gles/no_distance.hpp"
 #include "sosvr/gles/readback.hpp"

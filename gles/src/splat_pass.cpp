@@ -4,7 +4,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "sosvr/core/render_geometry.hpp"
+#include "sosvr/core/geometry/render_geometry.hpp"
 #include "sosvr/gles/no_distance.hpp"
 
 namespace sosvr::gles {

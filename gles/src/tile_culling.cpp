@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "sosvr/core/panorama_grid.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
 
 namespace sosvr::gles {
 

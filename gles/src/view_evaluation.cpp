@@ -1,7 +1,7 @@
 #include "sosvr/gles/view_evaluation.hpp"
 
-#include "sosvr/core/metrics.hpp"
-#include "sosvr/core/view_quality.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
+#include "sosvr/core/metrics/view_quality.hpp"
 
 namespace sosvr::gles {
 

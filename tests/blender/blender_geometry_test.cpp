@@ -11,10 +11,10 @@
 
 #include "blender_run.hpp"
 #include "core/dataset_test_util.hpp"
-#include "sosvr/core/blender_import.hpp"
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/panorama_grid.hpp"
-#include "sosvr/core/sos_mapping.hpp"
+#include "sosvr/core/data/blender_import.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
 
 namespace sosvr {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "blender_run.hpp"
 #include "gl_test_context.hpp"
-#include "sosvr/core/blender_import.hpp"
-#include "sosvr/core/quality_summary.hpp"
+#include "sosvr/core/data/blender_import.hpp"
+#include "sosvr/core/metrics/quality_summary.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
 

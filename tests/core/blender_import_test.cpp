@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "core/dataset_test_util.hpp"
-#include "sosvr/core/blender_import.hpp"
+#include "sosvr/core/data/blender_import.hpp"
+#include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/image_io.hpp"
-#include "sosvr/core/panorama_grid.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
 
 namespace sosvr {
 namespace {

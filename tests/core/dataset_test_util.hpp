@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "scratch_folder.hpp"
-#include "sosvr/core/sos_dataset.hpp"
+#include "sosvr/core/data/sos_dataset.hpp"
 
 namespace sosvr::test {
 

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sosvr/core/depth_encoding.hpp"
+#include "sosvr/core/data/depth_encoding.hpp"
 #include "sosvr/core/error.hpp"
 
 namespace sosvr {

@@ -7,8 +7,8 @@
 
 #include "core/test_random.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/sos_mapping.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
 
 namespace sosvr {
 namespace {

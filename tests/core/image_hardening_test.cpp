@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "core/dataset_test_util.hpp"
+#include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/image_io.hpp"
 
 namespace sosvr {
 namespace {

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/knob_table.hpp"
-#include "sosvr/core/render_presets.hpp"
+#include "sosvr/core/render/knob_table.hpp"
+#include "sosvr/core/render/render_presets.hpp"
 
 namespace sosvr {
 namespace {

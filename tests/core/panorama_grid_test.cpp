@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sosvr/core/panorama_grid.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
 
 namespace sosvr {
 namespace {

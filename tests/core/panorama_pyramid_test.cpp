@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "sosvr/core/panorama_pyramid.hpp"
+#include "sosvr/core/geometry/panorama_pyramid.hpp"
 
 namespace sosvr {
 namespace {

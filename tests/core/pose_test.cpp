@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/pose.hpp"
+#include "sosvr/core/geometry/pose.hpp"
 
 namespace sosvr {
 namespace {

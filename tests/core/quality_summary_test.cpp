@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sosvr/core/metrics.hpp"
-#include "sosvr/core/quality_summary.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
+#include "sosvr/core/metrics/quality_summary.hpp"
 
 namespace sosvr {
 namespace {

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/rating_prompt.hpp"
-#include "sosvr/core/rating_screen.hpp"
+#include "sosvr/core/study/rating_prompt.hpp"
+#include "sosvr/core/study/rating_screen.hpp"
 
 namespace sosvr {
 namespace {

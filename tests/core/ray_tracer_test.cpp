@@ -9,10 +9,10 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sosvr/core/builtin_scenes.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/panorama_grid.hpp"
-#include "sosvr/core/ray_tracer.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
+#include "sosvr/core/scenes/builtin_scenes.hpp"
+#include "sosvr/core/scenes/ray_tracer.hpp"
 
 namespace sosvr {
 namespace {

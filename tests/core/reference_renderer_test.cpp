@@ -6,13 +6,13 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sosvr/core/builtin_scenes.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/metrics.hpp"
-#include "sosvr/core/ray_tracer.hpp"
-#include "sosvr/core/reference_renderer.hpp"
-#include "sosvr/core/render_geometry.hpp"
-#include "sosvr/core/srgb.hpp"
+#include "sosvr/core/geometry/render_geometry.hpp"
+#include "sosvr/core/geometry/srgb.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
+#include "sosvr/core/render/reference_renderer.hpp"
+#include "sosvr/core/scenes/builtin_scenes.hpp"
+#include "sosvr/core/scenes/ray_tracer.hpp"
 
 namespace sosvr {
 namespace {

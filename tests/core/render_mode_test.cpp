@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/render_mode.hpp"
+#include "sosvr/core/render/render_mode.hpp"
 
 namespace sosvr {
 namespace {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/render_presets.hpp"
+#include "sosvr/core/render/render_presets.hpp"
 
 namespace sosvr {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sosvr/core/render_geometry.hpp"
-#include "sosvr/core/scene_requirements.hpp"
+#include "sosvr/core/geometry/render_geometry.hpp"
+#include "sosvr/core/render/scene_requirements.hpp"
 
 namespace sosvr {
 namespace {

@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "core/dataset_test_util.hpp"
+#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/data/sos_dataset.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/image_io.hpp"
-#include "sosvr/core/sos_dataset.hpp"
-#include "sosvr/core/srgb.hpp"
+#include "sosvr/core/geometry/srgb.hpp"
 
 namespace sosvr {
 namespace {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "core/test_random.hpp"
-#include "sosvr/core/panorama_grid.hpp"
-#include "sosvr/core/sos_mapping.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
 
 namespace sosvr {
 namespace {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/sos_params.hpp"
+#include "sosvr/core/geometry/sos_params.hpp"
 
 namespace sosvr {
 namespace {

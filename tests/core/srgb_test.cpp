@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sosvr/core/srgb.hpp"
+#include "sosvr/core/geometry/srgb.hpp"
 
 namespace sosvr {
 namespace {

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/head_motion.hpp"
-#include "sosvr/core/study.hpp"
-#include "sosvr/core/study_session.hpp"
+#include "sosvr/core/study/head_motion.hpp"
+#include "sosvr/core/study/study.hpp"
+#include "sosvr/core/study/study_session.hpp"
 
 namespace sosvr {
 namespace {

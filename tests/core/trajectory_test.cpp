@@ -1,8 +1,8 @@
 // Trajectory CSV: the DESIGN.md columns, optional names, and line-numbered errors.
 #include <gtest/gtest.h>
 
+#include "sosvr/core/data/trajectory.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/trajectory.hpp"
 
 namespace sosvr {
 namespace {

@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/data/yuv_image.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/image_io.hpp"
-#include "sosvr/core/view_metrics.hpp"
-#include "sosvr/core/yuv_image.hpp"
+#include "sosvr/core/metrics/view_metrics.hpp"
 
 namespace sosvr {
 namespace {

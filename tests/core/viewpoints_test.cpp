@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sosvr/core/viewpoints.hpp"
+#include "sosvr/core/scenes/viewpoints.hpp"
 
 namespace sosvr {
 namespace {

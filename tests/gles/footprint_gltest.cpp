@@ -11,8 +11,8 @@
 #include "gl_test_context.hpp"
 #include "gles/render_fixture.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/metrics.hpp"
-#include "sosvr/core/reference_renderer.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
+#include "sosvr/core/render/reference_renderer.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
 namespace sosvr::gles {

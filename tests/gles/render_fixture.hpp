@@ -3,9 +3,9 @@
 // sample the sphere equally densely (512 px per 360° against 128 px per 90°): resampling, not resolution, is measured.
 #include <vector>
 
-#include "sosvr/core/builtin_scenes.hpp"
-#include "sosvr/core/ray_tracer.hpp"
-#include "sosvr/core/viewpoints.hpp"
+#include "sosvr/core/scenes/builtin_scenes.hpp"
+#include "sosvr/core/scenes/ray_tracer.hpp"
+#include "sosvr/core/scenes/viewpoints.hpp"
 
 namespace sosvr::test {
 

@@ -11,8 +11,8 @@
 
 #include "core/test_random.hpp"
 #include "gl_test_context.hpp"
-#include "sosvr/core/panorama_grid.hpp"
-#include "sosvr/core/sos_mapping.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
 #include "sosvr/gles/framebuffer.hpp"
 #include "sosvr/gles/program.hpp"
 #include "sosvr/gles/sos_uniforms.hpp"

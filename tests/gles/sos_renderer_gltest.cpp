@@ -14,11 +14,11 @@
 #include "scratch_folder.hpp"
 #include "gles/render_fixture.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/metrics.hpp"
-#include "sosvr/core/panorama_grid.hpp"
-#include "sosvr/core/panorama_sampling.hpp"
-#include "sosvr/core/reference_renderer.hpp"
-#include "sosvr/core/srgb.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
+#include "sosvr/core/geometry/panorama_sampling.hpp"
+#include "sosvr/core/geometry/srgb.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
+#include "sosvr/core/render/reference_renderer.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
 namespace sosvr::gles {

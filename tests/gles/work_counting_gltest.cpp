@@ -7,10 +7,10 @@
 
 #include "gl_test_context.hpp"
 #include "gles/render_fixture.hpp"
-#include "sosvr/core/panorama_grid.hpp"
-#include "sosvr/core/reference_renderer.hpp"
-#include "sosvr/core/render_geometry.hpp"
-#include "sosvr/core/sos_mapping.hpp"
+#include "sosvr/core/geometry/panorama_grid.hpp"
+#include "sosvr/core/geometry/render_geometry.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
+#include "sosvr/core/render/reference_renderer.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
 namespace sosvr::gles {

@@ -4,7 +4,7 @@
 // one slot's channel from the depth buffer. Writes the stencil class 1 where any distance landed.
 #include <string>
 
-#include "sosvr/core/render_settings.hpp"
+#include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/gles/eye_stats.hpp"
 #include "sosvr/gles/eye_targets.hpp"
 #include "sosvr/gles/program_variants.hpp"

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "sosvr/core/render_settings.hpp"
+#include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/gles/framebuffer.hpp"
 #include "sosvr/gles/render_target.hpp"
 #include "sosvr/gles/texture.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The speed floor `sosvr bench` sets every frame against: one full-screen pass per panorama that samples it once by
 // direction and writes the eye buffer once. Any renderer that looks at every panorama costs at least this.
-#include "sosvr/core/eye_camera.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/program.hpp"
 #include "sosvr/gles/render_target.hpp"

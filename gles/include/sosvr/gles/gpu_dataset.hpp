@@ -6,9 +6,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "sosvr/core/depth_encoding.hpp"
-#include "sosvr/core/render_settings.hpp"
-#include "sosvr/core/sos_dataset.hpp"
+#include "sosvr/core/data/depth_encoding.hpp"
+#include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/gles/texture.hpp"
 
 namespace sosvr::gles {

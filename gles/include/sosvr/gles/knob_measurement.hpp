@@ -4,9 +4,9 @@
 #include <functional>
 #include <vector>
 
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/image.hpp"
-#include "sosvr/core/knob_sweep.hpp"
+#include "sosvr/core/data/image.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/render/knob_sweep.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
 namespace sosvr::gles {

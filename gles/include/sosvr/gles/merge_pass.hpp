@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/render_settings.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/gles/count_reduction.hpp"
 #include "sosvr/gles/eye_stats.hpp"
 #include "sosvr/gles/eye_targets.hpp"

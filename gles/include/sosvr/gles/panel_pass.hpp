@@ -4,8 +4,8 @@
 // eye image like the renderer's (sRGB8, row 0 the top), for the same distortion and present path.
 #include <glm/glm.hpp>
 
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/image.hpp"
+#include "sosvr/core/data/image.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
 #include "sosvr/gles/program.hpp"
 #include "sosvr/gles/render_target.hpp"
 #include "sosvr/gles/sos_uniforms.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Reading an sRGB8 colour attachment back as a linear image (row 0 of the framebuffer is row 0 of the image).
-#include "sosvr/core/image.hpp"
+#include "sosvr/core/data/image.hpp"
 #include "sosvr/gles/framebuffer.hpp"
 
 namespace sosvr::gles {

@@ -8,9 +8,9 @@
 #include <memory>
 #include <vector>
 
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/image.hpp"
-#include "sosvr/core/render_settings.hpp"
+#include "sosvr/core/data/image.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/gles/closing_pass.hpp"
 #include "sosvr/gles/count_reduction.hpp"
 #include "sosvr/gles/eye_stats.hpp"

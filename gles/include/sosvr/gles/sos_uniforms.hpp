@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/sos_mapping.hpp"
-#include "sosvr/core/sos_params.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
+#include "sosvr/core/geometry/sos_params.hpp"
 #include "sosvr/gles/program.hpp"
 
 namespace sosvr::gles {

@@ -4,8 +4,8 @@
 // lookup pass. Consecutive visible tiles become one draw range.
 #include <vector>
 
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/sos_mapping.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 
 namespace sosvr::gles {

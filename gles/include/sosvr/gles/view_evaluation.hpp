@@ -1,11 +1,11 @@
 #pragma once
 // One eye view rendered by the GLES renderer and compared with ground truth: the analytic scene's ray-traced view, or
 // a stored one (imported from Blender, say).
-#include "sosvr/core/eye_camera.hpp"
-#include "sosvr/core/quality_summary.hpp"
-#include "sosvr/core/ray_tracer.hpp"
-#include "sosvr/core/render_settings.hpp"
-#include "sosvr/core/scene.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/metrics/quality_summary.hpp"
+#include "sosvr/core/render/render_settings.hpp"
+#include "sosvr/core/scenes/ray_tracer.hpp"
+#include "sosvr/core/scenes/scene.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
 namespace sosvr::gles {

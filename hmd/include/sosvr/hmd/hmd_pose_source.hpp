@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "sosvr/core/pose_source.hpp"
+#include "sosvr/core/study/pose_source.hpp"
 #include "sosvr/hmd/device_session.hpp"
 #include "sosvr/hmd/imu_fusion.hpp"
 #include "sosvr/hmd/pose_sources.hpp"

@@ -7,7 +7,7 @@
 #include <mutex>
 #include <optional>
 
-#include "sosvr/core/pose_source.hpp"
+#include "sosvr/core/study/pose_source.hpp"
 #include "sosvr/hmd/driver.hpp"
 #include "sosvr/hmd/imu_fusion.hpp"
 #include "sosvr/hmd/neck_model.hpp"

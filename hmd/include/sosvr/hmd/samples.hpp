@@ -5,7 +5,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "sosvr/core/pose.hpp"
+#include "sosvr/core/geometry/pose.hpp"
 
 namespace sosvr::hmd {
 

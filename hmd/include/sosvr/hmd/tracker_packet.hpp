@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <span>
 
-#include "sosvr/core/pose.hpp"
+#include "sosvr/core/geometry/pose.hpp"
 #include "sosvr/hmd/parse_result.hpp"
 
 namespace sosvr::hmd {

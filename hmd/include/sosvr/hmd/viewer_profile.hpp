@@ -13,7 +13,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "sosvr/core/eye_camera.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
 #include "sosvr/hmd/lens_model.hpp"
 
 namespace sosvr::hmd {

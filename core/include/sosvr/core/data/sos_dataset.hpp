@@ -1,0 +1,61 @@
+#pragma once
+// An SOS dataset: sos.json plus four colour and four depth panoramas, read and validated, or written all-or-nothing.
+#include <array>
+#include <filesystem>
+#include <string>
+
+#include "sosvr/core/data/image.hpp"
+#include "sosvr/core/data/sos_manifest.hpp"
+
+namespace sosvr {
+
+/// One panorama in memory: linear colour and distance along each ray (+∞ allowed). Depth may be smaller or larger
+/// than colour by one integer factor shared by both axes.
+struct PanoramaImages {
+  ColorImage color;
+  DepthImage depth;
+};
+
+/// A dataset in memory; panoramas in kPanoramas order.
+struct SosDataset {
+  SosManifest manifest;
+  std::array<PanoramaImages, 4> panoramas;
+
+  int colorWidth() const { return panoramas[0].color.width; }
+  int colorHeight() const { return panoramas[0].color.height; }
+  int depthWidth() const { return panoramas[0].depth.width; }
+  int depthHeight() const { return panoramas[0].depth.height; }
+};
+
+/// Wall time of readSosDataset's phases, milliseconds: reading and decoding the eight files (in parallel), and
+/// converting them to linear colour and distances (in parallel), validation included.
+struct SosReadTimes {
+  double decodeMs = 0.0;
+  double convertMs = 0.0;
+};
+
+/// Reads `folder/sos.json` and its eight images, decoding them on parallel threads. Throws sosvr::Error with one line
+/// naming the file and the problem: a missing or unreadable file, a truncated image, wrong channel count, panoramas of
+/// different sizes, colour and depth sizes not an integer factor apart, NaN, negative or zero depth, or anything
+/// parseSosManifest rejects; where several files are bad, the first in kPanoramas order (colour before depth).
+SosDataset readSosDataset(const std::filesystem::path& folder, SosReadTimes* times = nullptr);
+
+/// Throws sosvr::Error naming the first inconsistency of sizes or depth values (what readSosDataset checks after
+/// decoding); `where` prefixes every message.
+void validateSosDataset(const SosDataset& dataset, const std::string& where);
+
+/// Options for writing: the colour file type (".png", ".jpg", ".tif" or ".exr"). Depth goes to ".exr" for `distance`,
+/// 16-bit ".png" for `inverse_u16`.
+struct DatasetWriteOptions {
+  std::string colorExtension = ".png";
+};
+
+/// Writes the dataset into `folder`, replacing it only when every file was written (StagingDirectory). The manifest's
+/// file names are set to top_left.png, top_left_depth.exr and so on.
+void writeSosDataset(const std::filesystem::path& folder, SosDataset dataset, const DatasetWriteOptions& options = {});
+
+/// As writeSosDataset, writing into an already-created staging folder (the caller commits), so that more files can
+/// join the same all-or-nothing write.
+void writeSosDatasetFiles(const std::filesystem::path& staging, SosDataset& dataset, const DatasetWriteOptions& options);
+
+}  // namespace sosvr

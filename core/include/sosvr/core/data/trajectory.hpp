@@ -1,0 +1,31 @@
+#pragma once
+// Head (or eye) trajectories as CSV (DESIGN.md "Files"): header `t,px,py,pz,qx,qy,qz,qw`, optionally with a `name`
+// column (ground-truth pose lists). Parsing is a pure function over bytes with line-numbered errors.
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sosvr/core/geometry/pose.hpp"
+
+namespace sosvr {
+
+/// One timed pose; `name` is empty unless the file has a name column.
+struct TrajectorySample {
+  std::string name;
+  double t = 0.0;
+  Pose pose;
+};
+
+/// Parses the CSV. Throws sosvr::Error("<source>:<line>: …") for a missing or unknown header column, a wrong field
+/// count, a non-numeric or non-finite value, a bad quaternion (see makePose), or time going backwards.
+std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> text, const std::string& source);
+
+/// A smooth seated-viewer head motion at 90 Hz: a figure-eight sway within the SOS viewing volume (radius and half
+/// height scaled by 0.8), a slow look-around in yaw and a little pitch. Frame k is at t = k/90 s.
+std::vector<TrajectorySample> syntheticTrajectory(int frames, double radius = 0.2, double halfHeight = 0.1);
+
+/// Writes the CSV with full double precision; the name column comes first when `withNames`.
+std::string formatTrajectoryCsv(const std::vector<TrajectorySample>& samples, bool withNames);
+
+}  // namespace sosvr

@@ -1,0 +1,156 @@
+#include "sosvr/core/data/sos_dataset.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <functional>
+#include <fstream>
+#include <vector>
+
+#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/data/staging_directory.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/geometry/sos_mapping.hpp"
+#include "sosvr/core/render/parallel_rows.hpp"
+
+namespace sosvr {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+DepthImage decodeDepth(const DecodedImage& image, const DepthEncoding& encoding, const std::string& name) {
+  if (image.channels != 1)
+    throw Error(name + ": depth needs 1 channel, found " + std::to_string(image.channels));
+  DepthImage depth(image.width, image.height);
+  if (encoding.type == DepthEncodingType::Distance) {
+    if (!image.storedAsFloat) throw Error(name + ": distance depth must be stored as float (EXR or float TIFF)");
+    depth.values = image.samples;
+  } else {
+    if (image.storedAsFloat || image.bitsPerSample != 16)
+      throw Error(name + ": inverse_u16 depth must be a 16-bit integer image, found " +
+                  std::to_string(image.bitsPerSample) + "-bit" + (image.storedAsFloat ? " float" : ""));
+    for (size_t i = 0; i < depth.values.size(); ++i)
+      depth.values[i] = decodeInverseU16(static_cast<std::uint16_t>(std::lround(image.samples[i] * 65535.0f)), encoding);
+  }
+  return depth;
+}
+
+bool integerFactorApart(int colorW, int colorH, int depthW, int depthH) {
+  if (colorW <= 0 || colorH <= 0 || depthW <= 0 || depthH <= 0) return false;
+  if (colorW >= depthW) return colorW % depthW == 0 && colorH % depthH == 0 && colorW / depthW == colorH / depthH;
+  return depthW % colorW == 0 && depthH % colorH == 0 && depthW / colorW == depthH / colorH;
+}
+
+// Runs work(i) for the eight images on parallel threads; the first failure in image order is thrown, so the message
+// does not depend on which thread finished first.
+void forEachImage(const std::function<void(size_t)>& work) {
+  std::array<std::exception_ptr, 8> failures;
+  parallelRows(8, 0, [&](int i) {
+    try {
+      work(static_cast<size_t>(i));
+    } catch (...) {
+      failures[static_cast<size_t>(i)] = std::current_exception();
+    }
+  });
+  for (const auto& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace
+
+void validateSosDataset(const SosDataset& dataset, const std::string& where) {
+  const auto& first = dataset.panoramas[0];
+  for (size_t i = 0; i < 4; ++i) {
+    const auto& p = dataset.panoramas[i];
+    const std::string colorName = where + "/" + dataset.manifest.panoramas[i].color;
+    const std::string depthName = where + "/" + dataset.manifest.panoramas[i].depth;
+    if (p.color.width != first.color.width || p.color.height != first.color.height)
+      throw Error(colorName + ": panorama is " + sizeText(p.color.width, p.color.height) + " but " +
+                  dataset.manifest.panoramas[0].color + " is " + sizeText(first.color.width, first.color.height) +
+                  " (all four must share one size)");
+    if (p.depth.width != first.depth.width || p.depth.height != first.depth.height)
+      throw Error(depthName + ": depth is " + sizeText(p.depth.width, p.depth.height) + " but " +
+                  dataset.manifest.panoramas[0].depth + " is " + sizeText(first.depth.width, first.depth.height) +
+                  " (all four must share one size)");
+    if (!integerFactorApart(p.color.width, p.color.height, p.depth.width, p.depth.height))
+      throw Error(depthName + ": depth " + sizeText(p.depth.width, p.depth.height) + " and colour " +
+                  sizeText(p.color.width, p.color.height) + " are not one integer factor apart");
+    for (size_t k = 0; k < p.depth.values.size(); ++k) {
+      const float d = p.depth.values[k];
+      if (std::isnan(d) || !(d > 0.0f)) {
+        const int x = static_cast<int>(k % static_cast<size_t>(p.depth.width));
+        const int y = static_cast<int>(k / static_cast<size_t>(p.depth.width));
+        throw Error(depthName + ": " + (std::isnan(d) ? std::string("NaN") : std::to_string(d)) + " depth at pixel " +
+                    std::to_string(x) + "," + std::to_string(y) + " (depth must be > 0 meters or +inf)");
+      }
+    }
+  }
+}
+
+SosDataset readSosDataset(const fs::path& folder, SosReadTimes* times) {
+  const std::string where = folder.string();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw Error(where + ": dataset folder not found");
+  const fs::path manifestPath = folder / "sos.json";
+  SosDataset dataset;
+  dataset.manifest = parseSosManifest(readFileBytes(manifestPath), manifestPath.string());
+  // Eight independent files: image 2k is panorama k's colour, 2k + 1 its depth.
+  std::array<fs::path, 8> paths;
+  for (size_t i = 0; i < 4; ++i) {
+    paths[2 * i] = folder / dataset.manifest.panoramas[i].color;
+    paths[2 * i + 1] = folder / dataset.manifest.panoramas[i].depth;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<DecodedImage> decoded = decodeImageFiles(std::vector<fs::path>(paths.begin(), paths.end()));
+  const auto decodedAt = std::chrono::steady_clock::now();
+  forEachImage([&](size_t i) {
+    PanoramaImages& p = dataset.panoramas[i / 2];
+    if (i % 2 == 0) p.color = toColorImage(decoded[i], paths[i].string());
+    else p.depth = decodeDepth(decoded[i], dataset.manifest.depthEncoding, paths[i].string());
+    decoded[i] = DecodedImage{};
+  });
+  validateSosDataset(dataset, where);
+  if (times) {
+    times->decodeMs = std::chrono::duration<double, std::milli>(decodedAt - start).count();
+    times->convertMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - decodedAt).count();
+  }
+  return dataset;
+}
+
+void writeSosDatasetFiles(const fs::path& staging, SosDataset& dataset, const DatasetWriteOptions& options) {
+  dataset.manifest.depthEncoding.validate();
+  dataset.manifest.params.validate();
+  validateSosDataset(dataset, staging.string());
+  const bool inverse = dataset.manifest.depthEncoding.type == DepthEncodingType::InverseU16;
+  for (size_t i = 0; i < 4; ++i) {
+    const std::string base(panoramaName(kPanoramas[i]));
+    auto& files = dataset.manifest.panoramas[i];
+    files.color = base + options.colorExtension;
+    files.depth = base + (inverse ? "_depth.png" : "_depth.exr");
+    const auto& p = dataset.panoramas[i];
+    writeColorImage(staging / files.color, p.color);
+    if (inverse) {
+      std::vector<std::uint16_t> codes(p.depth.values.size());
+      for (size_t k = 0; k < codes.size(); ++k)
+        codes[k] = encodeInverseU16(p.depth.values[k], dataset.manifest.depthEncoding);
+      writeU16Image(staging / files.depth, p.depth.width, p.depth.height, codes);
+    } else {
+      writeFloatImage(staging / files.depth, p.depth);
+    }
+  }
+  std::ofstream out(staging / "sos.json", std::ios::binary);
+  out << serializeSosManifest(dataset.manifest);
+  out.close();
+  if (!out) throw Error((staging / "sos.json").string() + ": write failed");
+}
+
+void writeSosDataset(const fs::path& folder, SosDataset dataset, const DatasetWriteOptions& options) {
+  StagingDirectory staging(folder);
+  writeSosDatasetFiles(staging.path(), dataset, options);
+  staging.commit();
+}
+
+}  // namespace sosvr

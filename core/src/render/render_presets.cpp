@@ -1,0 +1,42 @@
+#include "sosvr/core/render/render_presets.hpp"
+
+#include <array>
+#include <string>
+#include <utility>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/render/knob_table.hpp"
+
+namespace sosvr {
+
+namespace {
+
+// Each preset is a row of knob values over the defaults, named as in the knob table.
+// Quality is the paper's algorithm plus the footprint-aware lookup, which changes no pixel where an eye pixel covers
+// under two texels (nearly all of the headset's eye on a 4096-wide SOS) and removes the lookup's aliasing where it
+// covers more.
+constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}};
+constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
+    {"binning", "integer"}, {"filter", "bilinear"}, {"eye_scale", "0.75"}};
+// Fast is the fastest point of the measured front at 24 dB or more (sosvr bench --quick: 3.1-3.4x the floor, 24.4 dB).
+constexpr std::pair<std::string_view, std::string_view> kFast[] = {
+    {"binning", "integer"}, {"depth_downsample", "4"}, {"closing_radius", "1"}, {"filter", "nearest"}, {"eye_scale", "0.35"}};
+
+}  // namespace
+
+std::span<const RenderPreset> renderPresets() {
+  static const std::array<RenderPreset, 3> presets = {{
+      {"quality", "the paper's algorithm with the footprint-aware lookup", knobsFromPairs(kQuality)},
+      {"balanced", "integer binning, bilinear lookup, eye scale 0.75", knobsFromPairs(kBalanced)},
+      {"fast", "integer binning, depth/4, closing 1, nearest lookup, eye scale 0.35", knobsFromPairs(kFast)},
+  }};
+  return presets;
+}
+
+const RenderPreset& renderPreset(std::string_view name) {
+  for (const auto& p : renderPresets())
+    if (p.name == name) return p;
+  throw Error("unknown preset '" + std::string(name) + "' (expected quality, balanced or fast)");
+}
+
+}  // namespace sosvr

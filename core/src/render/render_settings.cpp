@@ -1,0 +1,59 @@
+#include "sosvr/core/render/render_settings.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/render/knob_table.hpp"
+
+namespace sosvr {
+
+void RenderSettings::validate() const { validateKnobs(*this); }
+
+std::string_view binningName(Binning b) { return b == Binning::Half ? "half" : "integer"; }
+
+Binning parseBinning(std::string_view name) {
+  if (name == "half") return Binning::Half;
+  if (name == "integer") return Binning::Integer;
+  throw Error("unknown binning '" + std::string(name) + "' (expected half or integer)");
+}
+
+std::string_view splatTargetsName(SplatTargets t) { return t == SplatTargets::Packed ? "packed" : "sequential"; }
+
+SplatTargets parseSplatTargets(std::string_view name) {
+  if (name == "packed") return SplatTargets::Packed;
+  if (name == "sequential") return SplatTargets::Sequential;
+  throw Error("unknown splat targets '" + std::string(name) + "' (expected packed or sequential)");
+}
+
+std::string_view lookupFilterName(LookupFilter f) {
+  switch (f) {
+    case LookupFilter::Nearest: return "nearest";
+    case LookupFilter::Bilinear: return "bilinear";
+    case LookupFilter::Bicubic: return "bicubic";
+  }
+  return "bicubic";
+}
+
+LookupFilter parseLookupFilter(std::string_view name) {
+  if (name == "nearest") return LookupFilter::Nearest;
+  if (name == "bilinear") return LookupFilter::Bilinear;
+  if (name == "bicubic") return LookupFilter::Bicubic;
+  throw Error("unknown lookup filter '" + std::string(name) + "' (expected nearest, bilinear or bicubic)");
+}
+
+std::string_view footprintName(Footprint f) {
+  switch (f) {
+    case Footprint::Off: return "off";
+    case Footprint::Trilinear: return "trilinear";
+  }
+  return "off";
+}
+
+Footprint parseFootprint(std::string_view name) {
+  if (name == "off") return Footprint::Off;
+  if (name == "trilinear") return Footprint::Trilinear;
+  throw Error("unknown footprint '" + std::string(name) + "' (expected off or trilinear)");
+}
+
+}  // namespace sosvr

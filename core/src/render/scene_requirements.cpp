@@ -1,0 +1,35 @@
+#include "sosvr/core/render/scene_requirements.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sosvr/core/geometry/render_geometry.hpp"
+
+namespace sosvr {
+
+SceneRequirements analyzeSceneRequirements(const SosDataset& dataset, const EyeCamera& eye) {
+  const SosParams& params = dataset.manifest.params;
+  SceneRequirements r;
+  r.nearestDepth = std::numeric_limits<double>::infinity();
+  for (const auto& p : dataset.panoramas)
+    for (float d : p.depth.values)
+      if (std::isfinite(d)) r.nearestDepth = std::min(r.nearestDepth, static_cast<double>(d));
+  // The far-field distance of an eye on the volume's rim, where it is largest.
+  EyeCamera rim = eye;
+  rim.pose.position = {params.radius, params.halfHeight, 0.0};
+  r.farFieldDistance = farFieldDistance(params, rim);
+  for (size_t k = 0; k < 4; ++k) {
+    const auto& values = dataset.panoramas[k].depth.values;
+    const auto far = std::count_if(values.begin(), values.end(), [&](float d) { return !(d <= r.farFieldDistance); });
+    r.farFraction[k] = values.empty() ? 0.0 : static_cast<double>(far) / static_cast<double>(values.size());
+  }
+  // A baseline b shifts a point at distance d by up to b / d radians.
+  const double pixel = pixelAngle(eye);
+  r.horizontalParallaxPixels = 2.0 * params.radius / r.nearestDepth / pixel;
+  r.verticalParallaxPixels = 2.0 * params.halfHeight / r.nearestDepth / pixel;
+  r.degreesOfFreedom = r.horizontalParallaxPixels < 0.5 && r.verticalParallaxPixels < 0.5 ? 3 : r.verticalParallaxPixels < 0.5 ? 5 : 6;
+  return r;
+}
+
+}  // namespace sosvr

@@ -1,0 +1,240 @@
+#include "sosvr/core/scenes/builtin_scenes.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "sosvr/core/error.hpp"
+
+namespace sosvr {
+
+namespace {
+
+using glm::dvec3;
+constexpr double kPi = std::numbers::pi;
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine_); }
+  dvec3 color(double lo = 0.15, double hi = 0.9) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
+  dvec3 direction() {  // uniform on the sphere
+    const double z = uniform(-1.0, 1.0), a = uniform(-kPi, kPi), r = std::sqrt(1.0 - z * z);
+    return {r * std::cos(a), z, r * std::sin(a)};
+  }
+  glm::dquat rotation() { return glm::normalize(glm::dquat(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))); }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+Material lambert(Texture::Kind kind, dvec3 a, dvec3 b, double scale) { return Material{{kind, a, b, scale}, dvec3(0.0), 1.0}; }
+
+// A box from its corner ranges (axis-aligned).
+Box slab(dvec3 lo, dvec3 hi) { return Box{0.5 * (lo + hi), 0.5 * (hi - lo), glm::dquat(1, 0, 0, 0)}; }
+
+// The paper's test scene (Fig. 1): equal cubes floating 1–4 m away against stars at infinity.
+Scene study(std::uint64_t seed) {
+  Scene s;
+  s.background = Background::Stars;
+  s.ambient = dvec3(0.45);
+  Rng rng(seed);
+  std::vector<dvec3> centres;
+  while (centres.size() < 150) {
+    const dvec3 c = rng.direction() * rng.uniform(1.0, 4.0);
+    bool clear = true;
+    for (const dvec3& o : centres) clear = clear && glm::length(c - o) > 0.5;  // no two cubes intersect
+    if (!clear) continue;
+    centres.push_back(c);
+    const auto kind = rng.uniform(0, 1) < 0.5 ? Texture::Kind::Checker : Texture::Kind::Noise;
+    const int m = s.addMaterial(lambert(kind, rng.color(), rng.color(), kind == Texture::Kind::Checker ? 0.06 : 0.08));
+    s.add(Box{c, dvec3(0.15), rng.rotation()}, m);
+  }
+  return s;
+}
+
+// A shiny sphere near the viewer (the paper's Fig. 9): its highlight and reflections move with the eye.
+Scene specular(std::uint64_t seed) {
+  Scene s;
+  s.background = Background::Sky;
+  Rng rng(seed);
+  Material shiny = lambert(Texture::Kind::Noise, dvec3(0.35, 0.05, 0.05), dvec3(0.6, 0.15, 0.1), 0.1);
+  shiny.specular = dvec3(0.8);
+  shiny.shininess = 80.0;
+  s.add(Sphere{dvec3(0.0, -0.15, -1.1), 0.35}, s.addMaterial(shiny));
+  Material chrome = lambert(Texture::Kind::Solid, dvec3(0.05), dvec3(0.05), 1.0);
+  chrome.specular = dvec3(0.9);
+  chrome.shininess = 200.0;
+  s.add(Sphere{dvec3(0.9, -0.5, 0.6), 0.25}, s.addMaterial(chrome));
+  s.add(Plane{dvec3(0.0, -0.9, 0.0), dvec3(0, 1, 0)},
+        s.addMaterial(lambert(Texture::Kind::Checker, dvec3(0.8), dvec3(0.1, 0.1, 0.3), 0.25)));
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2 * kPi * k / 8 + 0.3, r = rng.uniform(1.8, 3.0);
+    s.add(Box{dvec3(r * std::sin(a), -0.9 + 0.3, -r * std::cos(a)), dvec3(0.25, 0.3, 0.25), rng.rotation()},
+          s.addMaterial(lambert(Texture::Kind::Bricks, rng.color(0.3, 0.8), dvec3(0.85), 0.06)));
+  }
+  return s;
+}
+
+// An indoor room, walls 1.5–3 m away, furniture-like boxes.
+Scene room(std::uint64_t seed) {
+  Scene s;
+  s.background = Background::Stars;  // never seen: the room is closed
+  s.shadows = false;                 // a closed room would shadow the sun entirely: light it like a lamp-lit room
+  s.sunDirection = glm::normalize(dvec3(0.3, 1.0, 0.5));
+  s.sunColor = dvec3(0.9);
+  s.ambient = dvec3(0.5);
+  Rng rng(seed);
+  const int wall = s.addMaterial(lambert(Texture::Kind::Bricks, dvec3(0.7, 0.35, 0.25), dvec3(0.8, 0.78, 0.72), 0.07));
+  const int floor = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.45, 0.3, 0.15), dvec3(0.25, 0.15, 0.08), 0.15));
+  const int ceiling = s.addMaterial(lambert(Texture::Kind::Checker, dvec3(0.9), dvec3(0.75), 0.3));
+  const double x0 = -2.2, x1 = 2.6, y0 = -1.3, y1 = 1.5, z0 = -3.0, z1 = 1.8, t = 0.1;
+  s.add(slab({x0 - t, y0, z0}, {x0, y1, z1}), wall);
+  s.add(slab({x1, y0, z0}, {x1 + t, y1, z1}), wall);
+  s.add(slab({x0, y0, z0 - t}, {x1, y1, z0}), wall);
+  s.add(slab({x0, y0, z1}, {x1, y1, z1 + t}), wall);
+  s.add(slab({x0, y0 - t, z0}, {x1, y0, z1}), floor);
+  s.add(slab({x0, y1, z0}, {x1, y1 + t, z1}), ceiling);
+  // Table with legs, a cabinet, a sofa, shelves, a lamp.
+  const int wood = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.55, 0.35, 0.2), dvec3(0.3, 0.18, 0.1), 0.05));
+  s.add(slab({-0.6, -0.55, -1.9}, {0.6, -0.5, -1.2}), wood);
+  for (double lx : {-0.55, 0.5})
+    for (double lz : {-1.85, -1.3}) s.add(slab({lx, y0, lz}, {lx + 0.05, -0.55, lz + 0.05}), wood);
+  const int cabinet = s.addMaterial(lambert(Texture::Kind::Checker, dvec3(0.2, 0.4, 0.5), dvec3(0.1, 0.25, 0.35), 0.1));
+  s.add(slab({1.7, y0, -2.9}, {2.55, 0.4, -2.3}), cabinet);
+  const int sofa = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.2, 0.5, 0.25), dvec3(0.1, 0.3, 0.12), 0.04));
+  s.add(slab({-2.1, y0, -0.8}, {-1.3, -0.8, 1.2}), sofa);
+  s.add(slab({-2.1, -0.8, -0.8}, {-1.9, -0.2, 1.2}), sofa);
+  for (int k = 0; k < 4; ++k) s.add(slab({2.2, -0.9 + 0.45 * k, 0.2}, {2.55, -0.87 + 0.45 * k, 1.6}), wood);
+  for (int k = 0; k < 10; ++k)  // books on the shelves
+    s.add(slab({2.25, -0.87 + 0.45 * (k % 4), 0.25 + 0.12 * k}, {2.5, -0.6 + 0.45 * (k % 4), 0.33 + 0.12 * k}),
+          s.addMaterial(lambert(Texture::Kind::Solid, rng.color(), dvec3(0.0), 1.0)));
+  s.add(Sphere{dvec3(0.0, 1.1, -0.5), 0.15}, s.addMaterial(lambert(Texture::Kind::Solid, dvec3(1.0, 0.95, 0.8), dvec3(0), 1)));
+  return s;
+}
+
+// A ground plane to the horizon, pillars and trees 2–30 m away, sky at infinity.
+Scene outdoor(std::uint64_t seed) {
+  Scene s;
+  s.background = Background::Sky;
+  Rng rng(seed);
+  s.add(Plane{dvec3(0.0, -1.6, 0.0), dvec3(0, 1, 0)},
+        s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.2, 0.45, 0.12), dvec3(0.45, 0.38, 0.2), 0.5)));
+  const int stone = s.addMaterial(lambert(Texture::Kind::Bricks, dvec3(0.6, 0.58, 0.5), dvec3(0.3), 0.15));
+  const int bark = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.3, 0.2, 0.1), dvec3(0.15, 0.1, 0.05), 0.05));
+  const int leaves = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.1, 0.35, 0.08), dvec3(0.3, 0.55, 0.1), 0.2));
+  for (int k = 0; k < 60; ++k) {
+    const double a = rng.uniform(-kPi, kPi), r = 2.0 * std::pow(15.0, rng.uniform(0.0, 1.0));  // 2–30 m, log-spread
+    const dvec3 base(r * std::sin(a), -1.6, -r * std::cos(a));
+    if (k % 2 == 0) {
+      s.add(Cylinder{base, rng.uniform(0.2, 0.4), rng.uniform(2.5, 6.0)}, stone);
+    } else {
+      const double h = rng.uniform(2.0, 4.0);
+      s.add(Cylinder{base, 0.12, h}, bark);
+      s.add(Sphere{base + dvec3(0.0, h + 0.6, 0.0), rng.uniform(0.8, 1.4)}, leaves);
+    }
+  }
+  return s;
+}
+
+// A long corridor receding along −z, pillars along the walls, open to the stars at the far end.
+Scene corridor(std::uint64_t) {
+  Scene s;
+  s.background = Background::Stars;
+  s.shadows = false;  // roofed: light it as a lit hallway, not by the sun
+  s.sunDirection = glm::normalize(dvec3(0.2, 1.0, 0.3));
+  s.sunColor = dvec3(0.8);
+  s.ambient = dvec3(0.5);
+  const int wall = s.addMaterial(lambert(Texture::Kind::Bricks, dvec3(0.65, 0.55, 0.4), dvec3(0.85), 0.08));
+  const int floor = s.addMaterial(lambert(Texture::Kind::Checker, dvec3(0.85), dvec3(0.2), 0.5));
+  const int ceiling = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.8), dvec3(0.6), 0.3));
+  const int pillar = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.5, 0.5, 0.6), dvec3(0.3, 0.3, 0.4), 0.05));
+  const double w = 1.1, y0 = -1.5, y1 = 1.2, zNear = 2.0, zFar = -60.0;
+  s.add(slab({-w - 0.1, y0, zFar}, {-w, y1, zNear}), wall);
+  s.add(slab({w, y0, zFar}, {w + 0.1, y1, zNear}), wall);
+  s.add(slab({-w, y0 - 0.1, zFar}, {w, y0, zNear}), floor);
+  s.add(slab({-w, y1, zFar}, {w, y1 + 0.1, zNear}), ceiling);
+  s.add(slab({-w, y0, zNear}, {w, y1, zNear + 0.1}), wall);  // closed behind the viewer
+  for (double z = 0.0; z > zFar; z -= 3.0)
+    for (double x : {-w + 0.15, w - 0.15}) s.add(Box{dvec3(x, 0.5 * (y0 + y1), z), dvec3(0.15, 0.5 * (y1 - y0), 0.15), glm::dquat(1, 0, 0, 0)}, pillar);
+  return s;
+}
+
+// Thin poles and fences in front of a textured backdrop: disocclusion stress.
+Scene thin(std::uint64_t seed) {
+  Scene s;
+  s.background = Background::Stars;
+  s.ambient = dvec3(0.45);
+  Rng rng(seed);
+  const int backdrop = s.addMaterial(lambert(Texture::Kind::Bricks, dvec3(0.7, 0.3, 0.2), dvec3(0.9), 0.1));
+  const int ground = s.addMaterial(lambert(Texture::Kind::Checker, dvec3(0.6), dvec3(0.3), 0.3));
+  const int metal = s.addMaterial(lambert(Texture::Kind::Solid, dvec3(0.85, 0.85, 0.2), dvec3(0), 1));
+  const int rail = s.addMaterial(lambert(Texture::Kind::Solid, dvec3(0.1, 0.6, 0.9), dvec3(0), 1));
+  s.add(Plane{dvec3(0.0, -1.5, 0.0), dvec3(0, 1, 0)}, ground);
+  for (int k = 0; k < 12; ++k) {  // a ring of backdrop walls 6 m away
+    const double a = 2 * kPi * k / 12;
+    s.add(Box{dvec3(6.0 * std::sin(a), 0.0, -6.0 * std::cos(a)), dvec3(1.6, 1.5, 0.1), glm::angleAxis(-a, dvec3(0, 1, 0))}, backdrop);
+  }
+  for (int k = 0; k < 40; ++k) {  // poles 1–3 m away, 1–2 cm radius
+    const double a = rng.uniform(-kPi, kPi), r = rng.uniform(1.0, 3.0);
+    s.add(Cylinder{dvec3(r * std::sin(a), -1.5, -r * std::cos(a)), rng.uniform(0.01, 0.02), rng.uniform(1.8, 3.0)}, metal);
+  }
+  for (int k = 0; k < 16; ++k) {  // a fence of thin rails and pickets at 1.5 m, in front
+    const double a = -kPi / 3 + k * (2 * kPi / 3) / 15;
+    s.add(Box{dvec3(1.5 * std::sin(a), -0.9, -1.5 * std::cos(a)), dvec3(0.015, 0.6, 0.015), glm::angleAxis(-a, dvec3(0, 1, 0))}, rail);
+  }
+  for (double y : {-0.6, -1.1})
+    for (int k = 0; k < 15; ++k) {
+      const double a0 = -kPi / 3 + k * (2 * kPi / 3) / 15, a1 = a0 + (2 * kPi / 3) / 15;
+      const dvec3 p0(1.5 * std::sin(a0), y, -1.5 * std::cos(a0)), p1(1.5 * std::sin(a1), y, -1.5 * std::cos(a1));
+      const double am = 0.5 * (a0 + a1);
+      s.add(Box{0.5 * (p0 + p1), dvec3(0.5 * glm::length(p1 - p0), 0.012, 0.012), glm::angleAxis(-am, dvec3(0, 1, 0))}, rail);
+    }
+  return s;
+}
+
+struct Entry {
+  BuiltinSceneInfo info;
+  Scene (*make)(std::uint64_t);
+};
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> list = {
+      {{"study", "the paper's test scene: 150 equal cubes floating 1-4 m away, stars at infinity"}, &study},
+      {{"specular", "a shiny sphere near the viewer (view-dependent highlights), checker floor, sky"}, &specular},
+      {{"room", "an indoor room with brick walls 1.5-3 m away and furniture-like boxes"}, &room},
+      {{"outdoor", "a ground plane to the horizon, pillars and trees 2-30 m away, sky at infinity"}, &outdoor},
+      {{"corridor", "a long corridor receding 60 m, pillars along the walls, stars at the far end"}, &corridor},
+      {{"thin", "thin poles and fences 1-3 m away in front of brick walls: disocclusion stress"}, &thin},
+  };
+  return list;
+}
+
+}  // namespace
+
+const std::vector<BuiltinSceneInfo>& builtinScenes() {
+  static const std::vector<BuiltinSceneInfo> infos = [] {
+    std::vector<BuiltinSceneInfo> v;
+    for (const auto& e : entries()) v.push_back(e.info);
+    return v;
+  }();
+  return infos;
+}
+
+Scene makeBuiltinScene(std::string_view name, std::uint64_t seed) {
+  for (const auto& e : entries()) {
+    if (e.info.name != name) continue;
+    Scene scene = e.make(seed);
+    scene.name = std::string(name);
+    scene.build();
+    return scene;
+  }
+  std::string known;
+  for (const auto& e : entries()) known += (known.empty() ? "" : ", ") + std::string(e.info.name);
+  throw Error("unknown scene '" + std::string(name) + "' (built-in scenes: " + known + ")");
+}
+
+}  // namespace sosvr

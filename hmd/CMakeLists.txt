@@ -16,6 +16,9 @@ add_library(sos_hmd STATIC
   src/device_session.cpp
   src/distortion_mesh.cpp
   src/drivers.cpp
+  src/rift_driver.cpp
+  src/tracker_driver.cpp
+  src/vive_driver.cpp
   src/fault_transport.cpp
   src/hid_transport.cpp
   src/hidapi_transport.cpp

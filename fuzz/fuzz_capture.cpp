@@ -1,8 +1,8 @@
 // HID capture files: parsed strictly and with salvage, then replayed through the Rift driver in a device session.
 #include "fuzz_target.hpp"
-#include "sosvr/hmd/capture_file.hpp"
-#include "sosvr/hmd/device_session.hpp"
-#include "sosvr/hmd/replay_transport.hpp"
+#include "sosvr/hmd/transport/capture_file.hpp"
+#include "sosvr/hmd/transport/device_session.hpp"
+#include "sosvr/hmd/transport/replay_transport.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace sosvr::hmd;

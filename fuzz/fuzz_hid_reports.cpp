@@ -8,9 +8,9 @@
 #include <string_view>
 
 #include "fuzz_target.hpp"
-#include "sosvr/hmd/driver.hpp"
-#include "sosvr/hmd/report_json.hpp"
-#include "sosvr/hmd/vive_packet.hpp"
+#include "sosvr/hmd/drivers/driver.hpp"
+#include "sosvr/hmd/drivers/report_json.hpp"
+#include "sosvr/hmd/drivers/vive_packet.hpp"
 
 namespace {
 

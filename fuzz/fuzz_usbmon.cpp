@@ -3,9 +3,9 @@
 #include <string_view>
 
 #include "fuzz_target.hpp"
-#include "sosvr/hmd/inflate.hpp"
-#include "sosvr/hmd/usbmon_import.hpp"
-#include "sosvr/hmd/vive_config.hpp"
+#include "sosvr/hmd/drivers/vive_config.hpp"
+#include "sosvr/hmd/transport/inflate.hpp"
+#include "sosvr/hmd/transport/usbmon_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   using namespace sosvr::hmd;

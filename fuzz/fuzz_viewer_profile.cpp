@@ -1,6 +1,6 @@
 // Viewer profiles (JSON): parsed, and when valid, a small distortion mesh built and the mapping inverted.
 #include "fuzz_target.hpp"
-#include "sosvr/hmd/distortion_mesh.hpp"
+#include "sosvr/hmd/optics/distortion_mesh.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace sosvr::hmd;

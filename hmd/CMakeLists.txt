@@ -1,6 +1,8 @@
-# The HMD layer: HID transport (hidapi, capture replay, recording), drivers (pure packet parsers + device sessions),
-# fusion, prediction, neck model, pose sources, distortion meshes and usbmon capture import. Uses core, hidapi, libusb
-# and zlib; never GL.
+# The HMD layer, by area (the same folders under include/sosvr/hmd/ and src/): transport (HID behind an interface:
+# hidapi, capture files, their replay and recording, fault injection, hotplug, usbmon import, device sessions),
+# drivers (one file per device, each with its pure packet parser; the Vive's configuration and scales; clocks),
+# fusion (IMU fusion, prediction, the neck model, pose sources) and optics (lens models, viewer profiles, distortion
+# meshes). Uses core, hidapi, libusb and zlib; never GL.
 set(SOSVR_HIDAPI_BACKEND "hidraw" CACHE STRING "hidapi backend: hidraw (Linux default) or libusb (no /dev/hidraw, e.g. Android)")
 set_property(CACHE SOSVR_HIDAPI_BACKEND PROPERTY STRINGS hidraw libusb)
 if(NOT SOSVR_HIDAPI_BACKEND MATCHES "^(hidraw|libusb)$")
@@ -11,37 +13,37 @@ pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-${SOSVR_HIDAPI_BACKEND}
 find_package(ZLIB REQUIRED)
 
 add_library(sos_hmd STATIC
-  src/capture_file.cpp
-  src/device_clock.cpp
-  src/device_session.cpp
-  src/distortion_mesh.cpp
-  src/drivers.cpp
-  src/rift_driver.cpp
-  src/tracker_driver.cpp
-  src/vive_driver.cpp
-  src/fault_transport.cpp
-  src/hid_transport.cpp
-  src/hidapi_transport.cpp
-  src/hmd_pose_source.cpp
-  src/imu_fusion.cpp
-  src/inflate.cpp
-  src/lens_model.cpp
-  src/pose_sources.cpp
-  src/recording_transport.cpp
-  src/replay_transport.cpp
-  src/report_json.cpp
-  src/sample_statistics.cpp
-  src/rift_packet.cpp
-  src/tracker_packet.cpp
-  src/usb_hotplug.cpp
-  src/usbmon_capture.cpp
-  src/usbmon_import.cpp
-  src/viewer_profile.cpp
-  src/vive_config.cpp
-  src/vive_packet.cpp
-  src/vive_scales.cpp)
+  src/drivers/device_clock.cpp
+  src/drivers/drivers.cpp
+  src/drivers/report_json.cpp
+  src/drivers/rift_driver.cpp
+  src/drivers/rift_packet.cpp
+  src/drivers/tracker_driver.cpp
+  src/drivers/tracker_packet.cpp
+  src/drivers/vive_config.cpp
+  src/drivers/vive_driver.cpp
+  src/drivers/vive_packet.cpp
+  src/drivers/vive_scales.cpp
+  src/fusion/hmd_pose_source.cpp
+  src/fusion/imu_fusion.cpp
+  src/fusion/pose_sources.cpp
+  src/fusion/sample_statistics.cpp
+  src/optics/distortion_mesh.cpp
+  src/optics/lens_model.cpp
+  src/optics/viewer_profile.cpp
+  src/transport/capture_file.cpp
+  src/transport/device_session.cpp
+  src/transport/fault_transport.cpp
+  src/transport/hid_transport.cpp
+  src/transport/hidapi_transport.cpp
+  src/transport/inflate.cpp
+  src/transport/recording_transport.cpp
+  src/transport/replay_transport.cpp
+  src/transport/usb_hotplug.cpp
+  src/transport/usbmon_capture.cpp
+  src/transport/usbmon_import.cpp)
 add_library(sosvr::hmd ALIAS sos_hmd)
-target_include_directories(sos_hmd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(sos_hmd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(sos_hmd PRIVATE SOSVR_HIDAPI_BACKEND_NAME="hidapi-${SOSVR_HIDAPI_BACKEND}")
 target_link_libraries(sos_hmd
   PUBLIC sos_core glm::glm

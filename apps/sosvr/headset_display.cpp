@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sosvr/hmd/distortion_mesh.hpp"
+#include "sosvr/hmd/optics/distortion_mesh.hpp"
 
 namespace sosvr::app {
 

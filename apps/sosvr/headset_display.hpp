@@ -14,8 +14,8 @@
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/panel_pass.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/hmd/distortion_mesh.hpp"
-#include "sosvr/hmd/viewer_profile.hpp"
+#include "sosvr/hmd/optics/distortion_mesh.hpp"
+#include "sosvr/hmd/optics/viewer_profile.hpp"
 #include "sosvr/platform/window_context.hpp"
 
 namespace sosvr::app {

@@ -26,8 +26,8 @@
 #include "sosvr/gles/framebuffer.hpp"
 #include "sosvr/gles/readback.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/hmd/distortion_mesh.hpp"
-#include "sosvr/hmd/hmd_pose_source.hpp"
+#include "sosvr/hmd/fusion/hmd_pose_source.hpp"
+#include "sosvr/hmd/optics/distortion_mesh.hpp"
 #include "sosvr/platform/egl_context.hpp"
 #include "render_knobs.hpp"
 

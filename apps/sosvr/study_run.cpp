@@ -21,7 +21,7 @@
 #include "sosvr/core/study/rating_screen.hpp"
 #include "sosvr/core/study/study_session.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/hmd/hmd_pose_source.hpp"
+#include "sosvr/hmd/fusion/hmd_pose_source.hpp"
 #include "sosvr/platform/egl_context.hpp"
 
 namespace sosvr::app {

@@ -7,7 +7,7 @@
 #include "gl_test_context.hpp"
 #include "sosvr/gles/distortion_pass.hpp"
 #include "sosvr/gles/framebuffer.hpp"
-#include "sosvr/hmd/distortion_mesh.hpp"
+#include "sosvr/hmd/optics/distortion_mesh.hpp"
 
 namespace sosvr::gles {
 namespace {

@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "hmd/hmd_test_util.hpp"
-#include "sosvr/hmd/device_clock.hpp"
-#include "sosvr/hmd/device_session.hpp"
-#include "sosvr/hmd/recording_transport.hpp"
-#include "sosvr/hmd/replay_transport.hpp"
+#include "sosvr/hmd/drivers/device_clock.hpp"
+#include "sosvr/hmd/transport/device_session.hpp"
+#include "sosvr/hmd/transport/recording_transport.hpp"
+#include "sosvr/hmd/transport/replay_transport.hpp"
 
 namespace sosvr::hmd {
 namespace {

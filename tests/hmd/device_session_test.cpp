@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "hmd/hmd_test_util.hpp"
-#include "sosvr/hmd/device_session.hpp"
-#include "sosvr/hmd/hmd_pose_source.hpp"
-#include "sosvr/hmd/replay_transport.hpp"
-#include "sosvr/hmd/tracker_packet.hpp"
+#include "sosvr/hmd/drivers/tracker_packet.hpp"
+#include "sosvr/hmd/fusion/hmd_pose_source.hpp"
+#include "sosvr/hmd/transport/device_session.hpp"
+#include "sosvr/hmd/transport/replay_transport.hpp"
 
 namespace sosvr::hmd {
 namespace {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/hmd/distortion_mesh.hpp"
+#include "sosvr/hmd/optics/distortion_mesh.hpp"
 
 namespace sosvr::hmd {
 namespace {

@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 
 #include "hmd/hmd_test_util.hpp"
-#include "sosvr/hmd/device_session.hpp"
-#include "sosvr/hmd/fault_transport.hpp"
-#include "sosvr/hmd/pose_sources.hpp"
-#include "sosvr/hmd/recording_transport.hpp"
-#include "sosvr/hmd/replay_transport.hpp"
+#include "sosvr/hmd/fusion/pose_sources.hpp"
+#include "sosvr/hmd/transport/device_session.hpp"
+#include "sosvr/hmd/transport/fault_transport.hpp"
+#include "sosvr/hmd/transport/recording_transport.hpp"
+#include "sosvr/hmd/transport/replay_transport.hpp"
 
 namespace sosvr::hmd {
 namespace {

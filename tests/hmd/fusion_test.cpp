@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sosvr/hmd/imu_fusion.hpp"
-#include "sosvr/hmd/neck_model.hpp"
-#include "sosvr/hmd/pose_sources.hpp"
+#include "sosvr/hmd/fusion/imu_fusion.hpp"
+#include "sosvr/hmd/fusion/neck_model.hpp"
+#include "sosvr/hmd/fusion/pose_sources.hpp"
 
 namespace sosvr::hmd {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sosvr/hmd/device_session.hpp"
-#include "sosvr/hmd/hidapi_transport.hpp"
-#include "sosvr/hmd/rift_packet.hpp"
+#include "sosvr/hmd/drivers/rift_packet.hpp"
+#include "sosvr/hmd/transport/device_session.hpp"
+#include "sosvr/hmd/transport/hidapi_transport.hpp"
 
 namespace sosvr::hmd {
 namespace {

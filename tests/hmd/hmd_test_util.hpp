@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "scratch_folder.hpp"
-#include "sosvr/hmd/capture_file.hpp"
-#include "sosvr/hmd/rift_packet.hpp"
+#include "sosvr/hmd/drivers/rift_packet.hpp"
+#include "sosvr/hmd/transport/capture_file.hpp"
 
 namespace sosvr::hmd::test {
 

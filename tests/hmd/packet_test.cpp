@@ -4,9 +4,9 @@
 
 #include "hmd/hmd_test_util.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/hmd/report_json.hpp"
-#include "sosvr/hmd/tracker_packet.hpp"
-#include "sosvr/hmd/vive_packet.hpp"
+#include "sosvr/hmd/drivers/report_json.hpp"
+#include "sosvr/hmd/drivers/tracker_packet.hpp"
+#include "sosvr/hmd/drivers/vive_packet.hpp"
 
 namespace sosvr::hmd {
 namespace {

@@ -10,14 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/error.hpp"
-#include "sosvr/hmd/device_session.hpp"
-#include "sosvr/hmd/imu_fusion.hpp"
-#include "sosvr/hmd/inflate.hpp"
-#include "sosvr/hmd/replay_transport.hpp"
-#include "sosvr/hmd/sample_statistics.hpp"
-#include "sosvr/hmd/usbmon_import.hpp"
-#include "sosvr/hmd/vive_config.hpp"
-#include "sosvr/hmd/vive_scales.hpp"
+#include "sosvr/hmd/drivers/vive_config.hpp"
+#include "sosvr/hmd/drivers/vive_scales.hpp"
+#include "sosvr/hmd/fusion/imu_fusion.hpp"
+#include "sosvr/hmd/fusion/sample_statistics.hpp"
+#include "sosvr/hmd/transport/device_session.hpp"
+#include "sosvr/hmd/transport/inflate.hpp"
+#include "sosvr/hmd/transport/replay_transport.hpp"
+#include "sosvr/hmd/transport/usbmon_import.hpp"
 
 namespace sosvr::hmd {
 namespace {

@@ -11,7 +11,7 @@
 #include "sosvr/core/scenes/builtin_scenes.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace {
 

@@ -8,6 +8,7 @@ add_library(sos_platform STATIC
   src/egl_context.cpp
   src/egl_display.cpp
   src/egl_error.cpp
+  src/headless_context.cpp
   src/window_context.cpp
   ${SOSVR_WINDOW_SOURCE})
 add_library(sosvr::platform ALIAS sos_platform)

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/gles/gl_error.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::test {
 

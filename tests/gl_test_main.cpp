@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_test_context.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::test {
 

@@ -21,7 +21,7 @@
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/knob_measurement.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
 

@@ -33,7 +33,7 @@
 #include "sosvr/gles/floor_pass.hpp"
 #include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
 

@@ -21,7 +21,7 @@
 #include "sosvr/core/scenes/viewpoints.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
 

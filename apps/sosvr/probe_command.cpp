@@ -4,7 +4,7 @@
 
 #include "command.hpp"
 #include "sosvr/gles/capabilities.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
 

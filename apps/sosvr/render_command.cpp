@@ -28,7 +28,7 @@
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/hmd/fusion/hmd_pose_source.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 #include "render_knobs.hpp"
 
 namespace sosvr::app {

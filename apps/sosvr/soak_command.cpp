@@ -18,7 +18,7 @@
 #include "sosvr/gles/debug.hpp"
 #include "sosvr/gles/gl_error.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
 

@@ -22,7 +22,7 @@
 #include "sosvr/core/study/study_session.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/hmd/fusion/hmd_pose_source.hpp"
-#include "sosvr/platform/egl_context.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
 

@@ -3,8 +3,8 @@
 
 #include "gl_test_context.hpp"
 #include "sosvr/gles/gl.hpp"
-#include "sosvr/platform/egl_context.hpp"
 #include "sosvr/platform/egl_error.hpp"
+#include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::platform {
 namespace {

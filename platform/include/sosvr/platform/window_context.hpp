@@ -2,20 +2,15 @@
 // A GLES 3.0 context drawing into a window: the X connection, its EGL display, a window with the config's visual,
 // the window surface and the context, destroyed in reverse order. The default framebuffer (0) is the window;
 // swapBuffers shows it.
-#include <EGL/egl.h>
-
 #include "sosvr/platform/egl_context.hpp"
-#include "sosvr/platform/egl_display.hpp"
 #include "sosvr/platform/x11_window.hpp"
 
 namespace sosvr::platform {
 
-class WindowContext {
+class WindowContext : public EglContext {
  public:
   WindowContext() = default;
-  WindowContext(const WindowContext&) = delete;
-  WindowContext& operator=(const WindowContext&) = delete;
-  WindowContext(WindowContext&& other) noexcept;
+  WindowContext(WindowContext&& other) noexcept = default;
   WindowContext& operator=(WindowContext&& other) noexcept;
   ~WindowContext();
 
@@ -23,7 +18,6 @@ class WindowContext {
   /// EglError naming what failed.
   static WindowContext create(const WindowOptions& options, const ContextOptions& context = {});
 
-  void makeCurrent() const;
   /// Presents the back buffer; throws EglError when the surface is gone (the window was destroyed).
   void swapBuffers() const;
   /// 1: wait for the display's vertical blank (a headset's 90 Hz paces the session); 0: do not wait.
@@ -31,17 +25,11 @@ class WindowContext {
   X11Window& window() { return window_; }
   const X11Window& window() const { return window_; }
   const X11Connection& connection() const { return connection_; }
-  const EglDisplay& display() const { return display_; }
-  explicit operator bool() const { return context_ != EGL_NO_CONTEXT; }
 
  private:
-  void reset() noexcept;
-
-  X11Connection connection_;  // declared first: destroyed last
+  // The EGL objects (the base) go first, before the window and the connection they live on: see release().
+  X11Connection connection_;
   X11Window window_;
-  EglDisplay display_;
-  EGLContext context_ = EGL_NO_CONTEXT;
-  EGLSurface surface_ = EGL_NO_SURFACE;
 };
 
 }  // namespace sosvr::platform

@@ -45,6 +45,7 @@ add_library(sos_core STATIC
   src/scenes/ray_tracer.cpp
   src/scenes/scene.cpp
   src/scenes/scene_shading.cpp
+  src/scenes/sos_source.cpp
   src/scenes/viewpoints.cpp
   src/study/head_motion.cpp
   src/study/rating_prompt.cpp

@@ -51,6 +51,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/ray_tracer_test.cpp
   core/reference_renderer_test.cpp
   core/sos_dataset_test.cpp
+  core/sos_source_test.cpp
   core/study_test.cpp
   core/trajectory_test.cpp
   core/view_metrics_test.cpp

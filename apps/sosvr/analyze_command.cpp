@@ -15,8 +15,8 @@
 #include "sosvr/core/geometry/sos_mapping.hpp"
 #include "sosvr/core/render/knob_table.hpp"
 #include "sosvr/core/render/scene_requirements.hpp"
-#include "sosvr/core/scenes/builtin_scenes.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
+#include "sosvr/core/scenes/sos_source.hpp"
 #include "sosvr/core/scenes/viewpoints.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
@@ -47,7 +47,11 @@ int runAnalyze(const AnalyzeOptions& o) {
   if (!o.json.empty()) requireWritableOutput(o.json);
   const auto [width, height] = parseSize(o.size);
   const Fov fov = parseFovDegrees(o.fov);
-  const SosDataset dataset = readSosDatasetWarning(o.sos);
+  SosSourceRequest request;
+  request.folder = o.sos;
+  const SosSource source = openSosSource(request);
+  const SosDataset& dataset = source.dataset;
+  warnImplausible(dataset, (std::filesystem::path(o.sos) / "sos.json").string());
   const SceneRequirements need = analyzeSceneRequirements(dataset, EyeCamera{Pose{}, fov, width, height});
   const SosParams& params = dataset.manifest.params;
 
@@ -69,10 +73,10 @@ int runAnalyze(const AnalyzeOptions& o) {
   doc["parallax_px"] = {{"horizontal", need.horizontalParallaxPixels}, {"vertical", need.verticalParallaxPixels}};
   doc["degrees_of_freedom"] = need.degreesOfFreedom;
 
-  if (dataset.manifest.scene.empty()) {
+  if (!source.scene) {
     std::printf("no ground truth (the dataset names no built-in scene): the cheapest setting within --max-loss is not measured\n");
   } else {
-    const Scene scene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
+    const Scene& scene = *source.scene;
     const platform::HeadlessContext context = platform::HeadlessContext::create();
     const gles::CapabilityReport caps = gles::requireRendererCapabilities();
     const std::vector<KnobPoint> points = knobSweep(!o.thorough);

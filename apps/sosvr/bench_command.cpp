@@ -29,6 +29,7 @@
 #include "sosvr/core/render/render_presets.hpp"
 #include "sosvr/core/scenes/builtin_scenes.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
+#include "sosvr/core/scenes/sos_source.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/floor_pass.hpp"
 #include "sosvr/gles/fragment_counter.hpp"
@@ -176,27 +177,33 @@ int runBench(const BenchOptions& o) {
   if (!o.fromJson.empty()) return replot(o);
   if (!o.json.empty()) requireWritableOutput(o.json);
   const auto [width, height] = parseSize(o.size);
-  const Scene scene = makeBuiltinScene(o.sos.empty() ? o.scene : std::string(kDefaultScene));
+  if (o.sos.empty()) makeBuiltinScene(o.scene);  // an unknown name fails before any GL work
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
   // Start-up is measured as a launch sees it, from files: a traced SOS is written to a temporary folder first.
   std::optional<TemporaryFolder> written;
   std::filesystem::path source = o.sos;
   if (o.sos.empty()) {
-    const auto [sw, sh] = parseSize(o.sosSize);
+    SosSourceRequest traced;
+    traced.scene = o.scene;
+    std::tie(traced.width, traced.height) = parseSize(o.sosSize);
     ProgressBar bar("tracing " + o.scene);
-    TraceOptions trace;
-    trace.samplesPerAxis = 1;
-    trace.progress = [&](double f) { bar.update(f); };
+    traced.trace.samplesPerAxis = 1;
+    traced.trace.progress = [&](double f) { bar.update(f); };
     written.emplace();
     source = written->path() / "sos";
-    writeSosDataset(source, traceSos(scene, SosParams{}, sw, sh, trace));
+    writeSosDataset(source, openSosSource(traced).dataset);
   }
   Startup startup;
   SosReadTimes readTimes;
-  const SosDataset dataset = readSosDatasetWarning(source.string(), &readTimes);
-  if (dataset.manifest.scene.empty()) throw Error(o.sos + ": bench needs a dataset made from a built-in scene (for its ground truth)");
-  const Scene truthScene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
+  SosSourceRequest request;
+  request.folder = source;
+  request.needTruthFor = "bench";
+  request.times = &readTimes;
+  const SosSource opened = openSosSource(request);
+  warnImplausible(opened.dataset, (source / "sos.json").string());
+  const SosDataset& dataset = opened.dataset;
+  const Scene& truthScene = *opened.scene;
   const gles::GpuSosDataset gpu(dataset);
   const auto compileStart = std::chrono::steady_clock::now();
   gles::SosRenderer renderer(gpu);

@@ -10,22 +10,21 @@
 #include "cli_values.hpp"
 #include "command.hpp"
 #include "progress_bar.hpp"
-#include "sosvr/core/data/blender_import.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/data/staging_directory.hpp"
 #include "sosvr/core/data/trajectory.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/metrics/metrics.hpp"
 #include "sosvr/core/metrics/quality_summary.hpp"
-#include "sosvr/core/metrics/view_quality.hpp"
 #include "sosvr/core/render/render_mode.hpp"
-#include "sosvr/core/scenes/builtin_scenes.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
+#include "sosvr/core/scenes/sos_source.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/distortion_pass.hpp"
 #include "sosvr/gles/framebuffer.hpp"
 #include "sosvr/gles/readback.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/view_evaluation.hpp"
 #include "sosvr/hmd/fusion/hmd_pose_source.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
 #include "sosvr/platform/headless_context.hpp"
@@ -143,24 +142,19 @@ int runRender(const RenderOptions& o) {
     if (!out.extension().empty()) requireImageFormat(out);
   }
 
-  std::optional<Scene> scene;
-  SosDataset dataset;
-  if (!o.scene.empty()) {
-    scene = makeBuiltinScene(o.scene);
-    const auto [sw, sh] = parseSize(o.sceneSize);
-    ProgressBar bar("tracing " + o.scene);
-    TraceOptions trace;
-    trace.progress = [&](double f) { bar.update(f); };
-    dataset = traceSos(*scene, SosParams{}, sw, sh, trace);
-  } else {
-    dataset = readDatasetOrBlenderRender(o.sos);
-    warnImplausible(dataset, o.sos);
-    if (o.gt) {
-      if (dataset.manifest.scene.empty())
-        throw Error(o.sos + ": --gt needs a dataset made from a built-in scene (sos.json has no \"scene\")");
-      scene = makeBuiltinScene(dataset.manifest.scene, dataset.manifest.sceneSeed);
-    }
-  }
+  SosSourceRequest request;
+  request.folder = o.sos;
+  request.scene = o.scene;
+  std::tie(request.width, request.height) = parseSize(o.sceneSize);
+  std::optional<ProgressBar> bar;
+  if (!o.scene.empty()) bar.emplace("tracing " + o.scene);
+  request.trace.progress = [&](double f) { bar->update(f); };
+  if (o.gt) request.needTruthFor = "--gt";
+  const SosSource source = openSosSource(request);
+  bar.reset();
+  if (!source.traced) warnImplausible(source.dataset, o.sos);
+  const SosDataset& dataset = source.dataset;
+  const std::optional<Scene>& scene = source.scene;
 
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
@@ -242,7 +236,7 @@ int runRender(const RenderOptions& o) {
         TraceOptions trace;
         trace.samplesPerAxis = o.gtSamples;
         const EyeView truth = traceEyeView(*scene, eye, trace);
-        const ViewQuality q = colorQuality(*color, truth);
+        const ViewQuality q = gles::evaluateRenderedView(renderer, *color, truth, stats.holeFraction);
         psnrs.push_back(q.psnr);
         ssims.push_back(q.ssim);
         ivpsnrs.push_back(q.ivpsnr);

@@ -14,9 +14,12 @@ ViewQuality evaluateView(SosRenderer& renderer, const Scene& scene, const EyeCam
 
 ViewQuality evaluateView(SosRenderer& renderer, const EyeView& truth, const EyeCamera& eye, const RenderSettings& settings) {
   const EyeStats stats = renderer.renderEye(eye, settings);
-  const ColorImage rendered = renderer.readColor();
+  return evaluateRenderedView(renderer, renderer.readColor(), truth, stats.holeFraction);
+}
+
+ViewQuality evaluateRenderedView(SosRenderer& renderer, const ColorImage& rendered, const EyeView& truth, double holeFraction) {
   ViewQuality q = colorQuality(rendered, truth);
-  q.holeFraction = stats.holeFraction;
+  q.holeFraction = holeFraction;
   const std::vector<std::uint8_t> holes = renderer.readHoles();
   const DistanceAgreement agreement = compareDistances(renderer.readDistance(), truth.distance, &holes);
   std::vector<double> errors(agreement.relativeErrors.begin(), agreement.relativeErrors.end());

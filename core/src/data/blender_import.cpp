@@ -240,11 +240,11 @@ EyeView importBlenderView(const fs::path& folder, const BlenderRender& render, s
   return out;
 }
 
-SosDataset readDatasetOrBlenderRender(const fs::path& folder) {
+SosDataset readDatasetOrBlenderRender(const fs::path& folder, SosReadTimes* times) {
   std::error_code ec;
   if (!fs::exists(folder / "sos.json", ec) && fs::exists(folder / "blender_sos.json", ec))
     return importBlenderSos(folder, readBlenderRender(folder));
-  return readSosDataset(folder);
+  return readSosDataset(folder, times);
 }
 
 }  // namespace sosvr

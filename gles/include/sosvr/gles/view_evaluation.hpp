@@ -18,4 +18,8 @@ ViewQuality evaluateView(SosRenderer& renderer, const Scene& scene, const EyeCam
 /// As above against a given truth (colour and Euclidean distance from the eye, the size of `eye`).
 ViewQuality evaluateView(SosRenderer& renderer, const EyeView& truth, const EyeCamera& eye, const RenderSettings& settings);
 
+/// The same measures for the eye `renderer` rendered last, without rendering it again (`sosvr render --gt`, which
+/// writes the image too): `rendered` is its colour (readColor), `holeFraction` its EyeStats'.
+ViewQuality evaluateRenderedView(SosRenderer& renderer, const ColorImage& rendered, const EyeView& truth, double holeFraction);
+
 }  // namespace sosvr::gles

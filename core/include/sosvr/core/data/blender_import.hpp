@@ -54,7 +54,7 @@ EyeView importBlenderView(const std::filesystem::path& folder, const BlenderRend
 BlenderRender readBlenderRender(const std::filesystem::path& folder);
 
 /// A dataset folder (sos.json), or a Blender render folder (blender_sos.json, no sos.json) imported in memory, so
-/// that `sosvr render --sos` takes render_sos.py's output directly.
-SosDataset readDatasetOrBlenderRender(const std::filesystem::path& folder);
+/// that `sosvr render --sos` takes render_sos.py's output directly. `times`: a dataset folder's read phases.
+SosDataset readDatasetOrBlenderRender(const std::filesystem::path& folder, SosReadTimes* times = nullptr);
 
 }  // namespace sosvr

@@ -1,0 +1,34 @@
+#pragma once
+// What a command renders from: a dataset on disk (a sos.json folder, or a Blender render folder imported in
+// memory) or one traced from a built-in scene, with the analytic scene that is its ground truth wherever it came
+// from one. `render`, `bench` and `analyze` open their input through this one function.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/scenes/ray_tracer.hpp"
+#include "sosvr/core/scenes/scene.hpp"
+
+namespace sosvr {
+
+struct SosSourceRequest {
+  std::filesystem::path folder;  ///< a dataset or Blender render folder; empty: trace `scene`
+  std::string scene;             ///< the built-in scene to trace when there is no folder
+  int width = 2048, height = 1024;  ///< the traced panoramas' size
+  TraceOptions trace;               ///< tracing's samples and progress
+  std::string needTruthFor;  ///< non-empty: a dataset without a built-in scene is an error saying it is needed for this
+  SosReadTimes* times = nullptr;  ///< reading: the time of each phase
+};
+
+struct SosSource {
+  SosDataset dataset;
+  std::optional<Scene> scene;  ///< the built-in scene it was made from (traced here, or named by sos.json's "scene")
+  bool traced = false;
+};
+
+/// Throws sosvr::Error naming the folder for an unreadable dataset, an unknown scene, or a missing ground truth that
+/// `needTruthFor` asks for: "<folder>: --gt needs a dataset made from a built-in scene (sos.json has no "scene")".
+SosSource openSosSource(const SosSourceRequest& request);
+
+}  // namespace sosvr

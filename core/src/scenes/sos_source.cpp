@@ -1,0 +1,25 @@
+#include "sosvr/core/scenes/sos_source.hpp"
+
+#include "sosvr/core/data/blender_import.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/scenes/builtin_scenes.hpp"
+
+namespace sosvr {
+
+SosSource openSosSource(const SosSourceRequest& request) {
+  SosSource out;
+  if (request.folder.empty()) {
+    out.scene = makeBuiltinScene(request.scene);
+    out.dataset = traceSos(*out.scene, SosParams{}, request.width, request.height, request.trace);
+    out.traced = true;
+    return out;
+  }
+  out.dataset = readDatasetOrBlenderRender(request.folder, request.times);
+  const SosManifest& manifest = out.dataset.manifest;
+  if (!manifest.scene.empty()) out.scene = makeBuiltinScene(manifest.scene, manifest.sceneSeed);
+  else if (!request.needTruthFor.empty())
+    throw Error(request.folder.string() + ": " + request.needTruthFor + " needs a dataset made from a built-in scene (sos.json has no \"scene\")");
+  return out;
+}
+
+}  // namespace sosvr

@@ -31,11 +31,10 @@ HeadsetDisplay::HeadsetDisplay(const HeadsetDisplayOptions& options, const SosDa
       const hmd::DistortionMesh mesh =
           hmd::buildDistortionMesh(*viewer_, side == 0 ? hmd::Eye::Left : hmd::Eye::Right, options.distortGrid, options.distortGrid);
       lensFov_[static_cast<size_t>(side)] = mesh.eye_fov;
-      meshes_.push_back(distortion_.upload(mesh.vertexFloats(), mesh.indices));
+      screen_.setLensMesh(side, mesh.vertexFloats(), mesh.indices);
     } else {  // a desktop window: the vertical angle given, the horizontal one from the eye's aspect
       const double up = std::tan(options.verticalFovDegrees * M_PI / 360.0), right = up * half / height;
       lensFov_[static_cast<size_t>(side)] = Fov{-std::atan(right), std::atan(right), std::atan(up), -std::atan(up)};
-      meshes_.push_back(distortion_.uploadPassThrough());
     }
   }
 }
@@ -44,37 +43,22 @@ EyeCamera HeadsetDisplay::eyeCamera(const Pose& eye, int side) const {
   return EyeCamera{eye, lensFov_[static_cast<size_t>(side)], eyeWidth_, eyeHeight_};
 }
 
-void HeadsetDisplay::beginFrame() {
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, context_.window().width(), context_.window().height());
-  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-}
-
-void HeadsetDisplay::present(int side, const gles::Texture2D& eyeImage) {
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  const int half = context_.window().width() / 2;
-  // The window keeps values as written: the distortion shader encodes sRGB.
-  distortion_.draw(meshes_[static_cast<size_t>(side)], eyeImage, side * half, 0, half, context_.window().height(), false, true);
-}
+gles::ScreenTarget HeadsetDisplay::window() const { return {nullptr, context_.window().width(), context_.window().height()}; }
 
 double HeadsetDisplay::showStimulus(const Pose& head, RenderMode mode, const RenderSettings& settings) {
   const auto eyes = eyePoses(head, mode);
   double ms = 0.0;
   for (int side = 0; side < 2; ++side) {
     ms += renderer_.renderEye(eyeCamera(eyes[static_cast<size_t>(side)], side), settings).frameMs();
-    if (side == 0) beginFrame();
-    present(side, renderer_.outputTexture());
+    if (side == 0) screen_.clear(window(), glm::vec3(0.0f));
+    screen_.drawEye(window(), side, renderer_.outputTexture());
   }
   context_.swapBuffers();
   return ms;
 }
 
 void HeadsetDisplay::showBlank() {
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, context_.window().width(), context_.window().height());
-  glClearColor(0.22f, 0.22f, 0.22f, 1.0f);  // a mid grey (sRGB code 56): no flash between stimuli
-  glClear(GL_COLOR_BUFFER_BIT);
+  screen_.clear(window(), glm::vec3(0.22f));  // a mid grey (sRGB code 56): no flash between stimuli
   context_.swapBuffers();
 }
 
@@ -82,8 +66,8 @@ void HeadsetDisplay::showPanel(const Pose& head, const gles::WorldPanel& panel, 
   const auto eyes = eyePoses(head, RenderMode::Stereo6Dof);
   for (int side = 0; side < 2; ++side) {
     panel_.render(eyeCamera(eyes[static_cast<size_t>(side)], side), panel, image, glm::vec3(0.02f, 0.02f, 0.025f));
-    if (side == 0) beginFrame();
-    present(side, panel_.outputTexture());
+    if (side == 0) screen_.clear(window(), glm::vec3(0.0f));
+    screen_.drawEye(window(), side, panel_.outputTexture());
   }
   context_.swapBuffers();
 }

@@ -10,10 +10,10 @@
 #include "sosvr/core/geometry/eye_camera.hpp"
 #include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/core/render/render_settings.hpp"
-#include "sosvr/gles/distortion_pass.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/panel_pass.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/stereo_screen.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
 #include "sosvr/hmd/optics/viewer_profile.hpp"
 #include "sosvr/platform/window_context.hpp"
@@ -48,8 +48,7 @@ class HeadsetDisplay {
 
  private:
   EyeCamera eyeCamera(const Pose& eye, int side) const;
-  void present(int side, const gles::Texture2D& eyeImage);
-  void beginFrame();
+  gles::ScreenTarget window() const;
 
   platform::WindowContext context_;  // first: everything below needs its GL context
   std::optional<hmd::ViewerProfile> viewer_;
@@ -57,8 +56,7 @@ class HeadsetDisplay {
   int eyeWidth_ = 0, eyeHeight_ = 0;
   gles::GpuSosDataset gpu_;
   gles::SosRenderer renderer_;
-  gles::DistortionPass distortion_;
-  std::vector<gles::DistortionPass::Mesh> meshes_;  // per eye: the lens mesh, or the pass-through quad
+  gles::StereoScreen screen_;  // per eye: the lens mesh, or the pass-through quad
   gles::PanelPass panel_;
 };
 

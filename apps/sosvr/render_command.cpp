@@ -20,10 +20,10 @@
 #include "sosvr/core/scenes/ray_tracer.hpp"
 #include "sosvr/core/scenes/sos_source.hpp"
 #include "sosvr/gles/capabilities.hpp"
-#include "sosvr/gles/distortion_pass.hpp"
 #include "sosvr/gles/framebuffer.hpp"
 #include "sosvr/gles/readback.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/stereo_screen.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
 #include "sosvr/hmd/fusion/hmd_pose_source.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
@@ -163,17 +163,15 @@ int runRender(const RenderOptions& o) {
   gles::SosRenderer renderer(gpu, settings);
   if (headset) std::printf("head poses: %s, %zu frames at %.0f Hz\n", headset->description().c_str(), frames.size(), o.hmdRate);
   // Predistortion: one mesh per eye, each eye rendered with the FOV its lens shows, both drawn onto the screen.
-  std::optional<gles::DistortionPass> distortion;
+  std::optional<gles::StereoScreen> distortion;
   std::vector<hmd::DistortionMesh> meshes;
-  std::vector<gles::DistortionPass::Mesh> gpuMeshes;  // uploaded once, drawn every frame
   gles::Texture2D screen{gles::NoCreate};
   gles::Framebuffer screenFramebuffer{gles::NoCreate};
   if (viewer) {
     distortion.emplace();
     for (hmd::Eye side : {hmd::Eye::Left, hmd::Eye::Right}) {
       const hmd::DistortionMesh& mesh = meshes.emplace_back(hmd::buildDistortionMesh(*viewer, side, o.distortGrid, o.distortGrid));
-      gpuMeshes.push_back(
-          distortion->upload(mesh.vertexFloats(), mesh.indices));
+      distortion->setLensMesh(side == hmd::Eye::Left ? 0 : 1, mesh.vertexFloats(), mesh.indices);
     }
     screen = gles::Texture2D();
     // sRGB8: the linear samples of the eye image are stored encoded, as the PNG written from it expects.
@@ -206,12 +204,8 @@ int runRender(const RenderOptions& o) {
     staleFrames += stale;
     const auto poses = eyePoses(head, mode, o.ipd);
     double frameTotal = 0.0;
-    if (distortion) {
-      screenFramebuffer.bind();
-      glViewport(0, 0, viewer->screen_width_px, viewer->screen_height_px);
-      glClearColor(0, 0, 0, 1);
-      glClear(GL_COLOR_BUFFER_BIT);
-    }
+    const gles::ScreenTarget headsetScreen{&screenFramebuffer, viewer ? viewer->screen_width_px : 0, viewer ? viewer->screen_height_px : 0};
+    if (distortion) distortion->clear(headsetScreen, glm::vec3(0.0f));
     for (int e : eyes) {
       const EyeCamera eye{poses[static_cast<size_t>(e)], distortion ? meshes[static_cast<size_t>(e)].eye_fov : fov, width, height};
       const gles::EyeStats stats = renderer.renderEye(eye, settings);
@@ -225,11 +219,7 @@ int runRender(const RenderOptions& o) {
         for (const gles::Stage stage : gles::kStages) std::printf(" %s %.1f", gles::stageName(stage), stats.stageMsOf(stage));
       }
       std::printf(" = %.1f ms, holes %.4f%%%s", stats.frameMs(), 100.0 * stats.holeFraction, stale ? ", stale pose" : "");
-      if (distortion) {
-        screenFramebuffer.bind();
-        const int half = viewer->screen_width_px / 2;
-        distortion->draw(gpuMeshes[static_cast<size_t>(e)], renderer.outputTexture(), e == 0 ? 0 : half, 0, half, viewer->screen_height_px);
-      }
+      if (distortion) distortion->drawEye(headsetScreen, e, renderer.outputTexture());
       std::optional<ColorImage> color;
       if ((!o.out.empty() && !distortion) || o.gt) color = renderer.readColor();
       if (o.gt) {

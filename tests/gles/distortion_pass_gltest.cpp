@@ -1,4 +1,5 @@
 // The distortion pass on llvmpipe: dots drawn into an eye buffer land, per colour channel, where the lens model says.
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -7,6 +8,8 @@
 #include "gl_test_context.hpp"
 #include "sosvr/gles/distortion_pass.hpp"
 #include "sosvr/gles/framebuffer.hpp"
+#include "sosvr/gles/readback.hpp"
+#include "sosvr/gles/stereo_screen.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
 
 namespace sosvr::gles {
@@ -126,6 +129,52 @@ TEST(DistortionPass, KeepsSrgbCodesOnAnSrgbTargetAndOnAWindowLikeTarget) {
   EXPECT_NEAR(centreCode(GL_SRGB8_ALPHA8, false), 128, 1);
   EXPECT_NEAR(centreCode(GL_RGBA8, true), 128, 1);
   EXPECT_NEAR(centreCode(GL_RGBA8, false), 55, 1);  // linear 0.216 stored as a code: the darkening avoided above
+  EXPECT_NO_GL_ERROR();
+}
+
+// The stereo screen puts each eye in its own half, over the clear colour, whatever was bound before: left red, right
+// green, pass-through (no lenses) on an sRGB8 screen; with a lens mesh on one eye, that half is black where the lens
+// shows nothing of the eye buffer (its corners) and the other half stays full.
+TEST(StereoScreen, EachEyeFillsItsHalfThroughItsMeshAfterTheClear) {
+  auto solid = [](uint8_t r, uint8_t g) {
+    const std::vector<uint8_t> pixels(4 * 4 * 4, 0);
+    std::vector<uint8_t> out = pixels;
+    for (size_t i = 0; i < out.size(); i += 4) out[i] = r, out[i + 1] = g, out[i + 3] = 255;
+    Texture2D eye;
+    eye.allocate(GL_SRGB8_ALPHA8, 4, 4).setImage(0, GL_RGBA, GL_UNSIGNED_BYTE, out.data()).setFilter(GL_LINEAR, GL_LINEAR);
+    return eye;
+  };
+  const Texture2D left = solid(255, 0), right = solid(0, 255);
+  constexpr int kW = 64, kH = 32;
+  Texture2D screen;
+  screen.allocate(GL_SRGB8_ALPHA8, kW, kH);
+  Framebuffer framebuffer;
+  framebuffer.attach(GL_COLOR_ATTACHMENT0, screen).requireComplete("stereo screen test");
+  const ScreenTarget target{&framebuffer, kW, kH};
+  StereoScreen stereo;
+  auto draw = [&] {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);  // whatever the renderer left bound
+    stereo.clear(target, glm::vec3(0.0f, 0.0f, 1.0f));
+    stereo.drawEye(target, 0, left);
+    stereo.drawEye(target, 1, right);
+    return readSrgb8Color(framebuffer, kW, kH);
+  };
+  const ColorImage passThrough = draw();
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const float* p = &passThrough.rgb[(static_cast<size_t>(y) * kW + x) * 3];
+      ASSERT_NEAR(p[0], x < kW / 2 ? 1.0f : 0.0f, 1e-3f) << x << "," << y;
+      ASSERT_NEAR(p[1], x < kW / 2 ? 0.0f : 1.0f, 1e-3f) << x << "," << y;
+      ASSERT_NEAR(p[2], 0.0f, 1e-3f) << x << "," << y;
+    }
+  const hmd::ViewerProfile profile = hmd::readViewerProfile(SOSVR_SOURCE_DIR "/profiles/rift_dk2.json");
+  const hmd::DistortionMesh mesh = hmd::buildDistortionMesh(profile, Eye::Left, 16, 16);
+  stereo.setLensMesh(0, mesh.vertexFloats(), mesh.indices);
+  const ColorImage lensed = draw();
+  auto at = [&](int x, int y) { return &lensed.rgb[(static_cast<size_t>(y) * kW + x) * 3]; };
+  EXPECT_LT(std::max(at(0, 0)[0], at(0, 0)[2]), 1e-3f);  // the left lens's corner: beyond the eye buffer, black
+  EXPECT_NEAR(at(kW / 4, kH / 2)[0], 1.0f, 1e-2f);  // its centre: the left eye
+  EXPECT_NEAR(at(kW - 1, 0)[1], 1.0f, 1e-3f);      // the right eye still fills its half
   EXPECT_NO_GL_ERROR();
 }
 

@@ -48,6 +48,7 @@ add_library(sos_core STATIC
   src/scenes/sos_source.cpp
   src/scenes/viewpoints.cpp
   src/study/head_motion.cpp
+  src/study/interactive_session.cpp
   src/study/rating_prompt.cpp
   src/study/rating_screen.cpp
   src/study/study.cpp

@@ -17,7 +17,7 @@
 #include "sosvr/core/data/trajectory.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/study/head_motion.hpp"
-#include "sosvr/core/study/rating_prompt.hpp"
+#include "sosvr/core/study/interactive_session.hpp"
 #include "sosvr/core/study/rating_screen.hpp"
 #include "sosvr/core/study/study_session.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
@@ -28,8 +28,16 @@ namespace sosvr::app {
 
 namespace {
 
-/// Escape or the window's close button: the session ends, keeping what is complete.
-struct OperatorStop {};
+// The study's keys: Escape stops; left/down and right/up move the rating, Enter or Space confirms it.
+std::optional<SessionInput> sessionInput(platform::Key key) {
+  switch (key) {
+    case platform::Key::Escape: return SessionInput::Stop;
+    case platform::Key::Left: case platform::Key::Down: return SessionInput::Lower;
+    case platform::Key::Right: case platform::Key::Up: return SessionInput::Higher;
+    case platform::Key::Enter: case platform::Key::Space: return SessionInput::Confirm;
+    default: return std::nullopt;
+  }
+}
 
 void writeSession(const SessionResult& result, const std::string& out) {
   StagingDirectory staging(out);
@@ -146,73 +154,51 @@ int runStudy(const StudyRunOptions& o) {
       headsetDisplay.setTitle("sosvr study: subject " + std::to_string(o.subject) + ", trial " + std::to_string(t.trial) + " of " +
                               std::to_string(trials.size()) + ": " + what);
     };
-    // Keys: Escape or closing the window stops the session; others go to the rating screen when it is up.
-    auto drainEvents = [&]() {
-      std::vector<platform::Key> keys;
+    // The window's keys as session inputs; closing the window stops the session as Escape does.
+    auto drainInputs = [&]() {
+      std::vector<SessionInput> inputs;
       for (const auto& e : headsetDisplay.events()) {
         if (e.type == platform::WindowEvent::Type::CloseRequested) throw OperatorStop{};
-        if (e.type == platform::WindowEvent::Type::KeyPressed) {
-          if (e.key == platform::Key::Escape) throw OperatorStop{};
-          keys.push_back(e.key);
-        }
+        if (e.type != platform::WindowEvent::Type::KeyPressed) continue;
+        if (const auto input = sessionInput(e.key)) inputs.push_back(*input);
       }
-      return keys;
+      return inputs;
     };
-    bool resting = true;
+    StimulusSchedule schedule;
     const double frameSeconds = 1.0 / kTrajectoryRate;
-    double stimulusStart = 0.0;
     hooks.waitUntil = [&](double seconds) {
       for (;;) {
-        drainEvents();  // keys pressed during stimuli are not ratings
+        for (SessionInput input : drainInputs())  // keys pressed during stimuli are not ratings
+          if (input == SessionInput::Stop) throw OperatorStop{};
         const double t = now();
         if (t >= seconds) return;
-        if (resting) headsetDisplay.showBlank();
+        if (schedule.resting()) headsetDisplay.showBlank();
         const double wait = std::min(seconds - now(), frameSeconds);
         if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
       }
     };
     hooks.onFrame = [&](const StimulusRecord& record, int frame) {
-      if (frame == 0) {
-        resting = false;
-        stimulusStart = now();
-        title(record.trial, record.first ? "first stimulus" : "second stimulus");
-      }
-      // Render only while on schedule: the trajectory stays at 90 Hz even where the GPU cannot keep up.
-      if (now() - (stimulusStart + frame * frameSeconds) < frameSeconds) {
+      if (frame == 0) title(record.trial, record.first ? "first stimulus" : "second stimulus");
+      schedule.frame(frame, static_cast<int>(std::lround(record.trial.timing.stimulusSeconds * kTrajectoryRate)), now());
+      if (schedule.onTime())
         renderMs += headsetDisplay.showStimulus(record.trajectory.back().pose, static_cast<RenderMode>(record.mode), RenderSettings{});
-        ++rendered;
-      } else {
-        ++dropped;
-      }
-      if (frame + 1 == static_cast<int>(std::lround(record.trial.timing.stimulusSeconds * kTrajectoryRate))) {
-        resting = true;
-        title(record.trial, "rest");
-      }
+      if (schedule.resting()) title(record.trial, "rest");  // the rest screen is up before the rating
     };
     hooks.rate = [&](const StudyTrial& t) {
       title(t, "rating");
       const gles::WorldPanel panel = panelAhead(poses->estimate(now()).pose);
       const RatingScreenText text{"Trial " + std::to_string(t.trial) + " of " + std::to_string(trials.size())};
-      RatingPrompt prompt;
-      const int scriptedRating = rater == "scripted" ? scripted.rate(t.firstMode, t.secondMode) : 0;
-      const double shownAt = now();
+      const bool keyboard = rater == "keyboard";
+      RatingInteraction rating(keyboard ? RatingAnswerer::Keyboard : RatingAnswerer::Scripted,
+                               keyboard ? 0 : scripted.rate(t.firstMode, t.secondMode), now());
       int drawn = 99;
       gles::Texture2D image{gles::NoCreate};
       for (;;) {
-        for (platform::Key key : drainEvents()) {
-          if (rater != "keyboard") continue;
-          std::optional<int> answer;
-          if (key == platform::Key::Left || key == platform::Key::Down) answer = prompt.apply(RatingInput::Lower);
-          if (key == platform::Key::Right || key == platform::Key::Up) answer = prompt.apply(RatingInput::Higher);
-          if (key == platform::Key::Enter || key == platform::Key::Space) answer = prompt.apply(RatingInput::Confirm);
-          if (answer) return *answer;  // the rest screen is already up (set after the last frame)
-        }
-        // A scripted rater (a dry run with a display) shows its choice for a second.
-        const int selected = rater == "scripted" ? scriptedRating : prompt.selected();
-        if (rater == "scripted" && now() - shownAt > 1.0) return scriptedRating;
-        if (selected != drawn) {
-          image = gles::uploadPanelImage(drawRatingScreen(text, selected, 1024, 576));
-          drawn = selected;
+        for (SessionInput input : drainInputs()) rating.input(input);
+        if (const auto answer = rating.answer(now())) return *answer;
+        if (rating.selected() != drawn) {
+          drawn = rating.selected();
+          image = gles::uploadPanelImage(drawRatingScreen(text, drawn, 1024, 576));
         }
         headsetDisplay.showPanel(poses->estimate(now()).pose, panel, image);
         if (!o.vsync) std::this_thread::sleep_for(std::chrono::duration<double>(frameSeconds));
@@ -220,6 +206,8 @@ int runStudy(const StudyRunOptions& o) {
     };
     try {
       runStudySession(trials, *poses, hooks, result);
+      rendered = schedule.rendered();
+      dropped = schedule.dropped();
     } catch (const OperatorStop&) {
       const SessionResult done = completedTrials(result);
       if (!done.ratings.empty()) writeSession(done, o.out);

@@ -8,6 +8,7 @@
 
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/study/head_motion.hpp"
+#include "sosvr/core/study/interactive_session.hpp"
 #include "sosvr/core/study/study.hpp"
 #include "sosvr/core/study/study_session.hpp"
 
@@ -236,6 +237,49 @@ TEST(StudySession, PlanAndRatingsRoundTripThroughCsv) {
   for (const auto& t : back) ratings.push_back({t, rater.rate(t.firstMode, t.secondMode)});
   const std::string text = formatStudyRatingsCsv(ratings);
   EXPECT_EQ(parseStudyRatingsCsv(std::as_bytes(std::span(text.data(), text.size())), "r.csv").size(), ratings.size());
+}
+
+// Real time at 90 Hz: frames begun within a period of their time are shown, later ones dropped (the trajectory keeps
+// its rate); the rest begins after the last frame.
+TEST(StimulusSchedule, ShowsFramesOnTimeDropsLateOnesAndRestsAfterTheLast) {
+  StimulusSchedule s;
+  EXPECT_TRUE(s.resting());
+  const double period = 1.0 / kTrajectoryRate;
+  s.frame(0, 4, 10.0);
+  EXPECT_FALSE(s.resting());
+  EXPECT_TRUE(s.onTime());
+  s.frame(1, 4, 10.0 + 1.5 * period);  // half a period late: still shown
+  EXPECT_TRUE(s.onTime());
+  s.frame(2, 4, 10.0 + 3.1 * period);  // more than a period late: dropped
+  EXPECT_FALSE(s.onTime());
+  EXPECT_FALSE(s.resting());
+  s.frame(3, 4, 10.0 + 3.2 * period);
+  EXPECT_TRUE(s.onTime());
+  EXPECT_TRUE(s.resting());
+  EXPECT_EQ(s.rendered(), 3);
+  EXPECT_EQ(s.dropped(), 1);
+}
+
+TEST(RatingInteraction, TheKeyboardMovesAndConfirmsAScriptedRaterShowsItsAnswerForASecond) {
+  RatingInteraction keyboard(RatingAnswerer::Keyboard, 0, 5.0);
+  keyboard.input(SessionInput::Higher);
+  keyboard.input(SessionInput::Higher);
+  keyboard.input(SessionInput::Lower);
+  EXPECT_EQ(keyboard.selected(), 1);
+  EXPECT_FALSE(keyboard.answer(100.0));  // waits for the subject, however long
+  keyboard.input(SessionInput::Confirm);
+  EXPECT_EQ(keyboard.answer(5.0), 1);
+  keyboard.input(SessionInput::Lower);  // after the answer, nothing changes it
+  EXPECT_EQ(keyboard.answer(5.0), 1);
+  EXPECT_THROW(keyboard.input(SessionInput::Stop), OperatorStop);
+
+  RatingInteraction scripted(RatingAnswerer::Scripted, -2, 5.0);
+  scripted.input(SessionInput::Higher);  // keys do not answer for a scripted rater
+  scripted.input(SessionInput::Confirm);
+  EXPECT_EQ(scripted.selected(), -2);
+  EXPECT_FALSE(scripted.answer(5.9));
+  EXPECT_EQ(scripted.answer(6.1), -2);
+  EXPECT_THROW(scripted.input(SessionInput::Stop), OperatorStop);
 }
 
 }  // namespace

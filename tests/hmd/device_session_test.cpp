@@ -145,6 +145,15 @@ std::string openError(const std::string& spec) {
   return "";
 }
 
+// A Vive headset's capture with no records yet.
+Capture viveCapture() {
+  Capture vive;
+  vive.device.path = "/dev/hidraw2";
+  vive.device.vendor_id = 0x28de;
+  vive.device.product_id = 0x2000;
+  return vive;
+}
+
 TEST(HmdPoseSource, BadSpecsAndCapturesSayWhat) {
   EXPECT_EQ(openError("usb:3"), "--hmd 'usb:3': expected replay:FILE, device or device:PATH");
   EXPECT_EQ(openError("replay:/nonexistent/x.soshid"), "/nonexistent/x.soshid: cannot open capture file");
@@ -157,23 +166,16 @@ TEST(HmdPoseSource, BadSpecsAndCapturesSayWhat) {
   test::writeCapture(unknown, path);
   EXPECT_EQ(openError("replay:" + path.string()), "no driver knows device 1234:5678 (give --driver rift, vive or tracker)");
   // A Vive capture whose range report is malformed: the device said something wrong, and the message says what.
-  Capture vive;
-  vive.device.path = "/dev/hidraw2";
-  vive.device.vendor_id = 0x28de;
-  vive.device.product_id = 0x2000;
+  Capture vive = viveCapture();
   test::addRecord(vive, CaptureRecordType::FeatureGet, 0, {0x01, 5, 1});
   test::writeCapture(vive, path);
   EXPECT_EQ(openError("replay:" + path.string()), "replay:" + path.string() + ": /dev/hidraw2: Vive range modes 5/1 are outside 0 ... 4");
 }
 
 TEST(HmdPoseSource, AViveThatDoesNotSayItsRangesOpensWithTheDefaultAndSaysSo) {
-  Capture vive;
-  vive.device.path = "/dev/hidraw2";
-  vive.device.vendor_id = 0x28de;
-  vive.device.product_id = 0x2000;
   const test::ScratchFolder scratch;
   const auto path = scratch.path() / "vive.soshid";
-  test::writeCapture(vive, path);
+  test::writeCapture(viveCapture(), path);
   const auto source = HmdPoseSource::open("replay:" + path.string());
   const std::string calibration = source->driverStats().calibration;
   EXPECT_EQ(calibration.find("ranges ±500 °/s, ±4 g (feature report 1 not answered: the default"), 0u) << calibration;

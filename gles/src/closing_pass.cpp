@@ -43,8 +43,9 @@ StageWork ClosingPass::draw(EyeTargets& targets, int closingRadius, int slot) {
   // Per eye pixel: the (bin + 2r)² window of splat texels; out: the hypotheses' written channels and the stencil (at
   // most: an empty pixel is discarded).
   const std::uint64_t span = static_cast<std::uint64_t>(layout.bin + 2 * closingRadius);
-  const std::uint64_t texelIn = packed ? bytesPerTexel(GL_RGBA32F) : bytesPerTexel(GL_DEPTH_COMPONENT32F);
-  const std::uint64_t texelOut = (slot >= 0 ? 4 : bytesPerTexel(GL_RGBA32F)) + bytesPerTexel(GL_STENCIL_INDEX8);
+  const std::uint64_t hypotheses = bytesPerTexel(layout.distanceFormat());
+  const std::uint64_t texelIn = packed ? hypotheses : bytesPerTexel(layout.depthFormat());
+  const std::uint64_t texelOut = (slot >= 0 ? hypotheses / 4 : hypotheses) + bytesPerTexel(GL_STENCIL_INDEX8);
   return drawWork(layout.eyePixels(), texelOut, span * span * texelIn);
 }
 

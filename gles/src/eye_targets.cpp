@@ -5,12 +5,14 @@ namespace sosvr::gles {
 void EyeTargets::ensure(const EyeLayout& next) {
   const bool packed = next.splatTargets == SplatTargets::Packed;
   const int binnedWidth = next.binnedWidth(), binnedHeight = next.binnedHeight();
-  if (!allocated_ || splat.width != binnedWidth || splat.height != binnedHeight || packed != static_cast<bool>(splat.texture)) {
+  const bool precisionChanged = allocated_ && next.precision != layout.precision;
+  if (!allocated_ || precisionChanged || splat.width != binnedWidth || splat.height != binnedHeight ||
+      packed != static_cast<bool>(splat.texture)) {
     splat = RenderTarget{};
     splatDepth = Texture2D();
-    splatDepth.allocate(GL_DEPTH_COMPONENT32F, binnedWidth, binnedHeight).setFilter(GL_NEAREST, GL_NEAREST).setLabel("splat depth");
+    splatDepth.allocate(next.depthFormat(), binnedWidth, binnedHeight).setFilter(GL_NEAREST, GL_NEAREST).setLabel("splat depth");
     if (packed) {
-      splat = makeRenderTarget(GL_RGBA32F, binnedWidth, binnedHeight, "splat distances");
+      splat = makeRenderTarget(next.distanceFormat(), binnedWidth, binnedHeight, "splat distances");
       splat.framebuffer.attach(GL_DEPTH_ATTACHMENT, splatDepth).requireComplete("splat target");
     } else {
       splat.framebuffer = Framebuffer();
@@ -21,10 +23,10 @@ void EyeTargets::ensure(const EyeLayout& next) {
     splat.height = binnedHeight;
   }
   const int w = next.eyeWidth, h = next.eyeHeight;
-  if (!allocated_ || merge.width != w || merge.height != h) {
+  if (!allocated_ || precisionChanged || merge.width != w || merge.height != h) {
     classes = Renderbuffer();
     classes.allocate(GL_STENCIL_INDEX8, w, h).setLabel("pixel classes");
-    hypotheses = makeRenderTarget(GL_RGBA32F, w, h, "hypotheses");
+    hypotheses = makeRenderTarget(next.distanceFormat(), w, h, "hypotheses");
     hypotheses.framebuffer.attach(GL_STENCIL_ATTACHMENT, classes).requireComplete("hypotheses target");
     merge = makeRenderTarget(GL_RGBA16F, w, h, "merge colour");
     mergeDistance = Texture2D();
@@ -53,7 +55,7 @@ void EyeTargets::ensure(const EyeLayout& next) {
 
 std::size_t EyeTargets::bytes() const {
   std::size_t total = splat.bytes() + hypotheses.bytes() + merge.bytes() + composite.bytes() + output.bytes();
-  if (splatDepth) total += static_cast<std::size_t>(splatDepth.width()) * splatDepth.height() * bytesPerTexel(GL_DEPTH_COMPONENT32F);
+  if (splatDepth) total += static_cast<std::size_t>(splatDepth.width()) * splatDepth.height() * bytesPerTexel(splatDepth.internalFormat());
   if (classes) total += static_cast<std::size_t>(merge.width) * merge.height * bytesPerTexel(GL_STENCIL_INDEX8);
   if (mergeDistance) total += static_cast<std::size_t>(mergeDistance.width()) * mergeDistance.height() * bytesPerTexel(GL_R32F);
   for (const auto& t : pyramid) total += t.bytes();

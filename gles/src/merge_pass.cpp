@@ -113,7 +113,7 @@ StageWork MergePass::draw(EyeTargets& targets, const EyeCamera& eye, const Rende
   const std::uint64_t hyp = static_cast<std::uint64_t>(s.hypotheses);
   const std::uint64_t stencil = s.classifyPixels ? bytesPerTexel(GL_STENCIL_INDEX8) : 0;
   const std::uint64_t farIn = stencil + hyp * (4 * depthTexel + taps);
-  const std::uint64_t allIn = stencil + bytesPerTexel(GL_RGBA32F) +
+  const std::uint64_t allIn = stencil + bytesPerTexel(targets.layout.distanceFormat()) +
                               hyp * (static_cast<std::uint64_t>(std::max(4, 5 * s.refineIterations)) * depthTexel + taps);
   const std::uint64_t out = bytesPerTexel(GL_RGBA16F) + bytesPerTexel(GL_R32F);
   const std::uint64_t pixels = targets.layout.eyePixels();

@@ -9,7 +9,7 @@ namespace sosvr::gles {
 std::size_t bytesPerTexel(GLenum format) {
   switch (format) {
     case GL_R8: case GL_STENCIL_INDEX8: return 1;
-    case GL_R16F: case GL_R16UI: return 2;
+    case GL_R16F: case GL_R16UI: case GL_DEPTH_COMPONENT16: return 2;
     case GL_SRGB8: case GL_RGB8: return 3;
     case GL_R32F: case GL_RG16F: case GL_RGBA8: case GL_SRGB8_ALPHA8: case GL_DEPTH_COMPONENT32F: case GL_DEPTH_COMPONENT24:
     case GL_DEPTH24_STENCIL8: return 4;

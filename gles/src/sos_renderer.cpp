@@ -51,6 +51,7 @@ EyeLayout SosRenderer::layoutFor(const EyeCamera& outputEye, const EyeCamera& ey
   layout.outputWidth = outputEye.width;
   layout.outputHeight = outputEye.height;
   layout.splatTargets = s.splatTargets;
+  layout.precision = s.targetPrecision;
   GLint maxViewport[2] = {0, 0};
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
   const int need = std::max({layout.binnedWidth(), layout.binnedHeight(), outputEye.width, outputEye.height});

@@ -117,8 +117,10 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   }
   // Each point reads one depth texel; each fragment tests and writes the depth buffer (and one float channel, packed).
   const std::uint64_t depthTexel = bytesPerTexel(pano.depth.internalFormat());
-  result.work.bytesRead = points * depthTexel + result.work.fragments * bytesPerTexel(GL_DEPTH_COMPONENT32F);
-  result.work.bytesWritten = result.work.fragments * (bytesPerTexel(GL_DEPTH_COMPONENT32F) + (packed ? 4 : 0));
+  const std::uint64_t depthBytes = bytesPerTexel(layout.depthFormat());
+  const std::uint64_t channelBytes = packed ? bytesPerTexel(layout.distanceFormat()) / 4 : 0;
+  result.work.bytesRead = points * depthTexel + result.work.fragments * depthBytes;
+  result.work.bytesWritten = result.work.fragments * (depthBytes + channelBytes);
   return result;
 }
 

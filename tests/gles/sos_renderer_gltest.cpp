@@ -81,6 +81,11 @@ TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
   s.splatTargets = SplatTargets::Sequential;
   s.binning = Binning::Integer;
   variants.emplace_back("sequential splat targets, integer binning", s);
+  s = {};
+  s.targetPrecision = TargetPrecision::Half;
+  variants.emplace_back("half targets", s);
+  s.splatTargets = SplatTargets::Sequential;
+  variants.emplace_back("half targets, sequential", s);
   const EyeCamera eye = testEye(poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2));
   for (const auto& [name, settings] : variants) {
     const Rendered gl = render(renderer, eye, settings);
@@ -371,6 +376,34 @@ TEST(SosRenderer, SequentialSplatTargetsMatchPackedOnes) {
     EXPECT_LE(d.color, 1.0f / 255.0f) << radius;
     // One binned RGBA32F target fewer.
     EXPECT_LT(renderer.targetMemoryBytes(), packedBytes) << radius;
+  }
+}
+
+// Half targets keep distances to half-float precision (11 significant bits: 4.9e-4 of the distance at worst; the
+// 16-bit depth buffer resolves t / (t + 1) to 1.5e-5), so merged distances agree with float targets to 1e-3 and the
+// colour to three sRGB codes (measured 2.2: the view-dependent blend's weights move with the distances); holes and
+// the far field are the same. Packed, the render targets take at most 60% of the memory (the binned RGBA target and
+// depth buffer halve); sequential, less than 75% (its binned target is the depth buffer alone).
+TEST(SosRenderer, HalfTargetsMatchFloatOnesToHalfPrecision) {
+  const Scene scene = makeBuiltinScene("outdoor");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(poseLooking({0.1, 0.02, 0.05}, 1.0, 0.1));
+  for (const SplatTargets targets : {SplatTargets::Packed, SplatTargets::Sequential}) {
+    RenderSettings full, half;
+    full.splatTargets = half.splatTargets = targets;
+    half.targetPrecision = TargetPrecision::Half;
+    const Rendered a = render(renderer, eye, full);
+    const std::size_t fullBytes = renderer.targetMemoryBytes();
+    const Rendered b = render(renderer, eye, half);
+    const Difference d = difference(a, b);
+    const char* name = targets == SplatTargets::Packed ? "packed" : "sequential";
+    EXPECT_TRUE(d.sameHoles) << name;
+    EXPECT_TRUE(d.sameFarField) << name;
+    EXPECT_LT(d.distance, 1e-3f) << name;
+    EXPECT_LE(d.color, 3.0f / 255.0f) << name;
+    const double share = static_cast<double>(renderer.targetMemoryBytes()) / static_cast<double>(fullBytes);
+    EXPECT_LE(share, targets == SplatTargets::Packed ? 0.6 : 0.75) << name;
   }
 }
 

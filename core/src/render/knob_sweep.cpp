@@ -24,6 +24,7 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   });
   add("sequential splat targets", [](RenderSettings& s) { s.splatTargets = SplatTargets::Sequential; });
   add("footprint trilinear", [](RenderSettings& s) { s.footprint = Footprint::Trilinear; });
+  add("half targets", [](RenderSettings& s) { s.targetPrecision = TargetPrecision::Half; });
   // Combinations with all four hypotheses between balanced and fastest, where the front was empty.
   add("eye 0.75, integer, depth/2, bilinear", [](RenderSettings& s) {
     s.eyeScale = 0.75, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear;

@@ -54,8 +54,8 @@ bool switchOf(std::string_view text) {
 std::string switchText(bool on) { return on ? "true" : "false"; }
 
 // Built on first use (not at static initialisation: the presets read it from another file's statics).
-const std::array<Knob, 16>& knobRows() {
-  static const std::array<Knob, 16> rows = {{
+const std::array<Knob, 17>& knobRows() {
+  static const std::array<Knob, 17> rows = {{
     {"depth_downsample", "--depth-downsample", Kind::Integer, {"1", "2", "4"}, 1, 4, false,
      "Splat every n-th depth sample per axis (fewer, larger points)",
      [](const RenderSettings& s) { return std::to_string(s.depthDownsample); },
@@ -98,6 +98,11 @@ const std::array<Knob, 16>& knobRows() {
      "time: less than half the render-target memory, up to 40% slower on llvmpipe)",
      [](const RenderSettings& s) { return std::string(splatTargetsName(s.splatTargets)); },
      [](RenderSettings& s, std::string_view t) { s.splatTargets = parseSplatTargets(t); }},
+    {"target_precision", "--target-precision", Kind::Choice, {"float", "half"}, 0, 0, false,
+     "Distance targets: float (32-bit) or half (16-bit float splat and hypothesis targets, 16-bit depth: 40% less "
+     "render-target memory and bandwidth, distances to about 4e-4)",
+     [](const RenderSettings& s) { return std::string(targetPrecisionName(s.targetPrecision)); },
+     [](RenderSettings& s, std::string_view t) { s.targetPrecision = parseTargetPrecision(t); }},
     {"hole_fill", "--no-hole-fill", Kind::Switch, {}, 0, 0, false, "Leave holes black",
      [](const RenderSettings& s) { return switchText(s.holeFill); },
      [](RenderSettings& s, std::string_view t) { s.holeFill = switchOf(t); }},

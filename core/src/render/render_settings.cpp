@@ -26,6 +26,14 @@ SplatTargets parseSplatTargets(std::string_view name) {
   throw Error("unknown splat targets '" + std::string(name) + "' (expected packed or sequential)");
 }
 
+std::string_view targetPrecisionName(TargetPrecision p) { return p == TargetPrecision::Float ? "float" : "half"; }
+
+TargetPrecision parseTargetPrecision(std::string_view name) {
+  if (name == "float") return TargetPrecision::Float;
+  if (name == "half") return TargetPrecision::Half;
+  throw Error("unknown target precision '" + std::string(name) + "' (expected float or half)");
+}
+
 std::string_view lookupFilterName(LookupFilter f) {
   switch (f) {
     case LookupFilter::Nearest: return "nearest";

@@ -19,6 +19,11 @@ struct EyeLayout {
   int guard = 0;  ///< binned pixels of guard band on each side
   int outputWidth = 0, outputHeight = 0;
   SplatTargets splatTargets = SplatTargets::Packed;
+  TargetPrecision precision = TargetPrecision::Float;
+
+  bool half() const { return precision == TargetPrecision::Half; }
+  GLenum distanceFormat() const { return half() ? GL_RGBA16F : GL_RGBA32F; }  ///< the packed splat and the hypotheses
+  GLenum depthFormat() const { return half() ? GL_DEPTH_COMPONENT16 : GL_DEPTH_COMPONENT32F; }
 
   int binnedWidth() const { return eyeWidth * bin + 2 * guard; }
   int binnedHeight() const { return eyeHeight * bin + 2 * guard; }
@@ -33,10 +38,10 @@ struct EyeTargets {
   std::size_t bytes() const;
 
   EyeLayout layout;
-  Texture2D splatDepth{NoCreate};  // binned, DEPTH_COMPONENT32F, cleared per hypothesis
-  RenderTarget splat;              // packed: RGBA32F distances, a hypothesis per channel (sequential: depth only)
+  Texture2D splatDepth{NoCreate};  // binned, depthFormat(), cleared per hypothesis
+  RenderTarget splat;              // packed: distanceFormat(), a hypothesis per channel (sequential: depth only)
   Renderbuffer classes{NoCreate};  // STENCIL_INDEX8 at eye size: the merge's pixel classes
-  RenderTarget hypotheses;         // RGBA32F, the closed distance of hypothesis slot k in channel k
+  RenderTarget hypotheses;         // distanceFormat(), the closed distance of hypothesis slot k in channel k
   RenderTarget merge;              // RGBA16F colour, a = covered; its framebuffer also writes mergeDistance
   Texture2D mergeDistance{NoCreate};
   std::vector<RenderTarget> pyramid, pulled;  // push-pull levels (level 0 is the merge itself, never stored)

@@ -12,6 +12,10 @@ enum class Binning { Half, Integer };
 /// at 1344×1600 instead of 258 MB, four closing passes instead of one: 0–40% slower on llvmpipe). Both compute the
 /// same distances.
 enum class SplatTargets { Packed, Sequential };
+/// What the distance targets hold. Float (the default): 32-bit distances and depth. Half: 16-bit float splat and
+/// hypothesis targets and a 16-bit depth buffer, about 4e-4 of the distance (a memory and bandwidth knob for tiled
+/// mobile GPUs: render targets 151 MB at 1344×1600 instead of 258 MB; the same speed on llvmpipe).
+enum class TargetPrecision { Float, Half };
 /// How colour is read from a panorama in the lookup pass.
 enum class LookupFilter { Nearest, Bilinear, Bicubic };
 /// Which resolution of a panorama the lookup reads. Off (the paper's): the panorama itself, whatever an eye pixel
@@ -37,6 +41,7 @@ struct RenderSettings {
   bool skipFarField = true;      ///< resolve tiles whose parallax is below half an eye pixel by direction alone
   int maxPointSize = 16;         ///< largest splat, in binned pixels
   SplatTargets splatTargets = SplatTargets::Packed;
+  TargetPrecision targetPrecision = TargetPrecision::Float;
   bool classifyPixels = true;    ///< merge each class of eye pixels (far field, the rest) with its own program (exact)
 
   int binFactor() const { return binning == Binning::Half ? 2 : 1; }
@@ -48,6 +53,8 @@ std::string_view binningName(Binning binning);
 Binning parseBinning(std::string_view name);             ///< "half" or "integer"
 std::string_view splatTargetsName(SplatTargets targets);
 SplatTargets parseSplatTargets(std::string_view name);  ///< "packed" or "sequential"
+std::string_view targetPrecisionName(TargetPrecision precision);
+TargetPrecision parseTargetPrecision(std::string_view name);  ///< "float" or "half"
 std::string_view lookupFilterName(LookupFilter filter);
 LookupFilter parseLookupFilter(std::string_view name);   ///< "nearest", "bilinear" or "bicubic"
 std::string_view footprintName(Footprint footprint);

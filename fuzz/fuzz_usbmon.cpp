@@ -7,7 +7,7 @@
 #include "sosvr/hmd/transport/inflate.hpp"
 #include "sosvr/hmd/transport/usbmon_import.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace sosvr::hmd;
   const std::span<const uint8_t> input(data, size);
   sosvr::fuzz::expectOnlyErrors([&] {
@@ -18,12 +18,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     byNumber.device = 62;
     UsbmonSelection byIds;
     byIds.vid_pid = std::pair<uint16_t, uint16_t>(0x28de, 0x2000);
-    for (const UsbmonSelection &selection : {UsbmonSelection{}, byDriver, byNumber, byIds})
+    for (const UsbmonSelection& selection : {UsbmonSelection{}, byDriver, byNumber, byIds})
       sosvr::fuzz::expectOnlyErrors([&] { importUsbmon(capture, selection, "fuzz"); });
   });
   (void)inflateBytes(input, 1 << 20);
   (void)parseViveConfig(input);
   (void)parseViveConfigChunk(input);
-  (void)parseViveConfigJson(std::string_view(reinterpret_cast<const char *>(data), size));
+  (void)parseViveConfigJson(std::string_view(reinterpret_cast<const char*>(data), size));
   return 0;
 }

@@ -233,16 +233,6 @@ std::pair<uint16_t, uint16_t> parseVidPid(const std::string& text) {
   return {static_cast<uint16_t>(vid), static_cast<uint16_t>(pid)};
 }
 
-std::string countsText(const std::map<uint8_t, size_t>& counts, const char* what) {
-  std::string out;
-  for (const auto& [key, count] : counts) {
-    char text[48];
-    std::snprintf(text, sizeof text, "%s%s 0x%02x ×%zu", out.empty() ? "" : ",", out.empty() ? what : "", key, count);
-    out += text;
-  }
-  return out;
-}
-
 int importUsbmonCommand(const HmdOptions& o) {
   if (o.out.empty()) throw Error("--out FILE is required");
   requireWritableOutput(o.out);
@@ -276,9 +266,9 @@ int importUsbmonCommand(const HmdOptions& o) {
   for (const auto& [endpoint, count] : imported.input_by_endpoint) inputs += count;
   size_t answers = 0;
   for (const auto& [id, count] : imported.feature_answers) answers += count;
-  std::printf("  %zu input reports (%s), %zu feature answers (%s), %zu feature reports sent\n", inputs,
-              countsText(imported.input_by_endpoint, "endpoint").c_str(), answers,
-              countsText(imported.feature_answers, "id").c_str(), imported.feature_sent);
+  std::printf("  %zu input reports (endpoint %s), %zu feature answers (id %s), %zu feature reports sent\n", inputs,
+              byteCountsText(imported.input_by_endpoint).c_str(), answers, byteCountsText(imported.feature_answers).c_str(),
+              imported.feature_sent);
   std::printf("  skipped: %zu events of other devices, %zu refused and %zu unanswered feature requests, %zu cancelled reads, %zu other transfers\n",
               imported.other_devices, imported.failed_requests, imported.unanswered_requests, imported.cancelled_reads,
               imported.other_transfers);

@@ -25,7 +25,7 @@ namespace {
 constexpr size_t kImuReports = 20569;         // 0x20, 52 bytes, device 62 endpoint 0x81
 constexpr size_t kLighthouseReports = 16311;  // 0x25, endpoint 0x82
 
-const std::vector<uint8_t> &realPcap() {
+const std::vector<uint8_t>& realPcap() {
   static const std::vector<uint8_t> bytes = [] {
     std::ifstream in(std::string(SOSVR_SOURCE_DIR) + "/tests/data/hid/vive_cal.pcap.gz", std::ios::binary);
     const std::vector<uint8_t> gz{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -36,7 +36,7 @@ const std::vector<uint8_t> &realPcap() {
   return bytes;
 }
 
-const UsbmonCapture &realCapture() {
+const UsbmonCapture& realCapture() {
   static const UsbmonCapture capture = parseUsbmonCapture(realPcap(), "vive_cal.pcap");
   return capture;
 }
@@ -48,7 +48,7 @@ struct PcapRecord {
 };
 
 std::vector<PcapRecord> firstRecords(size_t count) {
-  const std::vector<uint8_t> &b = realPcap();
+  const std::vector<uint8_t>& b = realPcap();
   std::vector<PcapRecord> out;
   auto le32 = [&](size_t at) {
     return static_cast<uint32_t>(b[at] | b[at + 1] << 8 | b[at + 2] << 16 | static_cast<uint32_t>(b[at + 3]) << 24);
@@ -71,19 +71,19 @@ UsbmonSelection selection(std::optional<int> device, std::optional<std::pair<uin
 
 UsbmonImport importVive() { return importUsbmon(realCapture(), selection({}, {}, "vive"), "vive_cal.pcap"); }
 
-std::string importError(const UsbmonSelection &selection) {
+std::string importError(const UsbmonSelection& selection) {
   try {
     importUsbmon(realCapture(), selection, "vive_cal.pcap");
-  } catch (const Error &e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";
 }
 
-std::string parseError(const std::vector<uint8_t> &bytes) {
+std::string parseError(const std::vector<uint8_t>& bytes) {
   try {
     parseUsbmonCapture(bytes, "cap.pcap");
-  } catch (const Error &e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";
@@ -96,14 +96,14 @@ struct RawSample {
   uint32_t ticks;
   glm::dvec3 accel, gyro;  // counts, IMU axes
 };
-std::vector<RawSample> distinctSamples(const Capture &capture) {
+std::vector<RawSample> distinctSamples(const Capture& capture) {
   std::vector<RawSample> out;
   std::set<std::pair<uint8_t, uint32_t>> seen;
-  for (const CaptureRecord &r : capture.records) {
+  for (const CaptureRecord& r : capture.records) {
     if (r.type != CaptureRecordType::InputReport || r.payload.size() != 52 || r.payload[0] != 0x20) continue;
     std::vector<RawSample> fresh;
     for (int k = 0; k < 3; ++k) {
-      const uint8_t *s = r.payload.data() + 1 + 17 * k;
+      const uint8_t* s = r.payload.data() + 1 + 17 * k;
       auto i16 = [s](int at) { return static_cast<double>(static_cast<int16_t>(s[at] | s[at + 1] << 8)); };
       const RawSample raw{s[16],
                           static_cast<uint32_t>(s[12] | s[13] << 8 | s[14] << 16 | static_cast<uint32_t>(s[15]) << 24),
@@ -111,7 +111,7 @@ std::vector<RawSample> distinctSamples(const Capture &capture) {
                           {i16(6), i16(8), i16(10)}};
       if (seen.insert({raw.sequence, raw.ticks}).second) fresh.push_back(raw);
     }
-    std::sort(fresh.begin(), fresh.end(), [](const RawSample &a, const RawSample &b) { return a.ticks < b.ticks; });
+    std::sort(fresh.begin(), fresh.end(), [](const RawSample& a, const RawSample& b) { return a.ticks < b.ticks; });
     out.insert(out.end(), fresh.begin(), fresh.end());
   }
   return out;
@@ -119,11 +119,11 @@ std::vector<RawSample> distinctSamples(const Capture &capture) {
 
 struct CollectingSink : SampleSink {
   std::vector<ImuSample> samples;
-  void onImuSample(const ImuSample &s) override { samples.push_back(s); }
+  void onImuSample(const ImuSample& s) override { samples.push_back(s); }
 };
 
 // The imported capture replayed through the Vive driver into `sink`; returns the driver's counts.
-DriverStats replayVive(const Capture &capture, SampleSink &sink) {
+DriverStats replayVive(const Capture& capture, SampleSink& sink) {
   ReplayTransport transport(capture);
   DeviceSession session(transport, {capture.device.path}, makeDriver("vive"), sink);
   while (stepReplay(session)) {
@@ -133,19 +133,18 @@ DriverStats replayVive(const Capture &capture, SampleSink &sink) {
 }
 
 TEST(UsbmonImport, KeepsEveryImuReportOfTheHeadsetInOrderWithItsCaptureTimes) {
-  const UsbmonCapture &capture = realCapture();
+  const UsbmonCapture& capture = realCapture();
   EXPECT_EQ(capture.format, "pcap");
   EXPECT_EQ(capture.link_type, 220);
   EXPECT_EQ(capture.events.size(), 80666u);
   const UsbmonImport imported = importVive();
   EXPECT_EQ(imported.chosen.device, 62);
   EXPECT_EQ(imported.chosen.accepted, kImuReports);
-  EXPECT_EQ(imported.capture.device.vendor_id,
-            0x28de);  // no descriptors in the capture: named by the driver
+  EXPECT_EQ(imported.capture.device.vendor_id, 0x28de);  // no descriptors in the capture: named by the driver
   EXPECT_EQ(imported.capture.device.product_id, 0x2000);
   size_t imu = 0, lighthouse = 0;
   int64_t last = -1;
-  for (const CaptureRecord &r : imported.capture.records) {
+  for (const CaptureRecord& r : imported.capture.records) {
     EXPECT_GE(r.time_ns, last);
     last = r.time_ns;
     if (r.type != CaptureRecordType::InputReport) continue;
@@ -156,14 +155,13 @@ TEST(UsbmonImport, KeepsEveryImuReportOfTheHeadsetInOrderWithItsCaptureTimes) {
   EXPECT_EQ(lighthouse, kLighthouseReports);
   // In the capture's order, byte for byte: the 0x20 completions of device 62 read straight from the pcap records.
   std::vector<std::vector<uint8_t>> expected, got;
-  for (const PcapRecord &r : firstRecords(SIZE_MAX))
+  for (const PcapRecord& r : firstRecords(SIZE_MAX))
     if (r.packet[8] == 'C' && r.packet[9] == 1 && r.packet[11] == 62 && r.packet.size() == 64 + 52)
       expected.emplace_back(r.packet.begin() + 64, r.packet.end());
-  for (const CaptureRecord &r : imported.capture.records)
+  for (const CaptureRecord& r : imported.capture.records)
     if (r.type == CaptureRecordType::InputReport && r.payload.size() == 52) got.push_back(r.payload);
   EXPECT_EQ(got, expected);
-  EXPECT_NEAR(last * 1e-9, 22.66,
-              0.01);  // the capture's span: from its first record (of any device)
+  EXPECT_NEAR(last * 1e-9, 22.66, 0.01);  // the capture's span: from its first record (of any device)
   // The configuration read: one 0x10, then 58 chunks of 0x11; and the two SET_REPORTs before and after it, twice.
   EXPECT_EQ(imported.feature_answers.at(0x10), 1u);
   EXPECT_EQ(imported.feature_answers.at(0x11), 58u);
@@ -172,9 +170,7 @@ TEST(UsbmonImport, KeepsEveryImuReportOfTheHeadsetInOrderWithItsCaptureTimes) {
 }
 
 TEST(UsbmonImport, ChoosesOnlyWhatTheUserOrTheCaptureSettlesAndSaysWhy) {
-  EXPECT_NE(importError({}).find("2 devices sent reports: choose with --device "
-                                 "N, --vid-pid or --driver (devices: 1:60"),
-            std::string::npos)
+  EXPECT_NE(importError({}).find("2 devices sent reports: choose with --device N, --vid-pid or --driver (devices: 1:60"), std::string::npos)
       << importError({});
   EXPECT_NE(importError(selection(99, {}, "")).find("no device 99 in the capture"), std::string::npos);
   const std::string noDescriptors = importError(selection({}, std::pair<uint16_t, uint16_t>(0x28de, 0x2000), ""));
@@ -182,8 +178,7 @@ TEST(UsbmonImport, ChoosesOnlyWhatTheUserOrTheCaptureSettlesAndSaysWhy) {
   EXPECT_NE(importError(selection(61, {}, "vive")).find("device 61 sent no report the vive driver decodes"), std::string::npos);
   const UsbmonImport byNumber = importUsbmon(realCapture(), selection(62, {}, ""), "vive_cal.pcap");
   EXPECT_EQ(byNumber.capture.records.size(), importVive().capture.records.size());
-  EXPECT_EQ(byNumber.capture.device.vendor_id,
-            0);  // nothing says what it is: replay then needs --driver
+  EXPECT_EQ(byNumber.capture.device.vendor_id, 0);  // nothing says what it is: replay then needs --driver
 }
 
 TEST(ViveRealCapture, SamplesComeOutOnceEachInSequenceOrderAcrossTheWrap) {
@@ -209,7 +204,7 @@ TEST(ViveRealCapture, SamplesComeOutOnceEachInSequenceOrderAcrossTheWrap) {
   for (size_t i = 1; i < sink.samples.size(); ++i) ASSERT_GT(sink.samples[i].timestamp_ns, sink.samples[i - 1].timestamp_ns) << i;
   // The same rate as the capture's own timestamps: samples over the span of the reports' host times.
   int64_t first = -1, last = 0;
-  for (const CaptureRecord &r : capture.records)
+  for (const CaptureRecord& r : capture.records)
     if (r.type == CaptureRecordType::InputReport && r.payload[0] == 0x20) (first < 0 ? first : last) = r.time_ns, last = r.time_ns;
   const double captureRate = (raw.size() - 1) / ((last - first) * 1e-9);
   const double replayRate = (sink.samples.size() - 1) / ((sink.samples.back().timestamp_ns - sink.samples.front().timestamp_ns) * 1e-9);
@@ -222,8 +217,8 @@ TEST(ViveRealCapture, TheDevicesOwnCalibrationMakesRestGravityAndStillness) {
   // The scales as the driver reads them from the capture's feature answers.
   ReplayTransport transport(capture);
   const ViveImuScales scales = readViveImuScales(*transport.open(capture.device.path));
-  EXPECT_EQ(scales.ranges_source,
-            ViveImuScales::Source::Default);  // no feature report 1 in this capture: the default, ±4 g and ±500 °/s
+  // No feature report 1 in this capture: the default, ±4 g and ±500 °/s.
+  EXPECT_EQ(scales.ranges_source, ViveImuScales::Source::Default);
   EXPECT_NEAR(scales.ranges.accel_m_s2, 4 * 9.80665, 1e-9);
   ASSERT_TRUE(scales.config.has_value());
   EXPECT_EQ(scales.config->serial, "LHR-D8EC5307");
@@ -240,22 +235,27 @@ TEST(ViveRealCapture, TheDevicesOwnCalibrationMakesRestGravityAndStillness) {
   EXPECT_NEAR(glm::length(accel), 9.81, 0.01 * 9.81);
   // Its fields are applied: the mean raw counts decoded here, scaled and offset in the IMU's axes by the JSON's
   // values, then turned into the head frame (−x, −z, −y), are the driver's calibrated mean.
-  glm::dvec3 counts(0.0);
+  glm::dvec3 counts(0.0), gyroCounts(0.0);
   const std::vector<RawSample> samples = distinctSamples(capture);
-  for (const RawSample &r : samples) counts += r.accel;
+  for (const RawSample& r : samples) counts += r.accel, gyroCounts += r.gyro;
   counts /= static_cast<double>(samples.size());
+  gyroCounts /= static_cast<double>(samples.size());
   const glm::dvec3 imu = 4 * 9.80665 / 32768 * glm::dvec3(1.001, 0.999, 0.9986) * counts - glm::dvec3(0.04207, 0.03442, -0.08301);
   EXPECT_NEAR(accel.x, -imu.x, 1e-9);
   EXPECT_NEAR(accel.y, -imu.z, 1e-9);
   EXPECT_NEAR(accel.z, -imu.y, 1e-9);
-  EXPECT_NEAR(glm::length(counts) / 8192, 1.0,
-              0.01);  // the evidence for the default range: 8192 counts per g
+  EXPECT_NEAR(glm::length(counts) / 8192, 1.0, 0.01);  // the evidence for the default range: 8192 counts per g
+  const glm::dvec3 gyro = 500 * M_PI / 180 / 32768 * gyroCounts - glm::dvec3(0.006062, -0.02049, -0.009264);  // scale 1
+  const glm::dvec3 gyroHead = stats.meanGyro();
+  EXPECT_NEAR(gyroHead.x, -gyro.x, 1e-9);
+  EXPECT_NEAR(gyroHead.y, -gyro.z, 1e-9);
+  EXPECT_NEAR(gyroHead.z, -gyro.y, 1e-9);
 
-  // Gyro: after the device's bias, what remains is what the fusion learns at rest; beyond that, stillness.
+  // Gyro: after the device's bias 0.011 rad/s remain (0.016 raw), which the fusion learns at rest to within 1e-3.
   ImuFusion fusion;
-  for (const ImuSample &s : raw.samples) fusion.update(s);
-  EXPECT_LT(glm::length(stats.meanGyro() - fusion.gyroBias()), 0.02);
-  EXPECT_LT(glm::length(stats.meanGyro()), 0.02);
+  for (const ImuSample& s : raw.samples) fusion.update(s);
+  EXPECT_LT(glm::length(gyroHead), 0.02);
+  EXPECT_LT(glm::length(gyroHead - fusion.gyroBias()), 1e-3);
 }
 
 TEST(ViveRealCapture, FusionHoldsTheGravityDirectionStillOverTheWholeCapture) {
@@ -265,7 +265,7 @@ TEST(ViveRealCapture, FusionHoldsTheGravityDirectionStillOverTheWholeCapture) {
   std::optional<glm::dvec3> firstUp;
   double worstDeg = 0.0;
   int64_t nextNs = 0;
-  for (const ImuSample &s : sink.samples) {
+  for (const ImuSample& s : sink.samples) {
     fusion.update(s);
     if (s.timestamp_ns < nextNs) continue;
     nextNs = s.timestamp_ns + 100'000'000;                                             // every 0.1 s
@@ -282,11 +282,11 @@ struct Writer {
   void put(uint64_t v, int n) {
     for (int i = 0; i < n; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * (big ? n - 1 - i : i))));
   }
-  void bytes(const std::vector<uint8_t> &b) { out.insert(out.end(), b.begin(), b.end()); }
+  void bytes(const std::vector<uint8_t>& b) { out.insert(out.end(), b.begin(), b.end()); }
 };
 
 // A usbmon header re-encoded in the writer's byte order; `header` 64 (link type 220) or 48 (189).
-std::vector<uint8_t> reencode(const std::vector<uint8_t> &p, bool big, size_t header) {
+std::vector<uint8_t> reencode(const std::vector<uint8_t>& p, bool big, size_t header) {
   if (p.size() < 64) return p;  // a broken record stays as broken
   Writer w{big, {}};
   auto le = [&](size_t at, int n) {
@@ -307,10 +307,10 @@ std::vector<uint8_t> reencode(const std::vector<uint8_t> &p, bool big, size_t he
   return w.out;
 }
 
-std::vector<uint8_t> pcapOf(const std::vector<PcapRecord> &records, bool big, uint32_t linkType) {
+std::vector<uint8_t> pcapOf(const std::vector<PcapRecord>& records, bool big, uint32_t linkType) {
   Writer w{big, {}};
   w.put(0xa1b2c3d4, 4), w.put(2, 2), w.put(4, 2), w.put(0, 4), w.put(0, 4), w.put(262144, 4), w.put(linkType, 4);
-  for (const PcapRecord &r : records) {
+  for (const PcapRecord& r : records) {
     const auto packet = reencode(r.packet, big, linkType == 189 ? 48 : 64);
     w.put(r.seconds, 4), w.put(r.micros, 4), w.put(packet.size(), 4), w.put(packet.size(), 4);
     w.bytes(packet);
@@ -319,13 +319,13 @@ std::vector<uint8_t> pcapOf(const std::vector<PcapRecord> &records, bool big, ui
 }
 
 // pcapng with nanosecond timestamps (if_tsresol 9) and a statistics block that carries no packet.
-std::vector<uint8_t> pcapngOf(const std::vector<PcapRecord> &records, bool big) {
+std::vector<uint8_t> pcapngOf(const std::vector<PcapRecord>& records, bool big) {
   Writer w{big, {}};
   w.put(0x0A0D0D0A, 4), w.put(28, 4), w.put(0x1A2B3C4D, 4), w.put(1, 2), w.put(0, 2), w.put(~0ull, 8), w.put(28, 4);
   w.put(1, 4), w.put(32, 4), w.put(220, 2), w.put(0, 2), w.put(262144, 4);
   w.put(9, 2), w.put(1, 2), w.out.insert(w.out.end(), {9, 0, 0, 0}), w.put(0, 2), w.put(0, 2), w.put(32, 4);
   w.put(5, 4), w.put(16, 4), w.put(0, 4), w.put(16, 4);  // interface statistics, empty
-  for (const PcapRecord &r : records) {
+  for (const PcapRecord& r : records) {
     const auto packet = reencode(r.packet, big, 64);
     const size_t padded = (packet.size() + 3) / 4 * 4;
     const uint64_t ns = uint64_t{r.seconds} * 1'000'000'000 + uint64_t{r.micros} * 1000;
@@ -338,7 +338,7 @@ std::vector<uint8_t> pcapngOf(const std::vector<PcapRecord> &records, bool big) 
   return w.out;
 }
 
-void expectSameEvents(const UsbmonCapture &a, const UsbmonCapture &b) {
+void expectSameEvents(const UsbmonCapture& a, const UsbmonCapture& b) {
   ASSERT_EQ(a.events.size(), b.events.size());
   for (size_t i = 0; i < a.events.size(); ++i) {
     const UsbmonEvent &x = a.events[i], &y = b.events[i];
@@ -359,8 +359,7 @@ TEST(UsbmonCapture, ReadsBothByteOrdersPcapngAndTheShortHeader) {
   const UsbmonCapture reference = parseUsbmonCapture(pcapOf(records, false, 220), "le.pcap");
   ASSERT_EQ(reference.events.size(), 800u);
   ASSERT_FALSE(reference.events[643].data.empty());
-  EXPECT_EQ(reference.events[643].data[0],
-            0x10);  // record 644: the answer to GET_REPORT 0x10
+  EXPECT_EQ(reference.events[643].data[0], 0x10);  // record 644: the answer to GET_REPORT 0x10
   expectSameEvents(reference, parseUsbmonCapture(pcapOf(records, true, 220), "be.pcap"));
   expectSameEvents(reference, parseUsbmonCapture(pcapOf(records, false, 189), "short.pcap"));
   for (const bool big : {false, true}) {
@@ -379,12 +378,8 @@ TEST(UsbmonCapture, EveryProblemNamesTheRecordAndItsByteOffset) {
   EXPECT_EQ(parseError(cut), "cap.pcap: record 50 at byte " + std::to_string(lastAt) + ": record of " +
                                  std::to_string(records.back().packet.size()) + " bytes, " +
                                  std::to_string(records.back().packet.size() - 10) + " left: the capture was cut short");
-  EXPECT_EQ(parseError(pcapOf(records, false, 1)),
-            "cap.pcap: record 1 at byte 0: link type 1 is not a Linux usbmon "
-            "capture (220 or 189)");
-  EXPECT_EQ(parseError({'G', 'I', 'F', '8', '9'}),
-            "cap.pcap: byte 0: not a pcap or pcapng file (it starts with "
-            "0x38464947)");
+  EXPECT_EQ(parseError(pcapOf(records, false, 1)), "cap.pcap: record 1 at byte 0: link type 1 is not a Linux usbmon capture (220 or 189)");
+  EXPECT_EQ(parseError({'G', 'I', 'F', '8', '9'}), "cap.pcap: byte 0: not a pcap or pcapng file (it starts with 0x38464947)");
   // A usbmon header that does not fit its record.
   std::vector<PcapRecord> shortRecord = firstRecords(3);
   shortRecord[2].packet.resize(40);
@@ -402,7 +397,7 @@ TEST(UsbmonCapture, EveryProblemNamesTheRecordAndItsByteOffset) {
   try {
     importUsbmon(capture, selection(62, {}, ""), "snap.pcap");
     ADD_FAILURE() << "a cut report was imported";
-  } catch (const Error &e) {
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("snap.pcap: record " + std::to_string(victim + 1) + " at byte "), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("holds 20 of its 52 bytes of data"), std::string::npos) << e.what();
   }
@@ -428,8 +423,7 @@ TEST(ViveConfig, MalformedChunksAndFieldsAreRefused) {
   EXPECT_FALSE(parseViveConfigChunk(std::vector<uint8_t>{0x10, 0}));
   EXPECT_TRUE(parseViveConfigChunk(std::vector<uint8_t>{0x11, 0})->empty());
   EXPECT_EQ(parseViveConfigJson("{\"acc_scale\": [1, 3, 1]}").error(),
-            "Vive configuration: acc_scale[1] = 3.000000 is outside 0.500000 "
-            "... 2.000000");
+            "Vive configuration: acc_scale[1] = 3.000000 is outside 0.500000 ... 2.000000");
   EXPECT_FALSE(parseViveConfigJson("{\"gyro_bias\": [0, 0]}"));
   EXPECT_FALSE(parseViveConfigJson("[1, 2]"));
   EXPECT_FALSE(parseViveConfigJson("{\"acc_bias\": [0, 0, \"x\"]}"));

@@ -11,9 +11,9 @@ namespace sosvr::hmd {
 namespace {
 
 // One calibration vector: absent leaves `out` as it is; present, it must be three finite numbers in [low, high].
-std::optional<std::string> readVector(const nlohmann::json &doc, const char *key, double low, double high, glm::dvec3 &out) {
+std::optional<std::string> readVector(const nlohmann::json& doc, const char* key, double low, double high, glm::dvec3& out) {
   if (!doc.contains(key)) return std::nullopt;
-  const nlohmann::json &v = doc[key];
+  const nlohmann::json& v = doc[key];
   if (!v.is_array() || v.size() != 3) return std::string(key) + " is not a list of three numbers";
   for (int i = 0; i < 3; ++i) {
     if (!v[static_cast<size_t>(i)].is_number()) return std::string(key) + "[" + std::to_string(i) + "] is not a number";
@@ -26,11 +26,11 @@ std::optional<std::string> readVector(const nlohmann::json &doc, const char *key
   return std::nullopt;
 }
 
-std::string stringField(const nlohmann::json &doc, const char *key) {
+std::string stringField(const nlohmann::json& doc, const char* key) {
   return doc.contains(key) && doc[key].is_string() ? doc[key].get<std::string>() : std::string();
 }
 
-std::optional<uint16_t> idField(const nlohmann::json &doc, const char *key) {
+std::optional<uint16_t> idField(const nlohmann::json& doc, const char* key) {
   if (!doc.contains(key) || !doc[key].is_number_integer()) return std::nullopt;
   const auto v = doc[key].get<int64_t>();
   if (v < 0 || v > 0xFFFF) return std::nullopt;
@@ -57,8 +57,8 @@ ParseResult<ViveConfig> parseViveConfigJson(std::string_view json) {
   if (doc.is_discarded() || !doc.is_object()) return R::fail("Vive configuration is not a JSON object");
   ViveConfig config;
   ViveImuCalibration imu;
-  const char *keys[] = {"acc_scale", "acc_bias", "gyro_scale", "gyro_bias"};
-  glm::dvec3 *fields[] = {&imu.accel_scale, &imu.accel_bias, &imu.gyro_scale, &imu.gyro_bias};
+  const char* keys[] = {"acc_scale", "acc_bias", "gyro_scale", "gyro_bias"};
+  glm::dvec3* fields[] = {&imu.accel_scale, &imu.accel_bias, &imu.gyro_scale, &imu.gyro_bias};
   const double lows[] = {0.5, -5.0, 0.5, -1.0}, highs[] = {2.0, 5.0, 2.0, 1.0};
   bool any = false;
   for (int k = 0; k < 4; ++k) {
@@ -79,7 +79,7 @@ ParseResult<ViveConfig> parseViveConfig(std::span<const uint8_t> compressed) {
     return ParseResult<ViveConfig>::fail("Vive configuration of " + std::to_string(compressed.size()) + " bytes (at most 16 KiB)");
   const auto json = inflateBytes(compressed, kViveConfigJsonMax);
   if (!json) return ParseResult<ViveConfig>::fail("Vive configuration: " + json.error());
-  return parseViveConfigJson(std::string_view(reinterpret_cast<const char *>(json->data()), json->size()));
+  return parseViveConfigJson(std::string_view(reinterpret_cast<const char*>(json->data()), json->size()));
 }
 
 }  // namespace sosvr::hmd

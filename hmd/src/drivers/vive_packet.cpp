@@ -3,13 +3,11 @@
 #include <numbers>
 #include <string>
 
+#include "sosvr/hmd/drivers/samples.hpp"
+
 #include "byte_order.hpp"
 
 namespace sosvr::hmd {
-
-namespace {
-constexpr double kStandardGravity = 9.80665;
-}
 
 ParseResult<ViveImuReport> parseViveImuReport(std::span<const uint8_t> b) {
   using R = ParseResult<ViveImuReport>;
@@ -39,7 +37,7 @@ ParseResult<ViveImuRanges> parseViveRangeModes(std::span<const uint8_t> b) {
   const int gyro = b[1], accel = b[2];
   if (gyro > 4 || accel > 4)
     return R::fail("Vive range modes " + std::to_string(gyro) + "/" + std::to_string(accel) + " are outside 0 ... 4");
-  return R::ok({std::numbers::pi / 180.0 * (250 << gyro), kStandardGravity * (2 << accel)});
+  return R::ok({std::numbers::pi / 180.0 * (250 << gyro), kGravity * (2 << accel)});
 }
 
 ViveImuRanges viveDefaultRanges() { return parseViveRangeModes(std::array<uint8_t, 3>{kViveRangeModesReportId, 1, 1}).value(); }

@@ -4,27 +4,29 @@
 #include <cstdio>
 #include <numbers>
 
+#include "sosvr/hmd/drivers/samples.hpp"
+
 namespace sosvr::hmd {
 
 namespace {
 
 // The answer to feature request `id`, or nothing when the device refuses it (a disconnect still throws).
-std::optional<std::vector<uint8_t>> requestFeature(HidDevice &device, uint8_t id) {
+std::optional<std::vector<uint8_t>> requestFeature(HidDevice& device, uint8_t id) {
   std::array<uint8_t, 65> buffer{id};
   try {
     const size_t n = device.getFeatureReport(buffer);
     return std::vector<uint8_t>(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(std::min(n, buffer.size())));
-  } catch (const HidError &e) {
+  } catch (const HidError& e) {
     if (e.kind() == HidError::Kind::Disconnected) throw;
     return std::nullopt;
   }
 }
 
-[[noreturn]] void malformed(const HidDevice &device, const std::string &why) {
+[[noreturn]] void malformed(const HidDevice& device, const std::string& why) {
   throw HidError(HidError::Kind::Io, device.info().path + ": " + why);
 }
 
-std::optional<ViveConfig> readConfig(HidDevice &device) {
+std::optional<ViveConfig> readConfig(HidDevice& device) {
   if (!requestFeature(device, kViveConfigStartReportId)) return std::nullopt;
   std::vector<uint8_t> compressed;
   // Each chunk adds at least one byte until the empty one, so the loop is bounded by the size limit.
@@ -42,7 +44,7 @@ std::optional<ViveConfig> readConfig(HidDevice &device) {
   return config.value();
 }
 
-std::string vectorText(const glm::dvec3 &v) {
+std::string vectorText(const glm::dvec3& v) {
   char text[96];
   std::snprintf(text, sizeof text, "(%.5g, %.5g, %.5g)", v.x, v.y, v.z);
   return text;
@@ -50,7 +52,7 @@ std::string vectorText(const glm::dvec3 &v) {
 
 }  // namespace
 
-ViveImuScales readViveImuScales(HidDevice &device) {
+ViveImuScales readViveImuScales(HidDevice& device) {
   ViveImuScales scales;
   scales.asked = true;
   if (const auto report = requestFeature(device, kViveRangeModesReportId)) {
@@ -66,22 +68,18 @@ ViveImuScales readViveImuScales(HidDevice &device) {
 
 std::string ViveImuScales::describe() const {
   char text[160];
-  const char *rangesFrom = ranges_source == Source::Device  ? "feature report 1"
+  const char* rangesFrom = ranges_source == Source::Device  ? "feature report 1"
                            : ranges_source == Source::Given ? "given"
-                           : asked                          ? "feature report 1 not answered: the "
-                                                              "default, 8192 counts per g at rest"
+                           : asked                          ? "feature report 1 not answered: the default, 8192 counts per g at rest"
                                                             : "the default, 8192 counts per g at rest";
   std::snprintf(text, sizeof text, "ranges ±%.0f °/s, ±%.0f g (%s)", ranges.gyro_rad_s * 180.0 / std::numbers::pi,
-                ranges.accel_m_s2 / 9.80665, rangesFrom);
+                ranges.accel_m_s2 / kGravity, rangesFrom);
   std::string out = text;
   if (!asked) return out + "; uncalibrated (the device's calibration comes with --capture)";
-  if (!config)
-    return out +
-           "; no configuration read (feature report 16 not answered): "
-           "uncalibrated";
+  if (!config) return out + "; no configuration read (feature report 16 not answered): uncalibrated";
   out += "; configuration of " + (config->serial.empty() ? std::string("an unnamed device") : config->serial);
   if (!config->imu) return out + " holds no IMU calibration: uncalibrated";
-  const ViveImuCalibration &c = calibration;
+  const ViveImuCalibration& c = calibration;
   return out + ": accel scale " + vectorText(c.accel_scale) + ", bias " + vectorText(c.accel_bias) + " m/s²; gyro scale " +
          vectorText(c.gyro_scale) + ", bias " + vectorText(c.gyro_bias) + " rad/s";
 }

@@ -2,7 +2,7 @@
 
 namespace sosvr::hmd {
 
-void ImuSampleStatistics::onImuSample(const ImuSample &s) {
+void ImuSampleStatistics::onImuSample(const ImuSample& s) {
   if (count_ == 0) firstNs_ = s.timestamp_ns;
   lastNs_ = s.timestamp_ns;
   ++count_;

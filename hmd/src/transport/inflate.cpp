@@ -22,7 +22,7 @@ ParseResult<std::vector<uint8_t>> inflateBytes(std::span<const uint8_t> compress
   while (true) {
     // zlib counts in uInt: feed the input in pieces it can hold.
     const size_t left = compressed.size() - consumed;
-    z.next_in = const_cast<Bytef *>(compressed.data() + consumed);
+    z.next_in = const_cast<Bytef*>(compressed.data() + consumed);
     z.avail_in = static_cast<uInt>(std::min<size_t>(left, 1u << 30));
     const uInt offered = z.avail_in;
     z.next_out = block.data();

@@ -30,20 +30,20 @@ struct Fields {
 
 class Failure {
  public:
-  explicit Failure(const std::string &source) : source_(source) {}
-  [[noreturn]] void record(size_t number, size_t offset, const std::string &why) const {
+  explicit Failure(const std::string& source) : source_(source) {}
+  [[noreturn]] void record(size_t number, size_t offset, const std::string& why) const {
     throw Error(source_ + ": record " + std::to_string(number) + " at byte " + std::to_string(offset) + ": " + why);
   }
-  [[noreturn]] void at(size_t offset, const std::string &why) const {
+  [[noreturn]] void at(size_t offset, const std::string& why) const {
     throw Error(source_ + ": byte " + std::to_string(offset) + ": " + why);
   }
 
  private:
-  const std::string &source_;
+  const std::string& source_;
 };
 
 // The usbmon header and data of one packet (link type 220 or 189), in `order`'s byte order.
-void decodeUsbmonPacket(std::span<const uint8_t> packet, int linkType, bool big, UsbmonEvent &e, const Failure &fail) {
+void decodeUsbmonPacket(std::span<const uint8_t> packet, int linkType, bool big, UsbmonEvent& e, const Failure& fail) {
   const size_t header = linkType == kLinkUsbMmapped ? 64 : 48;
   if (packet.size() < header)
     fail.record(e.record, e.offset,
@@ -74,12 +74,12 @@ void decodeUsbmonPacket(std::span<const uint8_t> packet, int linkType, bool big,
   e.data.assign(packet.begin() + static_cast<std::ptrdiff_t>(dataAt), packet.begin() + static_cast<std::ptrdiff_t>(dataAt + held));
 }
 
-void requireUsbmonLink(int linkType, size_t number, size_t offset, const Failure &fail) {
+void requireUsbmonLink(int linkType, size_t number, size_t offset, const Failure& fail) {
   if (linkType != kLinkUsbMmapped && linkType != kLinkUsb)
     fail.record(number, offset, "link type " + std::to_string(linkType) + " is not a Linux usbmon capture (220 or 189)");
 }
 
-UsbmonCapture parsePcap(std::span<const uint8_t> b, const Failure &fail) {
+UsbmonCapture parsePcap(std::span<const uint8_t> b, const Failure& fail) {
   if (b.size() < 24) fail.at(0, "pcap header is cut short (" + std::to_string(b.size()) + " of 24 bytes)");
   const uint32_t magic = Fields{b, false}.u32(0);
   const bool big = magic == 0xd4c3b2a1 || magic == 0x4d3cb2a1;
@@ -126,7 +126,7 @@ int64_t pcapngNanoseconds(uint64_t units, uint8_t resolution) {
   return static_cast<int64_t>(seconds) * 1'000'000'000 + static_cast<int64_t>(fraction * 1e9L / perSecond);
 }
 
-UsbmonCapture parsePcapng(std::span<const uint8_t> b, const Failure &fail) {
+UsbmonCapture parsePcapng(std::span<const uint8_t> b, const Failure& fail) {
   struct Interface {
     int link = 0;
     uint32_t snap = 0;
@@ -189,7 +189,7 @@ UsbmonCapture parsePcapng(std::span<const uint8_t> b, const Failure &fail) {
       }
       if (interface >= interfaces.size())
         fail.record(e.record, offset, "packet of interface " + std::to_string(interface) + ", which no block described");
-      const Interface &i = interfaces[interface];
+      const Interface& i = interfaces[interface];
       requireUsbmonLink(i.link, e.record, offset, fail);
       if (out.link_type == 0) out.link_type = i.link;
       if (type == 3)
@@ -208,7 +208,7 @@ UsbmonCapture parsePcapng(std::span<const uint8_t> b, const Failure &fail) {
 
 }  // namespace
 
-UsbmonCapture parseUsbmonCapture(std::span<const uint8_t> bytes, const std::string &source) {
+UsbmonCapture parseUsbmonCapture(std::span<const uint8_t> bytes, const std::string& source) {
   const Failure fail(source);
   if (bytes.size() < 4) fail.at(0, "not a pcap or pcapng file (" + std::to_string(bytes.size()) + " bytes)");
   const uint32_t magic = Fields{bytes, false}.u32(0);

@@ -8,7 +8,7 @@ namespace sosvr {
 /// Half-pixel binning splats into a 2× target per axis (the paper's); integer binning into a 1× target.
 enum class Binning { Half, Integer };
 /// Where the splat keeps its distances. Packed (the default): one RGBA32F binned target, a hypothesis per channel,
-/// closed all at once; sequential: the binned depth buffer alone, one hypothesis at a time (118 MB of render targets
+/// closed all at once; sequential: the binned depth buffer alone, one hypothesis at a time (121 MB of render targets
 /// at 1344×1600 instead of 258 MB, four closing passes instead of one: 0–40% slower on llvmpipe). Both compute the
 /// same distances.
 enum class SplatTargets { Packed, Sequential };

@@ -9,6 +9,9 @@
 
 namespace sosvr::hmd {
 
+/// Standard gravity, m/s²: what accelerometer ranges in g are scaled by, and what the fusion expects at rest.
+inline constexpr double kGravity = 9.80665;
+
 /// One accelerometer + gyroscope reading.
 struct ImuSample {
   int64_t timestamp_ns = 0;  ///< host clock (see DeviceClockMapper); device clock inside a parser's output

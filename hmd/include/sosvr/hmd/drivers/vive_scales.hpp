@@ -26,6 +26,6 @@ struct ViveImuScales {
 /// Reads both from an open device. A request the device refuses (HidError other than Disconnected) leaves its part at
 /// the default; an answer that is malformed throws HidError(Io) naming the device and the problem, as does a
 /// configuration longer than 16 KiB. Disconnected propagates.
-ViveImuScales readViveImuScales(HidDevice &device);
+ViveImuScales readViveImuScales(HidDevice& device);
 
 }  // namespace sosvr::hmd

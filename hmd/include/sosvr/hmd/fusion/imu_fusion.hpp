@@ -64,7 +64,4 @@ class ImuFusion {
 /// The orientation after turning for `seconds` at the body-frame rate `omega` (exact for a constant rate).
 glm::dquat predictOrientation(const glm::dquat& q_world_head, const glm::dvec3& omega, double seconds);
 
-/// Standard gravity, m/s².
-inline constexpr double kGravity = 9.80665;
-
 }  // namespace sosvr::hmd

@@ -11,10 +11,10 @@ namespace sosvr::hmd {
 
 class ImuSampleStatistics : public SampleSink {
  public:
-  explicit ImuSampleStatistics(SampleSink &next) : next_(next) {}
+  explicit ImuSampleStatistics(SampleSink& next) : next_(next) {}
 
-  void onImuSample(const ImuSample &s) override;
-  void onTrackerSample(const TrackerSample &s) override { next_.onTrackerSample(s); }
+  void onImuSample(const ImuSample& s) override;
+  void onTrackerSample(const TrackerSample& s) override { next_.onTrackerSample(s); }
 
   uint64_t count() const { return count_; }
   /// Samples per second over the span of their timestamps (0 with fewer than two).
@@ -23,7 +23,7 @@ class ImuSampleStatistics : public SampleSink {
   glm::dvec3 meanGyro() const { return count_ ? gyroSum_ / static_cast<double>(count_) : glm::dvec3(0.0); }
 
  private:
-  SampleSink &next_;
+  SampleSink& next_;
   uint64_t count_ = 0;
   int64_t firstNs_ = 0, lastNs_ = 0;
   glm::dvec3 accelSum_{0.0}, gyroSum_{0.0};

@@ -44,6 +44,6 @@ struct UsbmonCapture {
 
 /// Throws sosvr::Error("<source>: record N at byte B: …") for a bad magic or version, a record or block cut short or
 /// longer than the file, a link type other than usbmon's, or a usbmon header that does not fit its record.
-UsbmonCapture parseUsbmonCapture(std::span<const uint8_t> bytes, const std::string &source);
+UsbmonCapture parseUsbmonCapture(std::span<const uint8_t> bytes, const std::string& source);
 
 }  // namespace sosvr::hmd

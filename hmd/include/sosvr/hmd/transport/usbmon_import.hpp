@@ -47,9 +47,12 @@ struct UsbmonImport {
   size_t other_devices = 0;        ///< events of other devices, skipped
 };
 
+/// "0x20 ×20569, 0x25 ×16311": counts by byte (report id, endpoint), the first `shown` of them, then "…".
+std::string byteCountsText(const std::map<uint8_t, size_t>& counts, size_t shown = SIZE_MAX);
+
 /// Throws sosvr::Error("<source>: …") when no device matches, the choice is ambiguous (listing the devices), or a
 /// record of the chosen device is malformed: data cut at the snapshot length, a report over 4096 bytes (naming the
 /// record and its offset).
-UsbmonImport importUsbmon(const UsbmonCapture &capture, const UsbmonSelection &selection, const std::string &source);
+UsbmonImport importUsbmon(const UsbmonCapture& capture, const UsbmonSelection& selection, const std::string& source);
 
 }  // namespace sosvr::hmd

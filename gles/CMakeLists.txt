@@ -4,6 +4,7 @@ add_library(sos_gles STATIC
   src/closing_pass.cpp
   src/count_reduction.cpp
   src/debug.cpp
+  src/depth_submit_pass.cpp
   src/distortion_pass.cpp
   src/extensions.cpp
   src/eye_stats.cpp
@@ -32,6 +33,9 @@ add_library(sos_gles STATIC
   src/tile_culling.cpp
   src/vertex_array.cpp
   src/view_evaluation.cpp)
+if(SOSVR_HAVE_OPENXR)
+  target_sources(sos_gles PRIVATE src/openxr_player.cpp src/openxr_pose_source.cpp src/openxr_poses.cpp)
+endif()
 add_library(sosvr::gles ALIAS sos_gles)
 target_include_directories(sos_gles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 glm::glm PRIVATE sosvr_warnings)
@@ -60,5 +64,6 @@ set(SOSVR_SHADER_FILES
   shaders/sos_geometry.glsl
   shaders/splat.frag
   shaders/splat.vert
+  shaders/submit_depth.frag
   CACHE INTERNAL "GLSL files of gles/shaders")
 sosvr_embed_shaders(sos_gles FILES ${SOSVR_SHADER_FILES})

@@ -12,6 +12,7 @@ PACKAGES="
   glslang-tools umockdev
   fonts-dejavu-core
   libx11-dev libxrandr-dev xvfb
+  libopenxr-dev
 "
 
 # SOSVR_WITH_BLENDER=1 (CI sets it) adds Debian's Blender, about 100 MB, for the tests that check sosvr against
@@ -22,6 +23,13 @@ fi
 # SOSVR_WITH_CLANG=1 (scripts/fuzz.sh, scripts/sanitize.sh) adds clang-14 with libFuzzer and the sanitizer runtimes.
 if [ "${SOSVR_WITH_CLANG:-0}" = "1" ]; then
   PACKAGES="$PACKAGES clang-14 libclang-rt-14-dev"
+fi
+
+# SOSVR_WITH_MONADO=1 (scripts/build-monado.sh) adds what building Monado, the OpenXR runtime of the xr tests, needs
+# (../shared/third_party/monado/NOTES.md): Vulkan headers, lavapipe and the runtime's own libraries.
+if [ "${SOSVR_WITH_MONADO:-0}" = "1" ]; then
+  PACKAGES="$PACKAGES build-essential python3 libeigen3-dev libvulkan-dev mesa-vulkan-drivers libgl-dev libxcb-randr0-dev
+    libudev-dev libegl1-mesa-dev libgles2-mesa-dev libgbm-dev libwayland-dev libxxf86vm-dev libbsd-dev libcjson-dev libglvnd-dev"
 fi
 
 # Installed for this machine's architecture (or architecture-independent): an arm64 copy from the cross build

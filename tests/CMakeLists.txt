@@ -120,6 +120,24 @@ sosvr_add_test(renderer_gl_test LABEL gl SOURCES
   gles/sos_renderer_gltest.cpp
   gles/work_counting_gltest.cpp)
 
+# sosvr as an OpenXR application against Monado (scripts/build-monado.sh builds it into the build tree; without it the
+# tests skip, and CI, with SOSVR_REQUIRE_XR=1, fails). A stand-in runtime without XR_MNDX_egl_enable for one test.
+if(SOSVR_HAVE_OPENXR AND NOT CMAKE_CROSSCOMPILING)
+  set(SOSVR_MONADO_MANIFEST "${CMAKE_BINARY_DIR}/monado/build/openxr_monado-dev.json" CACHE FILEPATH "Monado's runtime manifest, for the xr tests")
+  add_library(runtime_without_egl MODULE xr/runtime_without_egl.cpp)
+  target_link_libraries(runtime_without_egl PRIVATE PkgConfig::OPENXR)
+  set(no_egl_manifest "${CMAKE_CURRENT_BINARY_DIR}/runtime_without_egl.json")
+  file(GENERATE OUTPUT ${no_egl_manifest} CONTENT
+    "{\"file_format_version\": \"1.0.0\", \"runtime\": {\"library_path\": \"$<TARGET_FILE:runtime_without_egl>\"}}\n")
+  sosvr_add_test(openxr_gl_test LABEL gl OWN_CONTEXT SOURCES
+    xr/openxr_gltest.cpp
+    tool_process.cpp)
+  target_compile_definitions(openxr_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>" SOSVR_MONADO_MANIFEST="${SOSVR_MONADO_MANIFEST}"
+                             SOSVR_NO_EGL_RUNTIME_MANIFEST="${no_egl_manifest}")
+  target_link_libraries(openxr_gl_test PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(openxr_gl_test sosvr runtime_without_egl)
+endif()
+
 # The command-line contract: exit codes and the one-line messages. CLI_ABSENT, when set, names a path that must not
 # exist after the command.
 function(sosvr_add_cli_test name label expected_code regex)

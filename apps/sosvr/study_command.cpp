@@ -170,7 +170,7 @@ Command addStudyCommand(CLI::App& parent) {
   r->add_option("--subject", run.subject, "Subject number")->required()->check(CLI::Range(1, 100000));
   r->add_option("--sos", run.sos, "SOS dataset to render the stimuli from")->check(CLI::ExistingDirectory);
   r->add_option("--pose-source", run.poseSource,
-                "synthetic (seeded seated motion), a trajectory CSV, replay:CAPTURE (a recorded headset) or device[:PATH] (a live one)")
+                "synthetic (seeded seated motion), a trajectory CSV, replay:CAPTURE (a recorded headset), device[:PATH] (a live one) or openxr (the OpenXR runtime's head)")
       ->capture_default_str();
   r->add_option("--rater", run.rater,
                 "Who rates: keyboard (the rating screen in the headset, the default with a display), scripted (a deterministic dry "

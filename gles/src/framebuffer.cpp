@@ -56,6 +56,12 @@ Framebuffer& Framebuffer::attach(GLenum attachment, const Texture2D& texture, in
   return *this;
 }
 
+Framebuffer& Framebuffer::attachForeign(GLenum attachment, GLuint texture) {
+  bind();
+  glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture, 0);
+  return *this;
+}
+
 Framebuffer& Framebuffer::attach(GLenum attachment, const Renderbuffer& renderbuffer) {
   bind();
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, renderbuffer.id());

@@ -45,16 +45,17 @@ StageWork HoleFillPass::draw(EyeTargets& targets, bool fill) {
       work += drawWork(targets.pulled[l].pixels(), half, half + bilinear);
     }
   }
-  const Composite& composite = composite_.get();
+  const bool scaled = targets.layout.scaled();
+  const Composite& composite = composite_.get(!scaled && targets.bottomUp ? std::vector<std::string>{"BOTTOM_UP"} : std::vector<std::string>{});
   composite.program.use();
   targets.merge.texture.bind(0);
   if (fill) (top == 1 ? targets.pyramid[1] : targets.pulled[1]).texture.bind(1);
   composite.color.set(0);
   composite.coarse.set(1);
   composite.fill.set(fill ? 1 : 0);
-  const RenderTarget& out = targets.layout.scaled() ? targets.composite : targets.output;
+  const RenderTarget& out = scaled ? targets.composite : targets.finalOutput();
   drawFullscreenInto(out);
-  work += drawWork(out.pixels(), bytesPerTexel(out.texture.internalFormat()), half + (fill ? bilinear : 0));
+  work += drawWork(out.pixels(), bytesPerTexel(scaled ? GL_RGBA16F : GL_SRGB8_ALPHA8), half + (fill ? bilinear : 0));
   return work;
 }
 

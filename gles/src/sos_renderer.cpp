@@ -67,13 +67,28 @@ EyeLayout SosRenderer::layoutFor(const EyeCamera& outputEye, const EyeCamera& ey
   return layout;
 }
 
-EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings& s) {
+EyeStats SosRenderer::renderEye(const EyeCamera& eye, const RenderSettings& settings) {
+  return render(eye, settings, nullptr, RowOrder::TopDown);
+}
+
+EyeStats SosRenderer::renderEye(const EyeCamera& eye, const RenderSettings& settings, const RenderTarget& destination, RowOrder order) {
+  if (destination.width != eye.width || destination.height != eye.height)
+    throw Error("the destination is " + std::to_string(destination.width) + "x" + std::to_string(destination.height) + ", the eye " +
+                std::to_string(eye.width) + "x" + std::to_string(eye.height));
+  return render(eye, settings, &destination, order);
+}
+
+EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s, const RenderTarget* destination, RowOrder order) {
   throwIfInterrupted();  // a frame is the unit of work a signal stops at
   s.validate();
   outputEye.fov.validate();
   const SosParams& params = dataset_.params();
   const EyeCamera eye = scaledEye(outputEye, s.eyeScale);
-  targets_.ensure(layoutFor(outputEye, eye, s));
+  EyeLayout layout = layoutFor(outputEye, eye, s);
+  layout.foreignOutput = destination != nullptr;
+  targets_.ensure(layout);
+  targets_.destination = destination;
+  targets_.bottomUp = order == RowOrder::BottomUp;
   const double farDistance = farFieldDistance(params, eye);
   const std::vector<int> chosen = selectHypotheses(params, eye.pose, s.hypotheses);
   FragmentCounter* counter = fragmentCounter_.get();
@@ -141,7 +156,14 @@ EyeStats SosRenderer::renderEye(const EyeCamera& outputEye, const RenderSettings
 }
 
 ColorImage SosRenderer::readColor() const {
-  return readSrgb8Color(targets_.output.framebuffer, targets_.output.width, targets_.output.height);
+  const RenderTarget& output = targets_.finalOutput();
+  ColorImage image = readSrgb8Color(output.framebuffer, output.width, output.height);
+  if (targets_.bottomUp) {  // glReadPixels gives GL's row 0 first: here the image's bottom
+    const auto row = static_cast<std::ptrdiff_t>(image.width) * 3;
+    for (int y = 0; y < image.height / 2; ++y)
+      std::swap_ranges(image.rgb.begin() + y * row, image.rgb.begin() + (y + 1) * row, image.rgb.begin() + (image.height - 1 - y) * row);
+  }
+  return image;
 }
 
 DepthImage SosRenderer::readDistance() const {

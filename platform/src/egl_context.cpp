@@ -26,6 +26,7 @@ EGLConfig EglContext::createContext(EglDisplay display, const EGLint* configAttr
   }
   context_ = eglCreateContext(dpy, config, EGL_NO_CONTEXT, contextAttribs);
   if (context_ == EGL_NO_CONTEXT) throwEglError("eglCreateContext(GLES 3.0)");
+  config_ = config;
   return config;
 }
 
@@ -40,6 +41,7 @@ void EglContext::makeCurrent() const {
 
 EglContext::EglContext(EglContext&& other) noexcept
     : display_(std::move(other.display_)),
+      config_(std::exchange(other.config_, nullptr)),
       context_(std::exchange(other.context_, EGL_NO_CONTEXT)),
       surface_(std::exchange(other.surface_, EGL_NO_SURFACE)) {}
 
@@ -47,6 +49,7 @@ EglContext& EglContext::operator=(EglContext&& other) noexcept {
   if (this != &other) {
     release();
     display_ = std::move(other.display_);
+    config_ = std::exchange(other.config_, nullptr);
     context_ = std::exchange(other.context_, EGL_NO_CONTEXT);
     surface_ = std::exchange(other.surface_, EGL_NO_SURFACE);
   }
@@ -65,6 +68,7 @@ void EglContext::release() noexcept {
   }
   surface_ = EGL_NO_SURFACE;
   context_ = EGL_NO_CONTEXT;
+  config_ = nullptr;
   display_ = EglDisplay();
 }
 

@@ -54,4 +54,12 @@ std::array<Pose, 2> eyePoses(const Pose& head, RenderMode mode, double ipd) {
   return eyes;
 }
 
+std::array<Pose, 2> eyePosesFromViews(const std::array<Pose, 2>& views, RenderMode mode) {
+  const glm::dvec3 centre = 0.5 * (views[0].position + views[1].position);
+  const glm::dvec3 filtered = filterHeadPose(Pose{centre, views[0].orientation}, mode).position;
+  std::array<Pose, 2> eyes = views;
+  for (Pose& eye : eyes) eye.position = isStereo(mode) ? filtered + (eye.position - centre) : filtered;
+  return eyes;
+}
+
 }  // namespace sosvr

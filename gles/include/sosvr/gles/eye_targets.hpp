@@ -18,6 +18,7 @@ struct EyeLayout {
   int bin = 1;    ///< binned pixels per eye pixel, per axis
   int guard = 0;  ///< binned pixels of guard band on each side
   int outputWidth = 0, outputHeight = 0;
+  bool foreignOutput = false;  ///< the output goes into the caller's target (EyeTargets::destination), none is held
   SplatTargets splatTargets = SplatTargets::Packed;
   TargetPrecision precision = TargetPrecision::Float;
 
@@ -46,7 +47,12 @@ struct EyeTargets {
   Texture2D mergeDistance{NoCreate};
   std::vector<RenderTarget> pyramid, pulled;  // push-pull levels (level 0 is the merge itself, never stored)
   RenderTarget composite;          // only when the eye is scaled (the resolve reads it)
-  RenderTarget output;             // sRGB8 at the output size
+  RenderTarget output;             // sRGB8 at the output size, unless the layout's output is foreign
+  const RenderTarget* destination = nullptr;  // the foreign output (an OpenXR swapchain image), for one renderEye
+  bool bottomUp = false;                       // the final output's row 0 is the image's bottom row (GL's order)
+
+  /// Where the eye's final image goes.
+  const RenderTarget& finalOutput() const { return destination ? *destination : output; }
 
  private:
   bool allocated_ = false;

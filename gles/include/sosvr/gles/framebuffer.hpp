@@ -45,6 +45,8 @@ class Framebuffer {
   void bind() const;
   Framebuffer& attach(GLenum attachment, const Texture2D& texture, int level = 0);
   Framebuffer& attach(GLenum attachment, const Renderbuffer& renderbuffer);
+  /// Attaches a 2D texture this program does not own (an OpenXR swapchain image, by GL name).
+  Framebuffer& attachForeign(GLenum attachment, GLuint texture);
   /// glDrawBuffers over the listed attachments, in order.
   Framebuffer& setDrawBuffers(std::initializer_list<GLenum> attachments);
   /// glCheckFramebufferStatus of this framebuffer (bound).

@@ -8,6 +8,10 @@
 
 namespace sosvr::gles {
 
+/// How an output image's rows are stored: row 0 the image's top (sosvr's images, the default), or GL's order, row 0
+/// at the bottom (what an OpenXR runtime reads from a GLES swapchain image).
+enum class RowOrder { TopDown, BottomUp };
+
 struct RenderTarget {
   Texture2D texture{NoCreate};
   Framebuffer framebuffer{NoCreate};

@@ -36,6 +36,10 @@ class SosRenderer {
   /// Renders one eye (its size is the output size). Throws sosvr::Error for invalid settings or a size beyond
   /// GL_MAX_VIEWPORT_DIMS.
   EyeStats renderEye(const EyeCamera& eye, const RenderSettings& settings);
+  /// As renderEye, with the output written straight into `destination` (a complete framebuffer on an sRGB8 colour
+  /// image of the eye's size, such as an OpenXR swapchain image) instead of the renderer's own, its rows in `order`;
+  /// readColor then reads `destination` (top row first), so it must outlive that.
+  EyeStats renderEye(const EyeCamera& eye, const RenderSettings& settings, const RenderTarget& destination, RowOrder order);
 
   /// With `on`, renderEye also counts each stage's work (EyeStats::work): the splat's points are drawn a second time
   /// into a fragment counter and the merge's classes are counted, so its stage times are not the frame's. Throws
@@ -48,8 +52,13 @@ class SosRenderer {
   DepthImage readDistance() const;
   std::vector<std::uint8_t> readHoles() const;
 
-  /// The last renderEye's output (sRGB8, row 0 at t = 0 is the image's top row), for passes that follow (distortion).
+  /// The last renderEye's own output (sRGB8, row 0 at t = 0 is the image's top row), for passes that follow
+  /// (distortion); empty after a renderEye into a destination.
   const Texture2D& outputTexture() const { return targets_.output.texture; }
+
+  /// The last renderEye's merged distance (R32F at the eye-scaled size, kNoDistance where none), for passes that
+  /// follow (the depth an OpenXR layer submits).
+  const Texture2D& distanceTexture() const { return targets_.mergeDistance; }
 
   /// How stage times are measured ("timer queries" or "glFinish-bounded").
   const char* timingMethod() const { return timer_->method(); }
@@ -59,6 +68,7 @@ class SosRenderer {
 
  private:
   EyeLayout layoutFor(const EyeCamera& outputEye, const EyeCamera& eye, const RenderSettings& s) const;
+  EyeStats render(const EyeCamera& outputEye, const RenderSettings& s, const RenderTarget* destination, RowOrder order);
 
   const GpuSosDataset& dataset_;
   SplatPass splat_;

@@ -25,6 +25,7 @@ class EglContext {
   void makeCurrent() const;
   const EglDisplay& display() const { return display_; }
   EGLContext context() const { return context_; }
+  EGLConfig config() const { return config_; }  ///< the config the context was created on (OpenXR's EGL binding)
   explicit operator bool() const { return context_ != EGL_NO_CONTEXT; }
 
  protected:
@@ -43,6 +44,7 @@ class EglContext {
 
  private:
   EglDisplay display_;
+  EGLConfig config_ = nullptr;
   EGLContext context_ = EGL_NO_CONTEXT;
   EGLSurface surface_ = EGL_NO_SURFACE;
 };

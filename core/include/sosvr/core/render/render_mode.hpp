@@ -25,4 +25,9 @@ Pose filterHeadPose(const Pose& head, RenderMode mode);
 /// head pose in mono modes. Throws sosvr::Error for a negative or non-finite ipd.
 std::array<Pose, 2> eyePoses(const Pose& head, RenderMode mode, double ipd = kDefaultIpd);
 
+/// Eye poses from the views a runtime gives (OpenXR: each with its own position and orientation): the views' centre
+/// is filtered as filterHeadPose does; stereo modes keep each eye's offset from it (the runtime's IPD), mono modes
+/// put both eyes at the centre. Orientations stay the views'.
+std::array<Pose, 2> eyePosesFromViews(const std::array<Pose, 2>& views, RenderMode mode);
+
 }  // namespace sosvr

@@ -16,6 +16,7 @@ PACKAGES="
   libopenimageio-dev:arm64 libhidapi-dev:arm64 libusb-1.0-0-dev:arm64 zlib1g-dev:arm64
   libgtest-dev:arm64 libgmock-dev:arm64
   libx11-dev:arm64 libxrandr-dev:arm64
+  libopenxr-dev:arm64
 "
 missing=""
 for p in $PACKAGES; do

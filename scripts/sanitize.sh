@@ -8,8 +8,10 @@ cd "$(dirname "$0")/.."
 
 SOSVR_WITH_CLANG=1 ./scripts/setup.sh
 
+# The xr tests talk to the Monado of the plain build tree (scripts/build-monado.sh), built once, not instrumented.
 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DSOSVR_FUZZ=ON -DSOSVR_BUILD_TESTS=ON -DSOSVR_BUILD_BENCH=OFF -DSOSVR_WERROR=ON
+  -DSOSVR_FUZZ=ON -DSOSVR_BUILD_TESTS=ON -DSOSVR_BUILD_BENCH=OFF -DSOSVR_WERROR=ON \
+  -DSOSVR_MONADO_MANIFEST="$PWD/build/monado/build/openxr_monado-dev.json"
 cmake --build build-san -j2
 
 # Mesa's software driver, preloaded so that it stays resident: eglTerminate would otherwise unload it before the

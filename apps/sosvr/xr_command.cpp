@@ -110,14 +110,14 @@ int runXr(const XrOptions& o) {
     stages += part;
   }
   std::printf("render (both views, median): %.1f ms (%s)\n", report.renderMsMedian, stages.c_str());
+  // A signal ended the session cleanly, but a stopped run is not a result: nothing is written (exit 130 or 143).
+  throwIfInterrupted();
   if (!o.json.empty()) writeJsonFile(o.json, reportJson(report));
   if (recording) {
-    if (interruptSignal() != 0) throwIfInterrupted();  // a stopped recording is not a recording: leave nothing
     recording->commit();
     std::printf("recorded %d frames into %s\n", report.framesSubmitted, o.record.c_str());
   }
   if (report.lost) throw Error(report.endReason);
-  throwIfInterrupted();
   return 0;
 }
 

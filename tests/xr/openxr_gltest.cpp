@@ -240,6 +240,22 @@ TEST_F(OpenXr, UnwritableRecordingIsRefusedBeforeTheSession) {
   EXPECT_EQ(run.out.find("OpenXR runtime"), std::string::npos) << "refused before connecting";
 }
 
+// SIGINT mid-session: the session is ended, nothing is written, exit 130 with one line of sosvr's.
+TEST_F(OpenXr, InterruptEndsTheSessionAndLeavesNothing) {
+  const fs::path record = scratch_.path() / "record", json = scratch_.path() / "report.json";
+  const std::string script = "XR_RUNTIME_JSON='" + kMonado + "' '" SOSVR_TOOL "' xr --scene room --scene-size 128x64 --record '" +
+                             record.string() + "' --json '" + json.string() + "' & pid=$!; sleep 4; kill -INT $pid; wait $pid";
+  const test::ToolRun run = test::runTool("/bin/sh", {"-c", script}, {}, scratch_.path());
+  EXPECT_EQ(run.exitCode, 130) << run.err;
+  const std::vector<std::string> lines = test::nonEmptyLines(run.err);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back(), "sosvr xr: interrupted by SIGINT; nothing half-written was kept");
+  EXPECT_FALSE(fs::exists(record));
+  EXPECT_FALSE(fs::exists(json));
+  for (const auto& entry : fs::directory_iterator(scratch_.path()))
+    EXPECT_EQ(entry.path().filename().string().find(".record"), std::string::npos) << "a staging folder was left: " << entry.path();
+}
+
 // The pose source `study run --pose-source openxr` takes: a headless session's head, in the same world frame.
 TEST_F(OpenXr, PoseSourceGivesTheRuntimesHeadFromTheSosCentre) {
   setenv("XR_RUNTIME_JSON", kMonado.c_str(), 1);

@@ -1,0 +1,173 @@
+// What the OpenXR frame loop asks of the renderer, without a runtime: the eye rendered straight into an image the
+// renderer does not own with its rows in GL's order (a swapchain image), and the merged distance as a depth layer.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "gl_test_context.hpp"
+#include "gles/render_fixture.hpp"
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/geometry/srgb.hpp"
+#include "sosvr/gles/depth_submit_pass.hpp"
+#include "sosvr/gles/program.hpp"
+#include "sosvr/gles/readback.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/vertex_array.hpp"
+
+namespace sosvr::gles {
+namespace {
+
+// A colour image (and optionally a depth image) of the eye's size, owned here as a runtime owns its swapchain's.
+struct ForeignImage {
+  Texture2D color, depth{NoCreate};
+  RenderTarget target;
+
+  ForeignImage(int width, int height, GLenum colorFormat, bool withDepth) {
+    color.allocate(colorFormat, width, height);
+    target.framebuffer = Framebuffer();
+    target.framebuffer.attachForeign(GL_COLOR_ATTACHMENT0, color.id());
+    if (withDepth) {
+      depth = Texture2D();
+      depth.allocate(GL_DEPTH_COMPONENT32F, width, height);
+      target.framebuffer.attachForeign(GL_DEPTH_ATTACHMENT, depth.id());
+    }
+    target.framebuffer.requireComplete("test image");
+    target.width = width;
+    target.height = height;
+  }
+};
+
+ColorImage mirrored(ColorImage image) {
+  const auto row = static_cast<std::ptrdiff_t>(image.width) * 3;
+  for (int y = 0; y < image.height / 2; ++y)
+    std::swap_ranges(image.rgb.begin() + y * row, image.rgb.begin() + (y + 1) * row, image.rgb.begin() + (image.height - 1 - y) * row);
+  return image;
+}
+
+// In sRGB codes, as the images are stored.
+int largestDifference(const ColorImage& a, const ColorImage& b) {
+  int d = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) d = std::max(d, std::abs(linearToSrgb8(a.rgb[i]) - linearToSrgb8(b.rgb[i])));
+  return d;
+}
+
+class OpenXrOutput : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    test::glContext();
+    dataset_ = new SosDataset(traceSos(makeBuiltinScene("room"), SosParams{}, 256, 128, test::traceOptions(1)));
+    gpu_ = new GpuSosDataset(*dataset_);
+  }
+  static void TearDownTestSuite() {
+    delete gpu_;
+    delete dataset_;
+  }
+  static EyeCamera eye() {
+    // Asymmetric and not square, so that a row mirror cannot pass for the identity.
+    return EyeCamera{Pose{{0.03, -0.02, 0.01}, glm::angleAxis(0.3, glm::normalize(glm::dvec3(0.2, 1.0, 0.1)))}, Fov{-0.8, 0.7, 0.75, -0.6}, 96, 80};
+  }
+  static SosDataset* dataset_;
+  static GpuSosDataset* gpu_;
+};
+SosDataset* OpenXrOutput::dataset_ = nullptr;
+GpuSosDataset* OpenXrOutput::gpu_ = nullptr;
+
+// Rows in GL's order come from the composite (or the resolve) reading mirrored coordinates: the same pixels, so the
+// image the runtime reads is the renderer's own turned upside down in memory, and readColor gives it back upright.
+TEST_F(OpenXrOutput, ForeignBottomUpImageHoldsTheSameImageMirrored) {
+  for (double eyeScale : {1.0, 0.5}) {
+    RenderSettings s;
+    s.eyeScale = eyeScale;
+    SosRenderer renderer(*gpu_, s);
+    renderer.renderEye(eye(), s);
+    const ColorImage own = renderer.readColor();
+    ForeignImage image(eye().width, eye().height, GL_SRGB8_ALPHA8, false);
+    renderer.renderEye(eye(), s, image.target, RowOrder::BottomUp);
+    EXPECT_FALSE(renderer.outputTexture()) << "no output of its own is held while writing into another's";
+    const ColorImage upright = renderer.readColor();
+    // glReadPixels gives GL's row 0 first, which is the image's bottom row here.
+    const ColorImage raw = readSrgb8Color(image.target.framebuffer, image.target.width, image.target.height);
+    EXPECT_NO_GL_ERROR();
+    if (eyeScale == 1.0) {
+      EXPECT_EQ(largestDifference(own, upright), 0);  // texel fetches at mirrored integer positions: exact
+      EXPECT_EQ(largestDifference(own, mirrored(raw)), 0);
+    } else {
+      // The resolve's bilinear read at 1 − v: the weights may differ in their last bit, so one sRGB code at most.
+      EXPECT_LE(largestDifference(own, upright), 1) << "eye scale " << eyeScale;
+      EXPECT_LE(largestDifference(own, mirrored(raw)), 1) << "eye scale " << eyeScale;
+    }
+    EXPECT_THROW(renderer.renderEye(EyeCamera{eye().pose, eye().fov, 32, 32}, s, image.target, RowOrder::BottomUp), Error);
+  }
+}
+
+// The depth layer: window depth 1 − n/z of the pixel's eye-space depth z, 1 for no distance. Probed through the
+// depth test: a full-screen triangle at window depth 0.5 drawn with GL_LESS covers exactly the pixels whose stored
+// depth exceeds 0.5, i.e. z > 2n, which the CPU predicts from the renderer's distances.
+TEST_F(OpenXrOutput, DepthLayerIsTheInfiniteFarProjectionOfTheMergedDistance) {
+  RenderSettings s;
+  SosRenderer renderer(*gpu_, s);
+  const EyeCamera camera = eye();
+  renderer.renderEye(camera, s);
+  const DepthImage distance = renderer.readDistance();
+  std::vector<double> z(distance.values.size());
+  std::vector<double> finite;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * camera.width + x;
+      const glm::dvec3 ray = camera.localRay(x + 0.5, y + 0.5);
+      z[i] = distance.values[i] * -ray.z;
+      if (std::isfinite(z[i])) finite.push_back(z[i]);
+    }
+  ASSERT_GT(finite.size(), z.size() / 2);
+  std::sort(finite.begin(), finite.end());
+
+  Texture2D white;
+  const unsigned char texel[4] = {255, 255, 255, 255};
+  white.allocate(GL_RGBA8, 1, 1).setImage(0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  const Program probe = buildProgram("fullscreen.vert", "resolve.frag");
+  VertexArray vao;
+  DepthSubmitPass depth;
+  for (RowOrder order : {RowOrder::TopDown, RowOrder::BottomUp})
+    for (double quantile : {0.25, 0.5, 0.75}) {
+      const float nearZ = static_cast<float>(0.5 * finite[static_cast<size_t>(quantile * (finite.size() - 1))]);
+      ForeignImage image(camera.width, camera.height, GL_RGBA8, true);
+      vao.bind();
+      depth.draw(renderer.distanceTexture(), image.target, camera.fov, nearZ, order);
+      image.target.framebuffer.bind();
+      glClearColor(0, 0, 0, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      probe.use();
+      white.bind(0);
+      glUniform1i(glGetUniformLocation(probe.id(), "uImage"), 0);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);
+      glDepthMask(GL_FALSE);
+      glViewport(0, 0, camera.width, camera.height);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_DEPTH_TEST);
+      std::vector<unsigned char> rgba(static_cast<size_t>(camera.width) * camera.height * 4);
+      glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+      EXPECT_NO_GL_ERROR();
+      int wrong = 0, covered = 0;
+      for (int row = 0; row < camera.height; ++row)
+        for (int x = 0; x < camera.width; ++x) {
+          const int y = order == RowOrder::BottomUp ? camera.height - 1 - row : row;  // the image row of GL row `row`
+          const double zi = z[static_cast<size_t>(y) * camera.width + x];
+          const bool drawn = rgba[(static_cast<size_t>(row) * camera.width + x) * 4] == 255;
+          covered += drawn;
+          // At the threshold itself float rounding decides; 1e-4 of it either side is not judged.
+          if (std::isfinite(zi) && std::abs(zi - 2.0 * nearZ) < 2e-4 * nearZ) continue;
+          wrong += drawn != (!std::isfinite(zi) || zi > 2.0 * nearZ);
+        }
+      EXPECT_EQ(wrong, 0) << "near " << nearZ << (order == RowOrder::BottomUp ? " bottom-up" : " top-down");
+      EXPECT_GT(covered, 0);
+      EXPECT_LT(covered, camera.width * camera.height);
+    }
+}
+
+}  // namespace
+}  // namespace sosvr::gles

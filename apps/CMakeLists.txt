@@ -4,6 +4,7 @@ add_executable(sosvr
   sosvr/cli_values.cpp
   sosvr/compare_command.cpp
   sosvr/eval_command.cpp
+  sosvr/head_source.cpp
   sosvr/headset_display.cpp
   sosvr/hmd_command.cpp
   sosvr/import_blender_command.cpp

@@ -25,7 +25,7 @@
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/gles/stereo_screen.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
-#include "sosvr/hmd/fusion/hmd_pose_source.hpp"
+#include "head_source.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
 #include "sosvr/platform/headless_context.hpp"
 #include "render_knobs.hpp"
@@ -77,16 +77,16 @@ std::string frameName(size_t k) {
 
 // Frames from a headset or tracker: a replay is sampled at --hmd-rate over the capture (or --hmd-seconds of it),
 // deterministically; a live device is sampled as the frames are rendered (see runRender).
-std::vector<Frame> framesFromHmd(const RenderOptions& o, hmd::HmdPoseSource& source) {
-  const bool replay = o.hmd.starts_with("replay:");
-  const double seconds = replay ? (o.hmdSeconds > 0 ? std::min(o.hmdSeconds, source.durationSeconds()) : source.durationSeconds())
+std::vector<Frame> framesFromHmd(const RenderOptions& o, HeadSource& source) {
+  const bool replay = !source.live();
+  const double seconds = replay ? (o.hmdSeconds > 0 ? std::min(o.hmdSeconds, source.replaySeconds) : source.replaySeconds)
                                 : (o.hmdSeconds > 0 ? o.hmdSeconds : 5.0);
   const size_t count = static_cast<size_t>(std::floor(seconds * o.hmdRate)) + 1;
   std::vector<Frame> frames;
   for (size_t k = 0; k < count; ++k) {
     Frame frame{frameName(k), {}, false};
     if (replay) {
-      const PoseEstimate e = source.estimate(static_cast<double>(k) / o.hmdRate);
+      const PoseEstimate e = source.poses->estimate(static_cast<double>(k) / o.hmdRate);
       frame.head = e.pose, frame.stale = e.stale;
     }
     frames.push_back(frame);
@@ -123,13 +123,13 @@ int runRender(const RenderOptions& o) {
     viewer = hmd::readViewerProfile(o.distort);
     if (o.eye != "both") throw Error("--distort draws both eyes onto the headset's screen: leave --eye at both");
   }
-  std::unique_ptr<hmd::HmdPoseSource> headset;
+  std::optional<HeadSource> headset;
   if (!o.hmd.empty()) {
     hmd::HmdSourceOptions hmdOptions;
     hmdOptions.driver = o.hmdDriver;
-    headset = hmd::HmdPoseSource::open(o.hmd, hmdOptions);
+    headset = openHeadSource(o.hmd, hmdOptions);
   }
-  const bool live = headset && !o.hmd.starts_with("replay:");
+  const bool live = headset && headset->live();
   const std::vector<Frame> frames = headset ? framesFromHmd(o, *headset) : framesFrom(o);
   const bool series = frames.size() > 1 || !o.trajectory.empty() || headset;
   // A frame folder is staged now (its parent created or refused before any tracing or GL work).
@@ -161,7 +161,7 @@ int runRender(const RenderOptions& o) {
   const gles::GpuSosDataset gpu(dataset, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16,
                                gles::colorLevelsFor(settings));
   gles::SosRenderer renderer(gpu, settings);
-  if (headset) std::printf("head poses: %s, %zu frames at %.0f Hz\n", headset->description().c_str(), frames.size(), o.hmdRate);
+  if (headset) std::printf("head poses: %s, %zu frames at %.0f Hz\n", headset->description.c_str(), frames.size(), o.hmdRate);
   // Predistortion: one mesh per eye, each eye rendered with the FOV its lens shows, both drawn onto the screen.
   std::optional<gles::StereoScreen> distortion;
   std::vector<hmd::DistortionMesh> meshes;
@@ -198,7 +198,7 @@ int runRender(const RenderOptions& o) {
     Pose head = frames[f].head;
     bool stale = frames[f].stale;
     if (live) {  // the pose at the moment this frame starts
-      const PoseEstimate e = headset->estimate(headset->elapsedSeconds());
+      const PoseEstimate e = headset->poses->estimate(headset->now());
       head = e.pose, stale = e.stale;
     }
     staleFrames += stale;
@@ -306,7 +306,7 @@ Command addRenderCommand(CLI::App& parent) {
   sub->add_flag("--gt", o->gt, "Compare each eye with the scene's ray-traced ground truth (PSNR, SSIM)");
   sub->add_flag("--error-map", o->errorMap, "With --gt and --out: also write where the render differs from the truth (PNG)");
   sub->add_option("--gt-samples", o->gtSamples, "Ground truth: NxN samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
-  sub->add_option("--hmd", o->hmd, "Head poses from a headset or tracker: replay:FILE, device or device:PATH")
+  sub->add_option("--hmd", o->hmd, "Head poses from a headset or tracker: replay:FILE, device or device:PATH, or openxr (the OpenXR runtime's head)")
       ->excludes(pose)->excludes(trajectory);
   sub->add_option("--hmd-driver", o->hmdDriver, "Driver for --hmd when the VID/PID is not a known one")->check(CLI::IsMember({"rift", "vive", "tracker"}));
   sub->add_option("--hmd-rate", o->hmdRate, "Frames per second of head poses taken from --hmd")->capture_default_str()->check(CLI::Range(1.0, 1000.0));

@@ -10,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "cli_values.hpp"
+#include "head_source.hpp"
 #include "headset_display.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/data/sos_dataset.hpp"
@@ -21,33 +22,12 @@
 #include "sosvr/core/study/rating_screen.hpp"
 #include "sosvr/core/study/study_session.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/hmd/fusion/hmd_pose_source.hpp"
 #include "sosvr/platform/headless_context.hpp"
-#ifdef SOSVR_HAVE_OPENXR
-#include "sosvr/gles/openxr_pose_source.hpp"
-#endif
 
 namespace sosvr::app {
 
 namespace {
 
-// The head from an OpenXR runtime, with its clock (the session runs in real time, as a live headset's).
-struct OpenXrHead {
-  std::unique_ptr<PoseSource> poses;
-  std::function<double()> now;
-  std::string description;
-};
-
-OpenXrHead openOpenXrPoseSource() {
-#ifdef SOSVR_HAVE_OPENXR
-  auto source = gles::OpenXrPoseSource::open();
-  gles::OpenXrPoseSource* raw = source.get();
-  std::string description = raw->description();
-  return {std::move(source), [raw] { return raw->elapsedSeconds(); }, std::move(description)};
-#else
-  throw Error("--pose-source openxr: this sosvr was built without the OpenXR loader (install libopenxr-dev and rebuild)");
-#endif
-}
 
 // The study's keys: Escape stops; left/down and right/up move the rating, Enter or Space confirms it.
 std::optional<SessionInput> sessionInput(platform::Key key) {
@@ -103,30 +83,24 @@ int runStudy(const StudyRunOptions& o) {
   double sessionSeconds = 1.0;
   for (const auto& t : trials) sessionSeconds += 2 * t.timing.stimulusSeconds + t.timing.restSeconds;
 
-  // Head poses: the seeded synthetic motion, a trajectory CSV, a HID capture or a live headset (HMD layer).
+  // Head poses: the seeded synthetic motion, a trajectory CSV, a HID capture, a live headset (HMD layer) or an
+  // OpenXR runtime's head.
   std::unique_ptr<PoseSource> poses;
-  hmd::HmdPoseSource* headset = nullptr;
-  std::function<double()> openxrNow;  // the runtime's clock, for a live OpenXR head
+  std::function<double()> liveClock;  // a live device's or runtime's own clock
   if (o.poseSource == "synthetic") {
     poses = std::make_unique<TrajectoryPoseSource>(synthesizeHeadMotion(sessionSeconds, o.seed));
-  } else if (o.poseSource == "openxr") {
-    auto source = openOpenXrPoseSource();
-    std::printf("head poses: %s\n", source.description.c_str());
-    openxrNow = source.now;
-    poses = std::move(source.poses);
-  } else if (o.poseSource.starts_with("replay:") || o.poseSource == "device" || o.poseSource.starts_with("device:")) {
-    auto source = hmd::HmdPoseSource::open(o.poseSource);
-    headset = source.get();
-    poses = std::move(source);
+  } else if (isHeadSourceSpec(o.poseSource)) {
+    HeadSource head = openHeadSource(o.poseSource);
+    if (head.live()) std::printf("head poses: %s\n", head.description.c_str());
+    liveClock = head.now;
+    poses = std::move(head.poses);
   } else {
     poses = std::make_unique<TrajectoryPoseSource>(parseTrajectoryCsv(readFileBytes(o.poseSource), o.poseSource));
   }
-  const bool liveHeadset = headset && !o.poseSource.starts_with("replay:");
   // Real time: a live headset's own clock, or a steady clock from the start (an interactive session).
   const auto start = std::chrono::steady_clock::now();
   std::function<double()> now;
-  if (liveHeadset) now = [headset] { return headset->elapsedSeconds(); };
-  else if (openxrNow) now = openxrNow;
+  if (liveClock) now = liveClock;
   else if (interactive) now = [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
   ScriptedRater scripted(o.seed);

@@ -271,5 +271,18 @@ TEST_F(OpenXr, PoseSourceGivesTheRuntimesHeadFromTheSosCentre) {
   EXPECT_GE(source->elapsedSeconds(), 0.0);
 }
 
+// `render --hmd openxr`: frames rendered from the runtime's head as it moves, none of them stale.
+TEST_F(OpenXr, RenderTakesTheRuntimesHead) {
+  const fs::path out = scratch_.path() / "frames";
+  const test::ToolRun run = test::runTool(SOSVR_TOOL,
+                                          {"render", "--scene", "room", "--scene-size", "128x64", "--hmd", "openxr", "--hmd-seconds", "0.3",
+                                           "--hmd-rate", "10", "--size", "48x48", "--out", out.string()},
+                                          {"XR_RUNTIME_JSON=" + kMonado}, scratch_.path());
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("head poses: OpenXR Monado: Simulated HMD"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("0 of 4 frames had a stale head pose"), std::string::npos) << run.out;
+  EXPECT_TRUE(fs::exists(out / "frame_00003_left.png")) << run.out;
+}
+
 }  // namespace
 }  // namespace sosvr

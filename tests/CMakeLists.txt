@@ -376,6 +376,12 @@ if(SOSVR_FUZZ)
   set_tests_properties(cli.soak_small PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::quarantine_size_mb=0")
 endif()
 sosvr_add_cli_test(soak_bad_warmup cpu 1 "--warmup must be smaller than --frames" soak --frames 10 --warmup 10)
+if(SOSVR_HAVE_OPENXR)
+  # Refused before any runtime is asked (the OpenXR tests themselves are OpenXr.*, against Monado).
+  sosvr_add_cli_test(xr_needs_one_source cpu 1 "sosvr xr: give exactly one of --sos DIR or --scene NAME" xr --frames 1)
+  sosvr_add_cli_test(xr_bad_frames cpu 2 "sosvr: --frames: Value 0 not in range" xr --scene room --frames 0)
+  sosvr_add_cli_test(xr_bad_mode cpu 2 "sosvr: --mode" xr --scene room --mode 7)
+endif()
 
 # sosvr hmd (fixtures: tests/data/make_rift_capture.py writes them from the documented format)
 set(HMD_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -82,162 +82,194 @@ std::string glFormatName(int64_t format) {
   }
 }
 
-OpenXrPlayReport playOpenXr(platform::OpenXrSession& session, const platform::OpenXrInstance& instance, const GpuSosDataset& dataset,
-                            const OpenXrPlayOptions& options) {
-  OpenXrPlayReport report;
-  report.runtime = instance.runtimeName();
-  report.system = instance.systemName();
-  report.space = session.baseSpaceType() == XR_REFERENCE_SPACE_TYPE_STAGE ? "stage" : "local";
-  const std::vector<int64_t> formats = session.swapchainFormats();
-  // sRGB only: the renderer writes linear colour that the image encodes, which is what the runtime then reads.
-  const std::optional<int64_t> color = firstOffered(formats, {GL_SRGB8_ALPHA8, GL_SRGB8});
-  if (!color) {
-    std::string offered;
-    for (int64_t f : formats) offered += (offered.empty() ? "" : ", ") + glFormatName(f);
-    throw Error("the OpenXR runtime offers no sRGB swapchain format (it offers " + offered + ")");
-  }
-  std::optional<int64_t> depth;
-  if (options.submitDepth && instance.enabled(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME))
-    depth = firstOffered(formats, {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT16});
-  report.colorFormat = glFormatName(*color);
-  if (depth) report.depthFormat = glFormatName(*depth);
+namespace {
 
-  const auto& configViews = instance.views();
-  report.viewWidth = static_cast<int>(configViews[0].recommendedImageRectWidth);
-  report.viewHeight = static_cast<int>(configViews[0].recommendedImageRectHeight);
-  XrSwapchainUsageFlags colorUsage = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT;
-  if (options.recordInto) colorUsage |= XR_SWAPCHAIN_USAGE_TRANSFER_SRC_BIT;  // read back for the recording
-  std::array<ViewChain, 2> chains;
-  for (size_t v = 0; v < 2; ++v) {
-    const int w = static_cast<int>(configViews[v].recommendedImageRectWidth), h = static_cast<int>(configViews[v].recommendedImageRectHeight);
-    ViewChain& chain = chains[v];
-    chain.color = platform::OpenXrSwapchain(session.handle(), *color, w, h, colorUsage);
-    for (uint32_t image : chain.color.images()) chain.colorTargets.push_back(foreignTarget(image, w, h, GL_COLOR_ATTACHMENT0));
-    if (depth) {
+// One view's submission this frame: its projection view and, where depth goes too, the depth info it points at.
+struct SubmittedView {
+  XrCompositionLayerProjectionView view = platform::xrStruct<XrCompositionLayerProjectionView>(XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW);
+  XrCompositionLayerDepthInfoKHR depth = platform::xrStruct<XrCompositionLayerDepthInfoKHR>(XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR);
+};
+
+class FrameLoop {
+ public:
+  FrameLoop(platform::OpenXrSession& session, const platform::OpenXrInstance& instance, const GpuSosDataset& dataset,
+            const OpenXrPlayOptions& options)
+      : session_(session), options_(options), renderer_(dataset, options.settings) {
+    report_.runtime = instance.runtimeName();
+    report_.system = instance.systemName();
+    report_.space = session.baseSpaceType() == XR_REFERENCE_SPACE_TYPE_STAGE ? "stage" : "local";
+    const std::vector<int64_t> formats = session.swapchainFormats();
+    // sRGB only: the renderer writes linear colour that the image encodes, which is what the runtime then reads.
+    const std::optional<int64_t> color = firstOffered(formats, {GL_SRGB8_ALPHA8, GL_SRGB8});
+    if (!color) {
+      std::string offered;
+      for (int64_t f : formats) offered += (offered.empty() ? "" : ", ") + glFormatName(f);
+      throw Error("the OpenXR runtime offers no sRGB swapchain format (it offers " + offered + ")");
+    }
+    std::optional<int64_t> depth;
+    if (options.submitDepth && instance.enabled(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME))
+      depth = firstOffered(formats, {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT16});
+    report_.colorFormat = glFormatName(*color);
+    if (depth) report_.depthFormat = glFormatName(*depth);
+    const auto& configViews = instance.views();
+    report_.viewWidth = static_cast<int>(configViews[0].recommendedImageRectWidth);
+    report_.viewHeight = static_cast<int>(configViews[0].recommendedImageRectHeight);
+    XrSwapchainUsageFlags colorUsage = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT;
+    if (options.recordInto) colorUsage |= XR_SWAPCHAIN_USAGE_TRANSFER_SRC_BIT;  // read back for the recording
+    for (size_t v = 0; v < 2; ++v) {
+      const int w = static_cast<int>(configViews[v].recommendedImageRectWidth), h = static_cast<int>(configViews[v].recommendedImageRectHeight);
+      ViewChain& chain = chains_[v];
+      chain.color = platform::OpenXrSwapchain(session.handle(), *color, w, h, colorUsage);
+      for (uint32_t image : chain.color.images()) chain.colorTargets.push_back(foreignTarget(image, w, h, GL_COLOR_ATTACHMENT0));
+      if (!depth) continue;
       chain.depth = platform::OpenXrSwapchain(session.handle(), *depth, w, h, XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
       for (uint32_t image : chain.depth.images()) chain.depthTargets.push_back(foreignTarget(image, w, h, GL_DEPTH_ATTACHMENT));
     }
+    report_.lateMeasure = session.now() ? "submitted after the predicted display time (the runtime's clock)"
+                                        : "the frame took longer than the predicted display period (no XR_KHR_convert_timespec_time)";
   }
 
-  SosRenderer renderer(dataset, options.settings);
-  DepthSubmitPass depthPass;
-  std::string views = "frame,view,px,py,pz,qx,qy,qz,qw,fov_left,fov_right,fov_up,fov_down,width,height,display_time_ns\n";
-  report.lateMeasure = session.now() ? "submitted after the predicted display time (the runtime's clock)"
-                                     : "the frame took longer than the predicted display period (no XR_KHR_convert_timespec_time)";
-
-  std::vector<double> periods, renderMs;
-  std::map<Stage, std::vector<double>> stageMs;
-  bool exitRequested = false;
-  const Clock::time_point start = Clock::now();
-  while (session.pollEvents()) {
-    const bool done = options.frames > 0 && report.framesSubmitted >= options.frames;
-    if (!exitRequested && (done || (options.stopRequested && options.stopRequested()))) {
-      session.requestExit();
-      exitRequested = true;
-      continue;
-    }
-    if (!session.running()) {
-      if (report.framesWaited == 0 && Clock::now() - start > kReadyTimeout)
-        throw Error("the OpenXR session did not become ready within 20 s (it is " + platform::sessionStateName(session.state()) + ")");
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      continue;
-    }
-    const XrFrameState frame = session.waitFrame();
-    const Clock::time_point frameStart = Clock::now();
-    ++report.framesWaited;
-    periods.push_back(static_cast<double>(frame.predictedDisplayPeriod) * 1e-6);
-    session.beginFrame();
-
-    std::vector<const XrCompositionLayerBaseHeader*> layers;
-    auto layer = platform::xrStruct<XrCompositionLayerProjection>(XR_TYPE_COMPOSITION_LAYER_PROJECTION);
-    std::array<XrCompositionLayerProjectionView, 2> projected{};
-    std::array<XrCompositionLayerDepthInfoKHR, 2> depthInfo{};
-    std::optional<std::array<XrView, 2>> located;
-    if (frame.shouldRender && session.centreOnHead(frame.predictedDisplayTime)) located = session.locateViews(frame.predictedDisplayTime);
-    if (located) {
-      const std::array<Pose, 2> eyes = eyePosesFromViews({poseFromXr((*located)[0].pose, "view 0"), poseFromXr((*located)[1].pose, "view 1")}, options.mode);
-      double frameMs = 0.0;
-      std::map<Stage, double> frameStages;
-      for (size_t v = 0; v < 2; ++v) {
-        ViewChain& chain = chains[v];
-        const EyeCamera eye{eyes[v], fovFromXr((*located)[v].fov), chain.color.width(), chain.color.height()};
-        const uint32_t image = chain.color.acquire();
-        const EyeStats stats = renderer.renderEye(eye, options.settings, chain.colorTargets[image], RowOrder::BottomUp);
-        frameMs += stats.frameMs();
-        for (const auto& [stage, ms] : stats.stageMs) frameStages[stage] += ms;
-        projected[v] = platform::xrStruct<XrCompositionLayerProjectionView>(XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW);
-        projected[v].pose = poseToXr(eyes[v]);  // the pose rendered (after the mode's filter), so the runtime reprojects from it
-        projected[v].fov = (*located)[v].fov;
-        projected[v].subImage = chain.color.subImage();
-        if (depth) {
-          const uint32_t depthImage = chain.depth.acquire();
-          depthPass.draw(renderer.distanceTexture(), chain.depthTargets[depthImage], eye.fov, kDepthNear, RowOrder::BottomUp);
-          depthInfo[v] = platform::xrStruct<XrCompositionLayerDepthInfoKHR>(XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR);
-          depthInfo[v].subImage = chain.depth.subImage();
-          depthInfo[v].minDepth = 0.0f;
-          depthInfo[v].maxDepth = 1.0f;
-          depthInfo[v].nearZ = kDepthNear;
-          depthInfo[v].farZ = INFINITY;
-          projected[v].next = &depthInfo[v];
-        }
-        if (options.recordInto) {
-          char name[48];
-          std::snprintf(name, sizeof name, "frame_%05d_view_%zu.png", report.framesSubmitted, v);
-          writeColorImage(*options.recordInto / name, renderer.readColor());
-          const Pose& p = eyes[v];
-          const Fov& f = eye.fov;
-          views += std::to_string(report.framesSubmitted);
-          views += ',';
-          views += std::to_string(v);
-          for (double value : {p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w,
-                               degrees(f.angleLeft), degrees(f.angleRight), degrees(f.angleUp), degrees(f.angleDown)}) {
-            views += ',';
-            views += csvNumber(value);
-          }
-          for (long long value : {static_cast<long long>(eye.width), static_cast<long long>(eye.height),
-                                  static_cast<long long>(frame.predictedDisplayTime)}) {
-            views += ',';
-            views += std::to_string(value);
-          }
-          views += '\n';
-        }
-        SOSVR_GL_CHECK("OpenXR view");
-        chain.color.release();
-        if (depth) chain.depth.release();
+  OpenXrPlayReport run() {
+    bool exitRequested = false;
+    const Clock::time_point start = Clock::now();
+    while (session_.pollEvents()) {
+      const bool done = options_.frames > 0 && report_.framesSubmitted >= options_.frames;
+      if (!exitRequested && (done || (options_.stopRequested && options_.stopRequested()))) {
+        session_.requestExit();
+        exitRequested = true;
+        continue;
       }
-      layer.space = session.worldSpace();
-      layer.viewCount = 2;
-      layer.views = projected.data();
-      layers.push_back(reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer));
-      renderMs.push_back(frameMs);
-      for (const auto& [stage, ms] : frameStages) stageMs[stage].push_back(ms);
+      if (session_.running()) {
+        frame();
+        continue;
+      }
+      if (report_.framesWaited == 0 && Clock::now() - start > kReadyTimeout)
+        throw Error("the OpenXR session did not become ready within 20 s (it is " + platform::sessionStateName(session_.state()) + ")");
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    session.endFrame(frame.predictedDisplayTime, layers);
-    if (!located) {
-      ++report.framesNotRendered;
-      continue;
-    }
-    const std::optional<XrTime> now = session.now();
-    const bool late = now ? *now > frame.predictedDisplayTime
-                          : std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count() > periods.back();
-    if (late) ++report.framesLate;
-    if (options.onFrame) options.onFrame(report.framesSubmitted);
-    ++report.framesSubmitted;
+    return finish();
   }
 
-  for (XrSessionState s : session.stateHistory()) report.states.push_back(platform::sessionStateName(s));
-  report.endReason = session.endReason();
-  report.lost = session.lost();
-  if (!periods.empty()) report.displayPeriodMs = median(periods);
-  if (!renderMs.empty()) report.renderMsMedian = median(renderMs);
-  for (const auto& [stage, values] : stageMs) report.stageMsMedian[stage] = median(values);
-  if (options.recordInto) {
-    const std::filesystem::path csvPath = *options.recordInto / "views.csv";
-    std::ofstream csv(csvPath);
-    csv << views;
-    if (!csv.flush()) throw Error("cannot write " + csvPath.string());
+ private:
+  // xrWaitFrame, the views rendered where the runtime wants them and tracks the head, xrEndFrame.
+  void frame() {
+    const XrFrameState frame = session_.waitFrame();
+    const Clock::time_point frameStart = Clock::now();
+    ++report_.framesWaited;
+    periods_.push_back(static_cast<double>(frame.predictedDisplayPeriod) * 1e-6);
+    session_.beginFrame();
+    std::optional<std::array<XrView, 2>> located;
+    if (frame.shouldRender && session_.centreOnHead(frame.predictedDisplayTime)) located = session_.locateViews(frame.predictedDisplayTime);
+    if (!located) {
+      session_.endFrame(frame.predictedDisplayTime, {});
+      ++report_.framesNotRendered;
+      return;
+    }
+    const std::array<Pose, 2> eyes =
+        eyePosesFromViews({poseFromXr((*located)[0].pose, "view 0"), poseFromXr((*located)[1].pose, "view 1")}, options_.mode);
+    std::array<SubmittedView, 2> submitted;
+    double frameMs = 0.0;
+    std::map<Stage, double> frameStages;
+    for (size_t v = 0; v < 2; ++v) {
+      const EyeStats stats = renderView(v, eyes[v], (*located)[v].fov, frame.predictedDisplayTime, submitted[v]);
+      frameMs += stats.frameMs();
+      for (const auto& [stage, ms] : stats.stageMs) frameStages[stage] += ms;
+    }
+    std::array<XrCompositionLayerProjectionView, 2> views{submitted[0].view, submitted[1].view};
+    auto layer = platform::xrStruct<XrCompositionLayerProjection>(XR_TYPE_COMPOSITION_LAYER_PROJECTION);
+    layer.space = session_.worldSpace();
+    layer.viewCount = 2;
+    layer.views = views.data();
+    session_.endFrame(frame.predictedDisplayTime, {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)});
+    renderMs_.push_back(frameMs);
+    for (const auto& [stage, ms] : frameStages) stageMs_[stage].push_back(ms);
+    const std::optional<XrTime> now = session_.now();
+    const bool late = now ? *now > frame.predictedDisplayTime
+                          : std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count() > periods_.back();
+    report_.framesLate += late;
+    ++report_.framesSubmitted;
   }
-  return report;
+
+  // One view into its swapchain image (and its distance into the depth image), released before xrEndFrame.
+  EyeStats renderView(size_t v, const Pose& eyePose, const XrFovf& fov, XrTime displayTime, SubmittedView& out) {
+    ViewChain& chain = chains_[v];
+    const EyeCamera eye{eyePose, fovFromXr(fov), chain.color.width(), chain.color.height()};
+    const uint32_t image = chain.color.acquire();
+    const EyeStats stats = renderer_.renderEye(eye, options_.settings, chain.colorTargets[image], RowOrder::BottomUp);
+    out.view.pose = poseToXr(eyePose);  // the pose rendered (after the mode's filter), so the runtime reprojects from it
+    out.view.fov = fov;
+    out.view.subImage = chain.color.subImage();
+    if (chain.depth.handle() != XR_NULL_HANDLE) {
+      const uint32_t depthImage = chain.depth.acquire();
+      depthPass_.draw(renderer_.distanceTexture(), chain.depthTargets[depthImage], eye.fov, kDepthNear, RowOrder::BottomUp);
+      out.depth.subImage = chain.depth.subImage();
+      out.depth.minDepth = 0.0f;
+      out.depth.maxDepth = 1.0f;
+      out.depth.nearZ = kDepthNear;
+      out.depth.farZ = INFINITY;
+      out.view.next = &out.depth;
+    }
+    if (options_.recordInto) record(v, eye, displayTime);
+    SOSVR_GL_CHECK("OpenXR view");
+    chain.color.release();
+    if (chain.depth.handle() != XR_NULL_HANDLE) chain.depth.release();
+    return stats;
+  }
+
+  // The view as submitted (read back from the swapchain image) and its row of views.csv.
+  void record(size_t v, const EyeCamera& eye, XrTime displayTime) {
+    char name[48];
+    std::snprintf(name, sizeof name, "frame_%05d_view_%zu.png", report_.framesSubmitted, v);
+    writeColorImage(*options_.recordInto / name, renderer_.readColor());
+    const Pose& p = eye.pose;
+    const Fov& f = eye.fov;
+    views_ += std::to_string(report_.framesSubmitted);
+    views_ += ',';
+    views_ += std::to_string(v);
+    for (double value : {p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w,
+                         degrees(f.angleLeft), degrees(f.angleRight), degrees(f.angleUp), degrees(f.angleDown)}) {
+      views_ += ',';
+      views_ += csvNumber(value);
+    }
+    for (long long value : {static_cast<long long>(eye.width), static_cast<long long>(eye.height), static_cast<long long>(displayTime)}) {
+      views_ += ',';
+      views_ += std::to_string(value);
+    }
+    views_ += '\n';
+  }
+
+  OpenXrPlayReport finish() {
+    for (XrSessionState s : session_.stateHistory()) report_.states.push_back(platform::sessionStateName(s));
+    report_.endReason = session_.endReason();
+    report_.lost = session_.lost();
+    if (!periods_.empty()) report_.displayPeriodMs = median(periods_);
+    if (!renderMs_.empty()) report_.renderMsMedian = median(renderMs_);
+    for (const auto& [stage, values] : stageMs_) report_.stageMsMedian[stage] = median(values);
+    if (options_.recordInto) {
+      const std::filesystem::path csvPath = *options_.recordInto / "views.csv";
+      std::ofstream csv(csvPath);
+      csv << views_;
+      if (!csv.flush()) throw Error("cannot write " + csvPath.string());
+    }
+    return report_;
+  }
+
+  platform::OpenXrSession& session_;
+  const OpenXrPlayOptions& options_;
+  std::array<ViewChain, 2> chains_;
+  SosRenderer renderer_;
+  DepthSubmitPass depthPass_;
+  OpenXrPlayReport report_;
+  std::string views_ = "frame,view,px,py,pz,qx,qy,qz,qw,fov_left,fov_right,fov_up,fov_down,width,height,display_time_ns\n";
+  std::vector<double> periods_, renderMs_;
+  std::map<Stage, std::vector<double>> stageMs_;
+};
+
+}  // namespace
+
+OpenXrPlayReport playOpenXr(platform::OpenXrSession& session, const platform::OpenXrInstance& instance, const GpuSosDataset& dataset,
+                            const OpenXrPlayOptions& options) {
+  return FrameLoop(session, instance, dataset, options).run();
 }
 
 }  // namespace sosvr::gles

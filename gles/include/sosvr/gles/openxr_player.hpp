@@ -28,8 +28,7 @@ struct OpenXrPlayOptions {
   /// this existing folder (the caller's StagingDirectory, so that a recording is all or nothing).
   std::optional<std::filesystem::path> recordInto;
   bool submitDepth = true;                ///< where the runtime enables XR_KHR_composition_layer_depth
-  std::function<bool()> stopRequested;    ///< polled once a frame (a signal): ends the session cleanly
-  std::function<void(int frame)> onFrame;  ///< after each submitted frame (progress)
+  std::function<bool()> stopRequested;  ///< polled once a frame (a signal): ends the session cleanly
 };
 
 struct OpenXrPlayReport {

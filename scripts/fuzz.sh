@@ -22,11 +22,12 @@ fi
 # shellcheck disable=SC2086
 cmake --build "$BUILD" -j2 --target $TARGETS
 
-for target in $TARGETS; do
+# One target: its corpus copied, fuzzed for SECONDS_EACH, its stats printed; non-zero on any finding.
+fuzz_target() {
+  target=$1
   corpus=build-fuzz/corpus/$target
   mkdir -p "$corpus" build-fuzz/findings
   cp fuzz/corpus/"$target"/* "$corpus"/
-  echo "fuzz: $target for $SECONDS_EACH s"
   log=build-fuzz/findings/$target.log
   # Sanitizer reports go to files: image decoding captures stderr (to fold a library's complaint into one line),
   # and a report written there while captured would be lost with the process.
@@ -38,9 +39,22 @@ for target in $TARGETS; do
     grep -E "^(==|SUMMARY|artifact_prefix|Test unit written)" "$log" | head -20 >&2 || true
     cat "$reports".* 2>/dev/null | grep -E "^(==|SUMMARY|    #[0-9])" | head -30 >&2 || true
     echo "fuzz: $target failed; the input and the full log are in build-fuzz/findings/" >&2
-    exit 1
+    return 1
   fi
-  grep -E "^stat::(number_of_executed_units|peak_rss_mb)" "$log" | tr '\n' ' '
-  echo
+  echo "fuzz: $target for $SECONDS_EACH s: $(grep -E "^stat::(number_of_executed_units|peak_rss_mb)" "$log" | tr '\n' ' ')"
+}
+
+# Two targets at a time (libFuzzer runs one process per target, and there are two cores): the same time for each
+# target in half the wall time.
+set -- $TARGETS
+failed=0
+while [ $# -gt 0 ]; do
+  fuzz_target "$1" & first=$!
+  second=""
+  if [ $# -gt 1 ]; then fuzz_target "$2" & second=$!; fi
+  wait "$first" || failed=1
+  if [ -n "$second" ]; then wait "$second" || failed=1; fi
+  shift; [ $# -gt 0 ] && shift
 done
+[ "$failed" -eq 0 ] || exit 1
 echo "fuzz: all targets clean"

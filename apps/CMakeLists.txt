@@ -17,5 +17,7 @@ add_executable(sosvr
   sosvr/soak_command.cpp
   sosvr/study_command.cpp
   sosvr/study_run.cpp
+  sosvr/view_command.cpp
+  sosvr/viewer_window.cpp
   $<IF:$<BOOL:${SOSVR_HAVE_OPENXR}>,sosvr/xr_command.cpp,sosvr/xr_command_absent.cpp>)
 target_link_libraries(sosvr PRIVATE sos_core sos_platform sos_gles sos_hmd CLI11::CLI11 nlohmann_json::nlohmann_json sosvr_warnings)

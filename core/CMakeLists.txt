@@ -35,6 +35,8 @@ add_library(sos_core STATIC
   src/render/knob_table.cpp
   src/render/parallel_rows.cpp
   src/render/reference_renderer.cpp
+  src/render/free_look.cpp
+  src/render/text_panel.cpp
   src/render/render_mode.cpp
   src/render/render_presets.cpp
   src/render/render_settings.cpp

@@ -29,6 +29,7 @@ endfunction()
 
 sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/eye_camera_test.cpp
+  core/free_look_test.cpp
   core/panorama_grid_test.cpp
   core/panorama_pyramid_test.cpp
   core/pose_test.cpp
@@ -104,6 +105,14 @@ if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
   target_link_libraries(study_window_gl_test PRIVATE X11::X11)
   target_compile_definitions(study_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>")
   add_dependencies(study_window_gl_test sosvr)
+  # The desktop viewer end to end: keys and the pointer sent to the real tool's window, its screenshots checked.
+  sosvr_add_test(view_window_gl_test LABEL gl OWN_CONTEXT SOURCES
+    cli/view_window_gltest.cpp
+    tool_process.cpp
+    xvfb_server.cpp)
+  target_link_libraries(view_window_gl_test PRIVATE X11::X11)
+  target_compile_definitions(view_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>")
+  add_dependencies(view_window_gl_test sosvr)
 endif()
 
 sosvr_add_test(gles_gl_test LABEL gl SOURCES

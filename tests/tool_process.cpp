@@ -16,7 +16,7 @@ namespace sosvr::test {
 
 namespace {
 
-std::string readText(const std::filesystem::path& path) {
+std::string readText(const std::string& path) {
   std::ostringstream s;
   s << std::ifstream(path).rdbuf();
   return s.str();
@@ -24,8 +24,9 @@ std::string readText(const std::filesystem::path& path) {
 
 }  // namespace
 
-ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const std::vector<std::string>& env,
-                const std::filesystem::path& folder, int timeoutSeconds) {
+ToolProcess::ToolProcess(const std::string& tool, const std::vector<std::string>& args, const std::vector<std::string>& env,
+                         const std::filesystem::path& folder)
+    : outPath_((folder / "tool_stdout.txt").string()), errPath_((folder / "tool_stderr.txt").string()) {
   std::vector<std::string> all = {tool};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -45,35 +46,55 @@ ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, c
   for (auto& v : variables) envp.push_back(v.data());
   envp.push_back(nullptr);
 
-  const std::string outPath = (folder / "tool_stdout.txt").string(), errPath = (folder / "tool_stderr.txt").string();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  ToolRun run;
-  const int spawned = posix_spawn(&pid, tool.c_str(), &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_addopen(&actions, 1, outPath_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, errPath_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (posix_spawn(&pid_, tool.c_str(), &actions, nullptr, argv.data(), envp.data()) != 0) {
+    pid_ = -1;
+    spawnError_ = "posix_spawn " + tool + " failed";
+  }
   posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) {
-    run.err = "posix_spawn " + tool + " failed";
+}
+
+ToolProcess::~ToolProcess() {
+  if (pid_ > 0) {
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+}
+
+ToolRun ToolProcess::wait(int timeoutSeconds) {
+  ToolRun run;
+  if (pid_ <= 0) {
+    run.err = spawnError_.empty() ? "the tool was already waited for" : spawnError_;
     return run;
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeoutSeconds);
   int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
+  bool killed = false;
+  while (waitpid(pid_, &status, WNOHANG) == 0) {
     if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      run.out = readText(outPath);
-      run.err = readText(errPath) + "\n(killed after " + std::to_string(timeoutSeconds) + " s)";
-      return run;
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+      killed = true;
+      break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = readText(outPath);
-  run.err = readText(errPath);
+  pid_ = -1;
+  run.exitCode = !killed && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = readText(outPath_);
+  run.err = readText(errPath_);
+  if (killed) run.err += "\n(killed after " + std::to_string(timeoutSeconds) + " s)";
   return run;
+}
+
+std::string ToolProcess::outSoFar() const { return readText(outPath_); }
+
+ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const std::vector<std::string>& env,
+                const std::filesystem::path& folder, int timeoutSeconds) {
+  return ToolProcess(tool, args, env, folder).wait(timeoutSeconds);
 }
 
 std::vector<std::string> nonEmptyLines(const std::string& text) {

@@ -67,17 +67,43 @@ XvfbServer::~XvfbServer() {
   }
 }
 
-void XvfbServer::sendKey(unsigned long window, const char* keysym) const {
+void XvfbServer::sendKey(unsigned long window, const char* keysym, bool release, unsigned long timeMs) const {
   Display* dpy = XOpenDisplay(display_.c_str());
   if (!dpy) return;
   XEvent event{};
-  event.xkey.type = KeyPress;
+  event.xkey.type = release ? KeyRelease : KeyPress;
+  event.xkey.time = timeMs;
   event.xkey.display = dpy;
   event.xkey.window = window;
   event.xkey.root = DefaultRootWindow(dpy);
   event.xkey.keycode = XKeysymToKeycode(dpy, XStringToKeysym(keysym));
   event.xkey.same_screen = True;
-  XSendEvent(dpy, window, True, KeyPressMask, &event);
+  XSendEvent(dpy, window, True, release ? KeyReleaseMask : KeyPressMask, &event);
+  XCloseDisplay(dpy);
+}
+
+void XvfbServer::sendPointer(unsigned long window, Pointer what, int x, int y, int button, unsigned long timeMs) const {
+  Display* dpy = XOpenDisplay(display_.c_str());
+  if (!dpy) return;
+  XEvent event{};
+  long mask = 0;
+  if (what == Pointer::Move) {
+    event.xmotion.type = MotionNotify;
+    event.xmotion.window = window;
+    event.xmotion.x = x, event.xmotion.y = y;
+    event.xmotion.time = timeMs;
+    event.xmotion.same_screen = True;
+    mask = PointerMotionMask;
+  } else {
+    event.xbutton.type = what == Pointer::Press ? ButtonPress : ButtonRelease;
+    event.xbutton.window = window;
+    event.xbutton.x = x, event.xbutton.y = y;
+    event.xbutton.button = static_cast<unsigned>(button);
+    event.xbutton.time = timeMs;
+    event.xbutton.same_screen = True;
+    mask = what == Pointer::Press ? ButtonPressMask : ButtonReleaseMask;
+  }
+  XSendEvent(dpy, window, True, mask, &event);
   XCloseDisplay(dpy);
 }
 

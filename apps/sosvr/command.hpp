@@ -26,6 +26,7 @@ Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`
 Command addRenderCommand(CLI::App& parent);     ///< `sosvr render`
 Command addSoakCommand(CLI::App& parent);       ///< `sosvr soak`
 Command addStudyCommand(CLI::App& parent);      ///< `sosvr study …`
+Command addViewCommand(CLI::App& parent);       ///< `sosvr view`
 Command addXrCommand(CLI::App& parent);         ///< `sosvr xr` (the OpenXR application; without the loader, one line)
 
 }  // namespace sosvr::app

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
       sosvr::app::addRenderCommand(app),
       sosvr::app::addSoakCommand(app),
       sosvr::app::addStudyCommand(app),
+      sosvr::app::addViewCommand(app),
       sosvr::app::addXrCommand(app),
   };
 

@@ -61,12 +61,14 @@ struct RenderOptions {
   std::string distort;
   int distortGrid = hmd::kDefaultDistortionGrid;
   RenderKnobs knobs;
+  bool fovGiven = false, sizeGiven = false;  // else a trajectory row's own camera (sosvr view's shots) is used
 };
 
 struct Frame {
   std::string name;
   Pose head;
   bool stale = false;
+  std::optional<TrajectoryCamera> camera = std::nullopt;  // the row's FOV and size, where its trajectory has them
 };
 
 std::string frameName(size_t k) {
@@ -97,7 +99,7 @@ std::vector<Frame> framesFromHmd(const RenderOptions& o, HeadSource& source) {
 std::vector<Frame> framesFrom(const RenderOptions& o) {
   std::vector<Frame> frames;
   auto addSamples = [&](const std::vector<TrajectorySample>& samples) {
-    for (size_t k = 0; k < samples.size(); ++k) frames.push_back({frameName(k), samples[k].pose});
+    for (size_t k = 0; k < samples.size(); ++k) frames.push_back({frameName(k), samples[k].pose, false, samples[k].camera});
   };
   if (!o.trajectory.empty()) addSamples(parseTrajectoryCsv(readFileBytes(o.trajectory), o.trajectory));
   else if (o.synthetic > 0) addSamples(syntheticTrajectory(o.synthetic));
@@ -207,7 +209,10 @@ int runRender(const RenderOptions& o) {
     const gles::ScreenTarget headsetScreen{&screenFramebuffer, viewer ? viewer->screen_width_px : 0, viewer ? viewer->screen_height_px : 0};
     if (distortion) distortion->clear(headsetScreen, glm::vec3(0.0f));
     for (int e : eyes) {
-      const EyeCamera eye{poses[static_cast<size_t>(e)], distortion ? meshes[static_cast<size_t>(e)].eye_fov : fov, width, height};
+      const std::optional<TrajectoryCamera>& camera = frames[f].camera;
+      const Fov eyeFov = distortion ? meshes[static_cast<size_t>(e)].eye_fov : camera && !o.fovGiven ? camera->fov : fov;
+      const EyeCamera eye{poses[static_cast<size_t>(e)], eyeFov, camera && !o.sizeGiven ? camera->width : width,
+                          camera && !o.sizeGiven ? camera->height : height};
       const gles::EyeStats stats = renderer.renderEye(eye, settings);
       frameTotal += stats.frameMs();
       holeFractions.push_back(stats.holeFraction);
@@ -299,7 +304,7 @@ Command addRenderCommand(CLI::App& parent) {
   sub->add_option("--ipd", o->ipd, "Interpupillary distance (m); 0 puts both eyes at the head")->capture_default_str();
   sub->add_option("--eye", o->eye, "Which eyes")->capture_default_str()->check(CLI::IsMember({"left", "right", "both"}));
   sub->add_option("--size", o->size, "Eye image size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
-  sub->add_option("--fov", o->fov, "Field of view L,R,U,D in degrees (XrFovf order)")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
+  sub->add_option("--fov", o->fov, "Field of view L,R,U,D in degrees (XrFovf order; default a trajectory row's own, else this)")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
   sub->add_option("--out", o->out, "Output PNG (a folder of frames with --trajectory/--synthetic)");
   sub->add_flag("--depth", o->depth, "Also write the merged distance as EXR");
   sub->add_flag("--holes", o->holes, "Also write the hole mask as PNG");
@@ -314,7 +319,11 @@ Command addRenderCommand(CLI::App& parent) {
   sub->add_option("--distort", o->distort, "Viewer profile JSON (profiles/): write the predistorted headset screen instead of eye images")->check(CLI::ExistingFile);
   sub->add_option("--distort-grid", o->distortGrid, "Distortion mesh quads per axis (error falls as 1/n^2)")->capture_default_str()->check(CLI::Range(1, 512));
   addRenderKnobs(*sub, o->knobs);
-  return {sub, [o] { return runRender(*o); }};
+  return {sub, [o, sub] {
+            o->fovGiven = sub->count("--fov") > 0;
+            o->sizeGiven = sub->count("--size") > 0;
+            return runRender(*o);
+          }};
 }
 
 }  // namespace sosvr::app

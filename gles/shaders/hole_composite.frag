@@ -2,6 +2,7 @@
 // level 1 of the pulled pyramid (the pull's level 0, folded in here: a hole of level 0 takes exactly that parent).
 // Written straight into the sRGB8 output when the eye is not scaled, else into the composite that resolve resamples.
 // BOTTOM_UP: the output's rows in GL's order (row 0 at the image's bottom, as an OpenXR swapchain image), a mirror.
+// MARK_HOLES (a viewer's display option, not a knob): holes in magenta instead of filled, so they can be seen.
 uniform highp sampler2D uColor;   // merge output, a = covered
 uniform highp sampler2D uCoarse;  // pulled level 1 (premultiplied), GL_LINEAR
 uniform int uFill;
@@ -18,8 +19,15 @@ void main() {
   vec4 c = texelFetch(uColor, p, 0);
   if (c.a > 0.5 || uFill == 0) {
     oColor = vec4(c.rgb, 1.0);
+#ifdef MARK_HOLES
+    if (c.a <= 0.5) oColor = vec4(1.0, 0.0, 1.0, 1.0);
+#endif
     return;
   }
+#ifdef MARK_HOLES
+  oColor = vec4(1.0, 0.0, 1.0, 1.0);
+  return;
+#endif
   vec4 parent = texture(uCoarse, (at * 0.5) / vec2(textureSize(uCoarse, 0)));
   oColor = vec4(parent.a > 0.0 ? parent.rgb / parent.a : vec3(0.0), 1.0);
 }

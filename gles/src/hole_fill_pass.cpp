@@ -46,7 +46,10 @@ StageWork HoleFillPass::draw(EyeTargets& targets, bool fill) {
     }
   }
   const bool scaled = targets.layout.scaled();
-  const Composite& composite = composite_.get(!scaled && targets.bottomUp ? std::vector<std::string>{"BOTTOM_UP"} : std::vector<std::string>{});
+  std::vector<std::string> defines;
+  if (!scaled && targets.bottomUp) defines.emplace_back("BOTTOM_UP");
+  if (targets.markHoles) defines.emplace_back("MARK_HOLES");
+  const Composite& composite = composite_.get(defines);
   composite.program.use();
   targets.merge.texture.bind(0);
   if (fill) (top == 1 ? targets.pyramid[1] : targets.pulled[1]).texture.bind(1);

@@ -11,7 +11,7 @@ void bindScreen(const ScreenTarget& screen) {
 
 }  // namespace
 
-StereoScreen::StereoScreen() : meshes_{pass_.uploadPassThrough(), pass_.uploadPassThrough()} {}
+StereoScreen::StereoScreen() : meshes_{pass_.uploadPassThrough(), pass_.uploadPassThrough()}, passThrough_(pass_.uploadPassThrough()) {}
 
 void StereoScreen::setLensMesh(int side, std::span<const float> vertices, std::span<const uint32_t> indices) {
   meshes_[static_cast<size_t>(side)] = pass_.upload(vertices, indices);
@@ -28,6 +28,13 @@ void StereoScreen::drawEye(const ScreenTarget& screen, int side, const Texture2D
   bindScreen(screen);
   const int half = screen.width / 2;
   pass_.draw(meshes_[static_cast<size_t>(side)], eye, side * half, 0, half, screen.height, !screen.window(), screen.window());
+}
+
+void StereoScreen::drawImage(const ScreenTarget& screen, const Texture2D& image, int x, int y, int width, int height) const {
+  bindScreen(screen);
+  // GL's viewport counts from the bottom; a texture target is read back as an image, top row first.
+  const int bottom = screen.window() ? screen.height - y - height : y;
+  pass_.draw(passThrough_, image, x, bottom, width, height, !screen.window(), screen.window());
 }
 
 }  // namespace sosvr::gles

@@ -7,6 +7,7 @@
 
 #include <X11/Xatom.h>
 #include <X11/Xlib.h>
+#include <X11/XKBlib.h>
 #include <X11/Xutil.h>
 #include <X11/extensions/Xrandr.h>
 #include <X11/keysym.h>
@@ -26,8 +27,16 @@ Key keyOf(KeySym sym) {
     case XK_Return: case XK_KP_Enter: return Key::Enter;
     case XK_space: return Key::Space;
     case XK_Escape: return Key::Escape;
-    default: return Key::Other;
+    default: return sym >= 0x20 && sym < 0x7f ? Key::Character : Key::Other;  // Latin-1 printable keysyms are ASCII
   }
+}
+
+WindowEvent keyEvent(WindowEvent::Type type, XKeyEvent& key) {
+  const KeySym sym = XLookupKeysym(&key, 0);
+  WindowEvent event{type, keyOf(sym)};
+  if (event.key == Key::Character) event.character = static_cast<char>(sym);
+  event.timeMs = key.time;
+  return event;
 }
 
 // Xlib's default error handler exits the process; a failed request here becomes a WindowError instead.
@@ -109,7 +118,8 @@ X11Window X11Window::create(const X11Connection& connection, unsigned long visua
 
   XSetWindowAttributes attributes{};
   attributes.colormap = XCreateColormap(dpy, RootWindow(dpy, screen), visual, AllocNone);
-  attributes.event_mask = KeyPressMask | StructureNotifyMask | ExposureMask;
+  attributes.event_mask =
+      KeyPressMask | KeyReleaseMask | ButtonPressMask | ButtonReleaseMask | PointerMotionMask | StructureNotifyMask | ExposureMask;
   attributes.background_pixel = BlackPixel(dpy, screen);
   attributes.border_pixel = 0;
   // Fullscreen on a headset's monitor: no window manager decorations or placement.
@@ -128,6 +138,8 @@ X11Window X11Window::create(const X11Connection& connection, unsigned long visua
   XSetWMProtocols(dpy, out.window_, &deleteAtom, 1);
   out.deleteAtom_ = deleteAtom;
   out.setTitle(options.title);
+  // A held key repeats as presses only, with one release at the end (not a release and a press per repeat).
+  XkbSetDetectableAutoRepeat(dpy, True, nullptr);
   XMapRaised(dpy, out.window_);
   if (fullscreen) XSetInputFocus(dpy, out.window_, RevertToParent, CurrentTime);  // override-redirect gets no focus from a WM
   // Wait for the map (a window manager may take a moment); an unmapped window's surface shows nothing.
@@ -184,19 +196,31 @@ std::vector<WindowEvent> X11Window::pollEvents() {
     XNextEvent(dpy, &event);
     if (event.xany.window != window_) continue;
     switch (event.type) {
-      case KeyPress: {
-        const KeySym sym = XLookupKeysym(&event.xkey, 0);
-        out.push_back({WindowEvent::Type::KeyPressed, keyOf(sym), 0, 0});
+      case KeyPress: out.push_back(keyEvent(WindowEvent::Type::KeyPressed, event.xkey)); break;
+      case KeyRelease: out.push_back(keyEvent(WindowEvent::Type::KeyReleased, event.xkey)); break;
+      case ButtonPress:
+      case ButtonRelease: {
+        WindowEvent e{event.type == ButtonPress ? WindowEvent::Type::PointerPressed : WindowEvent::Type::PointerReleased};
+        e.x = event.xbutton.x, e.y = event.xbutton.y, e.button = static_cast<int>(event.xbutton.button), e.timeMs = event.xbutton.time;
+        out.push_back(e);
+        break;
+      }
+      case MotionNotify: {
+        WindowEvent e{WindowEvent::Type::PointerMoved};
+        e.x = event.xmotion.x, e.y = event.xmotion.y, e.timeMs = event.xmotion.time;
+        out.push_back(e);
         break;
       }
       case ClientMessage:
-        if (static_cast<unsigned long>(event.xclient.data.l[0]) == deleteAtom_) out.push_back({WindowEvent::Type::CloseRequested});
+        if (static_cast<unsigned long>(event.xclient.data.l[0]) == deleteAtom_) out.push_back(WindowEvent{WindowEvent::Type::CloseRequested});
         break;
       case ConfigureNotify:
         if (event.xconfigure.width != width_ || event.xconfigure.height != height_) {
           width_ = event.xconfigure.width;
           height_ = event.xconfigure.height;
-          out.push_back({WindowEvent::Type::Resized, Key::Other, width_, height_});
+          WindowEvent e{WindowEvent::Type::Resized};
+          e.width = width_, e.height = height_;
+          out.push_back(e);
         }
         break;
       default: break;

@@ -67,7 +67,8 @@ TEST_F(Window, KeysAndACloseRequestArriveAsEvents) {
   EXPECT_EQ(keys[0].key, Key::Right);
   EXPECT_EQ(keys[1].key, Key::Left);
   EXPECT_EQ(keys[2].key, Key::Enter);
-  EXPECT_EQ(keys[3].key, Key::Other);
+  EXPECT_EQ(keys[3].key, Key::Character);
+  EXPECT_EQ(keys[3].character, 'a');
   // The window manager's close button: WM_DELETE_WINDOW.
   server_->sendClose(id);
   const auto closing = waitForEvents(context.window(), 1);

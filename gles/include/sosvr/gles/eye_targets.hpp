@@ -50,6 +50,7 @@ struct EyeTargets {
   RenderTarget output;             // sRGB8 at the output size, unless the layout's output is foreign
   const RenderTarget* destination = nullptr;  // the foreign output (an OpenXR swapchain image), for one renderEye
   bool bottomUp = false;                       // the final output's row 0 is the image's bottom row (GL's order)
+  bool markHoles = false;                      // holes shown in magenta (SosRenderer::setMarkHoles)
 
   /// Where the eye's final image goes.
   const RenderTarget& finalOutput() const { return destination ? *destination : output; }

@@ -46,6 +46,10 @@ class SosRenderer {
   /// sosvr::Error where the driver cannot count (FragmentCounter::supported).
   void setCountWork(bool on);
 
+  /// With `on`, holes are shown in magenta instead of filled (a viewer's display option: the hole fraction and the
+  /// distances are unchanged).
+  void setMarkHoles(bool on) { targets_.markHoles = on; }
+
   /// Readbacks of the last renderEye: output colour (linear, from the sRGB8 image), merged distance and hole mask at
   /// the internal (eye-scaled) size.
   ColorImage readColor() const;

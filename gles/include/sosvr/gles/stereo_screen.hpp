@@ -36,10 +36,13 @@ class StereoScreen {
   void clear(const ScreenTarget& screen, const glm::vec3& colour) const;
   /// Eye `side`'s image (an sRGB8 texture) through its mesh into its half of the screen.
   void drawEye(const ScreenTarget& screen, int side, const Texture2D& eye) const;
+  /// `image` (sRGB8, row 0 at the top) undistorted into the screen rectangle at (x, y) from the top left, width × height.
+  void drawImage(const ScreenTarget& screen, const Texture2D& image, int x, int y, int width, int height) const;
 
  private:
   DistortionPass pass_;
   std::array<DistortionPass::Mesh, 2> meshes_;
+  DistortionPass::Mesh passThrough_;
 };
 
 }  // namespace sosvr::gles

@@ -1,0 +1,58 @@
+#pragma once
+// What `sosvr view` draws into its window: the SOS from a head pose, one view filling the window (mono) or both
+// eyes side by side, with the holes marked on request; text panels over it; the window's content read back for a
+// screenshot.
+#include <optional>
+#include <vector>
+
+#include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/render/render_mode.hpp"
+#include "sosvr/core/render/render_settings.hpp"
+#include "sosvr/gles/eye_stats.hpp"
+#include "sosvr/gles/gpu_dataset.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/stereo_screen.hpp"
+#include "sosvr/platform/window_context.hpp"
+
+namespace sosvr::app {
+
+struct ViewerFrame {
+  std::vector<gles::EyeStats> eyes;  ///< one (mono) or two (left, right)
+  std::vector<EyeCamera> cameras;    ///< what each was rendered with
+  double frameMs() const;            ///< the eyes' EyeStats::frameMs summed
+  double holeFraction() const;       ///< the eyes' mean
+};
+
+class ViewerWindow {
+ public:
+  /// Opens the window and uploads the dataset; throws WindowError, EglError or GlError naming what failed.
+  ViewerWindow(const platform::WindowOptions& window, const SosDataset& dataset, const RenderSettings& expected, double verticalFovDegrees);
+
+  /// Renders `head` in `mode` into the window: mono, one view at the mode's head pose (interpupillary distance 0)
+  /// filling the window; stereo, the two eyes of eyePoses side by side.
+  ViewerFrame draw(const Pose& head, RenderMode mode, const RenderSettings& settings, bool stereo, bool markHoles);
+  /// The window's content as drawn since the last present (linear RGB, top row first).
+  ColorImage readWindow() const;
+  /// `panel` over the window with its top left at (x, y).
+  void drawPanel(const ColorImage& panel, int x, int y);
+  void present() { context_.swapBuffers(); }
+
+  std::vector<platform::WindowEvent> events() { return context_.window().pollEvents(); }
+  void setTitle(const std::string& title) const { context_.window().setTitle(title); }
+  int width() const { return context_.window().width(); }
+  int height() const { return context_.window().height(); }
+  const SosParams& params() const { return gpu_.params(); }
+
+ private:
+  EyeCamera camera(const Pose& eye, int width, int height) const;
+  gles::ScreenTarget screen() const { return {nullptr, width(), height()}; }
+
+  platform::WindowContext context_;  // first: everything below needs its GL context
+  double verticalFovDegrees_;
+  gles::GpuSosDataset gpu_;
+  gles::SosRenderer renderer_;
+  gles::StereoScreen screen_;
+};
+
+}  // namespace sosvr::app

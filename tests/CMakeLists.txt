@@ -111,7 +111,7 @@ if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
     tool_process.cpp
     xvfb_server.cpp)
   target_link_libraries(view_window_gl_test PRIVATE X11::X11)
-  target_compile_definitions(view_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>")
+  target_compile_definitions(view_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>" SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(view_window_gl_test sosvr)
 endif()
 
@@ -385,6 +385,9 @@ if(SOSVR_FUZZ)
   set_tests_properties(cli.soak_small PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::quarantine_size_mb=0")
 endif()
 sosvr_add_cli_test(soak_bad_warmup cpu 1 "--warmup must be smaller than --frames" soak --frames 10 --warmup 10)
+sosvr_add_cli_test(view_needs_one_source cpu 1 "sosvr view: give exactly one of --sos DIR or --scene NAME" view)
+sosvr_add_cli_test(view_no_x_server cpu 1 "sosvr view: .*:4095" view --scene room --display :4095)
+sosvr_add_cli_test(view_bad_window cpu 2 "sosvr: --window" view --scene room --window 0x5)
 if(SOSVR_HAVE_OPENXR)
   # Refused before any runtime is asked (the OpenXR tests themselves are OpenXr.*, against Monado).
   sosvr_add_cli_test(xr_needs_one_source cpu 1 "sosvr xr: give exactly one of --sos DIR or --scene NAME" xr --frames 1)

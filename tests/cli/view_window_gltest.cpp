@@ -41,9 +41,10 @@ class ViewWindow : public testing::Test {
   }
 
   // The viewer on a 320x240 window of the room scene, screenshots into the test's folder.
-  std::unique_ptr<test::ToolProcess> start(const std::string& size = "320x240") {
-    const std::vector<std::string> args = {"view",   "--scene", "room", "--scene-size", "256x128", "--window", size, "--display", server_->display(),
-                                           "--shots", scratch_.path().string()};
+  std::unique_ptr<test::ToolProcess> start(const std::string& size = "320x240", const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"view", "--scene", "room", "--scene-size", "256x128", "--window", size, "--display", server_->display(),
+                                     "--shots", scratch_.path().string()};
+    args.insert(args.end(), extra.begin(), extra.end());
     return std::make_unique<test::ToolProcess>(SOSVR_TOOL, args, std::vector<std::string>{}, scratch_.path());
   }
   // Waits (60 s at most) for the viewer's window, with `part` in its title.
@@ -157,6 +158,27 @@ TEST_F(ViewWindow, ModeAndPresetKeysChangeTheTitleAndTheImage) {
   const test::ToolRun run = tool->wait(60);
   EXPECT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("screenshot view_0003.png"), std::string::npos) << run.out;
+}
+
+// A recorded headset drives the view instead of the mouse: the real Vive capture at rest (tests/data/hid), whose
+// fused pose settles within half a second at the orientation and neck-model eye position below (hmd pose).
+TEST_F(ViewWindow, APoseSourceDrivesTheViewInsteadOfTheMouse) {
+  const fs::path capture = scratch_.path() / "vive.soshid";
+  const test::ToolRun imported = test::runTool(
+      SOSVR_TOOL, {"hmd", "import-usbmon", SOSVR_SOURCE_DIR "/tests/data/hid/vive_cal.pcap.gz", "--out", capture.string(), "--driver", "vive"}, {},
+      scratch_.path());
+  ASSERT_EQ(imported.exitCode, 0) << imported.err;
+  auto tool = start("320x240", {"--pose-source", "replay:" + capture.string()});
+  const unsigned long id = window();
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // past the fusion's first half second
+  server_->sendPointer(id, Pointer::Press, 100, 100, 1, 1000);
+  server_->sendPointer(id, Pointer::Move, 180, 100, 1, 1010);
+  server_->sendPointer(id, Pointer::Release, 180, 100, 1, 1020);
+  const TrajectorySample shot = readShotPose(shoot(id, 1).string() + ".csv");
+  quit(id, *tool);
+  const glm::dquat atRest(0.6226, -0.7822, -0.0019, -0.0237);  // w, x, y, z
+  EXPECT_GT(std::abs(glm::dot(shot.pose.orientation, glm::normalize(atRest))), 0.9999) << "the headset's, not the drag's";
+  EXPECT_LT(glm::length(shot.pose.position - glm::dvec3(-0.0004, -0.1703, 0.0255)), 0.002);
 }
 
 TEST_F(ViewWindow, AWindowLargerThanTheScreenIsOneLine) {

@@ -42,6 +42,33 @@ TEST(Trajectory, FormatsAndReparsesExactly) {
   EXPECT_EQ(out[0].name, "a");
 }
 
+// sosvr view's screenshots carry the eye camera they were taken with, so render --trajectory reproduces them.
+TEST(Trajectory, CameraColumnsRoundTripAndAreValidated) {
+  TrajectorySample shot;
+  shot.pose = Pose{glm::dvec3(0.01, 0.02, -0.03), glm::dquat(0.6, 0.0, 0.8, 0.0)};
+  shot.camera = TrajectoryCamera{Fov{-0.9, 0.8, 0.7, -0.6}, 320, 240};
+  const std::string text = formatTrajectoryCsv({shot}, false);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "t,px,py,pz,qx,qy,qz,qw,fov_left,fov_right,fov_up,fov_down,width,height");
+  const auto back = parse(text);
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_TRUE(back[0].camera.has_value());
+  EXPECT_NEAR(back[0].camera->fov.angleLeft, -0.9, 1e-15);
+  EXPECT_NEAR(back[0].camera->fov.angleDown, -0.6, 1e-15);
+  EXPECT_EQ(back[0].camera->width, 320);
+  EXPECT_EQ(back[0].camera->height, 240);
+  EXPECT_FALSE(parse("t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,1\n")[0].camera.has_value());
+  // A camera on some rows only is written without the columns.
+  EXPECT_EQ(formatTrajectoryCsv({shot, TrajectorySample{}}, false).find("fov_left"), std::string::npos);
+
+  const std::string head = "t,px,py,pz,qx,qy,qz,qw,fov_left,fov_right,fov_up,fov_down,width,height\n0,0,0,0,0,0,0,1,";
+  EXPECT_NE(error("t,px,py,pz,qx,qy,qz,qw,fov_left,width\n").find("camera columns come together"), std::string::npos);
+  EXPECT_NE(error(head + "-45,45,45,-45,320.5,240\n").find("traj.csv:2: column width: "), std::string::npos);
+  EXPECT_NE(error(head + "-45,45,45,-45,0,240\n").find("column width"), std::string::npos);
+  EXPECT_NE(error(head + "45,-45,45,-45,320,240\n").find("traj.csv:2: "), std::string::npos);  // left > right
+  EXPECT_NE(error(head + "-45,45,95,-45,320,240\n").find("traj.csv:2: "), std::string::npos);  // beyond 90°
+  EXPECT_EQ(parse(head + "-45,45,45,-45,320,240\n").size(), 1u);
+}
+
 TEST(Trajectory, RejectsBadInputNamingTheLine) {
   EXPECT_EQ(error(""), "traj.csv: empty trajectory (no header line)");
   EXPECT_NE(error("t,px,py,pz,qx,qy,qz\n").find("traj.csv:1: header lacks column qw"), std::string::npos);

@@ -187,7 +187,8 @@ int runView(const ViewOptions& o) {
   bool stereo = false, markHoles = false, showReadout = false, showHelp = false, dragging = false;
   int lastX = 0, lastY = 0, shotNumber = nextShotNumber(shots);
   double lastFrameEnd = now(), fps = 0.0;
-  std::vector<std::string> readoutLines;
+  ViewerWindow::Panel readoutPanel, helpPanel;
+  int helpFontSize = 0;
   std::string shownTitle;
   double readoutAt = -1.0;
   for (;;) {
@@ -246,15 +247,20 @@ int runView(const ViewOptions& o) {
     const int fontSize = std::max(10, view.height() / 40);
     if (showReadout) {
       if (end - readoutAt > 0.25) {  // the text changes four times a second, not every frame: drawing it costs too
-        readoutLines = readout(frame, knobs.preset.empty() ? "none (the paper's algorithm)" : knobs.preset, settings, mode, pose,
-                               view.params(), fps, look.metresPerSecond(), stereo);
+        const auto lines = readout(frame, knobs.preset.empty() ? "none (the paper's algorithm)" : knobs.preset, settings, mode, pose,
+                                   view.params(), fps, look.metresPerSecond(), stereo);
+        readoutPanel = view.uploadPanel(drawTextPanel(lines, std::min(view.width(), fontSize * 40), fontSize));
         readoutAt = end;
       }
-      view.drawPanel(drawTextPanel(readoutLines, std::min(view.width(), fontSize * 40), fontSize), 0, 0);
+      view.drawPanel(readoutPanel, 0, 0);
     }
     if (showHelp) {
-      const ColorImage help = drawTextPanel(std::vector<std::string>(std::begin(kHelp), std::end(kHelp)), std::min(view.width(), fontSize * 44), fontSize);
-      view.drawPanel(help, 0, std::max(0, view.height() - help.height));
+      if (helpFontSize != fontSize) {
+        const std::vector<std::string> lines(std::begin(kHelp), std::end(kHelp));
+        helpPanel = view.uploadPanel(drawTextPanel(lines, std::min(view.width(), fontSize * 44), fontSize));
+        helpFontSize = fontSize;
+      }
+      view.drawPanel(helpPanel, 0, std::max(0, view.height() - helpPanel.height));
     }
     view.present();
   }

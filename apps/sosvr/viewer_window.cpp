@@ -72,9 +72,10 @@ ColorImage ViewerWindow::readWindow() const {
   return out;
 }
 
-void ViewerWindow::drawPanel(const ColorImage& panel, int x, int y) {
-  const gles::Texture2D texture = gles::uploadPanelImage(panel);
-  screen_.drawImage(screen(), texture, x, y, std::min(panel.width, width() - x), std::min(panel.height, height() - y));
+ViewerWindow::Panel ViewerWindow::uploadPanel(const ColorImage& image) const { return {gles::uploadPanelImage(image), image.width, image.height}; }
+
+void ViewerWindow::drawPanel(const Panel& panel, int x, int y) const {
+  if (panel.texture) screen_.drawImage(screen(), panel.texture, x, y, panel.width, panel.height);
 }
 
 }  // namespace sosvr::app

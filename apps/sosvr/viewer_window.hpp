@@ -34,8 +34,13 @@ class ViewerWindow {
   ViewerFrame draw(const Pose& head, RenderMode mode, const RenderSettings& settings, bool stereo, bool markHoles);
   /// The window's content as drawn since the last present (linear RGB, top row first).
   ColorImage readWindow() const;
-  /// `panel` over the window with its top left at (x, y).
-  void drawPanel(const ColorImage& panel, int x, int y);
+  /// A text panel over the window: uploaded once (when its text changes), drawn every frame with its top left at (x, y).
+  struct Panel {
+    gles::Texture2D texture{gles::NoCreate};
+    int width = 0, height = 0;
+  };
+  Panel uploadPanel(const ColorImage& image) const;
+  void drawPanel(const Panel& panel, int x, int y) const;
   void present() { context_.swapBuffers(); }
 
   std::vector<platform::WindowEvent> events() { return context_.window().pollEvents(); }

@@ -130,13 +130,12 @@ class FrameLoop {
   }
 
   OpenXrPlayReport run() {
-    bool exitRequested = false;
     const Clock::time_point start = Clock::now();
     while (session_.pollEvents()) {
       const bool done = options_.frames > 0 && report_.framesSubmitted >= options_.frames;
-      if (!exitRequested && (done || (options_.stopRequested && options_.stopRequested()))) {
+      if (!exitRequested_ && (done || (options_.stopRequested && options_.stopRequested()))) {
         session_.requestExit();
-        exitRequested = true;
+        exitRequested_ = true;
         continue;
       }
       if (session_.running()) {
@@ -158,11 +157,13 @@ class FrameLoop {
     ++report_.framesWaited;
     periods_.push_back(static_cast<double>(frame.predictedDisplayPeriod) * 1e-6);
     session_.beginFrame();
+    // Once the exit is asked for, frames go on until the runtime stops the session, empty: --frames N submits N.
     std::optional<std::array<XrView, 2>> located;
-    if (frame.shouldRender && session_.centreOnHead(frame.predictedDisplayTime)) located = session_.locateViews(frame.predictedDisplayTime);
+    if (frame.shouldRender && !exitRequested_ && session_.centreOnHead(frame.predictedDisplayTime))
+      located = session_.locateViews(frame.predictedDisplayTime);
     if (!located) {
       session_.endFrame(frame.predictedDisplayTime, {});
-      ++report_.framesNotRendered;
+      if (!exitRequested_) ++report_.framesNotRendered;
       return;
     }
     const std::array<Pose, 2> eyes =
@@ -263,6 +264,7 @@ class FrameLoop {
   std::string views_ = "frame,view,px,py,pz,qx,qy,qz,qw,fov_left,fov_right,fov_up,fov_down,width,height,display_time_ns\n";
   std::vector<double> periods_, renderMs_;
   std::map<Stage, std::vector<double>> stageMs_;
+  bool exitRequested_ = false;
 };
 
 }  // namespace

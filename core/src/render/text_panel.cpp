@@ -7,7 +7,7 @@
 
 #include "fonts.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/geometry/srgb.hpp"
+#include "srgb_canvas.hpp"
 
 namespace sosvr {
 
@@ -26,11 +26,7 @@ ColorImage drawTextPanel(const std::vector<std::string>& lines, int width, int f
     if (!A::render_text(image, margin, baseline, lines[k], fontSize, kSansFont, {white, 3}))
       throw Error(std::string("text panel: cannot draw text with ") + kSansFont + " (" + image.geterror() + ")");
   }
-  ColorImage out(width, height);
-  if (!image.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.rgb.data()))
-    throw Error("text panel: " + image.geterror());
-  for (float& v : out.rgb) v = srgbToLinear(v);
-  return out;
+  return linearFromSrgbCanvas(image, "text panel");
 }
 
 }  // namespace sosvr

@@ -8,8 +8,8 @@
 
 #include "fonts.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/geometry/srgb.hpp"
 #include "sosvr/core/study/rating_prompt.hpp"
+#include "srgb_canvas.hpp"
 
 namespace sosvr {
 
@@ -62,11 +62,7 @@ ColorImage drawRatingScreen(const RatingScreenText& text, int selected, int widt
     }
   }
   say(width / 2, unit * 16, text.hint, unit * 3 / 4, grey);
-  ColorImage out(width, height);
-  if (!image.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.rgb.data()))
-    throw Error("rating screen: " + image.geterror());
-  for (float& v : out.rgb) v = srgbToLinear(v);
-  return out;
+  return linearFromSrgbCanvas(image, "rating screen");
 }
 
 }  // namespace sosvr

@@ -142,10 +142,53 @@ std::vector<std::string> readout(const ViewerFrame& frame, const std::string& pr
   return lines;
 }
 
+// What the window's input sets: the head (where no pose source moves it) and the display's switches.
+struct ViewState {
+  FreeLook look;
+  RenderMode mode = RenderMode::Stereo6Dof;
+  RenderKnobs knobs;
+  std::vector<std::string> presets;  // "" first: the knobs as given (the paper's algorithm unless --preset)
+  size_t presetIndex = 0;
+  bool stereo = false, markHoles = false, showReadout = false, showHelp = false;
+  bool dragging = false, quit = false, shoot = false;
+  int lastX = 0, lastY = 0;
+
+  // One event at `t` on the viewer's clock.
+  void handle(const platform::WindowEvent& e, double t) {
+    using T = platform::WindowEvent::Type;
+    if (e.type == T::CloseRequested) quit = true;
+    if (e.type == T::PointerPressed && e.button == 1) dragging = true, lastX = e.x, lastY = e.y;
+    if (e.type == T::PointerReleased && e.button == 1) dragging = false;
+    if (e.type == T::PointerMoved && dragging) {
+      look.drag(e.x - lastX, e.y - lastY, t);
+      lastX = e.x, lastY = e.y;
+    }
+    const std::optional<Hold> hold = holdFor(e);
+    if (e.type == T::KeyReleased && hold) look.release(*hold, t);
+    if (e.type != T::KeyPressed) return;
+    if (hold) look.press(*hold, t);
+    if (e.key == platform::Key::Escape) quit = true;
+    if (e.key != platform::Key::Character || hold) return;
+    const char c = e.character;
+    if (c >= '1' && c <= '6') mode = static_cast<RenderMode>(c - '0');
+    if (c == 'c') knobs.preset = presets[presetIndex = (presetIndex + 1) % presets.size()];
+    if (c == 'm') stereo = !stereo;
+    if (c == 'o') markHoles = !markHoles;
+    if (c == 'f') showReadout = !showReadout;
+    if (c == 'h') showHelp = !showHelp;
+    if (c == 'r') look.reset();
+    if (c == 'p') shoot = true;
+    if (c == '=' || c == '+') look.scaleSpeed(2.0, t);
+    if (c == '-') look.scaleSpeed(0.5, t);
+  }
+  std::string presetName() const { return knobs.preset.empty() ? "none" : knobs.preset; }
+};
+
 int runView(const ViewOptions& o) {
   if (o.sos.empty() == o.scene.empty()) throw Error("give exactly one of --sos DIR or --scene NAME");
-  RenderKnobs knobs = o.knobs;
-  RenderMode mode = parseRenderMode(o.mode);
+  ViewState state;
+  state.knobs = o.knobs;
+  state.mode = parseRenderMode(o.mode);
   const fs::path shots(o.shots);
   std::error_code ec;
   if (!fs::is_directory(shots, ec)) throw Error("--shots " + o.shots + ": not a folder");
@@ -171,66 +214,33 @@ int runView(const ViewOptions& o) {
   request.scene = o.scene;
   std::tie(request.width, request.height) = parseSize(o.sceneSize);
   const SosSource source = openSosSource(request);
-  ViewerWindow view(window, source.dataset, knobs.settings(), kVerticalFov);
+  ViewerWindow view(window, source.dataset, state.knobs.settings(), kVerticalFov);
   std::printf("sosvr view: %s in a %dx%d window; H lists the keys\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(), view.width(), view.height());
 
-  std::vector<std::string> presets = {""};  // "": the knobs as given (the paper's algorithm unless --preset)
-  for (const RenderPreset& p : renderPresets()) presets.emplace_back(p.name);
-  size_t presetIndex = 0;
-  for (size_t k = 0; k < presets.size(); ++k)
-    if (presets[k] == knobs.preset) presetIndex = k;
+  state.presets = {""};
+  for (const RenderPreset& p : renderPresets()) state.presets.emplace_back(p.name);
+  for (size_t k = 0; k < state.presets.size(); ++k)
+    if (state.presets[k] == state.knobs.preset) state.presetIndex = k;
 
-  FreeLook look;
   EventClock eventClock;
   const Clock::time_point start = Clock::now();
   auto now = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  bool stereo = false, markHoles = false, showReadout = false, showHelp = false, dragging = false;
-  int lastX = 0, lastY = 0, shotNumber = nextShotNumber(shots);
+  int shotNumber = nextShotNumber(shots);
   double lastFrameEnd = now(), fps = 0.0;
   ViewerWindow::Panel readoutPanel, helpPanel;
   int helpFontSize = 0;
   std::string shownTitle;
   double readoutAt = -1.0;
   for (;;) {
-    bool shoot = false;
-    for (const platform::WindowEvent& e : view.events()) {
-      using T = platform::WindowEvent::Type;
-      const double t = eventClock.seconds(e.timeMs, now());
-      if (e.type == T::CloseRequested) return 0;
-      if (e.type == T::PointerPressed && e.button == 1) dragging = true, lastX = e.x, lastY = e.y;
-      if (e.type == T::PointerReleased && e.button == 1) dragging = false;
-      if (e.type == T::PointerMoved && dragging) {
-        look.drag(e.x - lastX, e.y - lastY, t);
-        lastX = e.x, lastY = e.y;
-      }
-      if (e.type == T::KeyReleased) {
-        if (const auto hold = holdFor(e)) look.release(*hold, t);
-      }
-      if (e.type != T::KeyPressed) continue;
-      if (e.key == platform::Key::Escape) return 0;
-      if (const auto hold = holdFor(e)) {
-        look.press(*hold, t);
-        continue;
-      }
-      if (e.key != platform::Key::Character) continue;
-      const char c = e.character;
-      if (c >= '1' && c <= '6') mode = static_cast<RenderMode>(c - '0');
-      if (c == 'c') knobs.preset = presets[presetIndex = (presetIndex + 1) % presets.size()];
-      if (c == 'm') stereo = !stereo;
-      if (c == 'o') markHoles = !markHoles;
-      if (c == 'f') showReadout = !showReadout;
-      if (c == 'h') showHelp = !showHelp;
-      if (c == 'r') look.reset();
-      if (c == 'p') shoot = true;
-      if (c == '=' || c == '+') look.scaleSpeed(2.0, t);
-      if (c == '-') look.scaleSpeed(0.5, t);
-    }
+    state.shoot = false;
+    for (const platform::WindowEvent& e : view.events()) state.handle(e, eventClock.seconds(e.timeMs, now()));
+    if (state.quit) return 0;
     // The pose at the moment this frame is drawn.
     const double t = now();
-    const Pose pose = head ? head->poses->estimate(head->now ? head->now() : t).pose : look.pose(t);
-    const RenderSettings settings = knobs.settings();
-    const ViewerFrame frame = view.draw(pose, mode, settings, stereo, markHoles);
-    if (shoot) {
+    const Pose pose = head ? head->poses->estimate(head->now ? head->now() : t).pose : state.look.pose(t);
+    const RenderSettings settings = state.knobs.settings();
+    const ViewerFrame frame = view.draw(pose, state.mode, settings, state.stereo, state.markHoles);
+    if (state.shoot) {
       writeShot(shots, shotNumber, view.readWindow(), frame, pose);
       std::printf("screenshot %s.png and its pose %s.csv in %s\n", shotStem(shotNumber).c_str(), shotStem(shotNumber).c_str(), o.shots.c_str());
       std::fflush(stdout);
@@ -240,21 +250,20 @@ int runView(const ViewOptions& o) {
     fps = 1.0 / std::max(1e-6, end - lastFrameEnd);
     lastFrameEnd = end;
     // The title says what is being drawn, for the taskbar (and for whoever cannot see the readout).
-    const std::string title = "sosvr view: " + std::string(renderModeName(mode)) + (stereo ? " stereo" : " mono") + ", preset " +
-                              (knobs.preset.empty() ? "none" : knobs.preset) + (markHoles ? ", holes marked" : "") + ", " +
-                              fixed(frame.frameMs(), 0) + " ms";
+    const std::string title = "sosvr view: " + std::string(renderModeName(state.mode)) + (state.stereo ? " stereo" : " mono") + ", preset " +
+                              state.presetName() + (state.markHoles ? ", holes marked" : "") + ", " + fixed(frame.frameMs(), 0) + " ms";
     if (title != shownTitle) view.setTitle(shownTitle = title);
     const int fontSize = std::max(10, view.height() / 40);
-    if (showReadout) {
+    if (state.showReadout) {
       if (end - readoutAt > 0.25) {  // the text changes four times a second, not every frame: drawing it costs too
-        const auto lines = readout(frame, knobs.preset.empty() ? "none (the paper's algorithm)" : knobs.preset, settings, mode, pose,
-                                   view.params(), fps, look.metresPerSecond(), stereo);
+        const auto lines = readout(frame, state.knobs.preset.empty() ? "none (the paper's algorithm)" : state.knobs.preset, settings, state.mode,
+                                   pose, view.params(), fps, state.look.metresPerSecond(), state.stereo);
         readoutPanel = view.uploadPanel(drawTextPanel(lines, std::min(view.width(), fontSize * 40), fontSize));
         readoutAt = end;
       }
       view.drawPanel(readoutPanel, 0, 0);
     }
-    if (showHelp) {
+    if (state.showHelp) {
       if (helpFontSize != fontSize) {
         const std::vector<std::string> lines(std::begin(kHelp), std::end(kHelp));
         helpPanel = view.uploadPanel(drawTextPanel(lines, std::min(view.width(), fontSize * 44), fontSize));

@@ -14,6 +14,7 @@ add_library(sos_gles STATIC
   src/framebuffer.cpp
   src/gpu_dataset.cpp
   src/gl_error.cpp
+  src/hidden_area_pass.cpp
   src/hole_fill_pass.cpp
   src/knob_measurement.cpp
   src/merge_pass.cpp
@@ -53,6 +54,8 @@ set(SOSVR_SHADER_FILES
   shaders/floor.frag
   shaders/fullscreen.vert
   shaders/geometry_check.frag
+  shaders/hidden_area.frag
+  shaders/hidden_area.vert
   shaders/hole_composite.frag
   shaders/hole_pull.frag
   shaders/hole_push.frag

@@ -44,6 +44,7 @@ nlohmann::json reportJson(const gles::OpenXrPlayReport& r) {
           {"space", r.space},
           {"color_format", r.colorFormat},
           {"depth_format", r.depthFormat},
+          {"hidden_triangles", r.hiddenTriangles},
           {"view_width", r.viewWidth},
           {"view_height", r.viewHeight},
           {"states", r.states},
@@ -72,7 +73,8 @@ int runXr(const XrOptions& o) {
   const platform::OpenXrGlesBinding binding = platform::OpenXrGlesBinding::egl(context);
   platform::OpenXrInstanceOptions instanceOptions;
   instanceOptions.required = binding.instanceExtensions();
-  instanceOptions.optional = {XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME, XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME};
+  instanceOptions.optional = {XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME, XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME,
+                              XR_KHR_VISIBILITY_MASK_EXTENSION_NAME};
   const platform::OpenXrInstance instance = platform::OpenXrInstance::create(instanceOptions);
   std::printf("OpenXR runtime %s, system %s\n", instance.runtimeName().c_str(), instance.systemName().c_str());
 
@@ -101,6 +103,7 @@ int runXr(const XrOptions& o) {
   std::string states;
   for (const std::string& s : report.states) states += (states.empty() ? "" : " > ") + s;
   std::printf("session: %s\n", states.c_str());
+  if (report.hiddenTriangles > 0) std::printf("lens visibility mask: %d hidden triangles not shaded\n", report.hiddenTriangles);
   std::printf("frames: %d submitted, %d late (%s), %d not rendered, of %d waited; display period %.1f ms\n", report.framesSubmitted,
               report.framesLate, report.lateMeasure.c_str(), report.framesNotRendered, report.framesWaited, report.displayPeriodMs);
   std::string stages;

@@ -1,5 +1,6 @@
 #include "sosvr/gles/closing_pass.hpp"
 
+#include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/no_distance.hpp"
 
 namespace sosvr::gles {
@@ -34,9 +35,10 @@ StageWork ClosingPass::draw(EyeTargets& targets, int closingRadius, int slot) {
   b.offset.set(layout.guard);
   if (slot >= 0) glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);
   glEnable(GL_STENCIL_TEST);
-  glStencilFunc(GL_ALWAYS, kFiniteClass, 0xFF);
+  // Pixels the lens never shows (HiddenAreaPass's bit) are skipped; the others get their class in the low bits.
+  glStencilFunc(GL_EQUAL, kFiniteClass, kHiddenBit);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  glStencilMask(0xFF);
+  glStencilMask(0xFF & ~kHiddenBit);
   drawFullscreenInto(targets.hypotheses);
   glDisable(GL_STENCIL_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -1,5 +1,7 @@
 #include "sosvr/gles/merge_pass.hpp"
 
+#include "sosvr/gles/hidden_area_pass.hpp"
+
 #include <algorithm>
 
 #include "sosvr/core/error.hpp"
@@ -118,7 +120,13 @@ StageWork MergePass::draw(EyeTargets& targets, const EyeCamera& eye, const Rende
   const std::uint64_t out = bytesPerTexel(GL_RGBA16F) + bytesPerTexel(GL_R32F);
   const std::uint64_t pixels = targets.layout.eyePixels();
   if (!s.classifyPixels) {
+    glEnable(GL_STENCIL_TEST);  // only to leave the lens's hidden pixels alone (none are: always passes)
+    glStencilMask(0x00);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilFunc(GL_EQUAL, 0, kHiddenBit);
     drawClass("kClassAll");
+    glDisable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
     return drawWork(reduction ? pixels : 0, out, allIn);
   }
   glEnable(GL_STENCIL_TEST);

@@ -125,6 +125,7 @@ class FrameLoop {
       chain.depth = platform::OpenXrSwapchain(session.handle(), *depth, w, h, XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
       for (uint32_t image : chain.depth.images()) chain.depthTargets.push_back(foreignTarget(image, w, h, GL_DEPTH_ATTACHMENT));
     }
+    loadVisibilityMasks();
     report_.lateMeasure = session.now() ? "submitted after the predicted display time (the runtime's clock)"
                                         : "the frame took longer than the predicted display period (no XR_KHR_convert_timespec_time)";
   }
@@ -150,8 +151,19 @@ class FrameLoop {
   }
 
  private:
+  // The lens's hidden area per view (XR_KHR_visibility_mask), fetched again whenever the runtime says it changed.
+  void loadVisibilityMasks() {
+    report_.hiddenTriangles = 0;
+    for (uint32_t v = 0; v < 2; ++v) {
+      masks_[v].clear();
+      for (const XrVector2f& p : session_.hiddenTriangles(v)) masks_[v].emplace_back(p.x, p.y);
+      report_.hiddenTriangles += static_cast<int>(masks_[v].size() / 3);
+    }
+  }
+
   // xrWaitFrame, the views rendered where the runtime wants them and tracks the head, xrEndFrame.
   void frame() {
+    if (session_.takeVisibilityMaskChange()) loadVisibilityMasks();
     const XrFrameState frame = session_.waitFrame();
     const Clock::time_point frameStart = Clock::now();
     ++report_.framesWaited;
@@ -196,6 +208,7 @@ class FrameLoop {
     ViewChain& chain = chains_[v];
     const EyeCamera eye{eyePose, fovFromXr(fov), chain.color.width(), chain.color.height()};
     const uint32_t image = chain.color.acquire();
+    renderer_.setHiddenArea(masks_[v]);
     const EyeStats stats = renderer_.renderEye(eye, options_.settings, chain.colorTargets[image], RowOrder::BottomUp);
     out.view.pose = poseToXr(eyePose);  // the pose rendered (after the mode's filter), so the runtime reprojects from it
     out.view.fov = fov;
@@ -265,6 +278,7 @@ class FrameLoop {
   std::vector<double> periods_, renderMs_;
   std::map<Stage, std::vector<double>> stageMs_;
   bool exitRequested_ = false;
+  std::array<std::vector<glm::vec2>, 2> masks_;  // each view's hidden triangles
 };
 
 }  // namespace

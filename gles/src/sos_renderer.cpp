@@ -102,6 +102,8 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
 
   const auto frameStart = std::chrono::steady_clock::now();
   closing_.clear(targets_);
+  hiddenArea_.markStencil(targets_, eye.fov);
+  vao_.bind();  // the full-screen draws' (attribute-less) vertex array again
   // Packed: every hypothesis into its channel of one target (the depth buffer cleared for each, so each channel keeps
   // its own nearest), closed once. Sequential: one hypothesis at a time through the depth buffer, each closed into its
   // channel of the hypotheses.
@@ -128,6 +130,8 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
 
   timer_->begin(stageName(Stage::Merge));
   record(Stage::Merge, merge_.draw(targets_, eye, s, chosen, farDistance, counting));
+  hiddenArea_.fillMerge(targets_, eye.fov);
+  vao_.bind();
   timer_->end();
 
   timer_->begin(stageName(Stage::HoleFill));

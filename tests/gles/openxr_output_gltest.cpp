@@ -169,5 +169,57 @@ TEST_F(OpenXrOutput, DepthLayerIsTheInfiniteFarProjectionOfTheMergedDistance) {
     }
 }
 
+// OpenXR's hidden triangle mesh: the pixels under it are neither closed nor merged (black, no distance) and every
+// covered pixel elsewhere is exactly what it is without the mesh.
+TEST_F(OpenXrOutput, HiddenAreaIsNotShadedAndChangesNoOtherCoveredPixel) {
+  RenderSettings s;
+  SosRenderer renderer(*gpu_, s);
+  const EyeCamera camera = eye();
+  renderer.renderEye(camera, s);
+  const ColorImage plain = renderer.readColor();
+  const DepthImage plainDistance = renderer.readDistance();
+  const std::vector<std::uint8_t> plainHoles = renderer.readHoles();
+  // Two corners, as a lens hides them: the triangles' corners on the z = -1 plane, (tan right, tan up).
+  const float l = std::tan(-0.8f), r = std::tan(0.7f), u = std::tan(0.75f), d = std::tan(-0.6f);
+  const std::vector<glm::vec2> hidden = {{l, u}, {l + 0.6f, u}, {l, u - 0.5f}, {r, d}, {r, d + 0.7f}, {r - 0.4f, d}};
+  renderer.setHiddenArea(hidden);
+  renderer.renderEye(camera, s);
+  const ColorImage masked = renderer.readColor();
+  const DepthImage maskedDistance = renderer.readDistance();
+  EXPECT_NO_GL_ERROR();
+  // Which pixel centres the triangles cover (away from their edges, where the rasterizer's rule decides).
+  auto inside = [&](double x, double y, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c) {
+    const glm::dvec3 ray = camera.localRay(x, y);
+    const glm::dvec2 p(ray.x / -ray.z, ray.y / -ray.z);
+    auto side = [&](const glm::vec2& u0, const glm::vec2& u1) { return (u1.x - u0.x) * (p.y - u0.y) - (u1.y - u0.y) * (p.x - u0.x); };
+    const double s0 = side(a, b), s1 = side(b, c), s2 = side(c, a);
+    return (s0 > 1e-3 && s1 > 1e-3 && s2 > 1e-3) || (s0 < -1e-3 && s1 < -1e-3 && s2 < -1e-3) ? 1 : (std::abs(s0) <= 1e-3 || std::abs(s1) <= 1e-3 || std::abs(s2) <= 1e-3) ? -1 : 0;
+  };
+  int hiddenPixels = 0, comparedPixels = 0;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      const int a = inside(x + 0.5, y + 0.5, hidden[0], hidden[1], hidden[2]), b = inside(x + 0.5, y + 0.5, hidden[3], hidden[4], hidden[5]);
+      if (a < 0 || b < 0) continue;  // on an edge
+      const size_t i = static_cast<size_t>(y) * camera.width + x;
+      if (a == 1 || b == 1) {
+        ++hiddenPixels;
+        EXPECT_TRUE(std::isinf(maskedDistance.values[i])) << x << "," << y;
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(masked.rgb[i * 3 + c], 0.0f) << x << "," << y;
+        continue;
+      }
+      if (plainHoles[i]) continue;  // a hole's fill may reach into the hidden area's neighbourhood
+      ++comparedPixels;
+      EXPECT_EQ(maskedDistance.values[i], plainDistance.values[i]) << x << "," << y;
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(masked.rgb[i * 3 + c], plain.rgb[i * 3 + c]) << x << "," << y;
+    }
+  EXPECT_GT(hiddenPixels, 400);
+  EXPECT_GT(comparedPixels, 4000);
+  // Off again: the frame is the plain one.
+  renderer.setHiddenArea({});
+  renderer.renderEye(camera, s);
+  EXPECT_EQ(largestDifference(renderer.readColor(), plain), 0);
+  EXPECT_THROW(renderer.setHiddenArea(std::vector<glm::vec2>{{0, 0}, {1, 1}}), Error);
+}
+
 }  // namespace
 }  // namespace sosvr::gles

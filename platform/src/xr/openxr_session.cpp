@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <utility>
 
 #include <openxr/openxr_reflection.h>
 
@@ -62,6 +63,8 @@ OpenXrSession::OpenXrSession(const OpenXrInstance& instance, const OpenXrGlesBin
   view_ = createReferenceSpace(session_, XR_REFERENCE_SPACE_TYPE_VIEW, kIdentity);
   if (instance.enabled(XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME))
     toXrTime_ = instance.function<PFN_xrConvertTimespecTimeToTimeKHR>("xrConvertTimespecTimeToTimeKHR");
+  if (binding && instance.enabled(XR_KHR_VISIBILITY_MASK_EXTENSION_NAME))
+    visibilityMask_ = instance.function<PFN_xrGetVisibilityMaskKHR>("xrGetVisibilityMaskKHR");
 }
 
 OpenXrSession::~OpenXrSession() {
@@ -80,6 +83,9 @@ bool OpenXrSession::pollEvents() {
         if (changed.session == session_) onStateChanged(changed.state);
         break;
       }
+      case XR_TYPE_EVENT_DATA_VISIBILITY_MASK_CHANGED_KHR:
+        maskChanged_ = true;
+        break;
       case XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING:
         ended_ = lost_ = true;
         endReason_ = "the OpenXR runtime is about to lose the instance (XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING)";
@@ -198,5 +204,32 @@ std::vector<int64_t> OpenXrSession::swapchainFormats() const {
   formats.resize(count);
   return formats;
 }
+
+std::vector<XrVector2f> OpenXrSession::hiddenTriangles(uint32_t view) const {
+  if (!visibilityMask_) return {};
+  auto mask = xrStruct<XrVisibilityMaskKHR>(XR_TYPE_VISIBILITY_MASK_KHR);
+  const auto get = [&] {
+    xrCheck(visibilityMask_(session_, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, view, XR_VISIBILITY_MASK_TYPE_HIDDEN_TRIANGLE_MESH_KHR, &mask),
+            "xrGetVisibilityMaskKHR");
+  };
+  get();  // the counts
+  std::vector<XrVector2f> vertices(mask.vertexCountOutput);
+  std::vector<uint32_t> indices(mask.indexCountOutput);
+  mask.vertexCapacityInput = static_cast<uint32_t>(vertices.size());
+  mask.vertices = vertices.data();
+  mask.indexCapacityInput = static_cast<uint32_t>(indices.size());
+  mask.indices = indices.data();
+  get();
+  std::vector<XrVector2f> triangles;
+  for (size_t k = 0; k + 2 < indices.size(); k += 3)
+    for (size_t corner = 0; corner < 3; ++corner) {
+      const uint32_t i = indices[k + corner];
+      if (i >= vertices.size()) throw OpenXrError("xrGetVisibilityMaskKHR gave an index past its vertices", XR_ERROR_RUNTIME_FAILURE);
+      triangles.push_back(vertices[i]);
+    }
+  return triangles;
+}
+
+bool OpenXrSession::takeVisibilityMaskChange() { return std::exchange(maskChanged_, false); }
 
 }  // namespace sosvr::platform

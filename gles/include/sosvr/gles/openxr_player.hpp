@@ -35,6 +35,7 @@ struct OpenXrPlayReport {
   std::string runtime, system, space;  ///< space: "stage" or "local"
   std::string colorFormat;             ///< e.g. "GL_SRGB8_ALPHA8"
   std::string depthFormat;             ///< empty when no depth was submitted
+  int hiddenTriangles = 0;             ///< the lens's hidden area (XR_KHR_visibility_mask), both views; 0 without it
   int viewWidth = 0, viewHeight = 0;
   std::vector<std::string> states;  ///< every session state entered, in order
   double displayPeriodMs = 0.0;     ///< the runtime's predicted display period (median)

@@ -17,6 +17,7 @@
 #include "sosvr/gles/eye_targets.hpp"
 #include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
+#include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/hole_fill_pass.hpp"
 #include "sosvr/gles/merge_pass.hpp"
 #include "sosvr/gles/resolve_pass.hpp"
@@ -45,6 +46,12 @@ class SosRenderer {
   /// into a fragment counter and the merge's classes are counted, so its stage times are not the frame's. Throws
   /// sosvr::Error where the driver cannot count (FragmentCounter::supported).
   void setCountWork(bool on);
+
+  /// Pixels a headset's lens never shows, for the renderEye calls that follow: OpenXR's hidden triangle mesh
+  /// (XR_KHR_visibility_mask), vertices on the view's z = −1 plane as (tan right, tan up), three per triangle; empty
+  /// for none. Those pixels are neither closed nor merged and come out black; the hole fraction counts them as
+  /// covered. Throws sosvr::Error for a partial triangle or a non-finite vertex.
+  void setHiddenArea(std::span<const glm::vec2> triangles) { hiddenArea_.set(triangles); }
 
   /// With `on`, holes are shown in magenta instead of filled (a viewer's display option: the hole fraction and the
   /// distances are unchanged).
@@ -80,6 +87,7 @@ class SosRenderer {
   MergePass merge_;
   HoleFillPass holeFill_;
   ResolvePass resolve_;
+  HiddenAreaPass hiddenArea_;
   CountReduction counts_;
   std::unique_ptr<FragmentCounter> fragmentCounter_;  // only while counting work
   EyeTargets targets_;

@@ -60,6 +60,11 @@ class OpenXrSession {
   std::optional<XrTime> now() const;
   /// The swapchain formats the runtime takes, in its order of preference.
   std::vector<int64_t> swapchainFormats() const;
+  /// View `view`'s hidden triangle mesh (XR_KHR_visibility_mask, where enabled: else empty), three vertices per
+  /// triangle on the view's z = −1 plane.
+  std::vector<XrVector2f> hiddenTriangles(uint32_t view) const;
+  /// True once after the runtime said the visibility masks changed (XrEventDataVisibilityMaskChangedKHR).
+  bool takeVisibilityMaskChange();
 
  private:
   void onStateChanged(XrSessionState next);
@@ -72,9 +77,10 @@ class OpenXrSession {
   XrReferenceSpaceType baseType_ = XR_REFERENCE_SPACE_TYPE_LOCAL;
   XrSessionState state_ = XR_SESSION_STATE_UNKNOWN;
   std::vector<XrSessionState> history_;
-  bool running_ = false, ended_ = false, lost_ = false, centred_ = false;
+  bool running_ = false, ended_ = false, lost_ = false, centred_ = false, maskChanged_ = false;
   std::string endReason_;
   PFN_xrConvertTimespecTimeToTimeKHR toXrTime_ = nullptr;
+  PFN_xrGetVisibilityMaskKHR visibilityMask_ = nullptr;
 };
 
 }  // namespace sosvr::platform

@@ -1,0 +1,46 @@
+#pragma once
+// Pixels a headset's lens never shows are not shaded (OpenXR's hidden triangle mesh): the triangles raise a stencil
+// bit before the closing, which the closing and the merge then leave alone, and are filled covered black after the
+// merge. Every other pixel's closing and merge are the same as without them.
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/gles/buffer.hpp"
+#include "sosvr/gles/eye_targets.hpp"
+#include "sosvr/gles/program_variants.hpp"
+#include "sosvr/gles/vertex_array.hpp"
+
+namespace sosvr::gles {
+
+/// The stencil bit of a hidden pixel (the pixel classes use the low bits).
+inline constexpr GLuint kHiddenBit = 0x80;
+
+class HiddenAreaPass {
+ public:
+  /// The triangles (three vertices each) on the view's z = −1 plane: (tan of the angle right, tan of the angle up).
+  void set(std::span<const glm::vec2> triangles);
+  bool empty() const { return vertexCount_ == 0; }
+
+  /// Raises kHiddenBit in the pixel classes under the triangles (after the closing's clear, before its draw).
+  void markStencil(const EyeTargets& targets, const Fov& fov);
+  /// The hidden pixels of the merge: covered black, no distance (after the merge).
+  void fillMerge(const EyeTargets& targets, const Fov& fov);
+
+ private:
+  struct Bound {
+    explicit Bound(Program p) : program(std::move(p)), tangents(program, "uTangents") {}
+    Program program;
+    Uniform<glm::vec4> tangents;
+  };
+  void draw(const RenderTarget& target, const Fov& fov);
+
+  ProgramVariants<Bound> program_{"hidden_area.vert", "hidden_area.frag"};
+  VertexArray vao_{NoCreate};
+  Buffer vertices_{NoCreate};
+  GLsizei vertexCount_ = 0;
+};
+
+}  // namespace sosvr::gles

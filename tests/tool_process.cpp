@@ -90,8 +90,6 @@ ToolRun ToolProcess::wait(int timeoutSeconds) {
   return run;
 }
 
-std::string ToolProcess::outSoFar() const { return readText(outPath_); }
-
 ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const std::vector<std::string>& env,
                 const std::filesystem::path& folder, int timeoutSeconds) {
   return ToolProcess(tool, args, env, folder).wait(timeoutSeconds);

@@ -27,8 +27,6 @@ class ToolProcess {
 
   /// Waits for the exit, killing the tool after `timeoutSeconds`.
   ToolRun wait(int timeoutSeconds = 120);
-  /// What the tool has written to stdout so far.
-  std::string outSoFar() const;
 
  private:
   pid_t pid_ = -1;

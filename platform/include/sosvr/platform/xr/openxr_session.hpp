@@ -51,7 +51,6 @@ class OpenXrSession {
   std::optional<XrPosef> locateHead(XrTime time) const;
   /// Moves the world origin to the head's position at `time`, once; true when done (or done before).
   bool centreOnHead(XrTime time);
-  bool centred() const { return centred_; }
 
   XrSpace worldSpace() const { return world_; }
   XrReferenceSpaceType baseSpaceType() const { return baseType_; }  ///< STAGE or LOCAL

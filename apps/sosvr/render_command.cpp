@@ -9,6 +9,7 @@
 
 #include "cli_values.hpp"
 #include "command.hpp"
+#include "head_source.hpp"
 #include "progress_bar.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/data/staging_directory.hpp"
@@ -25,7 +26,6 @@
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/gles/stereo_screen.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
-#include "head_source.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
 #include "sosvr/platform/headless_context.hpp"
 #include "render_knobs.hpp"
@@ -185,9 +185,14 @@ int runRender(const RenderOptions& o) {
                 meshes[0].eye_fov.angleRight * 180 / M_PI, meshes[0].eye_fov.angleUp * 180 / M_PI, meshes[0].eye_fov.angleDown * 180 / M_PI,
                 o.distortGrid, o.distortGrid);
   }
+  // A trajectory row's own camera (sosvr view's shots) unless --fov or --size says otherwise.
+  auto eyeFovOf = [&](const Frame& f) { return f.camera && !o.fovGiven ? f.camera->fov : fov; };
+  auto eyeSizeOf = [&](const Frame& f) {
+    return f.camera && !o.sizeGiven ? std::pair{f.camera->width, f.camera->height} : std::pair{width, height};
+  };
   std::printf("%s on %s; SOS %dx%d in %.1f MiB of GPU memory; mode %s, eye %dx%d, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(),
               caps.renderer.c_str(), dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0,
-              std::string(renderModeName(mode)).c_str(), width, height, o.knobs.describe().c_str());
+              std::string(renderModeName(mode)).c_str(), eyeSizeOf(frames[0]).first, eyeSizeOf(frames[0]).second, o.knobs.describe().c_str());
 
   std::vector<int> eyes;
   if (o.eye == "left" || o.eye == "both") eyes.push_back(0);
@@ -209,10 +214,8 @@ int runRender(const RenderOptions& o) {
     const gles::ScreenTarget headsetScreen{&screenFramebuffer, viewer ? viewer->screen_width_px : 0, viewer ? viewer->screen_height_px : 0};
     if (distortion) distortion->clear(headsetScreen, glm::vec3(0.0f));
     for (int e : eyes) {
-      const std::optional<TrajectoryCamera>& camera = frames[f].camera;
-      const Fov eyeFov = distortion ? meshes[static_cast<size_t>(e)].eye_fov : camera && !o.fovGiven ? camera->fov : fov;
-      const EyeCamera eye{poses[static_cast<size_t>(e)], eyeFov, camera && !o.sizeGiven ? camera->width : width,
-                          camera && !o.sizeGiven ? camera->height : height};
+      const auto [eyeWidth, eyeHeight] = eyeSizeOf(frames[f]);
+      const EyeCamera eye{poses[static_cast<size_t>(e)], distortion ? meshes[static_cast<size_t>(e)].eye_fov : eyeFovOf(frames[f]), eyeWidth, eyeHeight};
       const gles::EyeStats stats = renderer.renderEye(eye, settings);
       frameTotal += stats.frameMs();
       holeFractions.push_back(stats.holeFraction);

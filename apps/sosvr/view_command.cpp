@@ -147,6 +147,7 @@ struct ViewState {
   FreeLook look;
   RenderMode mode = RenderMode::Stereo6Dof;
   RenderKnobs knobs;
+  RenderSettings settings;           // knobs.settings(), again only when the preset changes
   std::vector<std::string> presets;  // "" first: the knobs as given (the paper's algorithm unless --preset)
   size_t presetIndex = 0;
   bool stereo = false, markHoles = false, showReadout = false, showHelp = false;
@@ -171,7 +172,10 @@ struct ViewState {
     if (e.key != platform::Key::Character || hold) return;
     const char c = e.character;
     if (c >= '1' && c <= '6') mode = static_cast<RenderMode>(c - '0');
-    if (c == 'c') knobs.preset = presets[presetIndex = (presetIndex + 1) % presets.size()];
+    if (c == 'c') {
+      knobs.preset = presets[presetIndex = (presetIndex + 1) % presets.size()];
+      settings = knobs.settings();
+    }
     if (c == 'm') stereo = !stereo;
     if (c == 'o') markHoles = !markHoles;
     if (c == 'f') showReadout = !showReadout;
@@ -188,6 +192,7 @@ int runView(const ViewOptions& o) {
   if (o.sos.empty() == o.scene.empty()) throw Error("give exactly one of --sos DIR or --scene NAME");
   ViewState state;
   state.knobs = o.knobs;
+  state.settings = state.knobs.settings();
   state.mode = parseRenderMode(o.mode);
   const fs::path shots(o.shots);
   std::error_code ec;
@@ -214,7 +219,7 @@ int runView(const ViewOptions& o) {
   request.scene = o.scene;
   std::tie(request.width, request.height) = parseSize(o.sceneSize);
   const SosSource source = openSosSource(request);
-  ViewerWindow view(window, source.dataset, state.knobs.settings(), kVerticalFov);
+  ViewerWindow view(window, source.dataset, state.settings, kVerticalFov);
   std::printf("sosvr view: %s in a %dx%d window; H lists the keys\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(), view.width(), view.height());
 
   state.presets = {""};
@@ -238,7 +243,7 @@ int runView(const ViewOptions& o) {
     // The pose at the moment this frame is drawn.
     const double t = now();
     const Pose pose = head ? head->poses->estimate(head->now ? head->now() : t).pose : state.look.pose(t);
-    const RenderSettings settings = state.knobs.settings();
+    const RenderSettings& settings = state.settings;
     const ViewerFrame frame = view.draw(pose, state.mode, settings, state.stereo, state.markHoles);
     if (state.shoot) {
       writeShot(shots, shotNumber, view.readWindow(), frame, pose);

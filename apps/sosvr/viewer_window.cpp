@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sosvr/core/geometry/srgb.hpp"
 #include "sosvr/gles/panel_pass.hpp"
+#include "sosvr/gles/readback.hpp"
 
 namespace sosvr::app {
 
@@ -57,20 +57,7 @@ ViewerFrame ViewerWindow::draw(const Pose& head, RenderMode mode, const RenderSe
   return frame;
 }
 
-ColorImage ViewerWindow::readWindow() const {
-  const int w = width(), h = height();
-  std::vector<std::uint8_t> rgba(static_cast<size_t>(w) * h * 4);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  // The window stores the sRGB codes the pass wrote, GL's row 0 (the bottom) first.
-  ColorImage out(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c)
-        out.rgb[(static_cast<size_t>(y) * w + x) * 3 + c] = srgb8ToLinear(rgba[(static_cast<size_t>(h - 1 - y) * w + x) * 4 + c]);
-  return out;
-}
+ColorImage ViewerWindow::readWindow() const { return gles::readSrgb8Color(nullptr, width(), height(), gles::RowOrder::BottomUp); }
 
 ViewerWindow::Panel ViewerWindow::uploadPanel(const ColorImage& image) const { return {gles::uploadPanelImage(image), image.width, image.height}; }
 

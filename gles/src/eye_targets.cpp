@@ -47,7 +47,7 @@ void EyeTargets::ensure(const EyeLayout& next) {
   if (!next.scaled()) composite = RenderTarget{};
   else if (composite.width != w || composite.height != h)
     composite = makeRenderTarget(GL_RGBA16F, w, h, "composite", GL_LINEAR);  // bilinear: the resolve resamples it
-  if (next.foreignOutput) output = RenderTarget{};
+  if (destination) output = RenderTarget{};
   else if (output.width != next.outputWidth || output.height != next.outputHeight)
     output = makeRenderTarget(GL_SRGB8_ALPHA8, next.outputWidth, next.outputHeight, "eye output");
   layout = next;

@@ -6,56 +6,47 @@
 
 namespace sosvr::gles {
 
-namespace {
-
-glm::vec4 tangentsOf(const Fov& f) {
-  return {std::tan(f.angleLeft), std::tan(f.angleRight), std::tan(f.angleUp), std::tan(f.angleDown)};
-}
-
-}  // namespace
-
-void HiddenAreaPass::set(std::span<const glm::vec2> triangles) {
+HiddenArea::HiddenArea(std::span<const glm::vec2> triangles) {
   if (triangles.size() % 3 != 0) throw Error("a hidden area needs whole triangles: " + std::to_string(triangles.size()) + " vertices");
   for (const glm::vec2& v : triangles)
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) throw Error("a hidden area's vertex is not finite");
   vertexCount_ = static_cast<GLsizei>(triangles.size());
   if (empty()) return;
-  if (!vao_) {
-    vao_ = VertexArray();
-    vao_.setLabel("hidden area");
-    vertices_ = Buffer();
-  }
+  vao_ = VertexArray();
+  vao_.setLabel("hidden area");
+  vertices_ = Buffer();
   vao_.bind();
   vertices_.setData(GL_ARRAY_BUFFER, std::as_bytes(triangles));
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+  glBindVertexArray(0);
 }
 
-void HiddenAreaPass::draw(const RenderTarget& target, const Fov& fov) {
+void HiddenAreaPass::draw(const RenderTarget& target, const Fov& fov, const HiddenArea& area) {
   const Bound& b = program_.get();
   b.program.use();
-  b.tangents.set(tangentsOf(fov));
+  b.tangents.set(glm::vec4(std::tan(fov.angleLeft), std::tan(fov.angleRight), std::tan(fov.angleUp), std::tan(fov.angleDown)));
   target.framebuffer.bind();
   glViewport(0, 0, target.width, target.height);
-  vao_.bind();
-  glDrawArrays(GL_TRIANGLES, 0, vertexCount_);
+  area.vao_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, area.vertexCount_);
 }
 
-void HiddenAreaPass::markStencil(const EyeTargets& targets, const Fov& fov) {
-  if (empty()) return;
+void HiddenAreaPass::markStencil(const EyeTargets& targets, const Fov& fov, const HiddenArea& area) {
+  if (area.empty()) return;
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_ALWAYS, static_cast<GLint>(kHiddenBit), 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glStencilMask(kHiddenBit);
-  draw(targets.hypotheses, fov);
+  draw(targets.hypotheses, fov, area);
   glDisable(GL_STENCIL_TEST);
   glStencilMask(0xFF);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-void HiddenAreaPass::fillMerge(const EyeTargets& targets, const Fov& fov) {
-  if (!empty()) draw(targets.merge, fov);
+void HiddenAreaPass::fillMerge(const EyeTargets& targets, const Fov& fov, const HiddenArea& area) {
+  if (!area.empty()) draw(targets.merge, fov, area);
 }
 
 }  // namespace sosvr::gles

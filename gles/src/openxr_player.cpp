@@ -155,9 +155,10 @@ class FrameLoop {
   void loadVisibilityMasks() {
     report_.hiddenTriangles = 0;
     for (uint32_t v = 0; v < 2; ++v) {
-      masks_[v].clear();
-      for (const XrVector2f& p : session_.hiddenTriangles(v)) masks_[v].emplace_back(p.x, p.y);
-      report_.hiddenTriangles += static_cast<int>(masks_[v].size() / 3);
+      std::vector<glm::vec2> triangles;
+      for (const XrVector2f& p : session_.hiddenTriangles(v)) triangles.emplace_back(p.x, p.y);
+      masks_[v] = HiddenArea(triangles);
+      report_.hiddenTriangles += static_cast<int>(triangles.size() / 3);
     }
   }
 
@@ -208,7 +209,7 @@ class FrameLoop {
     ViewChain& chain = chains_[v];
     const EyeCamera eye{eyePose, fovFromXr(fov), chain.color.width(), chain.color.height()};
     const uint32_t image = chain.color.acquire();
-    renderer_.setHiddenArea(masks_[v]);
+    renderer_.setHiddenArea(&masks_[v]);
     const EyeStats stats = renderer_.renderEye(eye, options_.settings, chain.colorTargets[image], RowOrder::BottomUp);
     out.view.pose = poseToXr(eyePose);  // the pose rendered (after the mode's filter), so the runtime reprojects from it
     out.view.fov = fov;
@@ -278,7 +279,7 @@ class FrameLoop {
   std::vector<double> periods_, renderMs_;
   std::map<Stage, std::vector<double>> stageMs_;
   bool exitRequested_ = false;
-  std::array<std::vector<glm::vec2>, 2> masks_;  // each view's hidden triangles
+  std::array<HiddenArea, 2> masks_;  // each view's hidden triangles, uploaded when the runtime gives them
 };
 
 }  // namespace

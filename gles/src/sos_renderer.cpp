@@ -84,10 +84,8 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
   outputEye.fov.validate();
   const SosParams& params = dataset_.params();
   const EyeCamera eye = scaledEye(outputEye, s.eyeScale);
-  EyeLayout layout = layoutFor(outputEye, eye, s);
-  layout.foreignOutput = destination != nullptr;
-  targets_.ensure(layout);
   targets_.destination = destination;
+  targets_.ensure(layoutFor(outputEye, eye, s));
   targets_.bottomUp = order == RowOrder::BottomUp;
   const double farDistance = farFieldDistance(params, eye);
   const std::vector<int> chosen = selectHypotheses(params, eye.pose, s.hypotheses);
@@ -102,8 +100,10 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
 
   const auto frameStart = std::chrono::steady_clock::now();
   closing_.clear(targets_);
-  hiddenArea_.markStencil(targets_, eye.fov);
-  vao_.bind();  // the full-screen draws' (attribute-less) vertex array again
+  if (hiddenArea_) {
+    hiddenAreaPass_.markStencil(targets_, eye.fov, *hiddenArea_);
+    vao_.bind();  // the full-screen draws' (attribute-less) vertex array again
+  }
   // Packed: every hypothesis into its channel of one target (the depth buffer cleared for each, so each channel keeps
   // its own nearest), closed once. Sequential: one hypothesis at a time through the depth buffer, each closed into its
   // channel of the hypotheses.
@@ -130,8 +130,10 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
 
   timer_->begin(stageName(Stage::Merge));
   record(Stage::Merge, merge_.draw(targets_, eye, s, chosen, farDistance, counting));
-  hiddenArea_.fillMerge(targets_, eye.fov);
-  vao_.bind();
+  if (hiddenArea_) {
+    hiddenAreaPass_.fillMerge(targets_, eye.fov, *hiddenArea_);
+    vao_.bind();
+  }
   timer_->end();
 
   timer_->begin(stageName(Stage::HoleFill));
@@ -161,13 +163,7 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
 
 ColorImage SosRenderer::readColor() const {
   const RenderTarget& output = targets_.finalOutput();
-  ColorImage image = readSrgb8Color(output.framebuffer, output.width, output.height);
-  if (targets_.bottomUp) {  // glReadPixels gives GL's row 0 first: here the image's bottom
-    const auto row = static_cast<std::ptrdiff_t>(image.width) * 3;
-    for (int y = 0; y < image.height / 2; ++y)
-      std::swap_ranges(image.rgb.begin() + y * row, image.rgb.begin() + (y + 1) * row, image.rgb.begin() + (image.height - 1 - y) * row);
-  }
-  return image;
+  return readSrgb8Color(&output.framebuffer, output.width, output.height, targets_.bottomUp ? RowOrder::BottomUp : RowOrder::TopDown);
 }
 
 DepthImage SosRenderer::readDistance() const {

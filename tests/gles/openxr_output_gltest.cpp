@@ -40,13 +40,6 @@ struct ForeignImage {
   }
 };
 
-ColorImage mirrored(ColorImage image) {
-  const auto row = static_cast<std::ptrdiff_t>(image.width) * 3;
-  for (int y = 0; y < image.height / 2; ++y)
-    std::swap_ranges(image.rgb.begin() + y * row, image.rgb.begin() + (y + 1) * row, image.rgb.begin() + (image.height - 1 - y) * row);
-  return image;
-}
-
 // In sRGB codes, as the images are stored.
 int largestDifference(const ColorImage& a, const ColorImage& b) {
   int d = 0;
@@ -88,16 +81,16 @@ TEST_F(OpenXrOutput, ForeignBottomUpImageHoldsTheSameImageMirrored) {
     renderer.renderEye(eye(), s, image.target, RowOrder::BottomUp);
     EXPECT_FALSE(renderer.outputTexture()) << "no output of its own is held while writing into another's";
     const ColorImage upright = renderer.readColor();
-    // glReadPixels gives GL's row 0 first, which is the image's bottom row here.
-    const ColorImage raw = readSrgb8Color(image.target.framebuffer, image.target.width, image.target.height);
+    // The image's memory, read as bottom-up rows: upright only if GL's row 0 holds the image's bottom row.
+    const ColorImage raw = readSrgb8Color(&image.target.framebuffer, image.target.width, image.target.height, RowOrder::BottomUp);
     EXPECT_NO_GL_ERROR();
     if (eyeScale == 1.0) {
       EXPECT_EQ(largestDifference(own, upright), 0);  // texel fetches at mirrored integer positions: exact
-      EXPECT_EQ(largestDifference(own, mirrored(raw)), 0);
+      EXPECT_EQ(largestDifference(own, raw), 0);
     } else {
       // The resolve's bilinear read at 1 − v: the weights may differ in their last bit, so one sRGB code at most.
       EXPECT_LE(largestDifference(own, upright), 1) << "eye scale " << eyeScale;
-      EXPECT_LE(largestDifference(own, mirrored(raw)), 1) << "eye scale " << eyeScale;
+      EXPECT_LE(largestDifference(own, raw), 1) << "eye scale " << eyeScale;
     }
     EXPECT_THROW(renderer.renderEye(EyeCamera{eye().pose, eye().fov, 32, 32}, s, image.target, RowOrder::BottomUp), Error);
   }
@@ -182,7 +175,8 @@ TEST_F(OpenXrOutput, HiddenAreaIsNotShadedAndChangesNoOtherCoveredPixel) {
   // Two corners, as a lens hides them: the triangles' corners on the z = -1 plane, (tan right, tan up).
   const float l = std::tan(-0.8f), r = std::tan(0.7f), u = std::tan(0.75f), d = std::tan(-0.6f);
   const std::vector<glm::vec2> hidden = {{l, u}, {l + 0.6f, u}, {l, u - 0.5f}, {r, d}, {r, d + 0.7f}, {r - 0.4f, d}};
-  renderer.setHiddenArea(hidden);
+  const HiddenArea area(hidden);
+  renderer.setHiddenArea(&area);
   renderer.renderEye(camera, s);
   const ColorImage masked = renderer.readColor();
   const DepthImage maskedDistance = renderer.readDistance();
@@ -215,10 +209,10 @@ TEST_F(OpenXrOutput, HiddenAreaIsNotShadedAndChangesNoOtherCoveredPixel) {
   EXPECT_GT(hiddenPixels, 400);
   EXPECT_GT(comparedPixels, 4000);
   // Off again: the frame is the plain one.
-  renderer.setHiddenArea({});
+  renderer.setHiddenArea(nullptr);
   renderer.renderEye(camera, s);
   EXPECT_EQ(largestDifference(renderer.readColor(), plain), 0);
-  EXPECT_THROW(renderer.setHiddenArea(std::vector<glm::vec2>{{0, 0}, {1, 1}}), Error);
+  EXPECT_THROW(HiddenArea(std::vector<glm::vec2>{{0, 0}, {1, 1}}), Error);
 }
 
 }  // namespace

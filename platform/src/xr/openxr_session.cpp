@@ -53,10 +53,8 @@ OpenXrSession::OpenXrSession(const OpenXrInstance& instance, const OpenXrGlesBin
   info.systemId = instance.system();
   xrCheck(xrCreateSession(instance.handle(), &info, &session_), "xrCreateSession");
 
-  uint32_t count = 0;
-  xrCheck(xrEnumerateReferenceSpaces(session_, 0, &count, nullptr), "xrEnumerateReferenceSpaces");
-  std::vector<XrReferenceSpaceType> types(count);
-  xrCheck(xrEnumerateReferenceSpaces(session_, count, &count, types.data()), "xrEnumerateReferenceSpaces");
+  const auto types = xrEnumerate<XrReferenceSpaceType>(
+      "xrEnumerateReferenceSpaces", [&](uint32_t n, uint32_t* count, XrReferenceSpaceType* out) { return xrEnumerateReferenceSpaces(session_, n, count, out); });
   if (std::find(types.begin(), types.end(), XR_REFERENCE_SPACE_TYPE_STAGE) != types.end()) baseType_ = XR_REFERENCE_SPACE_TYPE_STAGE;
   base_ = createReferenceSpace(session_, baseType_, kIdentity);
   world_ = base_;
@@ -99,7 +97,6 @@ bool OpenXrSession::pollEvents() {
 }
 
 void OpenXrSession::onStateChanged(XrSessionState next) {
-  state_ = next;
   history_.push_back(next);
   switch (next) {
     case XR_SESSION_STATE_READY: {
@@ -197,12 +194,8 @@ std::optional<XrTime> OpenXrSession::now() const {
 }
 
 std::vector<int64_t> OpenXrSession::swapchainFormats() const {
-  uint32_t count = 0;
-  xrCheck(xrEnumerateSwapchainFormats(session_, 0, &count, nullptr), "xrEnumerateSwapchainFormats");
-  std::vector<int64_t> formats(count);
-  xrCheck(xrEnumerateSwapchainFormats(session_, count, &count, formats.data()), "xrEnumerateSwapchainFormats");
-  formats.resize(count);
-  return formats;
+  return xrEnumerate<int64_t>("xrEnumerateSwapchainFormats",
+                              [&](uint32_t n, uint32_t* count, int64_t* out) { return xrEnumerateSwapchainFormats(session_, n, count, out); });
 }
 
 std::vector<XrVector2f> OpenXrSession::hiddenTriangles(uint32_t view) const {

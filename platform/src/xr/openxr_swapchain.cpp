@@ -7,7 +7,7 @@
 namespace sosvr::platform {
 
 OpenXrSwapchain::OpenXrSwapchain(XrSession session, int64_t format, int width, int height, XrSwapchainUsageFlags usage)
-    : format_(format), width_(width), height_(height) {
+    : width_(width), height_(height) {
   auto info = xrStruct<XrSwapchainCreateInfo>(XR_TYPE_SWAPCHAIN_CREATE_INFO);
   info.usageFlags = usage;
   info.format = format;
@@ -18,11 +18,12 @@ OpenXrSwapchain::OpenXrSwapchain(XrSession session, int64_t format, int width, i
   info.arraySize = 1;
   info.mipCount = 1;
   xrCheck(xrCreateSwapchain(session, &info, &swapchain_), "xrCreateSwapchain");
-  uint32_t count = 0;
-  xrCheck(xrEnumerateSwapchainImages(swapchain_, 0, &count, nullptr), "xrEnumerateSwapchainImages");
-  std::vector<XrSwapchainImageOpenGLESKHR> images(count, xrStruct<XrSwapchainImageOpenGLESKHR>(XR_TYPE_SWAPCHAIN_IMAGE_OPENGL_ES_KHR));
-  xrCheck(xrEnumerateSwapchainImages(swapchain_, count, &count, reinterpret_cast<XrSwapchainImageBaseHeader*>(images.data())),
-          "xrEnumerateSwapchainImages");
+  const auto images = xrEnumerate(
+      "xrEnumerateSwapchainImages",
+      [&](uint32_t n, uint32_t* count, XrSwapchainImageOpenGLESKHR* out) {
+        return xrEnumerateSwapchainImages(swapchain_, n, count, reinterpret_cast<XrSwapchainImageBaseHeader*>(out));
+      },
+      xrStruct<XrSwapchainImageOpenGLESKHR>(XR_TYPE_SWAPCHAIN_IMAGE_OPENGL_ES_KHR));
   for (const auto& image : images) images_.push_back(image.image);
 }
 
@@ -52,7 +53,6 @@ XrSwapchainSubImage OpenXrSwapchain::subImage() const {
 OpenXrSwapchain::OpenXrSwapchain(OpenXrSwapchain&& other) noexcept
     : swapchain_(std::exchange(other.swapchain_, XR_NULL_HANDLE)),
       images_(std::move(other.images_)),
-      format_(other.format_),
       width_(other.width_),
       height_(other.height_) {}
 
@@ -61,7 +61,6 @@ OpenXrSwapchain& OpenXrSwapchain::operator=(OpenXrSwapchain&& other) noexcept {
     reset();
     swapchain_ = std::exchange(other.swapchain_, XR_NULL_HANDLE);
     images_ = std::move(other.images_);
-    format_ = other.format_;
     width_ = other.width_;
     height_ = other.height_;
   }

@@ -18,7 +18,6 @@ struct EyeLayout {
   int bin = 1;    ///< binned pixels per eye pixel, per axis
   int guard = 0;  ///< binned pixels of guard band on each side
   int outputWidth = 0, outputHeight = 0;
-  bool foreignOutput = false;  ///< the output goes into the caller's target (EyeTargets::destination), none is held
   SplatTargets splatTargets = SplatTargets::Packed;
   TargetPrecision precision = TargetPrecision::Float;
 
@@ -33,7 +32,8 @@ struct EyeLayout {
 };
 
 struct EyeTargets {
-  /// Allocates what `layout` needs and was not already there; throws GlError when the driver refuses a target.
+  /// Allocates what `layout` needs and was not already there (no output of its own while `destination` is set);
+  /// throws GlError when the driver refuses a target.
   void ensure(const EyeLayout& layout);
   /// Bytes held, from the formats allocated.
   std::size_t bytes() const;
@@ -47,7 +47,7 @@ struct EyeTargets {
   Texture2D mergeDistance{NoCreate};
   std::vector<RenderTarget> pyramid, pulled;  // push-pull levels (level 0 is the merge itself, never stored)
   RenderTarget composite;          // only when the eye is scaled (the resolve reads it)
-  RenderTarget output;             // sRGB8 at the output size, unless the layout's output is foreign
+  RenderTarget output;             // sRGB8 at the output size, unless the output goes into `destination`
   const RenderTarget* destination = nullptr;  // the foreign output (an OpenXR swapchain image), for one renderEye
   bool bottomUp = false;                       // the final output's row 0 is the image's bottom row (GL's order)
   bool markHoles = false;                      // holes shown in magenta (SosRenderer::setMarkHoles)

@@ -3,7 +3,6 @@
 // bit before the closing, which the closing and the merge then leave alone, and are filled covered black after the
 // merge. Every other pixel's closing and merge are the same as without them.
 #include <span>
-#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -18,16 +17,28 @@ namespace sosvr::gles {
 /// The stencil bit of a hidden pixel (the pixel classes use the low bits).
 inline constexpr GLuint kHiddenBit = 0x80;
 
-class HiddenAreaPass {
+/// One view's hidden triangles on the GPU, uploaded once (when the runtime gives or changes the mask), move-only.
+class HiddenArea {
  public:
-  /// The triangles (three vertices each) on the view's z = −1 plane: (tan of the angle right, tan of the angle up).
-  void set(std::span<const glm::vec2> triangles);
+  HiddenArea() = default;  ///< none
+  /// Triangles (three vertices each) on the view's z = −1 plane: (tan of the angle right, tan of the angle up).
+  /// Throws sosvr::Error for a partial triangle or a non-finite vertex.
+  explicit HiddenArea(std::span<const glm::vec2> triangles);
   bool empty() const { return vertexCount_ == 0; }
 
-  /// Raises kHiddenBit in the pixel classes under the triangles (after the closing's clear, before its draw).
-  void markStencil(const EyeTargets& targets, const Fov& fov);
+ private:
+  friend class HiddenAreaPass;
+  VertexArray vao_{NoCreate};
+  Buffer vertices_{NoCreate};
+  GLsizei vertexCount_ = 0;
+};
+
+class HiddenAreaPass {
+ public:
+  /// Raises kHiddenBit in the pixel classes under `area` (after the closing's clear, before its draw).
+  void markStencil(const EyeTargets& targets, const Fov& fov, const HiddenArea& area);
   /// The hidden pixels of the merge: covered black, no distance (after the merge).
-  void fillMerge(const EyeTargets& targets, const Fov& fov);
+  void fillMerge(const EyeTargets& targets, const Fov& fov, const HiddenArea& area);
 
  private:
   struct Bound {
@@ -35,12 +46,9 @@ class HiddenAreaPass {
     Program program;
     Uniform<glm::vec4> tangents;
   };
-  void draw(const RenderTarget& target, const Fov& fov);
+  void draw(const RenderTarget& target, const Fov& fov, const HiddenArea& area);
 
   ProgramVariants<Bound> program_{"hidden_area.vert", "hidden_area.frag"};
-  VertexArray vao_{NoCreate};
-  Buffer vertices_{NoCreate};
-  GLsizei vertexCount_ = 0;
 };
 
 }  // namespace sosvr::gles

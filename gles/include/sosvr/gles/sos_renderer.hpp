@@ -47,11 +47,10 @@ class SosRenderer {
   /// sosvr::Error where the driver cannot count (FragmentCounter::supported).
   void setCountWork(bool on);
 
-  /// Pixels a headset's lens never shows, for the renderEye calls that follow: OpenXR's hidden triangle mesh
-  /// (XR_KHR_visibility_mask), vertices on the view's z = −1 plane as (tan right, tan up), three per triangle; empty
-  /// for none. Those pixels are neither closed nor merged and come out black; the hole fraction counts them as
-  /// covered. Throws sosvr::Error for a partial triangle or a non-finite vertex.
-  void setHiddenArea(std::span<const glm::vec2> triangles) { hiddenArea_.set(triangles); }
+  /// Pixels a headset's lens never shows, for the renderEye calls that follow (nullptr: none; the area must outlive
+  /// them): OpenXR's hidden triangle mesh (XR_KHR_visibility_mask). Those pixels are neither closed nor merged and
+  /// come out black; the hole fraction counts them as covered.
+  void setHiddenArea(const HiddenArea* area) { hiddenArea_ = area; }
 
   /// With `on`, holes are shown in magenta instead of filled (a viewer's display option: the hole fraction and the
   /// distances are unchanged).
@@ -87,7 +86,8 @@ class SosRenderer {
   MergePass merge_;
   HoleFillPass holeFill_;
   ResolvePass resolve_;
-  HiddenAreaPass hiddenArea_;
+  HiddenAreaPass hiddenAreaPass_;
+  const HiddenArea* hiddenArea_ = nullptr;
   CountReduction counts_;
   std::unique_ptr<FragmentCounter> fragmentCounter_;  // only while counting work
   EyeTargets targets_;

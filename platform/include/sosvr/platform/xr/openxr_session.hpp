@@ -29,7 +29,7 @@ class OpenXrSession {
 
   /// Drains the runtime's events and acts on state changes; false once the loop must end (see endReason()).
   bool pollEvents();
-  XrSessionState state() const { return state_; }
+  XrSessionState state() const { return history_.empty() ? XR_SESSION_STATE_UNKNOWN : history_.back(); }
   /// Every state the session entered, in order (from IDLE).
   const std::vector<XrSessionState>& stateHistory() const { return history_; }
   /// Between xrBeginSession and xrEndSession: frames may be waited for and submitted.
@@ -74,7 +74,6 @@ class OpenXrSession {
   XrSpace world_ = XR_NULL_HANDLE;  // base moved to the initial head position (base until then)
   XrSpace view_ = XR_NULL_HANDLE;
   XrReferenceSpaceType baseType_ = XR_REFERENCE_SPACE_TYPE_LOCAL;
-  XrSessionState state_ = XR_SESSION_STATE_UNKNOWN;
   std::vector<XrSessionState> history_;
   bool running_ = false, ended_ = false, lost_ = false, centred_ = false, maskChanged_ = false;
   std::string endReason_;

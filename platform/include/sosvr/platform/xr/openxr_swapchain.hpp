@@ -25,7 +25,6 @@ class OpenXrSwapchain {
 
   XrSwapchain handle() const { return swapchain_; }
   const std::vector<uint32_t>& images() const { return images_; }  ///< GL texture names, owned by the runtime
-  int64_t format() const { return format_; }
   int width() const { return width_; }
   int height() const { return height_; }
   /// The whole image, for a composition layer's subImage.
@@ -36,7 +35,6 @@ class OpenXrSwapchain {
 
   XrSwapchain swapchain_ = XR_NULL_HANDLE;
   std::vector<uint32_t> images_;
-  int64_t format_ = 0;
   int width_ = 0, height_ = 0;
 };
 

@@ -15,7 +15,7 @@ struct HeadSource {
   std::unique_ptr<PoseSource> poses;
   std::function<double()> now;  ///< a live source's clock (seconds since it opened); empty for a replay
   std::string description;
-  double replaySeconds = 0.0;   ///< a replay's duration
+  double replaySeconds = 0.0;  ///< a replay's duration
 
   bool live() const { return static_cast<bool>(now); }
 };

@@ -192,7 +192,8 @@ int runRender(const RenderOptions& o) {
   };
   std::printf("%s on %s; SOS %dx%d in %.1f MiB of GPU memory; mode %s, eye %dx%d, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(),
               caps.renderer.c_str(), dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0,
-              std::string(renderModeName(mode)).c_str(), eyeSizeOf(frames[0]).first, eyeSizeOf(frames[0]).second, o.knobs.describe().c_str());
+              std::string(renderModeName(mode)).c_str(), eyeSizeOf(frames[0]).first, eyeSizeOf(frames[0]).second,
+              o.knobs.describe().c_str());
 
   std::vector<int> eyes;
   if (o.eye == "left" || o.eye == "both") eyes.push_back(0);
@@ -215,7 +216,8 @@ int runRender(const RenderOptions& o) {
     if (distortion) distortion->clear(headsetScreen, glm::vec3(0.0f));
     for (int e : eyes) {
       const auto [eyeWidth, eyeHeight] = eyeSizeOf(frames[f]);
-      const EyeCamera eye{poses[static_cast<size_t>(e)], distortion ? meshes[static_cast<size_t>(e)].eye_fov : eyeFovOf(frames[f]), eyeWidth, eyeHeight};
+      const Fov eyeFov = distortion ? meshes[static_cast<size_t>(e)].eye_fov : eyeFovOf(frames[f]);
+      const EyeCamera eye{poses[static_cast<size_t>(e)], eyeFov, eyeWidth, eyeHeight};
       const gles::EyeStats stats = renderer.renderEye(eye, settings);
       frameTotal += stats.frameMs();
       holeFractions.push_back(stats.holeFraction);

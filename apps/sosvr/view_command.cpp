@@ -32,7 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kRefreshHz = 60.0;   // a desktop monitor's: the readout says when a frame takes longer
+constexpr double kRefreshHz = 60.0;    // a desktop monitor's: the readout says when a frame takes longer
 constexpr double kVerticalFov = 90.0;  // degrees; the horizontal angle follows the window's aspect
 
 struct ViewOptions {
@@ -136,8 +136,8 @@ std::vector<std::string> readout(const ViewerFrame& frame, const std::string& pr
   lines.push_back("preset " + preset + ", eye scale " + fixed(settings.eyeScale, 2));
   const double radial = std::hypot(head.position.x, head.position.z);
   const bool inside = radial <= params.radius && std::abs(head.position.y) <= params.halfHeight;
-  lines.push_back("eye " + fixed(glm::length(head.position) * 100.0, 1) + " cm from the SOS centre: " +
-                  (inside ? "inside the viewing volume" : "outside the viewing volume"));
+  lines.push_back("eye " + fixed(glm::length(head.position) * 100.0, 1) +
+                  " cm from the SOS centre: " + (inside ? "inside the viewing volume" : "outside the viewing volume"));
   lines.push_back("moving at " + fixed(speed, 3) + " m/s");
   return lines;
 }
@@ -207,9 +207,11 @@ int runView(const ViewOptions& o) {
   if (o.monitor.empty()) {  // a desktop window must fit the screen
     const auto monitors = platform::X11Connection::open(o.display).monitors();
     int screenWidth = 0, screenHeight = 0;
-    for (const auto& m : monitors) screenWidth = std::max(screenWidth, m.x + m.width), screenHeight = std::max(screenHeight, m.y + m.height);
+    for (const auto& m : monitors)
+      screenWidth = std::max(screenWidth, m.x + m.width), screenHeight = std::max(screenHeight, m.y + m.height);
     if (!monitors.empty() && (window.width > screenWidth || window.height > screenHeight))
-      throw Error("--window " + o.window + " is larger than the screen (" + std::to_string(screenWidth) + "x" + std::to_string(screenHeight) + ")");
+      throw Error("--window " + o.window + " is larger than the screen (" + std::to_string(screenWidth) + "x" +
+                  std::to_string(screenHeight) + ")");
   }
   std::optional<HeadSource> head;
   if (!o.poseSource.empty()) head = openHeadSource(o.poseSource);
@@ -220,7 +222,8 @@ int runView(const ViewOptions& o) {
   std::tie(request.width, request.height) = parseSize(o.sceneSize);
   const SosSource source = openSosSource(request);
   ViewerWindow view(window, source.dataset, state.settings, kVerticalFov);
-  std::printf("sosvr view: %s in a %dx%d window; H lists the keys\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(), view.width(), view.height());
+  std::printf("sosvr view: %s in a %dx%d window; H lists the keys\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(), view.width(),
+              view.height());
 
   state.presets = {""};
   for (const RenderPreset& p : renderPresets()) state.presets.emplace_back(p.name);
@@ -247,7 +250,8 @@ int runView(const ViewOptions& o) {
     const ViewerFrame frame = view.draw(pose, state.mode, settings, state.stereo, state.markHoles);
     if (state.shoot) {
       writeShot(shots, shotNumber, view.readWindow(), frame, pose);
-      std::printf("screenshot %s.png and its pose %s.csv in %s\n", shotStem(shotNumber).c_str(), shotStem(shotNumber).c_str(), o.shots.c_str());
+      std::printf("screenshot %s.png and its pose %s.csv in %s\n", shotStem(shotNumber).c_str(), shotStem(shotNumber).c_str(),
+                  o.shots.c_str());
       std::fflush(stdout);
       ++shotNumber;
     }
@@ -255,14 +259,15 @@ int runView(const ViewOptions& o) {
     fps = 1.0 / std::max(1e-6, end - lastFrameEnd);
     lastFrameEnd = end;
     // The title says what is being drawn, for the taskbar (and for whoever cannot see the readout).
-    const std::string title = "sosvr view: " + std::string(renderModeName(state.mode)) + (state.stereo ? " stereo" : " mono") + ", preset " +
-                              state.presetName() + (state.markHoles ? ", holes marked" : "") + ", " + fixed(frame.frameMs(), 0) + " ms";
+    const std::string title = "sosvr view: " + std::string(renderModeName(state.mode)) + (state.stereo ? " stereo" : " mono") +
+                              ", preset " + state.presetName() + (state.markHoles ? ", holes marked" : "") + ", " +
+                              fixed(frame.frameMs(), 0) + " ms";
     if (title != shownTitle) view.setTitle(shownTitle = title);
     const int fontSize = std::max(10, view.height() / 40);
     if (state.showReadout) {
       if (end - readoutAt > 0.25) {  // the text changes four times a second, not every frame: drawing it costs too
-        const auto lines = readout(frame, state.knobs.preset.empty() ? "none (the paper's algorithm)" : state.knobs.preset, settings, state.mode,
-                                   pose, view.params(), fps, state.look.metresPerSecond(), state.stereo);
+        const auto lines = readout(frame, state.knobs.preset.empty() ? "none (the paper's algorithm)" : state.knobs.preset, settings,
+                                   state.mode, pose, view.params(), fps, state.look.metresPerSecond(), state.stereo);
         readoutPanel = view.uploadPanel(drawTextPanel(lines, std::min(view.width(), fontSize * 40), fontSize));
         readoutAt = end;
       }
@@ -287,11 +292,15 @@ Command addViewCommand(CLI::App& parent) {
   CLI::App* sub = parent.add_subcommand("view", "Look around an SOS in a window: drag or arrows turn, W/A/S/D/Q/E move, H lists the keys");
   auto* sos = sub->add_option("--sos", o->sos, "SOS dataset folder")->check(CLI::ExistingDirectory);
   sub->add_option("--scene", o->scene, "A built-in scene, traced in memory instead of --sos")->excludes(sos);
-  sub->add_option("--scene-size", o->sceneSize, "Panorama size WxH for --scene")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--scene-size", o->sceneSize, "Panorama size WxH for --scene")
+      ->capture_default_str()
+      ->check(validatorFrom(parseSize, "WxH"));
   auto* window = sub->add_option("--window", o->window, "Window size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
   sub->add_option("--monitor", o->monitor, "Fullscreen on this RandR monitor instead")->excludes(window);
   sub->add_option("--display", o->display, "X display (default $DISPLAY)");
-  sub->add_option("--mode", o->mode, "Render mode 1-6 (mono/stereo x 3/5/6-DoF)")->capture_default_str()->check(validatorFrom([](const std::string& v) { parseRenderMode(v); }, "MODE"));
+  sub->add_option("--mode", o->mode, "Render mode 1-6 (mono/stereo x 3/5/6-DoF)")
+      ->capture_default_str()
+      ->check(validatorFrom([](const std::string& v) { parseRenderMode(v); }, "MODE"));
   addRenderKnobs(*sub, o->knobs);
   sub->add_option("--pose-source", o->poseSource, "Head poses from device[:PATH], replay:FILE or openxr instead of the mouse and keys");
   sub->add_option("--shots", o->shots, "Folder for screenshots (P): view_NNNN.png and view_NNNN.csv")->capture_default_str();

@@ -59,7 +59,9 @@ ViewerFrame ViewerWindow::draw(const Pose& head, RenderMode mode, const RenderSe
 
 ColorImage ViewerWindow::readWindow() const { return gles::readSrgb8Color(nullptr, width(), height(), gles::RowOrder::BottomUp); }
 
-ViewerWindow::Panel ViewerWindow::uploadPanel(const ColorImage& image) const { return {gles::uploadPanelImage(image), image.width, image.height}; }
+ViewerWindow::Panel ViewerWindow::uploadPanel(const ColorImage& image) const {
+  return {gles::uploadPanelImage(image), image.width, image.height};
+}
 
 void ViewerWindow::drawPanel(const Panel& panel, int x, int y) const {
   if (panel.texture) screen_.drawImage(screen(), panel.texture, x, y, panel.width, panel.height);

@@ -84,8 +84,9 @@ int runXr(const XrOptions& o) {
   std::tie(request.width, request.height) = parseSize(o.sceneSize);
   const SosSource source = openSosSource(request);
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-  const gles::GpuSosDataset gpu(source.dataset, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16,
-                               gles::colorLevelsFor(settings));
+  const gles::GpuSosDataset gpu(source.dataset,
+                                o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16,
+                                gles::colorLevelsFor(settings));
 
   platform::OpenXrSession session(instance, &binding);
   gles::OpenXrPlayOptions play;
@@ -97,9 +98,10 @@ int runXr(const XrOptions& o) {
   play.stopRequested = [] { return interruptSignal() != 0; };
   const gles::OpenXrPlayReport report = gles::playOpenXr(session, instance, gpu, play);
 
-  std::printf("%s on %s; views %dx%d %s%s%s; %s space; mode %s, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(), caps.renderer.c_str(),
-              report.viewWidth, report.viewHeight, report.colorFormat.c_str(), report.depthFormat.empty() ? "" : " + depth ",
-              report.depthFormat.c_str(), report.space.c_str(), std::string(renderModeName(mode)).c_str(), o.knobs.describe().c_str());
+  std::printf("%s on %s; views %dx%d %s%s%s; %s space; mode %s, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(),
+              caps.renderer.c_str(), report.viewWidth, report.viewHeight, report.colorFormat.c_str(),
+              report.depthFormat.empty() ? "" : " + depth ", report.depthFormat.c_str(), report.space.c_str(),
+              std::string(renderModeName(mode)).c_str(), o.knobs.describe().c_str());
   std::string states;
   for (const std::string& s : report.states) states += (states.empty() ? "" : " > ") + s;
   std::printf("session: %s\n", states.c_str());
@@ -128,13 +130,19 @@ int runXr(const XrOptions& o) {
 
 Command addXrCommand(CLI::App& parent) {
   auto o = std::make_shared<XrOptions>();
-  CLI::App* sub = parent.add_subcommand("xr", "Run as an OpenXR application: the runtime's head pose and views, rendered into its swapchains");
+  CLI::App* sub =
+      parent.add_subcommand("xr", "Run as an OpenXR application: the runtime's head pose and views, rendered into its swapchains");
   auto* sos = sub->add_option("--sos", o->sos, "SOS dataset folder")->check(CLI::ExistingDirectory);
   sub->add_option("--scene", o->scene, "A built-in scene, traced in memory instead of --sos")->excludes(sos);
-  sub->add_option("--scene-size", o->sceneSize, "Panorama size WxH for --scene")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
-  sub->add_option("--mode", o->mode, "Render mode 1-6 (mono/stereo x 3/5/6-DoF)")->capture_default_str()->check(validatorFrom([](const std::string& v) { parseRenderMode(v); }, "MODE"));
+  sub->add_option("--scene-size", o->sceneSize, "Panorama size WxH for --scene")
+      ->capture_default_str()
+      ->check(validatorFrom(parseSize, "WxH"));
+  sub->add_option("--mode", o->mode, "Render mode 1-6 (mono/stereo x 3/5/6-DoF)")
+      ->capture_default_str()
+      ->check(validatorFrom([](const std::string& v) { parseRenderMode(v); }, "MODE"));
   addRenderKnobs(*sub, o->knobs);
-  sub->add_option("--frames", o->frames, "Submit this many frames, then end the session (default: until the runtime ends it)")->check(CLI::Range(1, 100000000));
+  sub->add_option("--frames", o->frames, "Submit this many frames, then end the session (default: until the runtime ends it)")
+      ->check(CLI::Range(1, 100000000));
   sub->add_option("--record", o->record, "Write each submitted view (frame_NNNNN_view_V.png) and views.csv into this folder");
   sub->add_option("--json", o->json, "Write the session's report (states, frames submitted and late, display period, stage times)");
   sub->add_flag("--no-depth", o->noDepth, "Do not submit the merged distance as a depth layer (XR_KHR_composition_layer_depth)");

@@ -117,7 +117,8 @@ class FrameLoop {
     XrSwapchainUsageFlags colorUsage = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT;
     if (options.recordInto) colorUsage |= XR_SWAPCHAIN_USAGE_TRANSFER_SRC_BIT;  // read back for the recording
     for (size_t v = 0; v < 2; ++v) {
-      const int w = static_cast<int>(configViews[v].recommendedImageRectWidth), h = static_cast<int>(configViews[v].recommendedImageRectHeight);
+      const int w = static_cast<int>(configViews[v].recommendedImageRectWidth),
+                h = static_cast<int>(configViews[v].recommendedImageRectHeight);
       ViewChain& chain = chains_[v];
       chain.color = platform::OpenXrSwapchain(session.handle(), *color, w, h, colorUsage);
       for (uint32_t image : chain.color.images()) chain.colorTargets.push_back(foreignTarget(image, w, h, GL_COLOR_ATTACHMENT0));

@@ -6,7 +6,8 @@ namespace sosvr::gles {
 
 Pose poseFromXr(const XrPosef& p, const std::string& what) {
   try {
-    return makePose({p.position.x, p.position.y, p.position.z}, glm::dquat(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z));
+    return makePose({p.position.x, p.position.y, p.position.z},
+                    glm::dquat(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z));
   } catch (const Error& e) {
     throw Error("the OpenXR runtime gave " + what + " an invalid pose: " + e.what());
   }

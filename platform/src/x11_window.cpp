@@ -212,7 +212,8 @@ std::vector<WindowEvent> X11Window::pollEvents() {
         break;
       }
       case ClientMessage:
-        if (static_cast<unsigned long>(event.xclient.data.l[0]) == deleteAtom_) out.push_back(WindowEvent{WindowEvent::Type::CloseRequested});
+        if (static_cast<unsigned long>(event.xclient.data.l[0]) == deleteAtom_)
+          out.push_back(WindowEvent{WindowEvent::Type::CloseRequested});
         break;
       case ConfigureNotify:
         if (event.xconfigure.width != width_ || event.xconfigure.height != height_) {

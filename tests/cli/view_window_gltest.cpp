@@ -42,8 +42,8 @@ class ViewWindow : public testing::Test {
 
   // The viewer on a 320x240 window of the room scene, screenshots into the test's folder.
   std::unique_ptr<test::ToolProcess> start(const std::string& size = "320x240", const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> args = {"view", "--scene", "room", "--scene-size", "256x128", "--window", size, "--display", server_->display(),
-                                     "--shots", scratch_.path().string()};
+    std::vector<std::string> args = {"view",      "--scene",          "room",    "--scene-size",          "256x128", "--window", size,
+                                     "--display", server_->display(), "--shots", scratch_.path().string()};
     args.insert(args.end(), extra.begin(), extra.end());
     return std::make_unique<test::ToolProcess>(SOSVR_TOOL, args, std::vector<std::string>{}, scratch_.path());
   }
@@ -89,8 +89,8 @@ TEST_F(ViewWindow, AScreenshotEqualsRenderAtThePoseWrittenBesideIt) {
   quit(id, *tool);
   const fs::path reference = scratch_.path() / "render.png";
   const test::ToolRun render = test::runTool(SOSVR_TOOL,
-                                             {"render", "--scene", "room", "--scene-size", "256x128", "--trajectory", shot.string() + ".csv",
-                                              "--ipd", "0", "--eye", "left", "--out", reference.string()},
+                                             {"render", "--scene", "room", "--scene-size", "256x128", "--trajectory",
+                                              shot.string() + ".csv", "--ipd", "0", "--eye", "left", "--out", reference.string()},
                                              {}, scratch_.path());
   ASSERT_EQ(render.exitCode, 0) << render.err;
   const ColorImage rendered = readPng(reference / "frame_00000_left.png");
@@ -165,7 +165,8 @@ TEST_F(ViewWindow, ModeAndPresetKeysChangeTheTitleAndTheImage) {
 TEST_F(ViewWindow, APoseSourceDrivesTheViewInsteadOfTheMouse) {
   const fs::path capture = scratch_.path() / "vive.soshid";
   const test::ToolRun imported = test::runTool(
-      SOSVR_TOOL, {"hmd", "import-usbmon", SOSVR_SOURCE_DIR "/tests/data/hid/vive_cal.pcap.gz", "--out", capture.string(), "--driver", "vive"}, {},
+      SOSVR_TOOL,
+      {"hmd", "import-usbmon", SOSVR_SOURCE_DIR "/tests/data/hid/vive_cal.pcap.gz", "--out", capture.string(), "--driver", "vive"}, {},
       scratch_.path());
   ASSERT_EQ(imported.exitCode, 0) << imported.err;
   auto tool = start("320x240", {"--pose-source", "replay:" + capture.string()});
@@ -190,7 +191,8 @@ TEST_F(ViewWindow, AWindowLargerThanTheScreenIsOneLine) {
 }
 
 TEST_F(ViewWindow, AnUnknownMonitorIsOneLine) {
-  std::vector<std::string> args = {"view", "--scene", "room", "--scene-size", "64x32", "--monitor", "NOPE-9", "--display", server_->display()};
+  std::vector<std::string> args = {"view",      "--scene", "room",      "--scene-size",    "64x32",
+                                   "--monitor", "NOPE-9",  "--display", server_->display()};
   const test::ToolRun run = test::runTool(SOSVR_TOOL, args, {}, scratch_.path());
   EXPECT_EQ(run.exitCode, 1);
   EXPECT_EQ(test::nonEmptyLines(run.err).size(), 1u) << run.err;

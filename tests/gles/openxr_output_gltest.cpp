@@ -60,7 +60,8 @@ class OpenXrOutput : public testing::Test {
   }
   static EyeCamera eye() {
     // Asymmetric and not square, so that a row mirror cannot pass for the identity.
-    return EyeCamera{Pose{{0.03, -0.02, 0.01}, glm::angleAxis(0.3, glm::normalize(glm::dvec3(0.2, 1.0, 0.1)))}, Fov{-0.8, 0.7, 0.75, -0.6}, 96, 80};
+    return EyeCamera{Pose{{0.03, -0.02, 0.01}, glm::angleAxis(0.3, glm::normalize(glm::dvec3(0.2, 1.0, 0.1)))}, Fov{-0.8, 0.7, 0.75, -0.6},
+                     96, 80};
   }
   static SosDataset* dataset_;
   static GpuSosDataset* gpu_;
@@ -187,12 +188,15 @@ TEST_F(OpenXrOutput, HiddenAreaIsNotShadedAndChangesNoOtherCoveredPixel) {
     const glm::dvec2 p(ray.x / -ray.z, ray.y / -ray.z);
     auto side = [&](const glm::vec2& u0, const glm::vec2& u1) { return (u1.x - u0.x) * (p.y - u0.y) - (u1.y - u0.y) * (p.x - u0.x); };
     const double s0 = side(a, b), s1 = side(b, c), s2 = side(c, a);
-    return (s0 > 1e-3 && s1 > 1e-3 && s2 > 1e-3) || (s0 < -1e-3 && s1 < -1e-3 && s2 < -1e-3) ? 1 : (std::abs(s0) <= 1e-3 || std::abs(s1) <= 1e-3 || std::abs(s2) <= 1e-3) ? -1 : 0;
+    return (s0 > 1e-3 && s1 > 1e-3 && s2 > 1e-3) || (s0 < -1e-3 && s1 < -1e-3 && s2 < -1e-3) ? 1
+           : (std::abs(s0) <= 1e-3 || std::abs(s1) <= 1e-3 || std::abs(s2) <= 1e-3)          ? -1
+                                                                                             : 0;
   };
   int hiddenPixels = 0, comparedPixels = 0;
   for (int y = 0; y < camera.height; ++y)
     for (int x = 0; x < camera.width; ++x) {
-      const int a = inside(x + 0.5, y + 0.5, hidden[0], hidden[1], hidden[2]), b = inside(x + 0.5, y + 0.5, hidden[3], hidden[4], hidden[5]);
+      const int a = inside(x + 0.5, y + 0.5, hidden[0], hidden[1], hidden[2]),
+                b = inside(x + 0.5, y + 0.5, hidden[3], hidden[4], hidden[5]);
       if (a < 0 || b < 0) continue;  // on an edge
       const size_t i = static_cast<size_t>(y) * camera.width + x;
       if (a == 1 || b == 1) {

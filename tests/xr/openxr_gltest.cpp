@@ -63,7 +63,8 @@ class OpenXr : public testing::Test {
   void SetUp() override {
     if (!fs::exists(kMonado)) {
       const char* require = std::getenv("SOSVR_REQUIRE_XR");
-      if (require && std::string(require) == "1") FAIL() << "SOSVR_REQUIRE_XR=1 but there is no Monado at " << kMonado << " (scripts/build-monado.sh)";
+      if (require && std::string(require) == "1")
+        FAIL() << "SOSVR_REQUIRE_XR=1 but there is no Monado at " << kMonado << " (scripts/build-monado.sh)";
       GTEST_SKIP() << "no OpenXR runtime to test against: " << kMonado << " is missing (scripts/build-monado.sh builds it)";
     }
   }
@@ -82,7 +83,8 @@ class OpenXr : public testing::Test {
 
 TEST_F(OpenXr, SessionReachesFocusedSubmitsFramesAndEndsCleanlyOnRequest) {
   const fs::path json = scratch_.path() / "report.json", record = scratch_.path() / "record";
-  const test::ToolRun run = xr({"--scene", "room", "--scene-size", "128x64", "--frames", "8", "--json", json.string(), "--record", record.string()});
+  const test::ToolRun run =
+      xr({"--scene", "room", "--scene-size", "128x64", "--frames", "8", "--json", json.string(), "--record", record.string()});
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const nlohmann::json r = readJson(json);
   const std::vector<std::string> states = r["states"];
@@ -124,7 +126,8 @@ TEST_F(OpenXr, SessionReachesFocusedSubmitsFramesAndEndsCleanlyOnRequest) {
 // turns about +y at 1/4 rad per second of display time. The views must do exactly that, about the SOS centre.
 TEST_F(OpenXr, ViewsFollowTheSimulatedHeadsRotation) {
   const fs::path record = scratch_.path() / "record";
-  const test::ToolRun run = xr({"--scene", "room", "--scene-size", "128x64", "--frames", "10", "--record", record.string()}, {"SIMULATED_ROTATE=1"});
+  const test::ToolRun run =
+      xr({"--scene", "room", "--scene-size", "128x64", "--frames", "10", "--record", record.string()}, {"SIMULATED_ROTATE=1"});
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const std::vector<ViewRow> views = readViews(record / "views.csv");
   ASSERT_EQ(views.size(), 20u);
@@ -163,7 +166,8 @@ TEST_F(OpenXr, ViewsTranslateWithTheSimulatedHeadFromTheSosCentre) {
   const glm::dvec3 first = 0.5 * (positionOf(views[0]) + positionOf(views[1]));
   EXPECT_LT(glm::length(first), 0.02) << "the SOS centre is the head's position when the runtime first tracked it";
   double moved = 0.0;
-  for (size_t k = 2; k < views.size(); k += 2) moved = std::max(moved, glm::length(0.5 * (positionOf(views[k]) + positionOf(views[k + 1])) - first));
+  for (size_t k = 2; k < views.size(); k += 2)
+    moved = std::max(moved, glm::length(0.5 * (positionOf(views[k]) + positionOf(views[k + 1])) - first));
   EXPECT_GT(moved, 0.005) << "the simulated head wobbles by centimetres";
 }
 
@@ -177,16 +181,16 @@ TEST_F(OpenXr, RecordedViewEqualsRenderAtTheSamePoseAndFov) {
   for (size_t k : {size_t{3}, size_t{4}}) {
     const ViewRow& v = views[k];
     char pose[256], fov[128], size[32], name[48];
-    std::snprintf(pose, sizeof pose, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", v.at("px"), v.at("py"), v.at("pz"), v.at("qx"), v.at("qy"), v.at("qz"),
-                  v.at("qw"));
+    std::snprintf(pose, sizeof pose, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", v.at("px"), v.at("py"), v.at("pz"), v.at("qx"), v.at("qy"),
+                  v.at("qz"), v.at("qw"));
     std::snprintf(fov, sizeof fov, "%.12g,%.12g,%.12g,%.12g", v.at("fov_left"), v.at("fov_right"), v.at("fov_up"), v.at("fov_down"));
     std::snprintf(size, sizeof size, "%dx%d", static_cast<int>(v.at("width")), static_cast<int>(v.at("height")));
     std::snprintf(name, sizeof name, "frame_%05d_view_%d.png", static_cast<int>(v.at("frame")), static_cast<int>(v.at("view")));
     const fs::path reference = scratch_.path() / ("render_" + std::string(name));
     // --ipd 0: the eye at the pose given, which is the eye's own.
     const test::ToolRun render = test::runTool(SOSVR_TOOL,
-                                               {"render", "--scene", "room", "--scene-size", "256x128", "--pose", pose, "--ipd", "0", "--fov", fov,
-                                                "--size", size, "--eye", "left", "--out", reference.string()},
+                                               {"render", "--scene", "room", "--scene-size", "256x128", "--pose", pose, "--ipd", "0",
+                                                "--fov", fov, "--size", size, "--eye", "left", "--out", reference.string()},
                                                {}, scratch_.path());
     ASSERT_EQ(render.exitCode, 0) << render.err;
     const double db = psnr(readPng(reference), readPng(record / name));

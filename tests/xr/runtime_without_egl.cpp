@@ -44,8 +44,7 @@ XrResult XRAPI_CALL getInstanceProcAddr(XrInstance, const char* name, PFN_xrVoid
   *function = nullptr;
   if (std::strcmp(name, "xrEnumerateInstanceExtensionProperties") == 0)
     *function = reinterpret_cast<PFN_xrVoidFunction>(enumerateExtensions);
-  else if (std::strcmp(name, "xrCreateInstance") == 0)
-    *function = reinterpret_cast<PFN_xrVoidFunction>(createInstance);
+  else if (std::strcmp(name, "xrCreateInstance") == 0) *function = reinterpret_cast<PFN_xrVoidFunction>(createInstance);
   return *function ? XR_SUCCESS : XR_ERROR_FUNCTION_UNSUPPORTED;
 }
 

@@ -92,7 +92,8 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> byte
     }
     if (cameraIndex[0] >= 0) {
       double cam[6];
-      for (size_t c = 0; c < kCameraColumns.size(); ++c) cam[c] = parseNumber(fields[static_cast<size_t>(cameraIndex[c])], where, kCameraColumns[c]);
+      for (size_t c = 0; c < kCameraColumns.size(); ++c)
+        cam[c] = parseNumber(fields[static_cast<size_t>(cameraIndex[c])], where, kCameraColumns[c]);
       TrajectoryCamera camera;
       const double toRadians = 3.14159265358979323846 / 180.0;
       camera.fov = Fov{cam[0] * toRadians, cam[1] * toRadians, cam[2] * toRadians, cam[3] * toRadians};
@@ -145,8 +146,8 @@ std::string formatTrajectoryCsv(const std::vector<TrajectorySample>& samples, bo
     out += line;
     if (cameras) {
       const Fov& f = s.camera->fov;
-      std::snprintf(line, sizeof line, ",%.17g,%.17g,%.17g,%.17g,%d,%d", f.angleLeft * toDegrees, f.angleRight * toDegrees, f.angleUp * toDegrees,
-                    f.angleDown * toDegrees, s.camera->width, s.camera->height);
+      std::snprintf(line, sizeof line, ",%.17g,%.17g,%.17g,%.17g,%d,%d", f.angleLeft * toDegrees, f.angleRight * toDegrees,
+                    f.angleUp * toDegrees, f.angleDown * toDegrees, s.camera->width, s.camera->height);
       out += line;
     }
     out += '\n';

@@ -30,7 +30,8 @@ FreeLook::State FreeLook::at(double seconds) const {
   s.yaw += turn * (heldFor(Hold::TurnLeft) - heldFor(Hold::TurnRight));
   s.pitch = std::clamp(s.pitch + turn * (heldFor(Hold::TurnUp) - heldFor(Hold::TurnDown)), -kPitchLimit, kPitchLimit);
   // Movement follows the heading the head had when the key went down: forward is −z turned by the yaw, level.
-  const glm::dvec3 forward(-std::sin(committed_.yaw), 0.0, -std::cos(committed_.yaw)), right(std::cos(committed_.yaw), 0.0, -std::sin(committed_.yaw));
+  const glm::dvec3 forward(-std::sin(committed_.yaw), 0.0, -std::cos(committed_.yaw)),
+      right(std::cos(committed_.yaw), 0.0, -std::sin(committed_.yaw));
   s.position += speed_ * (forward * (heldFor(Hold::Forward) - heldFor(Hold::Back)) + right * (heldFor(Hold::Right) - heldFor(Hold::Left)) +
                           glm::dvec3(0, 1, 0) * (heldFor(Hold::Up) - heldFor(Hold::Down)));
   return s;

@@ -5,6 +5,7 @@
 namespace sosvr::platform {
 
 std::string xrResultName(XrResult result) {
+  // clang-format off
   switch (result) {
 #define SOSVR_XR_RESULT_CASE(name, value) \
   case name:                              \
@@ -14,6 +15,7 @@ std::string xrResultName(XrResult result) {
     default:
       return "XrResult(" + std::to_string(static_cast<int>(result)) + ")";
   }
+  // clang-format on
 }
 
 XrResult xrCheck(XrResult result, const char* call) {

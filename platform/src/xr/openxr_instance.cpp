@@ -30,8 +30,8 @@ std::vector<std::string> availableOpenXrExtensions() {
   uint32_t count = 0;
   const XrResult first = xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr);
   if (XR_FAILED(first))
-    throw OpenXrError("no OpenXR runtime could be loaded (" + runtimeLocation() + "; xrEnumerateInstanceExtensionProperties: " +
-                          xrResultName(first) + ")",
+    throw OpenXrError("no OpenXR runtime could be loaded (" + runtimeLocation() +
+                          "; xrEnumerateInstanceExtensionProperties: " + xrResultName(first) + ")",
                       first);
   std::vector<XrExtensionProperties> properties(count, xrStruct<XrExtensionProperties>(XR_TYPE_EXTENSION_PROPERTIES));
   xrCheck(xrEnumerateInstanceExtensionProperties(nullptr, count, &count, properties.data()), "xrEnumerateInstanceExtensionProperties");
@@ -79,10 +79,12 @@ OpenXrInstance OpenXrInstance::create(const OpenXrInstanceOptions& options) {
   self.systemName_ = systemProperties.systemName;
 
   uint32_t viewCount = 0;
-  xrCheck(xrEnumerateViewConfigurationViews(self.instance_, self.system_, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 0, &viewCount, nullptr),
-          "xrEnumerateViewConfigurationViews(PRIMARY_STEREO)");
+  xrCheck(
+      xrEnumerateViewConfigurationViews(self.instance_, self.system_, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 0, &viewCount, nullptr),
+      "xrEnumerateViewConfigurationViews(PRIMARY_STEREO)");
   if (viewCount != 2)
-    throw OpenXrError("the headset " + self.systemName_ + " has " + std::to_string(viewCount) + " stereo views, not 2", XR_ERROR_VALIDATION_FAILURE);
+    throw OpenXrError("the headset " + self.systemName_ + " has " + std::to_string(viewCount) + " stereo views, not 2",
+                      XR_ERROR_VALIDATION_FAILURE);
   self.views_.fill(xrStruct<XrViewConfigurationView>(XR_TYPE_VIEW_CONFIGURATION_VIEW));
   xrCheck(xrEnumerateViewConfigurationViews(self.instance_, self.system_, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &viewCount,
                                             self.views_.data()),

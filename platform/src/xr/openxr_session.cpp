@@ -29,6 +29,7 @@ constexpr XrSpaceLocationFlags kTracked = XR_SPACE_LOCATION_ORIENTATION_VALID_BI
 
 std::string sessionStateName(XrSessionState state) {
   std::string name;
+  // clang-format off
   switch (state) {
 #define SOSVR_XR_STATE_CASE(symbol, value) \
   case symbol:                             \
@@ -39,6 +40,7 @@ std::string sessionStateName(XrSessionState state) {
     default:
       return "state " + std::to_string(static_cast<int>(state));
   }
+  // clang-format on
   name.erase(0, std::string_view("XR_SESSION_STATE_").size());
   std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return name;
@@ -54,7 +56,8 @@ OpenXrSession::OpenXrSession(const OpenXrInstance& instance, const OpenXrGlesBin
   xrCheck(xrCreateSession(instance.handle(), &info, &session_), "xrCreateSession");
 
   const auto types = xrEnumerate<XrReferenceSpaceType>(
-      "xrEnumerateReferenceSpaces", [&](uint32_t n, uint32_t* count, XrReferenceSpaceType* out) { return xrEnumerateReferenceSpaces(session_, n, count, out); });
+      "xrEnumerateReferenceSpaces",
+      [&](uint32_t n, uint32_t* count, XrReferenceSpaceType* out) { return xrEnumerateReferenceSpaces(session_, n, count, out); });
   if (std::find(types.begin(), types.end(), XR_REFERENCE_SPACE_TYPE_STAGE) != types.end()) baseType_ = XR_REFERENCE_SPACE_TYPE_STAGE;
   base_ = createReferenceSpace(session_, baseType_, kIdentity);
   world_ = base_;
@@ -81,9 +84,7 @@ bool OpenXrSession::pollEvents() {
         if (changed.session == session_) onStateChanged(changed.state);
         break;
       }
-      case XR_TYPE_EVENT_DATA_VISIBILITY_MASK_CHANGED_KHR:
-        maskChanged_ = true;
-        break;
+      case XR_TYPE_EVENT_DATA_VISIBILITY_MASK_CHANGED_KHR: maskChanged_ = true; break;
       case XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING:
         ended_ = lost_ = true;
         endReason_ = "the OpenXR runtime is about to lose the instance (XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING)";
@@ -118,8 +119,7 @@ void OpenXrSession::onStateChanged(XrSessionState next) {
       ended_ = lost_ = true;
       endReason_ = "the OpenXR runtime lost the session (XR_SESSION_STATE_LOSS_PENDING)";
       break;
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -194,16 +194,18 @@ std::optional<XrTime> OpenXrSession::now() const {
 }
 
 std::vector<int64_t> OpenXrSession::swapchainFormats() const {
-  return xrEnumerate<int64_t>("xrEnumerateSwapchainFormats",
-                              [&](uint32_t n, uint32_t* count, int64_t* out) { return xrEnumerateSwapchainFormats(session_, n, count, out); });
+  return xrEnumerate<int64_t>("xrEnumerateSwapchainFormats", [&](uint32_t n, uint32_t* count, int64_t* out) {
+    return xrEnumerateSwapchainFormats(session_, n, count, out);
+  });
 }
 
 std::vector<XrVector2f> OpenXrSession::hiddenTriangles(uint32_t view) const {
   if (!visibilityMask_) return {};
   auto mask = xrStruct<XrVisibilityMaskKHR>(XR_TYPE_VISIBILITY_MASK_KHR);
   const auto get = [&] {
-    xrCheck(visibilityMask_(session_, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, view, XR_VISIBILITY_MASK_TYPE_HIDDEN_TRIANGLE_MESH_KHR, &mask),
-            "xrGetVisibilityMaskKHR");
+    xrCheck(
+        visibilityMask_(session_, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, view, XR_VISIBILITY_MASK_TYPE_HIDDEN_TRIANGLE_MESH_KHR, &mask),
+        "xrGetVisibilityMaskKHR");
   };
   get();  // the counts
   std::vector<XrVector2f> vertices(mask.vertexCountOutput);

@@ -17,7 +17,11 @@ class DepthSubmitPass {
  private:
   struct Bound {
     explicit Bound(Program p)
-        : program(std::move(p)), distance(program, "uDistance"), tangents(program, "uTangents"), size(program, "uSize"), nearZ(program, "uNear") {}
+        : program(std::move(p)),
+          distance(program, "uDistance"),
+          tangents(program, "uTangents"),
+          size(program, "uSize"),
+          nearZ(program, "uNear") {}
     Program program;
     Uniform<int> distance;
     Uniform<glm::vec4> tangents;

@@ -27,7 +27,7 @@ struct OpenXrPlayOptions {
   /// Writes frame_NNNNN_view_V.png (each view as submitted, read back from its swapchain image) and views.csv into
   /// this existing folder (the caller's StagingDirectory, so that a recording is all or nothing).
   std::optional<std::filesystem::path> recordInto;
-  bool submitDepth = true;                ///< where the runtime enables XR_KHR_composition_layer_depth
+  bool submitDepth = true;              ///< where the runtime enables XR_KHR_composition_layer_depth
   std::function<bool()> stopRequested;  ///< polled once a frame (a signal): ends the session cleanly
 };
 
@@ -37,14 +37,14 @@ struct OpenXrPlayReport {
   std::string depthFormat;             ///< empty when no depth was submitted
   int hiddenTriangles = 0;             ///< the lens's hidden area (XR_KHR_visibility_mask), both views; 0 without it
   int viewWidth = 0, viewHeight = 0;
-  std::vector<std::string> states;  ///< every session state entered, in order
-  double displayPeriodMs = 0.0;     ///< the runtime's predicted display period (median)
-  int framesWaited = 0;             ///< xrWaitFrame calls
-  int framesSubmitted = 0;          ///< frames with a projection layer
-  int framesNotRendered = 0;        ///< the runtime said shouldRender = false, or the views were not tracked
-  int framesLate = 0;               ///< submitted after their predicted display time (see lateMeasure)
-  std::string lateMeasure;          ///< how lateness is measured: the runtime's clock, or the display period
-  double renderMsMedian = 0.0;      ///< both views' frame time (EyeStats::frameMs), median over submitted frames
+  std::vector<std::string> states;        ///< every session state entered, in order
+  double displayPeriodMs = 0.0;           ///< the runtime's predicted display period (median)
+  int framesWaited = 0;                   ///< xrWaitFrame calls
+  int framesSubmitted = 0;                ///< frames with a projection layer
+  int framesNotRendered = 0;              ///< the runtime said shouldRender = false, or the views were not tracked
+  int framesLate = 0;                     ///< submitted after their predicted display time (see lateMeasure)
+  std::string lateMeasure;                ///< how lateness is measured: the runtime's clock, or the display period
+  double renderMsMedian = 0.0;            ///< both views' frame time (EyeStats::frameMs), median over submitted frames
   std::map<Stage, double> stageMsMedian;  ///< per stage, both views summed, median over submitted frames
   std::string endReason;
   bool lost = false;  ///< the runtime lost the session or the instance

@@ -13,7 +13,7 @@ enum class Hold { Forward, Back, Left, Right, Down, Up, TurnLeft, TurnRight, Tur
 inline constexpr int kHoldCount = 10;
 
 struct FreeLookSettings {
-  double radiansPerPixel = 0.25 * 3.14159265358979323846 / 180.0;  ///< a drag's turn per window pixel (0.25°)
+  double radiansPerPixel = 0.25 * 3.14159265358979323846 / 180.0;       ///< a drag's turn per window pixel (0.25°)
   double turnRadiansPerSecond = 60.0 * 3.14159265358979323846 / 180.0;  ///< a held arrow key's rate
   double metresPerSecond = 0.25;  ///< a held movement key's speed (a slow lean; the viewing volume is 40 cm wide)
 };

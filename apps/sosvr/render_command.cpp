@@ -116,7 +116,9 @@ int runRender(const RenderOptions& o) {
   // Everything the user typed is checked before any GL or tracing work.
   const RenderSettings settings = o.knobs.settings();
   const RenderMode mode = parseRenderMode(o.mode);
-  const auto [width, height] = parseSize(o.size);
+  // Plain ints, not a structured binding: the eye-size lambda below captures them (clang 14 cannot capture bindings).
+  const auto size = parseSize(o.size);
+  const int width = size.first, height = size.second;
   const Fov fov = parseFovDegrees(o.fov);
   eyePoses(Pose{}, mode, o.ipd);  // validates the IPD
   if (o.sos.empty() == o.scene.empty()) throw Error("give exactly one of --sos DIR or --scene NAME");

@@ -35,6 +35,7 @@ add_library(sos_core STATIC
   src/render/knob_table.cpp
   src/render/parallel_rows.cpp
   src/render/reference_renderer.cpp
+  src/render/depth_edges.cpp
   src/render/free_look.cpp
   src/render/text_panel.cpp
   src/render/render_mode.cpp

@@ -34,6 +34,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/panorama_pyramid_test.cpp
   core/pose_test.cpp
   core/render_mode_test.cpp
+  core/depth_edges_test.cpp
   core/knob_table_test.cpp
   core/render_presets_test.cpp
   core/scene_requirements_test.cpp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
+#include <span>
 #include <cmath>
 #include <limits>
 
@@ -41,6 +43,53 @@ const TileGrid& GpuPanorama::tilesFor(int factor) const {
   for (const auto& t : tiles)
     if (t.factor == factor) return t;
   return tiles[0];
+}
+
+namespace {
+
+// The ids, tile by tile, of the grid's samples that `keep` accepts.
+SampleList listSamples(const TileGrid& grid, const std::function<bool(int j, int i)>& keep) {
+  SampleList out;
+  std::vector<std::uint32_t> ids;
+  out.tileStart.reserve(grid.tiles.size() + 1);
+  for (int ty = 0; ty < grid.tilesY; ++ty)
+    for (int tx = 0; tx < grid.tilesX; ++tx) {
+      out.tileStart.push_back(static_cast<std::uint32_t>(ids.size()));
+      const auto tile = static_cast<std::uint32_t>(ty * grid.tilesX + tx);
+      for (int a = 0; a < kTileSize; ++a)
+        for (int b = 0; b < kTileSize; ++b) {
+          const int j = tx * kTileSize + b, i = ty * kTileSize + a;
+          if (j < grid.samplesX && i < grid.samplesY && keep(j, i))
+            ids.push_back(tile * kTileSize * kTileSize + static_cast<std::uint32_t>(a * kTileSize + b));
+        }
+    }
+  out.tileStart.push_back(static_cast<std::uint32_t>(ids.size()));
+  out.ids = Buffer();
+  out.ids.setData(GL_ELEMENT_ARRAY_BUFFER, std::as_bytes(std::span(ids)));
+  out.ids.setLabel("sos splat samples");
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  return out;
+}
+
+}  // namespace
+
+const GpuDepthEdges& GpuSosDataset::depthEdges(int k, int factor) const {
+  GpuDepthEdges& out = edges_[static_cast<size_t>(k)][factor == 2 ? 0 : 1];
+  if (out.downsampled.ids) return out;
+  const DepthImage& depth = quantized_.panoramas[static_cast<size_t>(k)].depth;
+  const DepthEdges edges = sosvr::depthEdges(depth, factor);
+  const GpuPanorama& pano = panoramas_[static_cast<size_t>(k)];
+  takeGlErrors();
+  // The texel a downsampled sample reads, as the splat shader picks it.
+  auto texel = [&](int j, int i) {
+    return depth.at(std::min(j * factor + factor / 2, depth.width - 1), std::min(i * factor + factor / 2, depth.height - 1));
+  };
+  out.downsampled = listSamples(pano.tilesFor(factor), [&](int j, int i) { return !edges.at(j, i) && std::isfinite(texel(j, i)); });
+  out.full = listSamples(pano.tilesFor(1), [&](int x, int y) { return edges.at(x / factor, y / factor) && std::isfinite(depth.at(x, y)); });
+  memoryBytes_ += 4 * (out.downsampled.tileStart.back() + out.full.tileStart.back());
+  const std::string errors = takeGlErrors();
+  if (!errors.empty()) throw GlError("uploading the splat's sample lists failed: " + errors);
+  return out;
 }
 
 ColorLevels colorLevelsFor(const RenderSettings& settings) {

@@ -113,9 +113,11 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
     const SplatPass::Result splat = splat_.draw(targets_, eye, chosen[slot], static_cast<int>(slot), s, farDistance, counter, counting);
     timer_->end();
     record(Stage::Splat, splat.work);
-    stats.tilesDrawn += splat.tiles.drawnTiles;
-    stats.tilesCulled += splat.tiles.culledByFrustum;
-    stats.tilesFarField += splat.tiles.skippedFarField;
+    for (const TileSelection* tiles : {&splat.tiles, &splat.edgeTiles}) {
+      stats.tilesDrawn += tiles->drawnTiles;
+      stats.tilesCulled += tiles->culledByFrustum;
+      stats.tilesFarField += tiles->skippedFarField;
+    }
     if (!packed) {
       timer_->begin(stageName(Stage::Closing));
       record(Stage::Closing, closing_.draw(targets_, s.closingRadius, static_cast<int>(slot)));

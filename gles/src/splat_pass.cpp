@@ -52,10 +52,8 @@ const SplatPass::Bound& SplatPass::prepare(ProgramVariants<Bound>& variants, Spl
   pano.depth.bind(0);
   b.depth.set(0);
   b.depthSize.set(glm::ivec2(pano.depth.width(), pano.depth.height()));
-  b.factor.set(s.depthDownsample);
-  b.sampleGrid.set(glm::ivec2(grid.samplesX, grid.samplesY));
+  setGrid(b, grid);
   b.tileSize.set(kTileSize);
-  b.tilesX.set(grid.tilesX);
   b.worldToEye.set(glm::mat3(glm::mat3_cast(glm::conjugate(glm::quat(binned.pose.orientation)))));
   b.eyePosition.set(glm::vec3(binned.pose.position));
   b.tangents.set(fovTangents(binned.fov));
@@ -66,6 +64,12 @@ const SplatPass::Bound& SplatPass::prepare(ProgramVariants<Bound>& variants, Spl
   b.maxPointSize.set(static_cast<float>(s.maxPointSize));
   b.grow.set(static_cast<float>(2 * s.closingRadius));
   return b;
+}
+
+void SplatPass::setGrid(const Bound& b, const TileGrid& grid) {
+  b.factor.set(grid.factor);
+  b.sampleGrid.set(glm::ivec2(grid.samplesX, grid.samplesY));
+  b.tilesX.set(grid.tilesX);
 }
 
 SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int k, int slot, const RenderSettings& s,
@@ -79,14 +83,44 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   binned.width *= layout.bin;
   binned.height *= layout.bin;
   Result result;
-  result.tiles = selectTiles(dataset_.params(), kPanoramas[static_cast<size_t>(k)], grid, pano.depth.width(), pano.depth.height(),
-                             binned, layout.guard, s.cullTiles, s.skipFarField, farDistance);
+  auto select = [&](const TileGrid& g, const std::function<bool(int)>& include) {
+    return selectTiles(dataset_.params(), kPanoramas[static_cast<size_t>(k)], g, pano.depth.width(), pano.depth.height(), binned,
+                       layout.guard, s.cullTiles, s.skipFarField, farDistance, include);
+  };
+  // Edge density full: the listed samples of both grids, each drawn indexed over the tiles that list any (both grids
+  // start at texel 0; gl_VertexID is the listed id, so the shader is the same).
+  const bool edgeSplit = grid.factor > 1 && s.edgeDensity == EdgeDensity::Full;
+  const GpuDepthEdges* split = edgeSplit ? &dataset_.depthEdges(k, grid.factor) : nullptr;
+  const TileGrid& fine = pano.tilesFor(1);
+  auto listed = [](const SampleList& list) { return [&list](int tile) { return list.count(tile, 1) > 0; }; };
+  result.tiles = select(grid, split ? listed(split->downsampled) : std::function<bool(int)>{});
+  if (split) result.edgeTiles = select(fine, listed(split->full));
   binned.width = layout.binnedWidth();
   binned.height = layout.binnedHeight();
-  auto drawTiles = [&] {
-    for (const TileRun& run : result.tiles.runs)
-      glDrawArrays(GL_POINTS, run.first * kTileSize * kTileSize, run.count * kTileSize * kTileSize);
+  auto drawListed = [](const SampleList& list, const TileSelection& selection) {
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, list.ids.id());
+    for (const TileRun& run : selection.runs) {
+      const std::uintptr_t first = list.tileStart[static_cast<size_t>(run.first)] * sizeof(GLuint);
+      glDrawElements(GL_POINTS, static_cast<GLsizei>(list.count(run.first, run.count)), GL_UNSIGNED_INT, reinterpret_cast<const void*>(first));
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   };
+  auto drawTiles = [&](const Bound& b) {
+    if (!split) {
+      for (const TileRun& run : result.tiles.runs)
+        glDrawArrays(GL_POINTS, run.first * kTileSize * kTileSize, run.count * kTileSize * kTileSize);
+      return;
+    }
+    drawListed(split->downsampled, result.tiles);
+    setGrid(b, fine);
+    drawListed(split->full, result.edgeTiles);
+  };
+  std::uint64_t points = 0;
+  if (!split)
+    for (const TileRun& run : result.tiles.runs) points += static_cast<std::uint64_t>(run.count) * kTileSize * kTileSize;
+  else
+    for (const auto& [list, selection] : {std::pair{&split->downsampled, &result.tiles}, std::pair{&split->full, &result.edgeTiles}})
+      for (const TileRun& run : selection->runs) points += list->count(run.first, run.count);
 
   targets.splat.framebuffer.bind();
   glViewport(0, 0, binned.width, binned.height);
@@ -101,18 +135,14 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  prepare(splat_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance);
-  drawTiles();
+  drawTiles(prepare(splat_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance));
   glDisable(GL_DEPTH_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
-  std::uint64_t points = 0;
-  for (const TileRun& run : result.tiles.runs) points += static_cast<std::uint64_t>(run.count) * kTileSize * kTileSize;
-  result.work.draws = result.tiles.runs.size();
+  result.work.draws = result.tiles.runs.size() + result.edgeTiles.runs.size();
   if (counter && reduction) {
     counter->begin(binned.width, binned.height);
-    prepare(count_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance);
-    drawTiles();
+    drawTiles(prepare(count_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance));
     result.work.fragments = counter->end(*reduction);
   }
   // Each point reads one depth texel; each fragment tests and writes the depth buffer (and one float channel, packed).

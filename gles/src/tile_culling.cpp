@@ -35,7 +35,7 @@ bool sphereVisible(const Frustum& f, const glm::dvec3& centre, double radius) {
 
 TileSelection selectTiles(const SosParams& params, PanoramaId id, const TileGrid& grid, int depthWidth, int depthHeight,
                           const EyeCamera& eye, double guardPixels, bool cullFrustum, bool skipFarField,
-                          double farDistance) {
+                          double farDistance, const std::function<bool(int)>& include) {
   TileSelection out;
   const Frustum frustum = makeFrustum(eye, guardPixels);
   const PanoramaGrid pano{depthWidth, depthHeight};
@@ -72,6 +72,7 @@ TileSelection selectTiles(const SosParams& params, PanoramaId id, const TileGrid
   for (int ty = 0; ty < grid.tilesY; ++ty) {
     for (int tx = 0; tx < grid.tilesX; ++tx) {
       const int index = ty * grid.tilesX + tx;
+      if (include && !include(index)) continue;
       if (!visible(tx, ty, grid.tiles[static_cast<size_t>(index)])) continue;
       ++out.drawnTiles;
       if (!out.runs.empty() && out.runs.back().first + out.runs.back().count == index) ++out.runs.back().count;

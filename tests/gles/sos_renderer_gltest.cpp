@@ -68,6 +68,13 @@ TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
   s.depthDownsample = 2;
   s.closingRadius = 3;
   variants.emplace_back("depth/2 closing 3", s);
+  s.edgeDensity = EdgeDensity::Full;
+  variants.emplace_back("depth/2 closing 3, full edges", s);
+  s = {};
+  s.depthDownsample = 4;
+  s.edgeDensity = EdgeDensity::Full;
+  s.binning = Binning::Integer;
+  variants.emplace_back("depth/4, full edges, integer binning", s);
   s = {};
   s.filter = LookupFilter::Nearest;
   s.hypotheses = 1;
@@ -404,6 +411,44 @@ TEST(SosRenderer, HalfTargetsMatchFloatOnesToHalfPrecision) {
     EXPECT_LE(d.color, 3.0f / 255.0f) << name;
     const double share = static_cast<double>(renderer.targetMemoryBytes()) / static_cast<double>(fullBytes);
     EXPECT_LE(share, targets == SplatTargets::Packed ? 0.6 : 0.75) << name;
+  }
+}
+
+// Edge density full splats the blocks at depth edges at every texel: silhouettes (where the far field meets a surface)
+// stay where the full splat puts them, and the view comes much closer to the full splat's than uniform downsampling
+// does, for fewer splat fragments than the full splat. Measured at the test's sizes (panorama texels of 0.7°, where most
+// blocks of a cluttered scene hold an edge): 57–78 dB against the full splat with no far-field pixel changed, where
+// uniform downsampling gives 21–42 dB and up to 1534 changes; 79–97% of its fragments.
+TEST(SosRenderer, FullEdgeDensityKeepsTheFullSplatsSilhouettes) {
+  for (const char* name : {"study", "room", "outdoor"}) {
+    const Scene scene = makeBuiltinScene(name);
+    const GpuSosDataset gpu(test::traceTestDataset(scene));
+    SosRenderer renderer(gpu);
+    renderer.setCountWork(true);
+    const EyeCamera eye = testEye(poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2));
+    const Rendered full = render(renderer, eye, RenderSettings{});
+    const std::uint64_t fullFragments = full.stats.work.at(Stage::Splat).fragments;
+    for (int factor : {2, 4}) {
+      RenderSettings uniform, split;
+      uniform.depthDownsample = split.depthDownsample = factor;
+      split.edgeDensity = EdgeDensity::Full;
+      const Rendered a = render(renderer, eye, uniform);
+      const Rendered b = render(renderer, eye, split);
+      auto farFieldChanges = [&](const Rendered& r) {
+        int n = 0;
+        for (size_t i = 0; i < r.distance.values.size(); ++i) n += std::isinf(r.distance.values[i]) != std::isinf(full.distance.values[i]);
+        return n;
+      };
+      const double uniformDb = psnr(a.color, full.color), splitDb = psnr(b.color, full.color);
+      const std::uint64_t splitFragments = b.stats.work.at(Stage::Splat).fragments;
+      std::printf("[ %s depth/%d ] against the full splat: uniform %.2f dB, %d far-field changes; full edges %.2f dB, %d; "
+                  "splat fragments %.2f of the full splat's\n",
+                  name, factor, uniformDb, farFieldChanges(a), splitDb, farFieldChanges(b),
+                  static_cast<double>(splitFragments) / static_cast<double>(fullFragments));
+      EXPECT_GT(splitDb, std::max(uniformDb + 15.0, 50.0)) << name << " depth/" << factor;
+      EXPECT_LE(farFieldChanges(b), 2) << name << " depth/" << factor;
+      EXPECT_LT(splitFragments, fullFragments) << name << " depth/" << factor;
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 #include "sosvr/core/geometry/panorama_grid.hpp"
 #include "sosvr/core/geometry/render_geometry.hpp"
 #include "sosvr/core/geometry/sos_mapping.hpp"
+#include "sosvr/core/render/depth_edges.hpp"
 #include "sosvr/core/render/reference_renderer.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
@@ -31,7 +32,7 @@ std::uint64_t cpuSplatFragments(const SosDataset& dataset, int k, const EyeCamer
   const SosParams& params = dataset.manifest.params;
   const DepthImage& depth = dataset.panoramas[static_cast<size_t>(k)].depth;
   const PanoramaGrid grid{depth.width, depth.height};
-  const int bin = s.binFactor(), guard = splatGuardPixels(s.maxPointSize, s.closingRadius), factor = s.depthDownsample;
+  const int bin = s.binFactor(), guard = splatGuardPixels(s.maxPointSize, s.closingRadius);
   EyeCamera binned = eye;
   binned.width *= bin;
   binned.height *= bin;
@@ -39,23 +40,21 @@ std::uint64_t cpuSplatFragments(const SosDataset& dataset, int k, const EyeCamer
   const double tu = std::tan(binned.fov.angleUp), td = std::tan(binned.fov.angleDown);
   const int targetWidth = binned.width + 2 * guard, targetHeight = binned.height + 2 * guard;
   std::uint64_t fragments = 0;
-  for (int i = 0; i * factor < depth.height; ++i)
-    for (int j = 0; j * factor < depth.width; ++j) {
-      const int x = std::min(j * factor + factor / 2, depth.width - 1), y = std::min(i * factor + factor / 2, depth.height - 1);
-      const double d = depth.at(x, y);
-      if (!std::isfinite(d) || (s.skipFarField && d > farDistance)) continue;
-      const double el = grid.elevation(y + 0.5);
-      const auto p = binned.project(forwardMap(params, kPanoramas[static_cast<size_t>(k)], grid.azimuth(x + 0.5), el, 1.0 / d));
-      if (!p) continue;
-      const double xn = tl + p->x / binned.width * (tr - tl), yn = tu - p->y / binned.height * (tu - td);
-      const int size = splatPointSize(depthSampleAngle(depth.width, depth.height, el, factor), d, p->distance, xn, yn,
-                                      binned.width / (tr - tl), s.maxPointSize) + 2 * s.closingRadius;
-      const double gx = p->x + guard, gy = p->y + guard;
-      if (dropOutside && (gx < 0.0 || gy < 0.0 || gx > targetWidth || gy > targetHeight)) continue;
-      const int x0 = static_cast<int>(std::ceil(gx - 0.5 * size - 0.5)), y0 = static_cast<int>(std::ceil(gy - 0.5 * size - 0.5));
-      const int columns = std::min(x0 + size, targetWidth) - std::max(x0, 0), rows = std::min(y0 + size, targetHeight) - std::max(y0, 0);
-      if (columns > 0 && rows > 0) fragments += static_cast<std::uint64_t>(columns) * rows;
-    }
+  forEachSplatSample(depth, s.depthDownsample, s.edgeDensity, [&](int x, int y, int factor) {
+    const double d = depth.at(x, y);
+    if (!std::isfinite(d) || (s.skipFarField && d > farDistance)) return;
+    const double el = grid.elevation(y + 0.5);
+    const auto p = binned.project(forwardMap(params, kPanoramas[static_cast<size_t>(k)], grid.azimuth(x + 0.5), el, 1.0 / d));
+    if (!p) return;
+    const double xn = tl + p->x / binned.width * (tr - tl), yn = tu - p->y / binned.height * (tu - td);
+    const int size = splatPointSize(depthSampleAngle(depth.width, depth.height, el, factor), d, p->distance, xn, yn,
+                                    binned.width / (tr - tl), s.maxPointSize) + 2 * s.closingRadius;
+    const double gx = p->x + guard, gy = p->y + guard;
+    if (dropOutside && (gx < 0.0 || gy < 0.0 || gx > targetWidth || gy > targetHeight)) return;
+    const int x0 = static_cast<int>(std::ceil(gx - 0.5 * size - 0.5)), y0 = static_cast<int>(std::ceil(gy - 0.5 * size - 0.5));
+    const int columns = std::min(x0 + size, targetWidth) - std::max(x0, 0), rows = std::min(y0 + size, targetHeight) - std::max(y0, 0);
+    if (columns > 0 && rows > 0) fragments += static_cast<std::uint64_t>(columns) * rows;
+  });
   return fragments;
 }
 
@@ -70,11 +69,13 @@ TEST(WorkCounting, SplatFragmentsMatchTheRasterizedSquares) {
   SosRenderer renderer(gpu);
   renderer.setCountWork(true);
   for (const Pose& pose : {poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2), poseLooking({-0.1, 0.05, 0.0}, 2.5, -1.2)}) {
-    for (int radius : {2, 0}) {
+    for (const auto& [radius, density] : {std::pair{2, EdgeDensity::Downsampled}, std::pair{0, EdgeDensity::Downsampled},
+                                         std::pair{2, EdgeDensity::Full}}) {
       RenderSettings s;
       s.closingRadius = radius;
       s.maxPointSize = 16;
       s.depthDownsample = 4;  // larger points: more of them reach past the target's edge
+      s.edgeDensity = density;
       const EyeCamera eye = testEye(pose);
       const EyeStats stats = renderer.renderEye(eye, s);
       double dropped = 0.0, clipped = 0.0;
@@ -86,7 +87,7 @@ TEST(WorkCounting, SplatFragmentsMatchTheRasterizedSquares) {
       const double counted = static_cast<double>(stats.work.at(Stage::Splat).fragments);
       ASSERT_GT(dropped, 0.0);
       const double off = std::min(std::abs(counted / dropped - 1.0), std::abs(counted / clipped - 1.0));
-      EXPECT_LT(off, kSplatCountTolerance) << "radius " << radius << ": counted " << counted << ", dropped " << dropped
+      EXPECT_LT(off, kSplatCountTolerance) << "radius " << radius << ", edges " << edgeDensityName(density) << ": counted " << counted << ", dropped " << dropped
                                            << ", clipped " << clipped;
       EXPECT_GT(stats.work.at(Stage::Splat).bytesWritten, 0u);
     }

@@ -54,12 +54,17 @@ bool switchOf(std::string_view text) {
 std::string switchText(bool on) { return on ? "true" : "false"; }
 
 // Built on first use (not at static initialisation: the presets read it from another file's statics).
-const std::array<Knob, 17>& knobRows() {
-  static const std::array<Knob, 17> rows = {{
+const std::array<Knob, 18>& knobRows() {
+  static const std::array<Knob, 18> rows = {{
     {"depth_downsample", "--depth-downsample", Kind::Integer, {"1", "2", "4"}, 1, 4, false,
      "Splat every n-th depth sample per axis (fewer, larger points)",
      [](const RenderSettings& s) { return std::to_string(s.depthDownsample); },
      [](RenderSettings& s, std::string_view t) { s.depthDownsample = integerOf(t); }},
+    {"edge_density", "--edge-density", Kind::Choice, {"downsampled", "full"}, 0, 0, false,
+     "With --depth-downsample 2 or 4: depth edges downsampled like the rest, or splatted at every sample (silhouettes "
+     "where the full splat puts them; only smooth surfaces take fewer points)",
+     [](const RenderSettings& s) { return std::string(edgeDensityName(s.edgeDensity)); },
+     [](RenderSettings& s, std::string_view t) { s.edgeDensity = parseEdgeDensity(t); }},
     {"binning", "--binning", Kind::Choice, {"half", "integer"}, 0, 0, false,
      "Splat target: half (2x per axis, the paper's) or integer (1x)",
      [](const RenderSettings& s) { return std::string(binningName(s.binning)); },

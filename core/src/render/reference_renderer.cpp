@@ -12,6 +12,7 @@
 #include "sosvr/core/geometry/panorama_sampling.hpp"
 #include "sosvr/core/geometry/render_geometry.hpp"
 #include "sosvr/core/geometry/sos_mapping.hpp"
+#include "sosvr/core/render/depth_edges.hpp"
 
 namespace sosvr {
 
@@ -29,37 +30,33 @@ struct Buffer {
 
 // 1a: forward depth warp of one panorama into the binned target, nearest distance kept. The target has a guard band
 // of `guard` pixels on every side, so splats centred just outside the image still reach it; a point centred beyond
-// the band is dropped whole, which changes no pixel read (splatGuardPixels).
+// the band is dropped whole, which changes no pixel read (splatGuardPixels). With edge density full, the samples of the
+// downsampled grid whose block holds a depth edge are splatted at every texel of the block instead.
 Buffer splat(const SosDataset& dataset, int k, const EyeCamera& binned, const RenderSettings& s, double farDistance, int guard) {
   const SosParams& params = dataset.manifest.params;
   const PanoramaId id = kPanoramas[static_cast<size_t>(k)];
   const DepthImage& depth = dataset.panoramas[static_cast<size_t>(k)].depth;
   const PanoramaGrid grid{depth.width, depth.height};
-  const int factor = s.depthDownsample;
   const double tl = std::tan(binned.fov.angleLeft), tr = std::tan(binned.fov.angleRight);
   const double pixelsPerTangent = binned.width / (tr - tl);
   Buffer out(binned.width + 2 * guard, binned.height + 2 * guard, kInf);
-  for (int i = 0; i * factor < depth.height; ++i) {
-    for (int j = 0; j * factor < depth.width; ++j) {
-      const int x = std::min(j * factor + factor / 2, depth.width - 1), y = std::min(i * factor + factor / 2, depth.height - 1);
-      const double d = depth.at(x, y);
-      if (!std::isfinite(d) || (s.skipFarField && d > farDistance)) continue;
-      const double az = grid.azimuth(x + 0.5), el = grid.elevation(y + 0.5);
-      const auto p = binned.project(forwardMap(params, id, az, el, 1.0 / d));
-      if (!p) continue;
-      const double xn = tl + p->x / binned.width * (tr - tl);
-      const double yn = std::tan(binned.fov.angleUp) - p->y / binned.height * (std::tan(binned.fov.angleUp) - std::tan(binned.fov.angleDown));
-      const int size = splatPointSize(depthSampleAngle(depth.width, depth.height, el, factor), d, p->distance, xn, yn,
-                                      pixelsPerTangent, s.maxPointSize);
-      // GL point rasterization: the pixels whose centres lie inside the size×size square around the point.
-      const double gx = p->x + guard, gy = p->y + guard;
-      if (gx < 0.0 || gy < 0.0 || gx > out.width || gy > out.height) continue;  // centre outside the target: dropped
-      const int x0 = static_cast<int>(std::ceil(gx - 0.5 * size - 0.5)), y0 = static_cast<int>(std::ceil(gy - 0.5 * size - 0.5));
-      for (int py = std::max(y0, 0); py < std::min(y0 + size, out.height); ++py)
-        for (int px = std::max(x0, 0); px < std::min(x0 + size, out.width); ++px)
-          out.at(px, py) = std::min(out.at(px, py), p->distance);
-    }
-  }
+  forEachSplatSample(depth, s.depthDownsample, s.edgeDensity, [&](int x, int y, int factor) {
+    const double d = depth.at(x, y);
+    if (!std::isfinite(d) || (s.skipFarField && d > farDistance)) return;
+    const double az = grid.azimuth(x + 0.5), el = grid.elevation(y + 0.5);
+    const auto p = binned.project(forwardMap(params, id, az, el, 1.0 / d));
+    if (!p) return;
+    const double xn = tl + p->x / binned.width * (tr - tl);
+    const double yn = std::tan(binned.fov.angleUp) - p->y / binned.height * (std::tan(binned.fov.angleUp) - std::tan(binned.fov.angleDown));
+    const int size = splatPointSize(depthSampleAngle(depth.width, depth.height, el, factor), d, p->distance, xn, yn,
+                                    pixelsPerTangent, s.maxPointSize);
+    // GL point rasterization: the pixels whose centres lie inside the size×size square around the point.
+    const double gx = p->x + guard, gy = p->y + guard;
+    if (gx < 0.0 || gy < 0.0 || gx > out.width || gy > out.height) return;  // centre outside the target: dropped
+    const int x0 = static_cast<int>(std::ceil(gx - 0.5 * size - 0.5)), y0 = static_cast<int>(std::ceil(gy - 0.5 * size - 0.5));
+    for (int py = std::max(y0, 0); py < std::min(y0 + size, out.height); ++py)
+      for (int px = std::max(x0, 0); px < std::min(x0 + size, out.width); ++px) out.at(px, py) = std::min(out.at(px, py), p->distance);
+  });
   return out;
 }
 

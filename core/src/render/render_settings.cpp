@@ -34,6 +34,14 @@ TargetPrecision parseTargetPrecision(std::string_view name) {
   throw Error("unknown target precision '" + std::string(name) + "' (expected float or half)");
 }
 
+std::string_view edgeDensityName(EdgeDensity d) { return d == EdgeDensity::Downsampled ? "downsampled" : "full"; }
+
+EdgeDensity parseEdgeDensity(std::string_view name) {
+  if (name == "downsampled") return EdgeDensity::Downsampled;
+  if (name == "full") return EdgeDensity::Full;
+  throw Error("unknown edge density '" + std::string(name) + "' (expected downsampled or full)");
+}
+
 std::string_view lookupFilterName(LookupFilter f) {
   switch (f) {
     case LookupFilter::Nearest: return "nearest";

@@ -8,7 +8,9 @@
 
 #include "sosvr/core/data/depth_encoding.hpp"
 #include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/render/depth_edges.hpp"
 #include "sosvr/core/render/render_settings.hpp"
+#include "sosvr/gles/buffer.hpp"
 #include "sosvr/gles/texture.hpp"
 
 namespace sosvr::gles {
@@ -34,7 +36,7 @@ struct TileGrid {
   std::vector<DepthTile> tiles;
 };
 
-inline constexpr int kTileSize = 32;
+inline constexpr int kTileSize = kSplatTileSize;
 inline constexpr std::array<int, 3> kDepthFactors = {1, 2, 4};
 
 /// One panorama's textures and tile grids (for factors 1, 2, 4).
@@ -43,6 +45,21 @@ struct GpuPanorama {
   Texture2D depth{NoCreate};
   std::array<TileGrid, 3> tiles;
   const TileGrid& tilesFor(int factor) const;
+};
+
+/// Splat vertex ids of one tile grid (the splat shader's numbering: tile by tile, kTileSize² ids per tile), listed
+/// for an indexed draw in tile order, with the first entry of each tile (tiles + 1 entries).
+struct SampleList {
+  Buffer ids{NoCreate};  ///< GL_ELEMENT_ARRAY_BUFFER of GLuint
+  std::vector<std::uint32_t> tileStart;
+  std::uint32_t count(int firstTile, int tiles) const { return tileStart[static_cast<size_t>(firstTile + tiles)] - tileStart[static_cast<size_t>(firstTile)]; }
+};
+
+/// One panorama's splat split at its depth edges (EdgeDensity::Full, depth_edges.hpp) for a downsampling factor:
+/// the finite samples of the factor's grid away from edges, and every finite texel of the edge samples' blocks.
+struct GpuDepthEdges {
+  SampleList downsampled;
+  SampleList full;
 };
 
 /// Wall time of the upload's phases, milliseconds: converting to the texture formats (and the tile bounds), on
@@ -69,7 +86,10 @@ class GpuSosDataset {
   double inverseOffset() const { return inverseOffset_; }
   /// The depth the GPU sees, as a CPU dataset: the same quantization, for comparing with the CPU reference.
   const SosDataset& quantizedReference() const { return quantized_; }
-  /// Bytes of texture memory held (colour + depth).
+  /// Panorama k's splat split at its depth edges for `factor` (2 or 4), built and uploaded on first use (GL's
+  /// thread): only the settings that split the splat pay for it.
+  const GpuDepthEdges& depthEdges(int k, int factor) const;
+  /// Bytes of GPU memory held (colour and depth textures, and the edge splits' sample lists once built).
   std::size_t memoryBytes() const { return memoryBytes_; }
   const GpuUploadTimes& uploadTimes() const { return times_; }
 
@@ -80,7 +100,8 @@ class GpuSosDataset {
   std::array<GpuPanorama, 4> panoramas_;
   double inverseScale_ = 0.0, inverseOffset_ = 0.0;
   SosDataset quantized_;
-  std::size_t memoryBytes_ = 0;
+  mutable std::array<std::array<GpuDepthEdges, 2>, 4> edges_;  // [panorama][factor 2, 4]
+  mutable std::size_t memoryBytes_ = 0;
   GpuUploadTimes times_;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
-// 1a. The forward depth warp: one point per (downsampled) depth sample of a panorama's tiles that can reach the eye,
-// sized as core's splatPointSize and grown by the closing radius (the closing's min filter is this depth test),
+// 1a. The forward depth warp: one point per (downsampled) depth sample of a panorama's tiles that can reach the eye
+// (every sample of the tiles holding a depth edge, with EdgeDensity::Full), sized as core's splatPointSize and grown
+// by the closing radius (the closing's min filter is this depth test),
 // into the splat target: packed (this hypothesis's channel of the RGBA32F target) or sequential (the depth buffer
 // alone).
 #include <cstdint>
@@ -28,7 +29,8 @@ class SplatPass {
   /// What one hypothesis's splat drew.
   struct Result {
     StageWork work;  ///< fragments only when counted
-    TileSelection tiles;
+    TileSelection tiles;      ///< at the settings' depth downsampling
+    TileSelection edgeTiles;  ///< at every sample: those of the tiles holding a depth edge (EdgeDensity::Full)
   };
 
   /// Splats panorama `k` as hypothesis `slot` into `targets.splat` for `eye` (the internal eye; the target is its
@@ -55,6 +57,7 @@ class SplatPass {
   std::vector<std::string> defines(SplatTargets targets) const;
   const Bound& prepare(ProgramVariants<Bound>& variants, SplatTargets targets, const EyeCamera& binned, float guard, int k,
                        const TileGrid& grid, const RenderSettings& s, double farDistance);
+  static void setGrid(const Bound& b, const TileGrid& grid);
 
   const GpuSosDataset& dataset_;
   std::vector<std::string> datasetDefines_;

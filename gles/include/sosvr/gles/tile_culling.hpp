@@ -2,6 +2,7 @@
 // Which panorama tiles can change a pixel of an eye: a conservative bounding sphere per tile against the eye frustum
 // (widened by the splat guard band), and far-field tiles (every sample beyond the far-field distance) left to the
 // lookup pass. Consecutive visible tiles become one draw range.
+#include <functional>
 #include <vector>
 
 #include "sosvr/core/geometry/eye_camera.hpp"
@@ -24,9 +25,10 @@ struct TileSelection {
   int emptyTiles = 0;  ///< no finite sample at all (always skipped: nothing to splat)
 };
 
-/// `binnedEye` is the splat target's camera; `guardPixels` the band around it that splats may reach.
+/// `binnedEye` is the splat target's camera; `guardPixels` the band around it that splats may reach. `include`, when
+/// given, keeps only the tiles (by index in `grid`) it accepts; the others are neither drawn nor counted.
 TileSelection selectTiles(const SosParams& params, PanoramaId id, const TileGrid& grid, int depthWidth, int depthHeight,
                           const EyeCamera& binnedEye, double guardPixels, bool cullFrustum, bool skipFarField,
-                          double farDistance);
+                          double farDistance, const std::function<bool(int)>& include = {});
 
 }  // namespace sosvr::gles

@@ -16,6 +16,10 @@ enum class SplatTargets { Packed, Sequential };
 /// hypothesis targets and a 16-bit depth buffer, about 4e-4 of the distance (a memory and bandwidth knob for tiled
 /// mobile GPUs: render targets 151 MB at 1344×1600 instead of 258 MB; the same speed on llvmpipe).
 enum class TargetPrecision { Float, Half };
+/// How densely depth edges are splatted when depthDownsample > 1. Downsampled (the default): like every other tile.
+/// Full: the tiles that hold a depth edge (depth_edges.hpp) are splatted at every sample, so silhouettes stay where
+/// the full splat puts them, and only smooth surfaces take the fewer, larger points.
+enum class EdgeDensity { Downsampled, Full };
 /// How colour is read from a panorama in the lookup pass.
 enum class LookupFilter { Nearest, Bilinear, Bicubic };
 /// Which resolution of a panorama the lookup reads. Off (the paper's): the panorama itself, whatever an eye pixel
@@ -27,6 +31,7 @@ enum class Footprint { Off, Trilinear };
 
 struct RenderSettings {
   int depthDownsample = 1;       ///< 1, 2 or 4: splat every n-th depth sample per axis (fewer, larger points)
+  EdgeDensity edgeDensity = EdgeDensity::Downsampled;
   Binning binning = Binning::Half;
   int closingRadius = 2;         ///< morphological closing radius in binned pixels (0: none)
   LookupFilter filter = LookupFilter::Bicubic;
@@ -55,6 +60,8 @@ std::string_view splatTargetsName(SplatTargets targets);
 SplatTargets parseSplatTargets(std::string_view name);  ///< "packed" or "sequential"
 std::string_view targetPrecisionName(TargetPrecision precision);
 TargetPrecision parseTargetPrecision(std::string_view name);  ///< "float" or "half"
+std::string_view edgeDensityName(EdgeDensity density);
+EdgeDensity parseEdgeDensity(std::string_view name);  ///< "downsampled" or "full"
 std::string_view lookupFilterName(LookupFilter filter);
 LookupFilter parseLookupFilter(std::string_view name);   ///< "nearest", "bilinear" or "bicubic"
 std::string_view footprintName(Footprint footprint);

@@ -35,6 +35,26 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   add("eye 0.5, integer, depth/2, bilinear, closing 1 (fast before)", [](RenderSettings& s) {
     s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 2, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
   });
+  // Depth downsampled away from depth edges only (edge density full).
+  add("depth/2, full edges", [](RenderSettings& s) { s.depthDownsample = 2, s.edgeDensity = EdgeDensity::Full; });
+  add("depth/4, full edges", [](RenderSettings& s) { s.depthDownsample = 4, s.edgeDensity = EdgeDensity::Full; });
+  add("integer, depth/2, full edges", [](RenderSettings& s) {
+    s.binning = Binning::Integer, s.depthDownsample = 2, s.edgeDensity = EdgeDensity::Full;
+  });
+  add("integer, depth/4, full edges, bilinear", [](RenderSettings& s) {
+    s.binning = Binning::Integer, s.depthDownsample = 4, s.edgeDensity = EdgeDensity::Full, s.filter = LookupFilter::Bilinear;
+  });
+  add("eye 0.75, integer, depth/2, full edges, bilinear", [](RenderSettings& s) {
+    s.eyeScale = 0.75, s.binning = Binning::Integer, s.depthDownsample = 2, s.edgeDensity = EdgeDensity::Full;
+    s.filter = LookupFilter::Bilinear;
+  });
+  add("eye 0.5, integer, depth/4, full edges, bilinear, closing 1", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 4, s.edgeDensity = EdgeDensity::Full;
+    s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
+  });
+  add("balanced before: integer, bilinear, eye scale 0.75", [](RenderSettings& s) {
+    s.binning = Binning::Integer, s.filter = LookupFilter::Bilinear, s.eyeScale = 0.75;
+  });
   for (const RenderPreset& preset : renderPresets()) {
     runs.push_back({"preset " + std::string(preset.name), preset.settings, std::string(preset.name)});
   }

@@ -46,6 +46,7 @@ set(SOSVR_SHADER_FILES
   shaders/close_reduce.frag
   shaders/count_fragment.frag
   shaders/count_reduce.frag
+  shaders/coverage.glsl
   shaders/depth_decoding.glsl
   shaders/distortion.frag
   shaders/distortion.vert

@@ -31,6 +31,7 @@ add_library(sos_hmd STATIC
   src/optics/distortion_mesh.cpp
   src/optics/lens_model.cpp
   src/optics/viewer_profile.cpp
+  src/optics/visibility_mask.cpp
   src/transport/capture_file.cpp
   src/transport/device_session.cpp
   src/transport/fault_transport.cpp

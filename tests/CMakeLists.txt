@@ -70,6 +70,7 @@ sosvr_add_test(hmd_test LABEL cpu SOURCES
   hmd/capture_test.cpp
   hmd/device_session_test.cpp
   hmd/distortion_test.cpp
+  hmd/visibility_mask_test.cpp
   hmd/fault_injection_test.cpp
   hmd/fusion_test.cpp
   hmd/packet_test.cpp
@@ -128,8 +129,10 @@ target_compile_definitions(gles_gl_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOUR
 sosvr_add_test(renderer_gl_test LABEL gl SOURCES
   gles/footprint_gltest.cpp
   gles/openxr_output_gltest.cpp
+  gles/visibility_mask_gltest.cpp
   gles/sos_renderer_gltest.cpp
   gles/work_counting_gltest.cpp)
+target_compile_definitions(renderer_gl_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # sosvr as an OpenXR application against Monado (scripts/build-monado.sh builds it into the build tree; without it the
 # tests skip, and CI, with SOSVR_REQUIRE_XR=1, fails). A stand-in runtime without XR_MNDX_egl_enable for one test.

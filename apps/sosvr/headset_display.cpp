@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
+#include "sosvr/hmd/optics/visibility_mask.hpp"
 
 namespace sosvr::app {
 
@@ -28,8 +29,8 @@ HeadsetDisplay::HeadsetDisplay(const HeadsetDisplayOptions& options, const SosDa
   eyeHeight_ = std::max(16, static_cast<int>(std::lround(height * options.eyeScale)));
   for (int side = 0; side < 2; ++side) {
     if (viewer_) {
-      const hmd::DistortionMesh mesh =
-          hmd::buildDistortionMesh(*viewer_, side == 0 ? hmd::Eye::Left : hmd::Eye::Right, options.distortGrid, options.distortGrid);
+      const hmd::DistortionMesh& mesh = meshes_.emplace_back(
+          hmd::buildDistortionMesh(*viewer_, side == 0 ? hmd::Eye::Left : hmd::Eye::Right, options.distortGrid, options.distortGrid));
       lensFov_[static_cast<size_t>(side)] = mesh.eye_fov;
       screen_.setLensMesh(side, mesh.vertexFloats(), mesh.indices);
     } else {  // a desktop window: the vertical angle given, the horizontal one from the eye's aspect
@@ -43,12 +44,22 @@ EyeCamera HeadsetDisplay::eyeCamera(const Pose& eye, int side) const {
   return EyeCamera{eye, lensFov_[static_cast<size_t>(side)], eyeWidth_, eyeHeight_};
 }
 
+const gles::HiddenArea* HeadsetDisplay::hiddenArea(int side, const RenderSettings& settings) {
+  if (meshes_.empty()) return nullptr;
+  const double margin = gles::hiddenAreaMarginPixels(settings);
+  auto [it, added] = hiddenAreas_.try_emplace(margin);
+  if (added)
+    for (size_t s = 0; s < 2; ++s) it->second[s] = gles::HiddenArea(hmd::visibilityMask(meshes_[s], eyeWidth_, eyeHeight_, margin).hiddenTriangles);
+  return &it->second[static_cast<size_t>(side)];
+}
+
 gles::ScreenTarget HeadsetDisplay::window() const { return {nullptr, context_.window().width(), context_.window().height()}; }
 
 double HeadsetDisplay::showStimulus(const Pose& head, RenderMode mode, const RenderSettings& settings) {
   const auto eyes = eyePoses(head, mode);
   double ms = 0.0;
   for (int side = 0; side < 2; ++side) {
+    renderer_.setHiddenArea(hiddenArea(side, settings));  // what the lens never shows is not shaded
     ms += renderer_.renderEye(eyeCamera(eyes[static_cast<size_t>(side)], side), settings).frameMs();
     if (side == 0) screen_.clear(window(), glm::vec3(0.0f));
     screen_.drawEye(window(), side, renderer_.outputTexture());

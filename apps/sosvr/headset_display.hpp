@@ -3,6 +3,7 @@
 // showing both eyes side by side, predistorted for the headset's lenses when a viewer profile is given. It shows
 // a stimulus (the SOS rendered in a study mode), a blank rest screen, or a panel in the world (the rating screen).
 #include <array>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
+#include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/panel_pass.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/gles/stereo_screen.hpp"
@@ -48,11 +50,15 @@ class HeadsetDisplay {
 
  private:
   EyeCamera eyeCamera(const Pose& eye, int side) const;
+  /// The lens's unseen part of eye `side` for these settings (built on first use), or nullptr without a viewer.
+  const gles::HiddenArea* hiddenArea(int side, const RenderSettings& settings);
   gles::ScreenTarget window() const;
 
   platform::WindowContext context_;  // first: everything below needs its GL context
   std::optional<hmd::ViewerProfile> viewer_;
   std::array<Fov, 2> lensFov_{};
+  std::vector<hmd::DistortionMesh> meshes_;                       // per eye, with a viewer
+  std::map<double, std::array<gles::HiddenArea, 2>> hiddenAreas_;  // by margin (hiddenAreaMarginPixels)
   int eyeWidth_ = 0, eyeHeight_ = 0;
   gles::GpuSosDataset gpu_;
   gles::SosRenderer renderer_;

@@ -22,11 +22,13 @@
 #include "sosvr/core/scenes/sos_source.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/framebuffer.hpp"
+#include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/readback.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/gles/stereo_screen.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
+#include "sosvr/hmd/optics/visibility_mask.hpp"
 #include "sosvr/platform/headless_context.hpp"
 #include "render_knobs.hpp"
 
@@ -52,6 +54,7 @@ struct RenderOptions {
   bool depth = false;
   bool holes = false;
   bool gt = false;
+  bool visibilityMask = true;
   bool errorMap = false;
   int gtSamples = 2;
   std::string hmd;
@@ -169,6 +172,8 @@ int runRender(const RenderOptions& o) {
   // Predistortion: one mesh per eye, each eye rendered with the FOV its lens shows, both drawn onto the screen.
   std::optional<gles::StereoScreen> distortion;
   std::vector<hmd::DistortionMesh> meshes;
+  std::vector<gles::HiddenArea> masks;  // per eye, with --distort
+  double hiddenFraction = 0.0;
   gles::Texture2D screen{gles::NoCreate};
   gles::Framebuffer screenFramebuffer{gles::NoCreate};
   if (viewer) {
@@ -176,16 +181,24 @@ int runRender(const RenderOptions& o) {
     for (hmd::Eye side : {hmd::Eye::Left, hmd::Eye::Right}) {
       const hmd::DistortionMesh& mesh = meshes.emplace_back(hmd::buildDistortionMesh(*viewer, side, o.distortGrid, o.distortGrid));
       distortion->setLensMesh(side == hmd::Eye::Left ? 0 : 1, mesh.vertexFloats(), mesh.indices);
+      // What the lens never shows is not shaded (exact: every sampled pixel is the same); --gt scores the whole eye.
+      if (o.visibilityMask && !o.gt) {
+        const hmd::VisibilityMask mask = hmd::visibilityMask(mesh, width, height, gles::hiddenAreaMarginPixels(settings));
+        masks.emplace_back(mask.hiddenTriangles);
+        hiddenFraction += mask.hiddenFraction / 2.0;
+      }
     }
     screen = gles::Texture2D();
     // sRGB8: the linear samples of the eye image are stored encoded, as the PNG written from it expects.
     screen.allocate(GL_SRGB8_ALPHA8, viewer->screen_width_px, viewer->screen_height_px).setLabel("headset screen");
     screenFramebuffer = gles::Framebuffer();
     screenFramebuffer.attach(GL_COLOR_ATTACHMENT0, screen).requireComplete("headset screen");
-    std::printf("predistorting for %s: %dx%d screen, eye FOV L %.1f R %.1f U %.1f D %.1f degrees, %dx%d mesh\n",
+    char masked[96] = "";
+    if (!masks.empty()) std::snprintf(masked, sizeof masked, ", %.1f%% of each eye never shown and not shaded", 100.0 * hiddenFraction);
+    std::printf("predistorting for %s: %dx%d screen, eye FOV L %.1f R %.1f U %.1f D %.1f degrees, %dx%d mesh%s\n",
                 viewer->name.c_str(), viewer->screen_width_px, viewer->screen_height_px, meshes[0].eye_fov.angleLeft * 180 / M_PI,
                 meshes[0].eye_fov.angleRight * 180 / M_PI, meshes[0].eye_fov.angleUp * 180 / M_PI, meshes[0].eye_fov.angleDown * 180 / M_PI,
-                o.distortGrid, o.distortGrid);
+                o.distortGrid, o.distortGrid, masked);
   }
   // A trajectory row's own camera (sosvr view's shots) unless --fov or --size says otherwise.
   auto eyeFovOf = [&](const Frame& f) { return f.camera && !o.fovGiven ? f.camera->fov : fov; };
@@ -220,6 +233,7 @@ int runRender(const RenderOptions& o) {
       const auto [eyeWidth, eyeHeight] = eyeSizeOf(frames[f]);
       const Fov eyeFov = distortion ? meshes[static_cast<size_t>(e)].eye_fov : eyeFovOf(frames[f]);
       const EyeCamera eye{poses[static_cast<size_t>(e)], eyeFov, eyeWidth, eyeHeight};
+      renderer.setHiddenArea(masks.empty() ? nullptr : &masks[static_cast<size_t>(e)]);
       const gles::EyeStats stats = renderer.renderEye(eye, settings);
       frameTotal += stats.frameMs();
       holeFractions.push_back(stats.holeFraction);
@@ -324,6 +338,8 @@ Command addRenderCommand(CLI::App& parent) {
   sub->add_option("--hmd-rate", o->hmdRate, "Frames per second of head poses taken from --hmd")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
   sub->add_option("--hmd-seconds", o->hmdSeconds, "How much of --hmd to render (default: a whole replay, 5 s live)")->check(CLI::Range(0.0, 86400.0));
   sub->add_option("--distort", o->distort, "Viewer profile JSON (profiles/): write the predistorted headset screen instead of eye images")->check(CLI::ExistingFile);
+  sub->add_flag("--no-visibility-mask{false}", o->visibilityMask,
+                "With --distort: shade the eye pixels the lens never shows too (for measuring what the mask saves)");
   sub->add_option("--distort-grid", o->distortGrid, "Distortion mesh quads per axis (error falls as 1/n^2)")->capture_default_str()->check(CLI::Range(1, 512));
   addRenderKnobs(*sub, o->knobs);
   return {sub, [o, sub] {

@@ -1,9 +1,11 @@
-// 3. The eye image: covered pixels keep the merged colour; holes take the push-pull fill, the bilinear parent from
+// 3. The eye image: covered and hidden pixels keep the merged colour; holes take the push-pull fill, the bilinear parent from
 // level 1 of the pulled pyramid (the pull's level 0, folded in here: a hole of level 0 takes exactly that parent).
 // Written straight into the sRGB8 output when the eye is not scaled, else into the composite that resolve resamples.
 // BOTTOM_UP: the output's rows in GL's order (row 0 at the image's bottom, as an OpenXR swapchain image), a mirror.
 // MARK_HOLES (a viewer's display option, not a knob): holes in magenta instead of filled, so they can be seen.
-uniform highp sampler2D uColor;   // merge output, a = covered
+#include "coverage.glsl"
+
+uniform highp sampler2D uColor;   // merge output, a = coverage
 uniform highp sampler2D uCoarse;  // pulled level 1 (premultiplied), GL_LINEAR
 uniform int uFill;
 
@@ -17,10 +19,10 @@ void main() {
 #endif
   ivec2 p = ivec2(at);
   vec4 c = texelFetch(uColor, p, 0);
-  if (c.a > 0.5 || uFill == 0) {
+  if (!isHole(c.a) || uFill == 0) {
     oColor = vec4(c.rgb, 1.0);
 #ifdef MARK_HOLES
-    if (c.a <= 0.5) oColor = vec4(1.0, 0.0, 1.0, 1.0);
+    if (isHole(c.a)) oColor = vec4(1.0, 0.0, 1.0, 1.0);
 #endif
     return;
   }

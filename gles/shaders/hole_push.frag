@@ -1,6 +1,7 @@
 // 3. Push: each coarser texel averages its (up to) four finer texels; missing ones count as zero. From level 0 (FIRST)
 // the finer texels are the merge's own: covered pixels weighted by their distance (background-biased fill), holes
-// weigh nothing, so level 0 is never stored.
+// and hidden pixels weigh nothing, so level 0 is never stored.
+#include "coverage.glsl"
 #ifdef FIRST
 uniform highp sampler2D uColor;     // merge output: rgb, a = covered
 uniform highp sampler2D uDistance;  // merge distance
@@ -13,7 +14,7 @@ out vec4 oValue;
 vec4 fine(ivec2 q) {
 #ifdef FIRST
   vec4 c = texelFetch(uColor, q, 0);
-  float w = c.a > 0.5 ? 1.0 + min(texelFetch(uDistance, q, 0).r, 100.0) : 0.0;
+  float w = isCovered(c.a) ? 1.0 + min(texelFetch(uDistance, q, 0).r, 100.0) : 0.0;
   return vec4(c.rgb * w, w);
 #else
   return texelFetch(uFine, q, 0);

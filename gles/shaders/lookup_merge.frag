@@ -14,6 +14,7 @@
 #include "no_distance.glsl"
 #include "depth_decoding.glsl"
 #include "eye_ray.glsl"
+#include "coverage.glsl"
 
 #define kClassFar 0
 #define kClassAll 1
@@ -58,7 +59,7 @@ uniform int uSkipFar;
 #define FOOTPRINT kFootprintOff
 #endif
 
-layout(location = 0) out vec4 oColor;     // linear rgb, a = 1 covered / 0 hole
+layout(location = 0) out vec4 oColor;     // linear rgb, a = coverage (coverage.glsl)
 layout(location = 1) out float oDistance; // merged distance, kNoDistance for far field and holes
 
 const float kEmpty = kFiniteLimit;
@@ -250,7 +251,7 @@ void main() {
     nearest = min(nearest, c[k].t);
   }
   if (!any) {
-    oColor = vec4(0.0);
+    oColor = vec4(vec3(0.0), kHole);
     oDistance = kNoDistance;
     return;
   }
@@ -272,6 +273,6 @@ void main() {
     sum += w * c[k].color;
     weights += w;
   }
-  oColor = vec4(sum / weights, 1.0);
+  oColor = vec4(sum / weights, kCovered);
   oDistance = nearest;
 }

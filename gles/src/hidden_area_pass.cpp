@@ -6,6 +6,8 @@
 
 namespace sosvr::gles {
 
+double hiddenAreaMarginPixels(const RenderSettings& settings) { return 8.0 + (settings.eyeScale < 1.0 ? 2.0 / settings.eyeScale : 0.0); }
+
 HiddenArea::HiddenArea(std::span<const glm::vec2> triangles) {
   if (triangles.size() % 3 != 0) throw Error("a hidden area needs whole triangles: " + std::to_string(triangles.size()) + " vertices");
   for (const glm::vec2& v : triangles)

@@ -187,7 +187,7 @@ std::vector<std::uint8_t> SosRenderer::readHoles() const {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
   std::vector<std::uint8_t> out(static_cast<size_t>(w) * h);
-  for (size_t i = 0; i < out.size(); ++i) out[i] = rgba[i * 4 + 3] < 0.5f ? 1 : 0;
+  for (size_t i = 0; i < out.size(); ++i) out[i] = rgba[i * 4 + 3] < 0.25f ? 1 : 0;  // coverage.glsl's isHole
   return out;
 }
 

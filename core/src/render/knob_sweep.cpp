@@ -44,9 +44,8 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   add("integer, depth/4, full edges, bilinear", [](RenderSettings& s) {
     s.binning = Binning::Integer, s.depthDownsample = 4, s.edgeDensity = EdgeDensity::Full, s.filter = LookupFilter::Bilinear;
   });
-  add("eye 0.75, integer, depth/2, full edges, bilinear", [](RenderSettings& s) {
+  add("eye 0.75, integer, depth/2, full edges (bicubic)", [](RenderSettings& s) {
     s.eyeScale = 0.75, s.binning = Binning::Integer, s.depthDownsample = 2, s.edgeDensity = EdgeDensity::Full;
-    s.filter = LookupFilter::Bilinear;
   });
   add("eye 0.5, integer, depth/4, full edges, bilinear, closing 1", [](RenderSettings& s) {
     s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 4, s.edgeDensity = EdgeDensity::Full;

@@ -16,10 +16,10 @@ namespace {
 // under two texels (nearly all of the headset's eye on a 4096-wide SOS) and removes the lookup's aliasing where it
 // covers more.
 constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}};
-// Balanced: the splat downsampled away from depth edges and at every texel at them, which costs a third of the
-// splat's time for a quarter of a dB (one eye of the bench's scene: 652 against 1079 ms, 28.69 against 28.83 dB).
+// Balanced is the cheapest point of the measured front at 28 dB or more (sosvr bench --quick: 12.3x the floor,
+// 28.04 dB): the splat downsampled away from depth edges and at every texel at them.
 constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
-    {"binning", "integer"}, {"depth_downsample", "2"}, {"edge_density", "full"}, {"eye_scale", "0.75"}};
+    {"binning", "integer"}, {"depth_downsample", "2"}, {"edge_density", "full"}, {"filter", "bilinear"}, {"eye_scale", "0.75"}};
 // Fast is the fastest point of the measured front at 24 dB or more (sosvr bench --quick: 3.1-3.4x the floor, 24.4 dB).
 constexpr std::pair<std::string_view, std::string_view> kFast[] = {
     {"binning", "integer"}, {"depth_downsample", "4"}, {"closing_radius", "1"}, {"filter", "nearest"}, {"eye_scale", "0.35"}};
@@ -29,7 +29,7 @@ constexpr std::pair<std::string_view, std::string_view> kFast[] = {
 std::span<const RenderPreset> renderPresets() {
   static const std::array<RenderPreset, 3> presets = {{
       {"quality", "the paper's algorithm with the footprint-aware lookup", knobsFromPairs(kQuality)},
-      {"balanced", "integer binning, depth/2 with full edges, eye scale 0.75", knobsFromPairs(kBalanced)},
+      {"balanced", "integer binning, depth/2 with full edges, bilinear lookup, eye scale 0.75", knobsFromPairs(kBalanced)},
       {"fast", "integer binning, depth/4, closing 1, nearest lookup, eye scale 0.35", knobsFromPairs(kFast)},
   }};
   return presets;

@@ -7,6 +7,7 @@
 #include <glm/vec2.hpp>
 
 #include "sosvr/core/geometry/eye_camera.hpp"
+#include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/gles/buffer.hpp"
 #include "sosvr/gles/eye_targets.hpp"
 #include "sosvr/gles/program_variants.hpp"
@@ -16,6 +17,11 @@ namespace sosvr::gles {
 
 /// The stencil bit of a hidden pixel (the pixel classes use the low bits).
 inline constexpr GLuint kHiddenBit = 0x80;
+
+/// How far beyond the pixels a display samples the renderer must still shade the eye, in output pixels, so that no
+/// sampled pixel changes: the hole fill's first three pyramid levels (8 pixels) and, at an eye scale below 1, the
+/// resolve's bicubic reach (2 internal pixels).
+double hiddenAreaMarginPixels(const RenderSettings& settings);
 
 /// One view's hidden triangles on the GPU, uploaded once (when the runtime gives or changes the mask), move-only.
 class HiddenArea {

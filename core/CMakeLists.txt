@@ -2,13 +2,15 @@
 # cameras, poses, panorama grids and sampling), data (images, datasets and their manifests, CSV, trajectories, Blender
 # import, staging and interruption), scenes (the analytic scenes, their ray tracer and ground truth, viewpoints),
 # render (the CPU reference renderer, render modes, the knob table, settings and presets), metrics (view metrics and
-# quality summaries, plots), study (plans, sessions, the rating screen, head motion). One library; no GL.
+# quality summaries, plots), playback (sequences' frame rates, the content clock and frame pacing), study (plans,
+# sessions, the rating screen, head motion). One library; no GL.
 add_library(sos_core STATIC
   src/data/blender_import.cpp
   src/data/captured_stderr.cpp
   src/data/csv.cpp
   src/data/depth_encoding.cpp
   src/data/exr_header_check.cpp
+  src/data/frame_pattern.cpp
   src/data/image_io.cpp
   src/data/interruption.cpp
   src/data/json_fields.cpp
@@ -27,6 +29,8 @@ add_library(sos_core STATIC
   src/geometry/sos_params.cpp
   src/geometry/srgb.cpp
   src/metrics/metrics.cpp
+  src/playback/content_clock.cpp
+  src/playback/frame_rate.cpp
   src/metrics/plot.cpp
   src/metrics/quality_summary.cpp
   src/metrics/view_metrics.cpp

@@ -34,6 +34,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/panorama_pyramid_test.cpp
   core/pose_test.cpp
   core/render_mode_test.cpp
+  core/content_clock_test.cpp
   core/depth_edges_test.cpp
   core/knob_table_test.cpp
   core/render_presets_test.cpp
@@ -53,6 +54,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/ray_tracer_test.cpp
   core/reference_renderer_test.cpp
   core/sos_dataset_test.cpp
+  core/sos_sequence_test.cpp
   core/sos_source_test.cpp
   core/study_test.cpp
   core/trajectory_test.cpp
@@ -221,6 +223,8 @@ sosvr_add_cli_test(render_beyond_viewport gl 1 "GL_MAX_VIEWPORT_DIMS"
   render --scene room --scene-size 64x32 --size 16000x16000 --eye left --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_bad_dataset cpu 1 "sos.json: file not found" render --sos ${CLI_OUT} --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --scene NAME" render --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_frame_of_a_traced_scene cpu 1 "frame 2 of a traced scene \\(it has frame 0 only" render --scene study --frame 2 --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(render_negative_frame cpu 2 "--frame" render --scene study --frame -1 --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_bad_knob cpu 2 "--depth-downsample" render --scene room --depth-downsample 3)
 sosvr_add_cli_test(render_bad_eye_scale cpu 2 "--eye-scale: must be in .0, 1., not .0\\.01x" render --scene room --eye-scale 0.01x)
 sosvr_add_cli_test(render_bad_max_point_size cpu 2 "--max-point-size: must be 1 to 64, not .65" render --scene room --max-point-size 65)

@@ -55,6 +55,7 @@ struct RenderOptions {
   bool holes = false;
   bool gt = false;
   bool visibilityMask = true;
+  std::int64_t frame = 0;
   bool errorMap = false;
   int gtSamples = 2;
   std::string hmd;
@@ -157,6 +158,7 @@ int runRender(const RenderOptions& o) {
   if (!o.scene.empty()) bar.emplace("tracing " + o.scene);
   request.trace.progress = [&](double f) { bar->update(f); };
   if (o.gt) request.needTruthFor = "--gt";
+  request.frame = o.frame;
   const SosSource source = openSosSource(request);
   bar.reset();
   if (!source.traced) warnImplausible(source.dataset, o.sos);
@@ -316,6 +318,7 @@ Command addRenderCommand(CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* sub = parent.add_subcommand("render", "Render eye views of an SOS from a pose or a head trajectory (GLES 3.0)");
   auto* sos = sub->add_option("--sos", o->sos, "SOS dataset folder (or a Blender render folder from tools/blender/render_sos.py)")->check(CLI::ExistingDirectory);
+  sub->add_option("--frame", o->frame, "Of a sequence (sos.json's \"sequence\"), the frame to render, from 0")->check(CLI::NonNegativeNumber);
   sub->add_option("--scene", o->scene, "A built-in scene, traced in memory instead of --sos")->excludes(sos);
   sub->add_option("--scene-size", o->sceneSize, "Panorama size WxH for --scene")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
   auto* pose = sub->add_option("--pose", o->pose, "Head pose px,py,pz,qx,qy,qz,qw")->check(validatorFrom([](const std::string& v) { parsePose(v.c_str()); }, "POSE"));

@@ -240,11 +240,13 @@ EyeView importBlenderView(const fs::path& folder, const BlenderRender& render, s
   return out;
 }
 
-SosDataset readDatasetOrBlenderRender(const fs::path& folder, SosReadTimes* times) {
+SosDataset readDatasetOrBlenderRender(const fs::path& folder, SosReadTimes* times, std::int64_t frame) {
   std::error_code ec;
-  if (!fs::exists(folder / "sos.json", ec) && fs::exists(folder / "blender_sos.json", ec))
+  if (!fs::exists(folder / "sos.json", ec) && fs::exists(folder / "blender_sos.json", ec)) {
+    if (frame != 0) throw Error(folder.string() + ": frame " + std::to_string(frame) + " of a Blender render (it has frame 0 only)");
     return importBlenderSos(folder, readBlenderRender(folder));
-  return readSosDataset(folder, times);
+  }
+  return readSosDataset(folder, times, frame);
 }
 
 }  // namespace sosvr

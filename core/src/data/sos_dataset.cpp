@@ -65,15 +65,16 @@ void validateSosDataset(const SosDataset& dataset, const std::string& where) {
   const auto& first = dataset.panoramas[0];
   for (size_t i = 0; i < 4; ++i) {
     const auto& p = dataset.panoramas[i];
-    const std::string colorName = where + "/" + dataset.manifest.panoramas[i].color;
-    const std::string depthName = where + "/" + dataset.manifest.panoramas[i].depth;
+    const PanoramaFiles files = dataset.manifest.filesOf(i, dataset.frame), firstFiles = dataset.manifest.filesOf(0, dataset.frame);
+    const std::string colorName = where + "/" + files.color;
+    const std::string depthName = where + "/" + files.depth;
     if (p.color.width != first.color.width || p.color.height != first.color.height)
       throw Error(colorName + ": panorama is " + sizeText(p.color.width, p.color.height) + " but " +
-                  dataset.manifest.panoramas[0].color + " is " + sizeText(first.color.width, first.color.height) +
+                  firstFiles.color + " is " + sizeText(first.color.width, first.color.height) +
                   " (all four must share one size)");
     if (p.depth.width != first.depth.width || p.depth.height != first.depth.height)
       throw Error(depthName + ": depth is " + sizeText(p.depth.width, p.depth.height) + " but " +
-                  dataset.manifest.panoramas[0].depth + " is " + sizeText(first.depth.width, first.depth.height) +
+                  firstFiles.depth + " is " + sizeText(first.depth.width, first.depth.height) +
                   " (all four must share one size)");
     if (!integerFactorApart(p.color.width, p.color.height, p.depth.width, p.depth.height))
       throw Error(depthName + ": depth " + sizeText(p.depth.width, p.depth.height) + " and colour " +
@@ -90,18 +91,25 @@ void validateSosDataset(const SosDataset& dataset, const std::string& where) {
   }
 }
 
-SosDataset readSosDataset(const fs::path& folder, SosReadTimes* times) {
+SosDataset readSosDataset(const fs::path& folder, SosReadTimes* times, std::int64_t frame) {
   const std::string where = folder.string();
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) throw Error(where + ": dataset folder not found");
   const fs::path manifestPath = folder / "sos.json";
   SosDataset dataset;
   dataset.manifest = parseSosManifest(readFileBytes(manifestPath), manifestPath.string());
+  dataset.frame = frame;
   // Eight independent files: image 2k is panorama k's colour, 2k + 1 its depth.
   std::array<fs::path, 8> paths;
   for (size_t i = 0; i < 4; ++i) {
-    paths[2 * i] = folder / dataset.manifest.panoramas[i].color;
-    paths[2 * i + 1] = folder / dataset.manifest.panoramas[i].depth;
+    PanoramaFiles files;
+    try {
+      files = dataset.manifest.filesOf(i, frame);
+    } catch (const Error& e) {
+      throw Error(manifestPath.string() + ": " + e.what());
+    }
+    paths[2 * i] = folder / files.color;
+    paths[2 * i + 1] = folder / files.depth;
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<DecodedImage> decoded = decodeImageFiles(std::vector<fs::path>(paths.begin(), paths.end()));
@@ -124,6 +132,8 @@ void writeSosDatasetFiles(const fs::path& staging, SosDataset& dataset, const Da
   dataset.manifest.depthEncoding.validate();
   dataset.manifest.params.validate();
   validateSosDataset(dataset, staging.string());
+  dataset.manifest.sequence.reset();  // one frame, written as a still
+  dataset.frame = 0;
   const bool inverse = dataset.manifest.depthEncoding.type == DepthEncodingType::InverseU16;
   for (size_t i = 0; i < 4; ++i) {
     const std::string base(panoramaName(kPanoramas[i]));

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "data/json_fields.hpp"
+#include "sosvr/core/data/frame_pattern.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/sos_mapping.hpp"
 
@@ -16,7 +17,54 @@ using nlohmann::json;
 using namespace json_fields;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
+SequenceInfo parseSequence(const json& doc, const std::array<PanoramaFiles, 4>& files, const std::string& source) {
+  const std::string where = source + ": sequence";
+  const json& sequence = doc["sequence"];
+  if (!sequence.is_object()) throw Error(source + ": \"sequence\" must be an object");
+  SequenceInfo s;
+  const json& fps = field(sequence, "fps", where);
+  try {
+    if (fps.is_number_unsigned()) s.rate = parseFrameRate(std::to_string(fps.get<std::uint64_t>()));
+    else if (fps.is_string()) s.rate = parseFrameRate(fps.get<std::string>());
+    else throw Error("\"fps\" must be a whole number or a string \"N/D\"");
+    const json& frames = field(sequence, "frames", where);
+    if (!frames.is_number_unsigned() || frames.get<std::uint64_t>() < 1 || frames.get<std::uint64_t>() > kMaxSequenceFrames)
+      throw Error("\"frames\" must be a whole number from 1 to " + std::to_string(kMaxSequenceFrames));
+    s.frames = frames.get<std::int64_t>();
+    if (sequence.contains("first")) {
+      const json& first = sequence["first"];
+      if (!first.is_number_unsigned() || first.get<std::uint64_t>() > 999'999'999) throw Error("\"first\" must be a whole number from 0 to 999999999");
+      s.firstNumber = first.get<std::int64_t>();
+    }
+    for (size_t i = 0; i < 4; ++i) {
+      const std::string name(panoramaName(kPanoramas[i]));
+      for (const auto& [what, pattern] : {std::pair{"color", &files[i].color}, std::pair{"depth", &files[i].depth}}) {
+        try {
+          validateFramePattern(*pattern);
+        } catch (const Error& e) {
+          throw Error(name + " " + what + ": " + e.what());
+        }
+      }
+    }
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
+  }
+  return s;
+}
+
 }  // namespace
+
+PanoramaFiles SosManifest::filesOf(size_t k, std::int64_t frame) const {
+  if (!sequence) {
+    if (frame != 0) throw Error("frame " + std::to_string(frame) + " of a still dataset (it has frame 0 only)");
+    return panoramas[k];
+  }
+  if (frame < 0 || frame >= sequence->frames)
+    throw Error("frame " + std::to_string(frame) + " is outside the sequence's " + std::to_string(sequence->frames) + " frames (0 to " +
+                std::to_string(sequence->frames - 1) + ")");
+  const std::int64_t number = sequence->firstNumber + frame;
+  return {framePatternName(panoramas[k].color, number), framePatternName(panoramas[k].depth, number)};
+}
 
 SosManifest parseSosManifest(std::span<const std::byte> bytes, const std::string& source) {
   const json doc = parseDocument(bytes, source);
@@ -71,6 +119,7 @@ SosManifest parseSosManifest(std::span<const std::byte> bytes, const std::string
     if (!doc["scene_seed"].is_number_unsigned()) throw Error(source + ": \"scene_seed\" must be a non-negative integer");
     m.sceneSeed = doc["scene_seed"].get<std::uint64_t>();
   }
+  if (doc.contains("sequence")) m.sequence = parseSequence(doc, m.panoramas, source);
   return m;
 }
 
@@ -97,6 +146,10 @@ std::string serializeSosManifest(const SosManifest& m) {
   if (!m.scene.empty()) {
     doc["scene"] = m.scene;
     doc["scene_seed"] = m.sceneSeed;
+  }
+  if (m.sequence) {
+    doc["sequence"] = {{"fps", frameRateText(m.sequence->rate)}, {"frames", m.sequence->frames}};
+    if (m.sequence->firstNumber != 0) doc["sequence"]["first"] = m.sequence->firstNumber;
   }
   return doc.dump(2) + "\n";
 }

@@ -9,12 +9,13 @@ namespace sosvr {
 SosSource openSosSource(const SosSourceRequest& request) {
   SosSource out;
   if (request.folder.empty()) {
+    if (request.frame != 0) throw Error("frame " + std::to_string(request.frame) + " of a traced scene (it has frame 0 only; a sequence is read with --sos)");
     out.scene = makeBuiltinScene(request.scene);
     out.dataset = traceSos(*out.scene, SosParams{}, request.width, request.height, request.trace);
     out.traced = true;
     return out;
   }
-  out.dataset = readDatasetOrBlenderRender(request.folder, request.times);
+  out.dataset = readDatasetOrBlenderRender(request.folder, request.times, request.frame);
   const SosManifest& manifest = out.dataset.manifest;
   if (!manifest.scene.empty()) out.scene = makeBuiltinScene(manifest.scene, manifest.sceneSeed);
   else if (!request.needTruthFor.empty())

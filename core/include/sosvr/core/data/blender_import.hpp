@@ -55,6 +55,6 @@ BlenderRender readBlenderRender(const std::filesystem::path& folder);
 
 /// A dataset folder (sos.json), or a Blender render folder (blender_sos.json, no sos.json) imported in memory, so
 /// that `sosvr render --sos` takes render_sos.py's output directly. `times`: a dataset folder's read phases.
-SosDataset readDatasetOrBlenderRender(const std::filesystem::path& folder, SosReadTimes* times = nullptr);
+SosDataset readDatasetOrBlenderRender(const std::filesystem::path& folder, SosReadTimes* times = nullptr, std::int64_t frame = 0);
 
 }  // namespace sosvr

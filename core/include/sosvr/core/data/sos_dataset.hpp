@@ -1,6 +1,7 @@
 #pragma once
 // An SOS dataset: sos.json plus four colour and four depth panoramas, read and validated, or written all-or-nothing.
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -16,10 +17,11 @@ struct PanoramaImages {
   DepthImage depth;
 };
 
-/// A dataset in memory; panoramas in kPanoramas order.
+/// A dataset in memory; panoramas in kPanoramas order. Of a sequence, one frame.
 struct SosDataset {
   SosManifest manifest;
   std::array<PanoramaImages, 4> panoramas;
+  std::int64_t frame = 0;  ///< which frame of manifest.sequence these are (0 for a still)
 
   int colorWidth() const { return panoramas[0].color.width; }
   int colorHeight() const { return panoramas[0].color.height; }
@@ -38,7 +40,8 @@ struct SosReadTimes {
 /// naming the file and the problem: a missing or unreadable file, a truncated image, wrong channel count, panoramas of
 /// different sizes, colour and depth sizes not an integer factor apart, NaN, negative or zero depth, or anything
 /// parseSosManifest rejects; where several files are bad, the first in kPanoramas order (colour before depth).
-SosDataset readSosDataset(const std::filesystem::path& folder, SosReadTimes* times = nullptr);
+/// Of a sequence (sos.json's "sequence"), frame `frame` is read; of a still, frame 0 is the only one.
+SosDataset readSosDataset(const std::filesystem::path& folder, SosReadTimes* times = nullptr, std::int64_t frame = 0);
 
 /// Throws sosvr::Error naming the first inconsistency of sizes or depth values (what readSosDataset checks after
 /// decoding); `where` prefixes every message.
@@ -51,7 +54,7 @@ struct DatasetWriteOptions {
 };
 
 /// Writes the dataset into `folder`, replacing it only when every file was written (StagingDirectory). The manifest's
-/// file names are set to top_left.png, top_left_depth.exr and so on.
+/// file names are set to top_left.png, top_left_depth.exr and so on; a sequence's frame is written as a still.
 void writeSosDataset(const std::filesystem::path& folder, SosDataset dataset, const DatasetWriteOptions& options = {});
 
 /// As writeSosDataset, writing into an already-created staging folder (the caller commits), so that more files can

@@ -3,11 +3,13 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
 #include "sosvr/core/data/depth_encoding.hpp"
 #include "sosvr/core/geometry/sos_params.hpp"
+#include "sosvr/core/playback/frame_rate.hpp"
 
 namespace sosvr {
 
@@ -17,6 +19,16 @@ struct PanoramaFiles {
   std::string depth;
 };
 
+/// sos.json's optional "sequence": the dataset is a sequence of frames of one rig, each panorama's colour and depth
+/// named by a frame pattern (frame_pattern.hpp) in "panoramas". docs/sequences.md specifies the fields.
+struct SequenceInfo {
+  FrameRate rate;                ///< "fps": "30000/1001" or 30
+  std::int64_t frames = 1;       ///< "frames": 1 to kMaxSequenceFrames
+  std::int64_t firstNumber = 0;  ///< "first": the number the patterns give frame 0 (default 0)
+};
+
+inline constexpr std::int64_t kMaxSequenceFrames = 10'000'000;
+
 /// Everything sos.json says. Panoramas in kPanoramas order: top_left, top_right, bottom_left, bottom_right.
 struct SosManifest {
   int version = 1;
@@ -25,6 +37,11 @@ struct SosManifest {
   DepthEncoding depthEncoding;
   std::string scene;  ///< the built-in scene it was made from, if any (lets tools recompute ground truth)
   std::uint64_t sceneSeed = 1;  ///< and that scene's layout seed
+  std::optional<SequenceInfo> sequence;  ///< a sequence; none: a still dataset
+
+  /// Panorama k's colour and depth file names for `frame` (the names themselves for a still, frame 0). Throws
+  /// sosvr::Error for a frame outside the sequence.
+  PanoramaFiles filesOf(size_t k, std::int64_t frame) const;
 };
 
 inline constexpr int kSosFormatVersion = 1;

@@ -19,6 +19,7 @@ struct SosSourceRequest {
   TraceOptions trace;               ///< tracing's samples and progress
   std::string needTruthFor;  ///< non-empty: a dataset without a built-in scene is an error saying it is needed for this
   SosReadTimes* times = nullptr;  ///< reading: the time of each phase
+  std::int64_t frame = 0;         ///< a sequence's frame to read (a traced scene and a still have frame 0 only)
 };
 
 struct SosSource {

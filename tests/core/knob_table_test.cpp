@@ -7,12 +7,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "error_of.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/render/knob_table.hpp"
 #include "sosvr/core/render/render_presets.hpp"
 
 namespace sosvr {
 namespace {
+
+using test::errorOf;
 
 // Values of a row other than its default: every choice, or the ends of its range and a point inside.
 std::vector<std::string> otherValues(const Knob& knob) {
@@ -30,15 +33,6 @@ std::vector<std::string> otherValues(const Knob& knob) {
     case Knob::Kind::Switch: return {"true", "false"};
   }
   return {};
-}
-
-std::string errorOf(auto&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(KnobTable, EveryRowParsesValidatesAndRoundTripsThroughJson) {

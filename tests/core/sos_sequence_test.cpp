@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/dataset_test_util.hpp"
+#include "error_of.hpp"
 #include "sosvr/core/data/frame_pattern.hpp"
 #include "sosvr/core/data/sos_manifest.hpp"
 #include "sosvr/core/error.hpp"
@@ -14,16 +15,9 @@
 namespace sosvr {
 namespace {
 
-namespace fs = std::filesystem;
+using test::errorOf;
 
-std::string errorOf(auto&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+namespace fs = std::filesystem;
 
 std::span<const std::byte> bytesOf(const std::string& s) { return std::as_bytes(std::span(s.data(), s.size())); }
 
@@ -106,9 +100,10 @@ TEST(SosSequence, BadSequenceFieldsAreNamedByFileAndField) {
       {R"({"fps": 30, "frames": -2})", "\"frames\" must be a whole number"},
       {R"({"fps": 30, "frames": 3, "first": -1})", "\"first\" must be a whole number from 0"},
   };
-  for (const auto& [sequence, expected] : cases)
-    EXPECT_NE(errorOf([&] { parseSosManifest(bytesOf(manifestWith(sequence)), "s/sos.json"); }).find(expected), std::string::npos)
-        << sequence << ": " << errorOf([&] { parseSosManifest(bytesOf(manifestWith(sequence)), "s/sos.json"); });
+  for (const auto& c : cases) {
+    const std::string error = errorOf([&] { parseSosManifest(bytesOf(manifestWith(c.first)), "s/sos.json"); });
+    EXPECT_NE(error.find(c.second), std::string::npos) << c.first << ": " << error;
+  }
   const std::string noPattern = errorOf([] { parseSosManifest(bytesOf(manifestWith(R"({"fps": 30, "frames": 3})", ".png")), "s/sos.json"); });
   EXPECT_NE(noPattern.find("s/sos.json: sequence: top_left color: frame pattern 'top_left.png' needs exactly one frame number"),
             std::string::npos)

@@ -48,8 +48,9 @@ class SosRenderer {
   void setCountWork(bool on);
 
   /// Pixels a headset's lens never shows, for the renderEye calls that follow (nullptr: none; the area must outlive
-  /// them): OpenXR's hidden triangle mesh (XR_KHR_visibility_mask). Those pixels are neither closed nor merged and
-  /// come out black; the hole fraction counts them as covered.
+  /// them): OpenXR's hidden triangle mesh (XR_KHR_visibility_mask), or what a lens mesh never samples
+  /// (hmd::visibilityMask). Those pixels are neither closed nor merged and come out black; they are not holes, and
+  /// weigh nothing in the fill of holes near them.
   void setHiddenArea(const HiddenArea* area) { hiddenArea_ = area; }
 
   /// With `on`, holes are shown in magenta instead of filled (a viewer's display option: the hole fraction and the

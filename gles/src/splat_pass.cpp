@@ -145,11 +145,12 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
     drawTiles(prepare(count_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance));
     result.work.fragments = counter->end(*reduction);
   }
-  // Each point reads one depth texel; each fragment tests and writes the depth buffer (and one float channel, packed).
+  // Each point reads one depth texel (and its id, when listed); each fragment tests and writes the depth buffer (and one
+  // float channel, packed).
   const std::uint64_t depthTexel = bytesPerTexel(pano.depth.internalFormat());
   const std::uint64_t depthBytes = bytesPerTexel(layout.depthFormat());
   const std::uint64_t channelBytes = packed ? bytesPerTexel(layout.distanceFormat()) / 4 : 0;
-  result.work.bytesRead = points * depthTexel + result.work.fragments * depthBytes;
+  result.work.bytesRead = points * (depthTexel + (split ? sizeof(GLuint) : 0)) + result.work.fragments * depthBytes;
   result.work.bytesWritten = result.work.fragments * (depthBytes + channelBytes);
   return result;
 }

@@ -16,11 +16,11 @@ namespace {
 // under two texels (nearly all of the headset's eye on a 4096-wide SOS) and removes the lookup's aliasing where it
 // covers more.
 constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}};
-// Balanced is the cheapest point of the measured front at 28 dB or more (sosvr bench --quick: 12.3x the floor,
-// 28.04 dB): the splat downsampled away from depth edges and at every texel at them.
+// Balanced is the cheapest point of the measured front at 28 dB or more (sosvr bench --quick: 9.5-12.3x the floor
+// in three runs, 28.04 dB): the splat downsampled away from depth edges and at every texel at them.
 constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
     {"binning", "integer"}, {"depth_downsample", "2"}, {"edge_density", "full"}, {"filter", "bilinear"}, {"eye_scale", "0.75"}};
-// Fast is the fastest point of the measured front at 24 dB or more (sosvr bench --quick: 3.1-3.4x the floor, 24.4 dB).
+// Fast is the fastest point of the measured front at 24 dB or more (sosvr bench --quick: 2.9-3.5x the floor, 24.4 dB).
 constexpr std::pair<std::string_view, std::string_view> kFast[] = {
     {"binning", "integer"}, {"depth_downsample", "4"}, {"closing_radius", "1"}, {"filter", "nearest"}, {"eye_scale", "0.35"}};
 

@@ -350,6 +350,12 @@ foreach(case IN ITEMS
   set_tests_properties(cli.bad_dataset_${break} PROPERTIES LABELS cpu TIMEOUT ${SOSVR_CLI_TIMEOUT} FIXTURES_REQUIRED small_dataset)
 endforeach()
 
+# An image-pattern sequence: a frame renders as its still; frames outside it or missing files are named.
+add_test(NAME cli.render_sequence_frames
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sequence_dataset.cmake)
+set_tests_properties(cli.render_sequence_frames PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
+
 # sosvr study
 file(WRITE ${CLI_OUT}/ratings_ok.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n2,1,1,6,2\n2,2,3,5,1\n")
 file(WRITE ${CLI_OUT}/ratings_bad.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-5\n")

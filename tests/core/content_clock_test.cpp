@@ -112,7 +112,9 @@ TEST(ContentClock, PauseStopsContentTimeAndAStartOffsetShiftsIt) {
 // frame 2, then frame 6 is shown and 3, 4 and 5 are dropped.
 TEST(FramePacer, ALateDecoderHoldsThenSkipsWithExactCounts) {
   const ContentClock clock({parseFrameRate("30"), 30, true, 0});
-  auto readyAt = [](std::int64_t frame) { return frame < 3 ? frame * kSecond / 30 : std::max<std::int64_t>(frame * kSecond / 30, kSecond / 5); };
+  auto readyAt = [](std::int64_t frame) {
+    return frame < 3 ? frame * kSecond / 30 : std::max<std::int64_t>(frame * kSecond / 30, kSecond / 5);
+  };
   FramePacer pacer;
   int heldFrames = 0;
   for (std::int64_t n = 0; n < 90; ++n) {

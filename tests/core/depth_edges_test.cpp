@@ -30,7 +30,8 @@ TEST(DepthEdges, SmoothSurfacesHaveNone) {
   DepthImage ramp(64, 32);
   // 0.5% per texel: a surface slanted well below the jump.
   for (int y = 0; y < ramp.height; ++y)
-    for (int x = 0; x < ramp.width; ++x) ramp.values[static_cast<size_t>(y) * ramp.width + x] = 2.0f * std::pow(1.005f, static_cast<float>(y));
+    for (int x = 0; x < ramp.width; ++x)
+      ramp.values[static_cast<size_t>(y) * ramp.width + x] = 2.0f * std::pow(1.005f, static_cast<float>(y));
   // The seam joins columns 63 and 0, equal here.
   EXPECT_EQ(marked(depthEdges(ramp, 2)), 0);
   EXPECT_EQ(marked(depthEdges(filled(64, 32, kInf), 4)), 0) << "all infinite: nothing to splat, no edge";

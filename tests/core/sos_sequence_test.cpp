@@ -104,7 +104,8 @@ TEST(SosSequence, BadSequenceFieldsAreNamedByFileAndField) {
     const std::string error = errorOf([&] { parseSosManifest(bytesOf(manifestWith(c.first)), "s/sos.json"); });
     EXPECT_NE(error.find(c.second), std::string::npos) << c.first << ": " << error;
   }
-  const std::string noPattern = errorOf([] { parseSosManifest(bytesOf(manifestWith(R"({"fps": 30, "frames": 3})", ".png")), "s/sos.json"); });
+  const std::string noPattern =
+      errorOf([] { parseSosManifest(bytesOf(manifestWith(R"({"fps": 30, "frames": 3})", ".png")), "s/sos.json"); });
   EXPECT_NE(noPattern.find("s/sos.json: sequence: top_left color: frame pattern 'top_left.png' needs exactly one frame number"),
             std::string::npos)
       << noPattern;
@@ -141,7 +142,8 @@ TEST(SosSequence, AFrameOfAnImageSequenceIsThatFramesStill) {
       EXPECT_EQ(frame.panoramas[i].depth.values, stills[static_cast<size_t>(k)].panoramas[i].depth.values) << k;
     }
   }
-  EXPECT_NE(errorOf([&] { readSosDataset(seq, nullptr, 3); }).find("sos.json: frame 3 is outside the sequence's 3 frames"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readSosDataset(seq, nullptr, 3); }).find("sos.json: frame 3 is outside the sequence's 3 frames"),
+            std::string::npos);
   // A frame's file missing: the error names it.
   fs::remove(seq / "top_right_depth_011.exr");
   EXPECT_NE(errorOf([&] { readSosDataset(seq, nullptr, 1); }).find("top_right_depth_011.exr"), std::string::npos);

@@ -65,8 +65,8 @@ TEST(VisibilityMask, HidesOnlyCellsNoChannelSamplesAndShrinksWithTheMargin) {
     EXPECT_GT(mask.hiddenFraction, 0.04) << name;
     EXPECT_LT(mask.hiddenFraction, 0.2) << name;
     EXPECT_LT(wider.hiddenFraction, mask.hiddenFraction) << name;
-    std::printf("[ %s ] %.1f%% of the eye buffer hidden at a %.0f px margin, %.1f%% at 40 px\n", name, 100.0 * mask.hiddenFraction,
-                margin, 100.0 * wider.hiddenFraction);
+    std::printf("[ %s ] %.1f%% of the eye buffer hidden at a %.0f px margin, %.1f%% at 40 px\n", name, 100.0 * mask.hiddenFraction, margin,
+                100.0 * wider.hiddenFraction);
   }
 }
 

@@ -34,7 +34,9 @@ void walk(std::string_view pattern, Literal literal, Placeholder placeholder) {
 
 void validateFramePattern(std::string_view pattern) {
   int placeholders = 0;
-  walk(pattern, [](char) {}, [&](int) { ++placeholders; });
+  const auto ignore = [](char) {};
+  const auto count = [&](int) { ++placeholders; };
+  walk(pattern, ignore, count);
   if (placeholders != 1)
     throw Error("frame pattern '" + std::string(pattern) + "' needs exactly one frame number (%d or %0Nd, e.g. top_left_%05d.png), not " +
                 std::to_string(placeholders));
@@ -44,11 +46,13 @@ std::string framePatternName(std::string_view pattern, std::int64_t number) {
   validateFramePattern(pattern);
   if (number < 0) throw Error("frame pattern '" + std::string(pattern) + "': frame number " + std::to_string(number) + " is negative");
   std::string out;
-  walk(pattern, [&](char c) { out += c; }, [&](int width) {
+  const auto copy = [&](char c) { out += c; };
+  const auto padded = [&](int width) {
     const std::string digits = std::to_string(number);
     if (static_cast<int>(digits.size()) < width) out.append(static_cast<size_t>(width) - digits.size(), '0');
     out += digits;
-  });
+  };
+  walk(pattern, copy, padded);
   return out;
 }
 

@@ -10,7 +10,8 @@ namespace sosvr {
 ContentClock::ContentClock(const Options& options) : options_(options) {
   if (options.frames < 1) throw Error("a sequence needs at least one frame, not " + std::to_string(options.frames));
   if (options.startNs < 0) throw Error("a sequence's start offset cannot be negative");
-  if (options.rate.numerator < 1 || options.rate.denominator < 1) throw Error("frame rate " + frameRateText(options.rate) + " is not positive");
+  if (options.rate.numerator < 1 || options.rate.denominator < 1)
+    throw Error("frame rate " + frameRateText(options.rate) + " is not positive");
 }
 
 std::int64_t ContentClock::contentNs(std::int64_t displayNs) const {

@@ -54,12 +54,14 @@ DepthEdges depthEdges(const DepthImage& depth, int factor) {
   return out;
 }
 
-void forEachSplatSample(const DepthImage& depth, int factor, EdgeDensity density, const std::function<void(int x, int y, int factor)>& visit) {
+void forEachSplatSample(const DepthImage& depth, int factor, EdgeDensity density,
+                        const std::function<void(int x, int y, int factor)>& visit) {
   const bool split = factor > 1 && density == EdgeDensity::Full;
   const DepthEdges edges = split ? depthEdges(depth, factor) : DepthEdges{};
   for (int i = 0; i * factor < depth.height; ++i)
     for (int j = 0; j * factor < depth.width; ++j)
-      if (!split || !edges.at(j, i)) visit(std::min(j * factor + factor / 2, depth.width - 1), std::min(i * factor + factor / 2, depth.height - 1), factor);
+      if (!split || !edges.at(j, i))
+        visit(std::min(j * factor + factor / 2, depth.width - 1), std::min(i * factor + factor / 2, depth.height - 1), factor);
   if (!split) return;
   for (int y = 0; y < depth.height; ++y)
     for (int x = 0; x < depth.width; ++x)

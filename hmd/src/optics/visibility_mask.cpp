@@ -46,8 +46,10 @@ VisibilityMask visibilityMask(const DistortionMesh& mesh, int width, int height,
       }
       int end = c;
       while (end < columns && !sampled[static_cast<size_t>(r) * columns + end]) ++end;
-      const glm::vec2 a = tangent(c * kVisibilityCellPixels, r * kVisibilityCellPixels), b = tangent(end * kVisibilityCellPixels, r * kVisibilityCellPixels);
-      const glm::vec2 d = tangent(c * kVisibilityCellPixels, (r + 1) * kVisibilityCellPixels), e = tangent(end * kVisibilityCellPixels, (r + 1) * kVisibilityCellPixels);
+      const glm::vec2 a = tangent(c * kVisibilityCellPixels, r * kVisibilityCellPixels),
+                      b = tangent(end * kVisibilityCellPixels, r * kVisibilityCellPixels);
+      const glm::vec2 d = tangent(c * kVisibilityCellPixels, (r + 1) * kVisibilityCellPixels),
+                      e = tangent(end * kVisibilityCellPixels, (r + 1) * kVisibilityCellPixels);
       triangles.insert(triangles.end(), {a, b, e, a, e, d});
       hiddenPixels += double(std::min(end * kVisibilityCellPixels, width) - c * kVisibilityCellPixels) *
                       (std::min((r + 1) * kVisibilityCellPixels, height) - r * kVisibilityCellPixels);

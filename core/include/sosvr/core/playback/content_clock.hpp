@@ -43,15 +43,15 @@ class ContentClock {
   std::int64_t unclampedFrame(std::int64_t contentNs) const;
   Options options_;
   bool paused_ = false;
-  std::int64_t pausedAtNs_ = 0;    // display time of the current pause
+  std::int64_t pausedAtNs_ = 0;     // display time of the current pause
   std::int64_t pausedTotalNs_ = 0;  // display time spent paused before it
 };
 
 /// What one display frame shows.
 struct PacedFrame {
-  std::int64_t frame = -1;  ///< counted as ContentClock::dueFrame counts; −1 while nothing is ready yet
-  bool held = false;        ///< the due frame was not ready: an earlier one is shown (again)
-  std::int64_t dropped = 0; ///< frames passed over since the previous display frame, never shown
+  std::int64_t frame = -1;   ///< counted as ContentClock::dueFrame counts; −1 while nothing is ready yet
+  bool held = false;         ///< the due frame was not ready: an earlier one is shown (again)
+  std::int64_t dropped = 0;  ///< frames passed over since the previous display frame, never shown
 };
 
 /// Counts over a playback: `display_frames`, `content_frames_shown`, `held`, `dropped` of `sosvr play --json`.

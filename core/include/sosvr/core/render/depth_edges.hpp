@@ -36,6 +36,7 @@ DepthEdges depthEdges(const DepthImage& depth, int factor);
 /// The splat's points, as the texel each reads (x, y) and the factor that sizes it: every sample of the grid
 /// downsampled by `factor`, or, with EdgeDensity::Full and a factor above 1, those away from edges and then every
 /// texel of the edge samples' blocks (reading factor 1). Samples of any depth, non-finite ones included.
-void forEachSplatSample(const DepthImage& depth, int factor, EdgeDensity density, const std::function<void(int x, int y, int factor)>& visit);
+void forEachSplatSample(const DepthImage& depth, int factor, EdgeDensity density,
+                        const std::function<void(int x, int y, int factor)>& visit);
 
 }  // namespace sosvr

@@ -235,7 +235,9 @@ int runRender(const RenderOptions& o) {
       const auto [eyeWidth, eyeHeight] = eyeSizeOf(frames[f]);
       const Fov eyeFov = distortion ? meshes[static_cast<size_t>(e)].eye_fov : eyeFovOf(frames[f]);
       const EyeCamera eye{poses[static_cast<size_t>(e)], eyeFov, eyeWidth, eyeHeight};
-      renderer.setHiddenArea(masks.empty() ? nullptr : &masks[static_cast<size_t>(e)]);
+      // The masks are cut for --size; an eye of a trajectory row's own size is shaded whole.
+      const bool masked = !masks.empty() && eyeWidth == width && eyeHeight == height;
+      renderer.setHiddenArea(masked ? &masks[static_cast<size_t>(e)] : nullptr);
       const gles::EyeStats stats = renderer.renderEye(eye, settings);
       frameTotal += stats.frameMs();
       holeFractions.push_back(stats.holeFraction);

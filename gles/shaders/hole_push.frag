@@ -3,7 +3,7 @@
 // and hidden pixels weigh nothing, so level 0 is never stored.
 #include "coverage.glsl"
 #ifdef FIRST
-uniform highp sampler2D uColor;     // merge output: rgb, a = covered
+uniform highp sampler2D uColor;     // merge output: rgb, a = coverage
 uniform highp sampler2D uDistance;  // merge distance
 #else
 uniform highp sampler2D uFine;      // premultiplied rgb, weight

@@ -28,7 +28,7 @@ TileGrid buildTiles(const DepthImage& depth, int factor) {
   for (int i = 0; i < g.samplesY; ++i)
     for (int j = 0; j < g.samplesX; ++j) {
       // The same texel the splat shader reads for sample (i, j).
-      const float d = depth.at(std::min(j * factor + factor / 2, depth.width - 1), std::min(i * factor + factor / 2, depth.height - 1));
+      const float d = depth.at(splatTexel(j, factor, depth.width), splatTexel(i, factor, depth.height));
       if (!std::isfinite(d)) continue;
       DepthTile& t = g.tiles[static_cast<size_t>(i / kTileSize) * g.tilesX + j / kTileSize];
       t.nearest = std::min(t.nearest, d);
@@ -80,11 +80,9 @@ const GpuDepthEdges& GpuSosDataset::depthEdges(int k, int factor) const {
   const DepthEdges edges = sosvr::depthEdges(depth, factor);
   const GpuPanorama& pano = panoramas_[static_cast<size_t>(k)];
   takeGlErrors();
-  // The texel a downsampled sample reads, as the splat shader picks it.
-  auto texel = [&](int j, int i) {
-    return depth.at(std::min(j * factor + factor / 2, depth.width - 1), std::min(i * factor + factor / 2, depth.height - 1));
-  };
-  out.downsampled = listSamples(pano.tilesFor(factor), [&](int j, int i) { return !edges.at(j, i) && std::isfinite(texel(j, i)); });
+  out.downsampled = listSamples(pano.tilesFor(factor), [&](int j, int i) {
+    return !edges.at(j, i) && std::isfinite(depth.at(splatTexel(j, factor, depth.width), splatTexel(i, factor, depth.height)));
+  });
   out.full = listSamples(pano.tilesFor(1), [&](int x, int y) { return edges.at(x / factor, y / factor) && std::isfinite(depth.at(x, y)); });
   memoryBytes_ += 4 * (out.downsampled.tileStart.back() + out.full.tileStart.back());
   const std::string errors = takeGlErrors();

@@ -417,7 +417,7 @@ TEST(SosRenderer, HalfTargetsMatchFloatOnesToHalfPrecision) {
 // Edge density full splats the blocks at depth edges at every texel: silhouettes (where the far field meets a surface)
 // stay where the full splat puts them, and the view comes much closer to the full splat's than uniform downsampling
 // does, for fewer splat fragments than the full splat. Measured at the test's sizes (panorama texels of 0.7°, where most
-// blocks of a cluttered scene hold an edge): 57–78 dB against the full splat with no far-field pixel changed, where
+// blocks of a cluttered scene hold an edge): 59–78 dB against the full splat with no far-field pixel changed, where
 // uniform downsampling gives 21–42 dB and up to 1534 changes; 79–97% of its fragments.
 TEST(SosRenderer, FullEdgeDensityKeepsTheFullSplatsSilhouettes) {
   for (const char* name : {"study", "room", "outdoor"}) {

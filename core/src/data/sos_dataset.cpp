@@ -63,9 +63,10 @@ void forEachImage(const std::function<void(size_t)>& work) {
 
 void validateSosDataset(const SosDataset& dataset, const std::string& where) {
   const auto& first = dataset.panoramas[0];
+  const PanoramaFiles firstFiles = dataset.manifest.filesOf(0, dataset.frame);
   for (size_t i = 0; i < 4; ++i) {
     const auto& p = dataset.panoramas[i];
-    const PanoramaFiles files = dataset.manifest.filesOf(i, dataset.frame), firstFiles = dataset.manifest.filesOf(0, dataset.frame);
+    const PanoramaFiles files = dataset.manifest.filesOf(i, dataset.frame);
     const std::string colorName = where + "/" + files.color;
     const std::string depthName = where + "/" + files.depth;
     if (p.color.width != first.color.width || p.color.height != first.color.height)

@@ -61,7 +61,7 @@ void forEachSplatSample(const DepthImage& depth, int factor, EdgeDensity density
   for (int i = 0; i * factor < depth.height; ++i)
     for (int j = 0; j * factor < depth.width; ++j)
       if (!split || !edges.at(j, i))
-        visit(std::min(j * factor + factor / 2, depth.width - 1), std::min(i * factor + factor / 2, depth.height - 1), factor);
+        visit(splatTexel(j, factor, depth.width), splatTexel(i, factor, depth.height), factor);
   if (!split) return;
   for (int y = 0; y < depth.height; ++y)
     for (int x = 0; x < depth.width; ++x)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sosvr/hmd/optics/viewer_profile.hpp"
+
 namespace sosvr::hmd {
 
 VisibilityMask visibilityMask(const DistortionMesh& mesh, int width, int height, double marginPixels) {
@@ -28,11 +30,8 @@ VisibilityMask visibilityMask(const DistortionMesh& mesh, int width, int height,
       for (int r = r0; r <= r1; ++r) std::fill_n(sampled.begin() + static_cast<std::ptrdiff_t>(r) * columns + c0, c1 - c0 + 1, 1);
     }
   }
-  const double tl = std::tan(mesh.eye_fov.angleLeft), tr = std::tan(mesh.eye_fov.angleRight);
-  const double tu = std::tan(mesh.eye_fov.angleUp), td = std::tan(mesh.eye_fov.angleDown);
   auto tangent = [&](int px, int py) {
-    const double x = std::min(px, width), y = std::min(py, height);
-    return glm::vec2(static_cast<float>(tl + x / width * (tr - tl)), static_cast<float>(tu - y / height * (tu - td)));
+    return glm::vec2(tangentFromEyeUv(mesh.eye_fov, {double(std::min(px, width)) / width, double(std::min(py, height)) / height}));
   };
   // Each row's runs of unsampled cells as one rectangle: two triangles.
   VisibilityMask out;

@@ -2,6 +2,7 @@
 // Where a downsampled splat would move a silhouette: the samples of the downsampled grid whose block of texels holds
 // a depth edge. With RenderSettings::edgeDensity full, those blocks are splatted at every texel and the rest at the
 // downsampled density, so silhouettes stay where the full splat puts them while smooth surfaces take fewer points.
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -16,6 +17,10 @@ inline constexpr int kSplatTileSize = 32;
 /// Neighbouring depths farther apart than this fraction of the nearer are different surfaces: the merge's default
 /// depth tolerance, below which hypotheses blend as one surface.
 inline constexpr double kDepthEdgeJump = 0.01;
+
+/// The texel sample (j, i) of the grid downsampled by `factor` reads (the centre of its block, clamped at the
+/// border), as the splat shader picks it.
+inline int splatTexel(int j, int factor, int size) { return std::min(j * factor + factor / 2, size - 1); }
 
 /// One flag per sample of the grid downsampled by `factor` (ceil(width / factor) × ceil(height / factor), row-major;
 /// sample (j, i) stands for the texels [j·factor, (j + 1)·factor) × [i·factor, (i + 1)·factor)).

@@ -2,8 +2,9 @@
 # cameras, poses, panorama grids and sampling), data (images, datasets and their manifests, CSV, trajectories, Blender
 # import, staging and interruption), scenes (the analytic scenes, their ray tracer and ground truth, viewpoints),
 # render (the CPU reference renderer, render modes, the knob table, settings and presets), metrics (view metrics and
-# quality summaries, plots), playback (sequences' frame rates, the content clock and frame pacing), study (plans,
-# sessions, the rating screen, head motion). One library; no GL.
+# quality summaries, plots), playback (sequences' frame rates, the content clock and frame pacing), video (streams read
+# and written through FFmpeg, Y'CbCr colour), study (plans, sessions, the rating screen, head motion). One library;
+# no GL.
 add_library(sos_core STATIC
   src/data/blender_import.cpp
   src/data/captured_stderr.cpp
@@ -59,9 +60,13 @@ add_library(sos_core STATIC
   src/study/rating_prompt.cpp
   src/study/rating_screen.cpp
   src/study/study.cpp
-  src/study/study_session.cpp)
+  src/study/study_session.cpp
+  src/video/ffmpeg_support.cpp
+  src/video/video_reader.cpp
+  src/video/video_writer.cpp
+  src/video/yuv_conversion.cpp)
 add_library(sosvr::core ALIAS sos_core)
 target_include_directories(sos_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sos_core
   PUBLIC glm::glm
-  PRIVATE sosvr_warnings PkgConfig::OIIO nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE sosvr_warnings PkgConfig::OIIO PkgConfig::FFMPEG nlohmann_json::nlohmann_json Threads::Threads)

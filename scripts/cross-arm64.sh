@@ -17,6 +17,7 @@ PACKAGES="
   libgtest-dev:arm64 libgmock-dev:arm64
   libx11-dev:arm64 libxrandr-dev:arm64
   libopenxr-dev:arm64
+  libavformat-dev:arm64 libavcodec-dev:arm64 libavutil-dev:arm64
 "
 missing=""
 for p in $PACKAGES; do

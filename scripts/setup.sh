@@ -13,6 +13,7 @@ PACKAGES="
   fonts-dejavu-core
   libx11-dev libxrandr-dev xvfb
   libopenxr-dev
+  libavformat-dev libavcodec-dev libavutil-dev
 "
 
 # SOSVR_WITH_BLENDER=1 (CI sets it) adds Debian's Blender, about 100 MB, for the tests that check sosvr against

@@ -58,6 +58,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/sos_source_test.cpp
   core/study_test.cpp
   core/trajectory_test.cpp
+  core/video_stream_test.cpp
   core/view_metrics_test.cpp
   core/viewpoints_test.cpp)
 

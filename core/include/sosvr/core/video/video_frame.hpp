@@ -1,0 +1,31 @@
+#pragma once
+// One decoded frame of a video stream, as the codec hands it over: 8-bit Y'CbCr 4:2:0 planes (colour) or one plane
+// of 16-bit words (depth: inverse_u16 codes; 10- and 12-bit streams scaled to 16 bits). No colour conversion here.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sosvr/core/video/yuv_conversion.hpp"
+
+namespace sosvr {
+
+enum class VideoPixels {
+  Yuv420p8,  ///< colour: Y' W×H, Cb and Cr ⌈W/2⌉×⌈H/2⌉, 8 bits each
+  Gray16,    ///< depth: one W×H plane of 16-bit codes
+};
+
+struct VideoFrame {
+  int width = 0, height = 0;
+  VideoPixels pixels = VideoPixels::Yuv420p8;
+  YuvColour colour;                                 ///< how the Y'CbCr codes map to R'G'B' (colour only)
+  std::array<std::vector<std::uint8_t>, 3> yuv;     ///< Y', Cb, Cr, rows packed (no padding)
+  std::vector<std::uint16_t> gray;                  ///< depth codes, rows packed
+  std::int64_t index = 0;                           ///< the frame's number in its stream, from 0
+
+  int chromaWidth() const { return (width + 1) / 2; }
+  int chromaHeight() const { return (height + 1) / 2; }
+  /// Bytes of pixel data held.
+  std::size_t bytes() const { return yuv[0].size() + yuv[1].size() + yuv[2].size() + gray.size() * 2; }
+};
+
+}  // namespace sosvr

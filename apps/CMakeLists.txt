@@ -3,6 +3,7 @@ add_executable(sosvr
   sosvr/bench_command.cpp
   sosvr/cli_values.cpp
   sosvr/compare_command.cpp
+  sosvr/encode_command.cpp
   sosvr/eval_command.cpp
   sosvr/head_source.cpp
   sosvr/headset_display.cpp

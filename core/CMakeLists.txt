@@ -62,6 +62,8 @@ add_library(sos_core STATIC
   src/study/study.cpp
   src/study/study_session.cpp
   src/video/ffmpeg_support.cpp
+  src/video/sequence_encoder.cpp
+  src/video/video_frame_images.cpp
   src/video/video_reader.cpp
   src/video/video_writer.cpp
   src/video/yuv_conversion.cpp)

@@ -18,6 +18,7 @@ struct Command {
 Command addAnalyzeCommand(CLI::App& parent);    ///< `sosvr analyze`
 Command addBenchCommand(CLI::App& parent);      ///< `sosvr bench`
 Command addCompareCommand(CLI::App& parent);    ///< `sosvr compare`
+Command addEncodeCommand(CLI::App& parent);     ///< `sosvr encode`
 Command addEvalCommand(CLI::App& parent);       ///< `sosvr eval`
 Command addHmdCommand(CLI::App& parent);        ///< `sosvr hmd …`
 Command addImportBlenderCommand(CLI::App& parent);  ///< `sosvr import-blender`

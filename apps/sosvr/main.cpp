@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       sosvr::app::addAnalyzeCommand(app),
       sosvr::app::addBenchCommand(app),
       sosvr::app::addCompareCommand(app),
+      sosvr::app::addEncodeCommand(app),
       sosvr::app::addEvalCommand(app),
       sosvr::app::addHmdCommand(app),
       sosvr::app::addImportBlenderCommand(app),

@@ -42,6 +42,8 @@ void validateFramePattern(std::string_view pattern) {
                 std::to_string(placeholders));
 }
 
+bool isVideoStreamName(std::string_view name) { return name.find('%') == std::string_view::npos; }
+
 std::string framePatternName(std::string_view pattern, std::int64_t number) {
   validateFramePattern(pattern);
   if (number < 0) throw Error("frame pattern '" + std::string(pattern) + "': frame number " + std::to_string(number) + " is negative");

@@ -12,6 +12,8 @@
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/sos_mapping.hpp"
 #include "sosvr/core/render/parallel_rows.hpp"
+#include "sosvr/core/data/frame_pattern.hpp"
+#include "sosvr/core/video/video_frame_images.hpp"
 
 namespace sosvr {
 
@@ -60,6 +62,10 @@ void forEachImage(const std::function<void(size_t)>& work) {
 }
 
 }  // namespace
+
+std::string DatasetSizes::text() const {
+  return "colour " + sizeText(colorWidth, colorHeight) + ", depth " + sizeText(depthWidth, depthHeight);
+}
 
 void validateSosDataset(const SosDataset& dataset, const std::string& where) {
   const auto& first = dataset.panoramas[0];
@@ -112,12 +118,27 @@ SosDataset readSosDataset(const fs::path& folder, SosReadTimes* times, std::int6
     paths[2 * i] = folder / files.color;
     paths[2 * i + 1] = folder / files.depth;
   }
+  // A sequence's file without a frame placeholder is a video stream: its frame is decoded (and converted) on the
+  // same parallel threads as the conversion of the image files.
+  std::array<bool, 8> video{};
+  std::vector<fs::path> imagePaths;
+  for (size_t i = 0; i < 8; ++i) {
+    const PanoramaFiles& named = dataset.manifest.panoramas[i / 2];
+    video[i] = dataset.manifest.sequence && isVideoStreamName(i % 2 == 0 ? named.color : named.depth);
+    if (!video[i]) imagePaths.push_back(paths[i]);
+  }
   const auto start = std::chrono::steady_clock::now();
-  std::vector<DecodedImage> decoded = decodeImageFiles(std::vector<fs::path>(paths.begin(), paths.end()));
+  std::vector<DecodedImage> decodedImages = decodeImageFiles(imagePaths);
+  std::array<DecodedImage, 8> decoded;
+  for (size_t i = 0, next = 0; i < 8; ++i)
+    if (!video[i]) decoded[i] = std::move(decodedImages[next++]);
   const auto decodedAt = std::chrono::steady_clock::now();
+  const std::int64_t frames = dataset.manifest.sequence ? dataset.manifest.sequence->frames : 1;
   forEachImage([&](size_t i) {
     PanoramaImages& p = dataset.panoramas[i / 2];
-    if (i % 2 == 0) p.color = toColorImage(decoded[i], paths[i].string());
+    if (video[i] && i % 2 == 0) p.color = colorImageOf(readVideoFrame(paths[i], frame, frames, VideoPixels::Yuv420p8));
+    else if (video[i]) p.depth = depthImageOf(readVideoFrame(paths[i], frame, frames, VideoPixels::Gray16), dataset.manifest.depthEncoding);
+    else if (i % 2 == 0) p.color = toColorImage(decoded[i], paths[i].string());
     else p.depth = decodeDepth(decoded[i], dataset.manifest.depthEncoding, paths[i].string());
     decoded[i] = DecodedImage{};
   });

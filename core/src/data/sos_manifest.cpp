@@ -17,7 +17,8 @@ using nlohmann::json;
 using namespace json_fields;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-SequenceInfo parseSequence(const json& doc, const std::array<PanoramaFiles, 4>& files, const std::string& source) {
+SequenceInfo parseSequence(const json& doc, const std::array<PanoramaFiles, 4>& files, const DepthEncoding& encoding,
+                           const std::string& source) {
   const std::string where = source + ": sequence";
   const json& sequence = doc["sequence"];
   if (!sequence.is_object()) throw Error(source + ": \"sequence\" must be an object");
@@ -40,7 +41,9 @@ SequenceInfo parseSequence(const json& doc, const std::array<PanoramaFiles, 4>& 
       const std::string name(panoramaName(kPanoramas[i]));
       for (const auto& [what, pattern] : {std::pair{"color", &files[i].color}, std::pair{"depth", &files[i].depth}}) {
         try {
-          validateFramePattern(*pattern);
+          if (!isVideoStreamName(*pattern)) validateFramePattern(*pattern);
+          else if (std::string(what) == "depth" && encoding.type != DepthEncodingType::InverseU16)
+            throw Error("video depth '" + *pattern + "' carries inverse_u16 codes: \"depth_encoding\" must be inverse_u16");
         } catch (const Error& e) {
           throw Error(name + " " + what + ": " + e.what());
         }
@@ -63,7 +66,8 @@ PanoramaFiles SosManifest::filesOf(size_t k, std::int64_t frame) const {
     throw Error("frame " + std::to_string(frame) + " is outside the sequence's " + std::to_string(sequence->frames) + " frames (0 to " +
                 std::to_string(sequence->frames - 1) + ")");
   const std::int64_t number = sequence->firstNumber + frame;
-  return {framePatternName(panoramas[k].color, number), framePatternName(panoramas[k].depth, number)};
+  auto nameOf = [&](const std::string& file) { return isVideoStreamName(file) ? file : framePatternName(file, number); };
+  return {nameOf(panoramas[k].color), nameOf(panoramas[k].depth)};
 }
 
 SosManifest parseSosManifest(std::span<const std::byte> bytes, const std::string& source) {
@@ -119,7 +123,7 @@ SosManifest parseSosManifest(std::span<const std::byte> bytes, const std::string
     if (!doc["scene_seed"].is_number_unsigned()) throw Error(source + ": \"scene_seed\" must be a non-negative integer");
     m.sceneSeed = doc["scene_seed"].get<std::uint64_t>();
   }
-  if (doc.contains("sequence")) m.sequence = parseSequence(doc, m.panoramas, source);
+  if (doc.contains("sequence")) m.sequence = parseSequence(doc, m.panoramas, m.depthEncoding, source);
   return m;
 }
 

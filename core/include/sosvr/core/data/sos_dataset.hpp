@@ -17,6 +17,13 @@ struct PanoramaImages {
   DepthImage depth;
 };
 
+/// The sizes all four panoramas share (validateSosDataset), which a sequence keeps from frame to frame.
+struct DatasetSizes {
+  int colorWidth = 0, colorHeight = 0, depthWidth = 0, depthHeight = 0;
+  bool operator==(const DatasetSizes&) const = default;
+  std::string text() const;  ///< "colour 64x32, depth 32x16"
+};
+
 /// A dataset in memory; panoramas in kPanoramas order. Of a sequence, one frame.
 struct SosDataset {
   SosManifest manifest;
@@ -27,6 +34,7 @@ struct SosDataset {
   int colorHeight() const { return panoramas[0].color.height; }
   int depthWidth() const { return panoramas[0].depth.width; }
   int depthHeight() const { return panoramas[0].depth.height; }
+  DatasetSizes sizes() const { return {colorWidth(), colorHeight(), depthWidth(), depthHeight()}; }
 };
 
 /// Wall time of readSosDataset's phases, milliseconds: reading and decoding the eight files (in parallel), and

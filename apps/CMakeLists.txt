@@ -11,6 +11,7 @@ add_executable(sosvr
   sosvr/import_blender_command.cpp
   sosvr/main.cpp
   sosvr/make_scene_command.cpp
+  sosvr/play_command.cpp
   sosvr/probe_command.cpp
   sosvr/progress_bar.cpp
   sosvr/render_command.cpp

@@ -32,6 +32,8 @@ add_library(sos_core STATIC
   src/metrics/metrics.cpp
   src/playback/content_clock.cpp
   src/playback/frame_rate.cpp
+  src/playback/sequence_decoder.cpp
+  src/playback/sequence_sources.cpp
   src/metrics/plot.cpp
   src/metrics/quality_summary.cpp
   src/metrics/view_metrics.cpp
@@ -47,6 +49,7 @@ add_library(sos_core STATIC
   src/render/render_presets.cpp
   src/render/render_settings.cpp
   src/render/scene_requirements.cpp
+  src/render/splat_tiles.cpp
   src/scenes/builtin_scenes.cpp
   src/scenes/ground_truth.cpp
   src/scenes/procedural.cpp

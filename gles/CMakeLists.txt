@@ -24,6 +24,8 @@ add_library(sos_gles STATIC
   src/readback.cpp
   src/render_target.cpp
   src/resolve_pass.cpp
+  src/sequence_player.cpp
+  src/sequence_upload.cpp
   src/shader_sources.cpp
   src/sos_renderer.cpp
   src/splat_pass.cpp
@@ -69,5 +71,6 @@ set(SOSVR_SHADER_FILES
   shaders/splat.frag
   shaders/splat.vert
   shaders/submit_depth.frag
+  shaders/yuv_to_rgb.frag
   CACHE INTERNAL "GLSL files of gles/shaders")
 sosvr_embed_shaders(sos_gles FILES ${SOSVR_SHADER_FILES})

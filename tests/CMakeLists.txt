@@ -35,6 +35,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/pose_test.cpp
   core/render_mode_test.cpp
   core/content_clock_test.cpp
+  core/sequence_decoder_test.cpp
   core/depth_edges_test.cpp
   core/knob_table_test.cpp
   core/render_presets_test.cpp

@@ -23,6 +23,7 @@ Command addEvalCommand(CLI::App& parent);       ///< `sosvr eval`
 Command addHmdCommand(CLI::App& parent);        ///< `sosvr hmd …`
 Command addImportBlenderCommand(CLI::App& parent);  ///< `sosvr import-blender`
 Command addMakeSceneCommand(CLI::App& parent);  ///< `sosvr make-scene`
+Command addPlayCommand(CLI::App& parent);       ///< `sosvr play`
 Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`
 Command addRenderCommand(CLI::App& parent);     ///< `sosvr render`
 Command addSoakCommand(CLI::App& parent);       ///< `sosvr soak`

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       sosvr::app::addHmdCommand(app),
       sosvr::app::addImportBlenderCommand(app),
       sosvr::app::addMakeSceneCommand(app),
+      sosvr::app::addPlayCommand(app),
       sosvr::app::addProbeCommand(app),
       sosvr::app::addRenderCommand(app),
       sosvr::app::addSoakCommand(app),

@@ -10,34 +10,10 @@
 #include "sosvr/core/geometry/panorama_pyramid.hpp"
 #include "sosvr/core/geometry/srgb.hpp"
 #include "sosvr/core/render/parallel_rows.hpp"
+#include "sosvr/core/error.hpp"
 #include "sosvr/gles/gl_error.hpp"
 
 namespace sosvr::gles {
-
-namespace {
-
-TileGrid buildTiles(const DepthImage& depth, int factor) {
-  TileGrid g;
-  g.factor = factor;
-  g.samplesX = (depth.width + factor - 1) / factor;
-  g.samplesY = (depth.height + factor - 1) / factor;
-  g.tilesX = (g.samplesX + kTileSize - 1) / kTileSize;
-  g.tilesY = (g.samplesY + kTileSize - 1) / kTileSize;
-  g.tiles.assign(static_cast<size_t>(g.tilesX) * g.tilesY,
-                 DepthTile{std::numeric_limits<float>::infinity(), 0.0f});
-  for (int i = 0; i < g.samplesY; ++i)
-    for (int j = 0; j < g.samplesX; ++j) {
-      // The same texel the splat shader reads for sample (i, j).
-      const float d = depth.at(splatTexel(j, factor, depth.width), splatTexel(i, factor, depth.height));
-      if (!std::isfinite(d)) continue;
-      DepthTile& t = g.tiles[static_cast<size_t>(i / kTileSize) * g.tilesX + j / kTileSize];
-      t.nearest = std::min(t.nearest, d);
-      t.farthest = std::max(t.farthest, d);
-    }
-  return g;
-}
-
-}  // namespace
 
 const TileGrid& GpuPanorama::tilesFor(int factor) const {
   for (const auto& t : tiles)
@@ -74,6 +50,7 @@ SampleList listSamples(const TileGrid& grid, const std::function<bool(int j, int
 }  // namespace
 
 const GpuDepthEdges& GpuSosDataset::depthEdges(int k, int factor) const {
+  if (streamed_) throw Error("edge density full needs a dataset's depth on the CPU; a played sequence does not keep it (use --edge-density downsampled)");
   GpuDepthEdges& out = edges_[static_cast<size_t>(k)][factor == 2 ? 0 : 1];
   if (out.downsampled.ids) return out;
   const DepthImage& depth = quantized_.panoramas[static_cast<size_t>(k)].depth;
@@ -136,7 +113,7 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
         quantized.depth.values[i] = codes[k][i] == 0 ? INFINITY : static_cast<float>(1.0 / (codes[k][i] * inverseScale_ + inverseOffset_));
       }
     }
-    for (size_t f = 0; f < kDepthFactors.size(); ++f) panoramas_[k].tiles[f] = buildTiles(quantized.depth, kDepthFactors[f]);
+    panoramas_[k].tiles = buildTileGrids(quantized.depth);
   });
   const auto converted = std::chrono::steady_clock::now();
   for (size_t k = 0; k < 4; ++k) {
@@ -170,6 +147,37 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
   times_.uploadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - converted).count();
   const std::string errors = takeGlErrors();
   if (!errors.empty()) throw GlError("uploading the SOS dataset to the GPU failed: " + errors);
+}
+
+GpuSosDataset::GpuSosDataset(const SosParams& params, const DatasetSizes& sizes, const DepthEncoding& encoding, ColorLevels colorLevels)
+    : params_(params), streamed_(true), sizes_(sizes), depthFormat_(GpuDepthFormat::InverseU16), colorLevels_(colorLevels) {
+  // inverse_u16: 1/d = v/65535 · (1/near − 1/far) + 1/far.
+  const double inverseFar = std::isinf(encoding.far) ? 0.0 : 1.0 / encoding.far;
+  inverseScale_ = (1.0 / encoding.near - inverseFar) / 65535.0;
+  inverseOffset_ = inverseFar;
+  quantized_.manifest.params = params;
+  takeGlErrors();
+  panoramas_ = makeStreamedPanoramas();
+  const std::size_t colorTexels = static_cast<std::size_t>(sizes.colorWidth) * sizes.colorHeight;
+  memoryBytes_ = 2 * 4 * (colorTexels * 4 * (colorLevels == ColorLevels::MipChain ? 4 : 3) / 3 +
+                          static_cast<std::size_t>(sizes.depthWidth) * sizes.depthHeight * 2);  // both sets
+  const std::string errors = takeGlErrors();
+  if (!errors.empty()) throw GlError("allocating the sequence's textures failed: " + errors);
+}
+
+std::array<GpuPanorama, 4> GpuSosDataset::makeStreamedPanoramas() const {
+  std::array<GpuPanorama, 4> out;
+  int levels = 1;
+  if (colorLevels_ == ColorLevels::MipChain)
+    for (int size = std::max(sizes_.colorWidth, sizes_.colorHeight); size > 1; size /= 2) ++levels;
+  for (GpuPanorama& p : out) {
+    p.color = Texture2D();
+    p.color.allocate(GL_SRGB8_ALPHA8, sizes_.colorWidth, sizes_.colorHeight, levels).setFilter(GL_NEAREST, GL_NEAREST).setLabel("sos colour");
+    if (levels > 1) p.color.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR).setWrap(GL_REPEAT, GL_CLAMP_TO_EDGE);
+    p.depth = Texture2D();
+    p.depth.allocate(GL_R16UI, sizes_.depthWidth, sizes_.depthHeight).setFilter(GL_NEAREST, GL_NEAREST).setLabel("sos depth");
+  }
+  return out;
 }
 
 }  // namespace sosvr::gles

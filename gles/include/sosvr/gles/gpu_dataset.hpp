@@ -10,6 +10,7 @@
 #include "sosvr/core/data/sos_dataset.hpp"
 #include "sosvr/core/render/depth_edges.hpp"
 #include "sosvr/core/render/render_settings.hpp"
+#include "sosvr/core/render/splat_tiles.hpp"
 #include "sosvr/gles/buffer.hpp"
 #include "sosvr/gles/texture.hpp"
 
@@ -22,22 +23,7 @@ enum class ColorLevels { Base, MipChain };
 /// The colour levels the settings read: the chain only where a footprint lookup needs it.
 ColorLevels colorLevelsFor(const RenderSettings& settings);
 
-/// Depth bounds of one tile of (downsampled) depth samples.
-struct DepthTile {
-  float nearest = 0.0f;  ///< smallest finite depth; +∞ when the tile holds none
-  float farthest = 0.0f; ///< largest finite depth
-};
-
-/// Tiles of kTileSize² samples over a panorama's depth grid at one downsampling factor, row-major.
-struct TileGrid {
-  int factor = 1;
-  int samplesX = 0, samplesY = 0;  ///< downsampled samples per axis
-  int tilesX = 0, tilesY = 0;
-  std::vector<DepthTile> tiles;
-};
-
 inline constexpr int kTileSize = kSplatTileSize;
-inline constexpr std::array<int, 3> kDepthFactors = {1, 2, 4};
 
 /// One panorama's textures and tile grids (for factors 1, 2, 4).
 struct GpuPanorama {
@@ -77,6 +63,16 @@ class GpuSosDataset {
   GpuSosDataset(const SosDataset& dataset, ColorLevels colorLevels)
       : GpuSosDataset(dataset, GpuDepthFormat::InverseU16, colorLevels) {}
 
+  /// A sequence's dataset, streamed (SequenceUpload fills it frame by frame): textures of the sizes, colour renderable
+  /// (GL_SRGB8_ALPHA8, written by the upload's Y'CbCr conversion), depth R16UI holding `encoding`'s codes. Holds no
+  /// CPU copy: quantizedReference() is empty and the edge-density split is not available.
+  GpuSosDataset(const SosParams& params, const DatasetSizes& sizes, const DepthEncoding& encoding, ColorLevels colorLevels);
+  /// Panorama textures of a streamed dataset's sizes and formats (for the set the upload writes while this one is drawn).
+  std::array<GpuPanorama, 4> makeStreamedPanoramas() const;
+  /// Exchanges the panoramas (textures and tile grids) with `other`: the streaming upload's double buffer.
+  void swapPanoramas(std::array<GpuPanorama, 4>& other) { panoramas_.swap(other); }
+  bool streamed() const { return streamed_; }
+
   const SosParams& params() const { return params_; }
   const GpuPanorama& panorama(int k) const { return panoramas_[static_cast<size_t>(k)]; }
   GpuDepthFormat depthFormat() const { return depthFormat_; }
@@ -95,6 +91,8 @@ class GpuSosDataset {
 
  private:
   SosParams params_;
+  bool streamed_ = false;
+  DatasetSizes sizes_;
   GpuDepthFormat depthFormat_;
   ColorLevels colorLevels_;
   std::array<GpuPanorama, 4> panoramas_;

@@ -1,6 +1,7 @@
 #pragma once
 // One decoded frame of a video stream, as the codec hands it over: 8-bit Y'CbCr 4:2:0 planes (colour) or one plane
 // of 16-bit words (depth: inverse_u16 codes; 10- and 12-bit streams scaled to 16 bits). No colour conversion here.
+// A sequence of image files hands over its colour as RGBA codes in the same type.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -12,6 +13,7 @@ namespace sosvr {
 enum class VideoPixels {
   Yuv420p8,  ///< colour: Y' W×H, Cb and Cr ⌈W/2⌉×⌈H/2⌉, 8 bits each
   Gray16,    ///< depth: one W×H plane of 16-bit codes
+  Rgba8,     ///< colour from image files: sRGB codes, 4 per pixel, in yuv[0] (alpha 255)
 };
 
 struct VideoFrame {

@@ -1,0 +1,108 @@
+#include "sosvr/core/playback/sequence_decoder.hpp"
+
+#include <chrono>
+
+#include "sosvr/core/error.hpp"
+
+namespace sosvr {
+
+SequenceDecoder::SequenceDecoder(std::unique_ptr<SosFrameSource> source, const Options& options)
+    : source_(std::move(source)), options_(options) {
+  if (!source_->manifest().sequence) throw Error("the dataset is a still, not a sequence");
+  frames_ = source_->manifest().sequence->frames;
+  if (options_.capacity < 1) options_.capacity = 1;
+  thread_ = std::thread([this] { run(); });
+}
+
+SequenceDecoder::~SequenceDecoder() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void SequenceDecoder::run() {
+  for (;;) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return stop_ || (static_cast<int>(queue_.size()) < options_.capacity && !ended_ && !failure_); });
+    if (stop_) return;
+    const std::int64_t counted = next_;
+    if (!options_.loop && counted >= frames_) {
+      ended_ = true;
+      changed_.notify_all();
+      continue;
+    }
+    const bool keep = counted >= skipBefore_;
+    DecodedSosFrame buffer;
+    if (!spare_.empty()) {
+      buffer = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    lock.unlock();
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      source_->decode(counted % frames_, keep, buffer);
+    } catch (...) {
+      lock.lock();
+      failure_ = std::current_exception();
+      changed_.notify_all();
+      return;
+    }
+    buffer.frame = counted;
+    buffer.decodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    lock.lock();
+    ++next_;
+    if (keep) {
+      decodeTimes_.push_back(buffer.decodeMs);
+      queue_.push_back(std::move(buffer));
+    } else {
+      spare_.push_back(std::move(buffer));
+    }
+    changed_.notify_all();
+  }
+}
+
+std::optional<DecodedSosFrame> SequenceDecoder::takeUpTo(std::int64_t due) {
+  std::unique_lock lock(mutex_);
+  std::optional<DecodedSosFrame> newest;
+  while (!queue_.empty() && queue_.front().frame <= due) {
+    if (newest) spare_.push_back(std::move(*newest));
+    newest = std::move(queue_.front());
+    queue_.pop_front();
+  }
+  if (!newest && queue_.empty() && failure_) std::rethrow_exception(failure_);
+  changed_.notify_all();
+  return newest;
+}
+
+void SequenceDecoder::recycle(DecodedSosFrame&& frame) {
+  std::lock_guard lock(mutex_);
+  if (static_cast<int>(spare_.size()) < options_.capacity + 1) spare_.push_back(std::move(frame));
+}
+
+void SequenceDecoder::skipBefore(std::int64_t frame) {
+  std::lock_guard lock(mutex_);
+  skipBefore_ = std::max(skipBefore_, frame);
+}
+
+void SequenceDecoder::waitFor(std::int64_t frame) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] {
+    return (!queue_.empty() && queue_.back().frame >= frame) || static_cast<int>(queue_.size()) >= options_.capacity || ended_ ||
+           failure_ || (next_ > frame && queue_.empty());
+  });
+}
+
+bool SequenceDecoder::finished() {
+  std::lock_guard lock(mutex_);
+  return ended_ && queue_.empty();
+}
+
+std::vector<double> SequenceDecoder::decodeTimes() {
+  std::lock_guard lock(mutex_);
+  return decodeTimes_;
+}
+
+}  // namespace sosvr

@@ -1,0 +1,76 @@
+#pragma once
+// Plays a sequence through the renderer: per display frame, the content clock says which content frame is due, the
+// decode thread's newest ready frame up to it is uploaded (the previous one held when it is late, late ones skipped),
+// and the caller draws the eyes of that display time. Deterministic by default (display time is the caller's, and
+// each due frame is waited for: what tests and offline renders need); with `realtime` nothing waits, so a decoder or
+// renderer slower than the content shows as held and dropped frames.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sosvr/core/playback/content_clock.hpp"
+#include "sosvr/core/playback/sequence_decoder.hpp"
+#include "sosvr/core/render/render_settings.hpp"
+#include "sosvr/gles/gpu_dataset.hpp"
+#include "sosvr/gles/sequence_upload.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+
+namespace sosvr::gles {
+
+struct PlaybackOptions {
+  bool realtime = false;
+  bool loop = true;
+  double startSeconds = 0.0;  ///< content time at display time 0
+  int queue = 3;              ///< decoded frames ahead at most
+};
+
+/// What one display frame showed.
+struct PlaybackFrame {
+  PacedFrame paced;            ///< counted frame shown, held, dropped since the last
+  std::int64_t index = 0;      ///< the shown frame's index in the sequence
+  bool uploaded = false;       ///< a new content frame was uploaded for it
+};
+
+/// Timings over a playback, milliseconds, one entry per content frame (decode, upload) or display frame (render).
+struct PlaybackTimes {
+  std::vector<double> decodeMs, uploadMs, renderMs;
+};
+
+class SequencePlayer {
+ public:
+  /// Opens the sequence (a source of either kind, openSequenceSource), allocates its double-buffered textures and the
+  /// renderer for `expected`, starts decoding and waits for the first frame due. Throws sosvr::Error / GlError.
+  SequencePlayer(const std::filesystem::path& sequence, const RenderSettings& expected, const PlaybackOptions& options);
+  ~SequencePlayer();
+
+  const SosManifest& manifest() const { return decoder_->source().manifest(); }
+  const GpuSosDataset& dataset() const { return *dataset_; }
+  SosRenderer& renderer() { return *renderer_; }
+  const ContentClock& clock() const { return clock_; }
+
+  /// One display frame at `displaySeconds` (from 0, non-decreasing): uploads what is due, then `draw` renders (its
+  /// time is render_ms). Throws the decoder's error once the frames before it have been shown.
+  PlaybackFrame step(double displaySeconds, const std::function<void(SosRenderer&)>& draw);
+  /// Not looping: the content is over at this display time.
+  bool ended(double displaySeconds) const;
+
+  const PacingCounts& counts() const { return pacer_.counts(); }
+  PlaybackTimes times() const;
+
+ private:
+  bool takeAndUpload(std::int64_t due);
+  PlaybackOptions options_;
+  std::unique_ptr<SequenceDecoder> decoder_;
+  ContentClock clock_;
+  FramePacer pacer_;
+  std::unique_ptr<GpuSosDataset> dataset_;
+  std::unique_ptr<SequenceUpload> upload_;
+  std::unique_ptr<SosRenderer> renderer_;
+  std::int64_t newestUploaded_ = -1;
+  std::vector<double> uploadMs_, renderMs_;
+};
+
+}  // namespace sosvr::gles

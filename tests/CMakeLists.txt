@@ -133,6 +133,7 @@ target_compile_definitions(gles_gl_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOUR
 sosvr_add_test(renderer_gl_test LABEL gl SOURCES
   gles/footprint_gltest.cpp
   gles/openxr_output_gltest.cpp
+  gles/sequence_playback_gltest.cpp
   gles/visibility_mask_gltest.cpp
   gles/sos_renderer_gltest.cpp
   gles/work_counting_gltest.cpp)

@@ -18,9 +18,16 @@ void waitAndDelete(GLsync& fence) {
   fence = nullptr;
 }
 
+// A region's start in the pixel buffer: GL needs an offset that is a multiple of the texel type's size (2 for the
+// 16-bit depth), and odd-sized 8-bit planes would break that.
+std::size_t aligned(std::size_t offset) { return (offset + 3) & ~std::size_t{3}; }
+
 std::size_t frameBytes(const DecodedSosFrame& frame) {
   std::size_t bytes = 0;
-  for (const DecodedPanorama& p : frame.panoramas) bytes += p.color.bytes() + p.depth.size() * 2;
+  for (const DecodedPanorama& p : frame.panoramas) {
+    for (const auto& plane : p.color.yuv) bytes = aligned(bytes + plane.size());
+    bytes = aligned(bytes + p.depth.size() * 2);
+  }
   return bytes;
 }
 
@@ -40,7 +47,7 @@ SequenceUpload::SequenceUpload(GpuSosDataset& dataset) : dataset_(dataset) {
   planes_[0].allocate(GL_R8, w, h).setFilter(GL_NEAREST, GL_NEAREST).setLabel("sequence luma");
   for (size_t c = 1; c < 3; ++c) {
     planes_[c] = Texture2D();
-    planes_[c].allocate(GL_R8, cw, ch).setFilter(GL_LINEAR, GL_LINEAR).setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE).setLabel("sequence chroma");
+    planes_[c].allocate(GL_R8, cw, ch).setFilter(GL_NEAREST, GL_NEAREST).setLabel("sequence chroma");
   }
   const std::string errors = takeGlErrors();
   if (!errors.empty()) throw GlError("allocating the sequence upload failed: " + errors);
@@ -62,7 +69,7 @@ void SequenceUpload::convert(const VideoFrame& colour, std::size_t offset, const
   for (size_t c = 0; c < 3; ++c) {
     planes_[c].bind(static_cast<int>(c));
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, widths[c], heights[c], GL_RED, GL_UNSIGNED_BYTE, offsetPointer(offset));
-    offset += colour.yuv[c].size();
+    offset = aligned(offset + colour.yuv[c].size());
   }
   const Bound& b = convert_.get();
   b.program.use();
@@ -98,11 +105,11 @@ void SequenceUpload::upload(const DecodedSosFrame& frame) {
     colourAt[k] = at;
     for (const auto& plane : p.color.yuv) {
       if (!plane.empty()) std::memcpy(mapped + at, plane.data(), plane.size());
-      at += plane.size();
+      at = aligned(at + plane.size());
     }
     depthAt[k] = at;
     std::memcpy(mapped + at, p.depth.data(), p.depth.size() * 2);
-    at += p.depth.size() * 2;
+    at = aligned(at + p.depth.size() * 2);
   }
   glUnmapBuffer(GL_PIXEL_UNPACK_BUFFER);
   GLint alignment = 4;

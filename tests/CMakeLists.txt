@@ -358,6 +358,11 @@ add_test(NAME cli.render_sequence_frames
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sequence_dataset.cmake)
 set_tests_properties(cli.render_sequence_frames PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
+# A video sequence: encode, render a frame, play with its counts; missing, miscounted and truncated streams named.
+add_test(NAME cli.video_sequence
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_sequence.cmake)
+set_tests_properties(cli.video_sequence PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
 
 # sosvr study
 file(WRITE ${CLI_OUT}/ratings_ok.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n2,1,1,6,2\n2,2,3,5,1\n")

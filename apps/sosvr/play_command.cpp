@@ -1,6 +1,7 @@
 // `sosvr play`: a sequence through the renderer at the display's rate, the content at its own (the content clock),
 // headless: offscreen display frames along a head trajectory, with the pacing counts and timings.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -62,6 +63,18 @@ std::vector<TrajectorySample> displayFrames(const PlayOptions& o) {
   return rows;
 }
 
+// Display frame k's time in whole nanoseconds, rounded up: a display frame on a content frame's start (30 Hz display,
+// 30 fps content) shows that frame, not the one before.
+std::int64_t displayNs(const PlayOptions& o, const TrajectorySample& row, size_t k) {
+  if (!o.trajectory.empty()) return std::llround(row.t * 1e9);
+  const double hz = o.displayHz;
+  if (hz == std::floor(hz)) {
+    const auto h = static_cast<std::int64_t>(hz);
+    return (static_cast<std::int64_t>(k) * 1'000'000'000 + h - 1) / h;
+  }
+  return static_cast<std::int64_t>(std::ceil(static_cast<double>(k) * 1e9 / hz));
+}
+
 nlohmann::json percentiles(const std::string& name, const std::vector<double>& values, nlohmann::json& doc) {
   doc[name + "_ms_p50"] = values.empty() ? 0.0 : percentileNearestRank(values, 0.5);
   doc[name + "_ms_p99"] = values.empty() ? 0.0 : percentileNearestRank(values, 0.99);
@@ -99,7 +112,8 @@ int runPlay(const PlayOptions& o) {
   const auto wallStart = std::chrono::steady_clock::now();
   for (size_t f = 0; f < rows.size(); ++f) {
     // Real time: the display frame's time is the wall clock's (a slow frame moves the content on under it).
-    const double t = o.realtime ? std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count() : rows[f].t;
+    const std::int64_t t = o.realtime ? std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - wallStart).count()
+                                      : displayNs(o, rows[f], f);
     if (player.ended(t)) break;
     const auto poses = eyePoses(rows[f].pose, mode, o.ipd);
     const gles::PlaybackFrame shown = player.step(t, [&](gles::SosRenderer& renderer) {
@@ -113,7 +127,7 @@ int runPlay(const PlayOptions& o) {
       }
     });
     if (rows.size() <= 20 || f % 90 == 0)
-      std::printf("display %zu at %.3f s: content frame %lld%s%s\n", f, t, static_cast<long long>(shown.index), shown.paced.held ? " (held)" : "",
+      std::printf("display %zu at %.3f s: content frame %lld%s%s\n", f, static_cast<double>(t) * 1e-9, static_cast<long long>(shown.index), shown.paced.held ? " (held)" : "",
                   shown.paced.dropped ? (", " + std::to_string(shown.paced.dropped) + " dropped").c_str() : "");
   }
   if (staging) staging->commit();

@@ -19,8 +19,6 @@ ContentClock::Options clockOptions(const SosManifest& manifest, const PlaybackOp
   return c;
 }
 
-std::int64_t nanoseconds(double seconds) { return std::llround(seconds * 1e9); }
-
 DatasetSizes sizesOf(const DecodedSosFrame& frame) {
   const DecodedPanorama& p = frame.panoramas[0];
   return {p.color.width, p.color.height, p.depthWidth, p.depthHeight};
@@ -68,8 +66,8 @@ bool SequencePlayer::takeAndUpload(std::int64_t due) {
   return true;
 }
 
-PlaybackFrame SequencePlayer::step(double displaySeconds, const std::function<void(SosRenderer&)>& draw) {
-  const std::int64_t due = clock_.dueFrame(nanoseconds(displaySeconds));
+PlaybackFrame SequencePlayer::step(std::int64_t displayNs, const std::function<void(SosRenderer&)>& draw) {
+  const std::int64_t due = clock_.dueFrame(displayNs);
   decoder_->skipBefore(due);  // frames before it can no longer be shown
   PlaybackFrame out;
   const std::int64_t before = newestUploaded_;
@@ -90,7 +88,7 @@ PlaybackFrame SequencePlayer::step(double displaySeconds, const std::function<vo
   return out;
 }
 
-bool SequencePlayer::ended(double displaySeconds) const { return clock_.ended(nanoseconds(displaySeconds)); }
+bool SequencePlayer::ended(std::int64_t displayNs) const { return clock_.ended(displayNs); }
 
 PlaybackTimes SequencePlayer::times() const { return {decoder_->decodeTimes(), uploadMs_, renderMs_}; }
 

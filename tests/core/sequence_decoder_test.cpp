@@ -130,6 +130,8 @@ TEST(SequenceDecoder, FramesBeforeAnErrorAreShownThenItIsThrown) {
     EXPECT_EQ(displayFrame(decoder, pacer, i, newest).frame, i);
   }
   decoder.waitFor(4);
+  // Not before frame 4 is due: frame 3 is shown again first.
+  EXPECT_EQ(displayFrame(decoder, pacer, 3, newest).frame, 3);
   EXPECT_EQ(test::errorOf([&] { displayFrame(decoder, pacer, 4, newest); }), "seq/top_left.mkv: frame 4: decoding failed");
 }
 

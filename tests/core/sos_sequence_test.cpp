@@ -104,11 +104,23 @@ TEST(SosSequence, BadSequenceFieldsAreNamedByFileAndField) {
     const std::string error = errorOf([&] { parseSosManifest(bytesOf(manifestWith(c.first)), "s/sos.json"); });
     EXPECT_NE(error.find(c.second), std::string::npos) << c.first << ": " << error;
   }
-  const std::string noPattern =
-      errorOf([] { parseSosManifest(bytesOf(manifestWith(R"({"fps": 30, "frames": 3})", ".png")), "s/sos.json"); });
-  EXPECT_NE(noPattern.find("s/sos.json: sequence: top_left color: frame pattern 'top_left.png' needs exactly one frame number"),
+  // A file without any '%' names a video stream (read through FFmpeg, checked when read); one with a '%' must be
+  // a valid pattern.
+  const SosManifest video = parseSosManifest(bytesOf(manifestWith(R"({"fps": 30, "frames": 3})", ".png")), "s/sos.json");
+  EXPECT_TRUE(isVideoStreamName(video.panoramas[0].color));
+  EXPECT_EQ(video.filesOf(0, 2).color, video.panoramas[0].color);
+  const std::string twoNumbers =
+      errorOf([] { parseSosManifest(bytesOf(manifestWith(R"({"fps": 30, "frames": 3})", "_%d_%d.png")), "s/sos.json"); });
+  EXPECT_NE(twoNumbers.find("s/sos.json: sequence: top_left color: frame pattern 'top_left_%d_%d.png' needs exactly one frame number"),
             std::string::npos)
-      << noPattern;
+      << twoNumbers;
+  // Video depth carries inverse_u16 codes: a sequence with distance depth cannot name a depth stream.
+  std::string distanceVideo = manifestWith(R"({"fps": 30, "frames": 3})");
+  for (size_t at = distanceVideo.find("_depth_%05d.exr"); at != std::string::npos; at = distanceVideo.find("_depth_%05d.exr"))
+    distanceVideo.replace(at, std::string("_depth_%05d.exr").size(), "_depth.mkv");
+  EXPECT_NE(errorOf([&] { parseSosManifest(bytesOf(distanceVideo), "s/sos.json"); })
+                .find("s/sos.json: sequence: top_left depth: video depth 'top_left_depth.mkv' carries inverse_u16 codes"),
+            std::string::npos);
 }
 
 // Three frames written as stills, renamed into patterns: reading frame k of the sequence gives still k's images.

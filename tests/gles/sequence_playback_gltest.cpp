@@ -149,7 +149,7 @@ TEST(SequencePlayer, AFrameOfADecodedSequenceRendersAsItsStill) {
     for (const char* kind : {"images", "video"}) {
       SequencePlayer player(scratch.path() / kind, settings, PlaybackOptions{});
       ColorImage played;
-      const PlaybackFrame shown = player.step(static_cast<double>(k) / 30.0 + 0.001, [&](SosRenderer& r) {
+      const PlaybackFrame shown = player.step(k * 1'000'000'000 / 30 + 1, [&](SosRenderer& r) {
         r.renderEye(eye, settings);
         played = r.readColor();
       });
@@ -184,7 +184,7 @@ TEST(SequencePlayer, MemoryStaysFlatOverAThousandFrameLoop) {
   std::size_t warm = 0;
   for (int f = 0; f < 1000; ++f) {
     // Display at the content's 30 Hz: every display frame uploads a new content frame, looping every three.
-    player.step(f / 30.0 + 0.001, [&](SosRenderer& r) { r.renderEye(eye, settings); });
+    player.step((std::int64_t{f} * 1'000'000'000 + 29) / 30, [&](SosRenderer& r) { r.renderEye(eye, settings); });
     if (f == 100) warm = residentBytes();
   }
   EXPECT_EQ(player.counts().contentFramesShown, 1000);

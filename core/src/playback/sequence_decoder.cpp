@@ -47,6 +47,7 @@ void SequenceDecoder::run() {
     } catch (...) {
       lock.lock();
       failure_ = std::current_exception();
+      failedAt_ = counted;
       changed_.notify_all();
       return;
     }
@@ -72,7 +73,7 @@ std::optional<DecodedSosFrame> SequenceDecoder::takeUpTo(std::int64_t due) {
     newest = std::move(queue_.front());
     queue_.pop_front();
   }
-  if (!newest && queue_.empty() && failure_) std::rethrow_exception(failure_);
+  if (!newest && queue_.empty() && failure_ && due >= failedAt_) std::rethrow_exception(failure_);
   changed_.notify_all();
   return newest;
 }

@@ -51,11 +51,12 @@ class SequencePlayer {
   SosRenderer& renderer() { return *renderer_; }
   const ContentClock& clock() const { return clock_; }
 
-  /// One display frame at `displaySeconds` (from 0, non-decreasing): uploads what is due, then `draw` renders (its
-  /// time is render_ms). Throws the decoder's error once the frames before it have been shown.
-  PlaybackFrame step(double displaySeconds, const std::function<void(SosRenderer&)>& draw);
+  /// One display frame at `displayNs` (nanoseconds from 0, non-decreasing; integers, so that a display frame exactly
+  /// on a content frame's start shows that frame): uploads what is due, then `draw` renders (its time is render_ms).
+  /// Throws the decoder's error once the frames before it have been shown.
+  PlaybackFrame step(std::int64_t displayNs, const std::function<void(SosRenderer&)>& draw);
   /// Not looping: the content is over at this display time.
-  bool ended(double displaySeconds) const;
+  bool ended(std::int64_t displayNs) const;
 
   const PacingCounts& counts() const { return pacer_.counts(); }
   PlaybackTimes times() const;

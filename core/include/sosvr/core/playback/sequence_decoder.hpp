@@ -62,8 +62,8 @@ class SequenceDecoder {
   SequenceDecoder& operator=(const SequenceDecoder&) = delete;
 
   const SosFrameSource& source() const { return *source_; }
-  /// Removes every queued frame counted ≤ `due` and returns the newest of them (none: nullopt). Once the frames
-  /// decoded before a decoding error are handed out, the error is thrown.
+  /// Removes every queued frame counted ≤ `due` and returns the newest of them (none: nullopt). A decoding error is
+  /// thrown once the frame it struck is due and the frames decoded before it are handed out.
   std::optional<DecodedSosFrame> takeUpTo(std::int64_t due);
   /// Gives a frame's buffers back for reuse (so memory stays flat).
   void recycle(DecodedSosFrame&& frame);
@@ -90,6 +90,7 @@ class SequenceDecoder {
   std::int64_t skipBefore_ = 0;
   bool stop_ = false, ended_ = false;
   std::exception_ptr failure_;
+  std::int64_t failedAt_ = 0;    // the counted frame whose decoding failed
   std::thread thread_;
 };
 

@@ -225,6 +225,12 @@ sosvr_add_cli_test(render_zero_size cpu 2 "--size" render --scene room --size 0x
 sosvr_add_cli_test(render_beyond_viewport gl 1 "GL_MAX_VIEWPORT_DIMS"
   render --scene room --scene-size 64x32 --size 16000x16000 --eye left --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_bad_dataset cpu 1 "sos.json: file not found" render --sos ${CLI_OUT} --out ${CLI_OUT}/render_none.png)
+set(CLI_ABSENT ${CLI_OUT}/encode_none)
+sosvr_add_cli_test(encode_needs_a_sequence cpu 1 "sos.json: file not found" encode ${CLI_OUT} --out ${CLI_OUT}/encode_none)
+unset(CLI_ABSENT)
+sosvr_add_cli_test(encode_unknown_codec cpu 2 "--codec: vp9 not in" encode ${CLI_OUT} --out ${CLI_OUT}/encode_none --codec vp9)
+sosvr_add_cli_test(encode_bad_depth cpu 2 "--depth: lossy:8 not in" encode ${CLI_OUT} --out ${CLI_OUT}/encode_none --depth lossy:8)
+sosvr_add_cli_test(play_needs_headless cpu 1 "sosvr play needs --headless" play --sos ${CLI_OUT})
 sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --scene NAME" render --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_frame_of_a_traced_scene cpu 1 "frame 2 of a traced scene \\(it has frame 0 only" render --scene study --frame 2 --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_negative_frame cpu 2 "--frame" render --scene study --frame -1 --out ${CLI_OUT}/render_none.png)

@@ -85,7 +85,9 @@ int runPlay(const PlayOptions& o) {
   if (!o.headless) throw Error("sosvr play needs --headless for now (offscreen display frames); a window is `sosvr view`'s and the study's");
   const RenderSettings settings = o.knobs.settings();
   const RenderMode mode = parseRenderMode(o.mode);
-  const auto [width, height] = parseSize(o.size);
+  // Plain ints, not a structured binding: the draw lambda captures them (clang 14 cannot capture bindings).
+  const auto size = parseSize(o.size);
+  const int width = size.first, height = size.second;
   const Fov fov = parseFovDegrees(o.fov);
   eyePoses(Pose{}, mode, o.ipd);
   const std::vector<TrajectorySample> rows = displayFrames(o);

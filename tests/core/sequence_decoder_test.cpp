@@ -1,6 +1,6 @@
 // The decode thread and the pacer together, with a source the test controls: frames shown when due, held while the
-// decoder is late, skipped (moved past without being kept) once it is too late, exact counts; errors after the
-// frames decoded before them.
+// decoder is late, skipped (not decoded at all) once they are too late, exact counts; errors after the frames decoded
+// before them.
 #include <condition_variable>
 #include <mutex>
 #include <utility>
@@ -24,9 +24,9 @@ class GatedSource : public SosFrameSource {
   }
   const SosManifest& manifest() const override { return manifest_; }
   const DepthEncoding& depthEncoding() const override { return encoding_; }
-  void decode(std::int64_t index, bool keep, DecodedSosFrame& out) override {
+  void decode(std::int64_t index, DecodedSosFrame& out) override {
     std::unique_lock lock(mutex_);
-    calls_.emplace_back(index, keep);
+    calls_.push_back(index);
     if (index == failAt_) throw Error("seq/top_left.mkv: frame " + std::to_string(index) + ": decoding failed");
     if (index == gate_) {
       blocked_ = true;
@@ -44,7 +44,7 @@ class GatedSource : public SosFrameSource {
     released_ = true;
     changed_.notify_all();
   }
-  std::vector<std::pair<std::int64_t, bool>> calls() {
+  std::vector<std::int64_t> calls() {
     std::lock_guard lock(mutex_);
     return calls_;
   }
@@ -56,7 +56,7 @@ class GatedSource : public SosFrameSource {
   std::mutex mutex_;
   std::condition_variable changed_;
   bool blocked_ = false, released_ = false;
-  std::vector<std::pair<std::int64_t, bool>> calls_;
+  std::vector<std::int64_t> calls_;
 };
 
 // One display frame as the player runs it: frames before the due one are not kept from now on, the newest ready
@@ -73,8 +73,8 @@ PacedFrame displayFrame(SequenceDecoder& decoder, FramePacer& pacer, std::int64_
 
 TEST(SequenceDecoder, ALateDecoderHoldsThenSkipsWithExactCounts) {
   // Display and content both at 30 Hz, so display frame i is due frame i. Frame 3's decode blocks through display
-  // frames 3-5 (frame 2 held three times); released before display frame 6, the decoder finishes 3 (already kept),
-  // moves past 4 and 5 without keeping them, and 6 is shown: 3, 4, 5 dropped.
+  // frames 3-5 (frame 2 held three times); released before display frame 6, the decoder finishes 3, goes straight to
+  // 6 without decoding 4 and 5, and 6 is shown: 3, 4, 5 dropped.
   auto owned = std::make_unique<GatedSource>(10, 3, -1);
   GatedSource& source = *owned;
   SequenceDecoder decoder(std::move(owned), {2, false});
@@ -100,11 +100,7 @@ TEST(SequenceDecoder, ALateDecoderHoldsThenSkipsWithExactCounts) {
   EXPECT_EQ(pacer.counts().contentFramesShown, 7);
   EXPECT_EQ(pacer.counts().held, 3);
   EXPECT_EQ(pacer.counts().dropped, 3);
-  const auto calls = source.calls();
-  ASSERT_GE(calls.size(), 7u);
-  EXPECT_EQ(calls[4], (std::pair<std::int64_t, bool>{4, false}));
-  EXPECT_EQ(calls[5], (std::pair<std::int64_t, bool>{5, false}));
-  EXPECT_EQ(calls[6], (std::pair<std::int64_t, bool>{6, true}));
+  EXPECT_EQ(source.calls(), (std::vector<std::int64_t>{0, 1, 2, 3, 6, 7, 8, 9}));
   decoder.waitFor(10);  // past the last frame: returns once the decoder has ended
   EXPECT_TRUE(decoder.finished());
 }

@@ -28,13 +28,16 @@ void SequenceDecoder::run() {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return stop_ || (static_cast<int>(queue_.size()) < options_.capacity && !ended_ && !failure_); });
     if (stop_) return;
+    // Behind the display: go straight to the first frame that can still be shown (the source seeks; a video stream
+    // decodes from the key frame before it) instead of decoding every late frame in turn, which a decoder slower
+    // than the content would never catch up with.
+    if (next_ < skipBefore_) next_ = skipBefore_;
     const std::int64_t counted = next_;
     if (!options_.loop && counted >= frames_) {
       ended_ = true;
       changed_.notify_all();
       continue;
     }
-    const bool keep = counted >= skipBefore_;
     DecodedSosFrame buffer;
     if (!spare_.empty()) {
       buffer = std::move(spare_.back());
@@ -43,7 +46,7 @@ void SequenceDecoder::run() {
     lock.unlock();
     const auto start = std::chrono::steady_clock::now();
     try {
-      source_->decode(counted % frames_, keep, buffer);
+      source_->decode(counted % frames_, buffer);
     } catch (...) {
       lock.lock();
       failure_ = std::current_exception();
@@ -55,12 +58,8 @@ void SequenceDecoder::run() {
     buffer.decodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     lock.lock();
     ++next_;
-    if (keep) {
-      decodeTimes_.push_back(buffer.decodeMs);
-      queue_.push_back(std::move(buffer));
-    } else {
-      spare_.push_back(std::move(buffer));
-    }
+    decodeTimes_.push_back(buffer.decodeMs);
+    queue_.push_back(std::move(buffer));
     changed_.notify_all();
   }
 }

@@ -44,8 +44,7 @@ class ImageSequenceSource : public SosFrameSource {
   const SosManifest& manifest() const override { return manifest_; }
   const DepthEncoding& depthEncoding() const override { return encoding_; }
 
-  void decode(std::int64_t index, bool keep, DecodedSosFrame& out) override {
-    if (!keep) return;  // nothing to move past: every frame is its own files
+  void decode(std::int64_t index, DecodedSosFrame& out) override {
     const SosDataset frame = readSosDataset(folder_, nullptr, index);
     if (frame.sizes() != sizes_)
       throw Error((folder_ / frame.manifest.filesOf(0, index).color).string() + ": frame " + std::to_string(index) + " is " +
@@ -102,11 +101,11 @@ class VideoSequenceSource : public SosFrameSource {
   const SosManifest& manifest() const override { return manifest_; }
   const DepthEncoding& depthEncoding() const override { return manifest_.depthEncoding; }
 
-  void decode(std::int64_t index, bool keep, DecodedSosFrame& out) override {
+  void decode(std::int64_t index, DecodedSosFrame& out) override {
     std::array<std::exception_ptr, 8> failures;
     parallelRows(8, 0, [&](int s) {
       try {
-        decodeStream(static_cast<size_t>(s), index, keep, out);
+        decodeStream(static_cast<size_t>(s), index, out);
       } catch (...) {
         failures[static_cast<size_t>(s)] = std::current_exception();
       }
@@ -116,7 +115,7 @@ class VideoSequenceSource : public SosFrameSource {
   }
 
  private:
-  void decodeStream(size_t s, std::int64_t index, bool keep, DecodedSosFrame& out) {
+  void decodeStream(size_t s, std::int64_t index, DecodedSosFrame& out) {
     VideoReader& r = readers_[s];
     if (next_[s] != index) r.seek(index);
     DecodedPanorama& p = out.panoramas[s / 2];
@@ -125,7 +124,7 @@ class VideoSequenceSource : public SosFrameSource {
       throw Error(r.path().string() + ": frame " + std::to_string(index) + ": the stream ends after " + std::to_string(index) +
                   " frames (the sequence has " + std::to_string(manifest_.sequence->frames) + ")");
     next_[s] = index + 1;
-    if (s % 2 == 0 || !keep) return;
+    if (s % 2 == 0) return;
     p.depthWidth = target.width;
     p.depthHeight = target.height;
     p.depth.swap(target.gray);

@@ -2,7 +2,7 @@
 // Decoding a sequence off the render thread: a source decodes one frame at a time (eight video streams, or a frame's
 // image files) into what the GPU takes as it is (colour as Y'CbCr planes or sRGB codes, depth as inverse_u16 codes,
 // the splat's tile bounds); a decode thread runs it ahead of the display into a bounded queue of recycled buffers,
-// skips frames already too late to be shown, and hands errors over after the frames decoded before them.
+// jumps past frames already too late to be shown, and hands errors over after the frames decoded before them.
 #include <array>
 #include <condition_variable>
 #include <cstdint>
@@ -41,9 +41,9 @@ class SosFrameSource {
   virtual const SosManifest& manifest() const = 0;
   /// The encoding of the depth codes it hands over (the GPU's inverse depth).
   virtual const DepthEncoding& depthEncoding() const = 0;
-  /// Decodes sequence frame `index` (0 … frames − 1) into `out` (reusing its buffers); with `keep` false it only moves
-  /// past the frame (one too late to be shown). Throws sosvr::Error naming the file and the frame.
-  virtual void decode(std::int64_t index, bool keep, DecodedSosFrame& out) = 0;
+  /// Decodes sequence frame `index` (0 … frames − 1) into `out` (reusing its buffers); any index, in any order (a
+  /// video stream seeks when it is not the next one). Throws sosvr::Error naming the file and the frame.
+  virtual void decode(std::int64_t index, DecodedSosFrame& out) = 0;
 };
 
 /// The source for a sequence folder: its video streams (FFmpeg) or its image patterns (OpenImageIO). Opening reads
@@ -67,7 +67,7 @@ class SequenceDecoder {
   std::optional<DecodedSosFrame> takeUpTo(std::int64_t due);
   /// Gives a frame's buffers back for reuse (so memory stays flat).
   void recycle(DecodedSosFrame&& frame);
-  /// Frames counted before `frame` are not queued from now on: the decoder moves past them without keeping them.
+  /// Frames counted before `frame` are not decoded from now on: a decoder behind it goes straight to it.
   void skipBefore(std::int64_t frame);
   /// Blocks until frame `frame` (counted) is queued or passed, the source ended or failed.
   void waitFor(std::int64_t frame);

@@ -6,6 +6,10 @@
 
 #include <unistd.h>
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__clang__)
+#include <sanitizer/allocator_interface.h>
+#endif
+
 #include <gtest/gtest.h>
 
 #include "gl_test_context.hpp"
@@ -164,7 +168,21 @@ TEST(SequencePlayer, AFrameOfADecodedSequenceRendersAsItsStill) {
   }
 }
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SOSVR_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define SOSVR_TEST_ASAN 1
+#endif
+
+// Resident memory; under AddressSanitizer the live heap instead, since its quarantine keeps freed memory resident
+// (the sanitizer's retention, not the player's: soak's test says the same).
 std::size_t residentBytes() {
+#ifdef SOSVR_TEST_ASAN
+  return __sanitizer_get_current_allocated_bytes();
+#endif
   std::ifstream statm("/proc/self/statm");
   std::size_t pages = 0, resident = 0;
   statm >> pages >> resident;

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include "cli_values.hpp"
 #include "command.hpp"
@@ -58,8 +57,8 @@ std::vector<TrajectorySample> displayFrames(const PlayOptions& o) {
     for (auto& r : rows) r.t -= t0;  // display time from the first row
     return rows;
   }
-  rows = syntheticTrajectory(o.synthetic > 0 ? o.synthetic : o.frames > 0 ? o.frames : 90);
-  for (size_t k = 0; k < rows.size(); ++k) rows[k].t = static_cast<double>(k) / o.displayHz;
+  rows = syntheticTrajectory(o.synthetic > 0 ? o.synthetic : 90, 0.2, 0.1, o.displayHz);
+  if (o.frames > 0 && static_cast<size_t>(o.frames) < rows.size()) rows.resize(static_cast<size_t>(o.frames));
   return rows;
 }
 
@@ -75,10 +74,9 @@ std::int64_t displayNs(const PlayOptions& o, const TrajectorySample& row, size_t
   return static_cast<std::int64_t>(std::ceil(static_cast<double>(k) * 1e9 / hz));
 }
 
-nlohmann::json percentiles(const std::string& name, const std::vector<double>& values, nlohmann::json& doc) {
+void addPercentiles(const std::string& name, const std::vector<double>& values, nlohmann::json& doc) {
   doc[name + "_ms_p50"] = values.empty() ? 0.0 : percentileNearestRank(values, 0.5);
   doc[name + "_ms_p99"] = values.empty() ? 0.0 : percentileNearestRank(values, 0.99);
-  return doc;
 }
 
 int runPlay(const PlayOptions& o) {
@@ -111,13 +109,24 @@ int runPlay(const PlayOptions& o) {
   if (o.eye == "left" || o.eye == "both") eyes.push_back(0);
   if (o.eye == "right" || o.eye == "both") eyes.push_back(1);
 
+  // Each display frame takes the head pose of its display time. Deterministic: display frame f is row f, at the row's
+  // time. Real time: display time is the wall clock's (a slow frame moves the content on under it), the pose the
+  // latest row at or before it, and playback lasts as long as the rows do.
   const auto wallStart = std::chrono::steady_clock::now();
-  for (size_t f = 0; f < rows.size(); ++f) {
-    // Real time: the display frame's time is the wall clock's (a slow frame moves the content on under it).
-    const std::int64_t t = o.realtime ? std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - wallStart).count()
-                                      : displayNs(o, rows[f], f);
+  const std::int64_t lastNs = displayNs(o, rows.back(), rows.size() - 1);
+  size_t row = 0;
+  for (size_t f = 0; o.realtime || f < rows.size(); ++f) {
+    std::int64_t t = 0;
+    if (o.realtime) {
+      t = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - wallStart).count();
+      if (t > lastNs) break;
+      while (row + 1 < rows.size() && displayNs(o, rows[row + 1], row + 1) <= t) ++row;
+    } else {
+      row = f;
+      t = displayNs(o, rows[row], row);
+    }
     if (player.ended(t)) break;
-    const auto poses = eyePoses(rows[f].pose, mode, o.ipd);
+    const auto poses = eyePoses(rows[row].pose, mode, o.ipd);
     const gles::PlaybackFrame shown = player.step(t, [&](gles::SosRenderer& renderer) {
       for (int e : eyes) {
         renderer.renderEye(EyeCamera{poses[static_cast<size_t>(e)], fov, width, height}, settings);
@@ -128,7 +137,7 @@ int runPlay(const PlayOptions& o) {
         }
       }
     });
-    if (rows.size() <= 20 || f % 90 == 0)
+    if ((!o.realtime && rows.size() <= 20) || f % 90 == 0)
       std::printf("display %zu at %.3f s: content frame %lld%s%s\n", f, static_cast<double>(t) * 1e-9, static_cast<long long>(shown.index), shown.paced.held ? " (held)" : "",
                   shown.paced.dropped ? (", " + std::to_string(shown.paced.dropped) + " dropped").c_str() : "");
   }
@@ -145,9 +154,9 @@ int runPlay(const PlayOptions& o) {
     doc["content_frames_shown"] = counts.contentFramesShown;
     doc["held"] = counts.held;
     doc["dropped"] = counts.dropped;
-    percentiles("decode", times.decodeMs, doc);
-    percentiles("upload", times.uploadMs, doc);
-    percentiles("render", times.renderMs, doc);
+    addPercentiles("decode", times.decodeMs, doc);
+    addPercentiles("upload", times.uploadMs, doc);
+    addPercentiles("render", times.renderMs, doc);
     doc["realtime"] = o.realtime;
     doc["renderer"] = caps.renderer;
     writeJsonFile(o.json, doc);
@@ -164,9 +173,9 @@ Command addPlayCommand(CLI::App& parent) {
   sub->add_option("--sos", o->sos, "Sequence dataset folder (video streams or image patterns)")->required()->check(CLI::ExistingDirectory);
   auto* trajectory = sub->add_option("--trajectory", o->trajectory, "Head poses per display frame, CSV (t,px,py,pz,qx,qy,qz,qw; t is display time)")
                          ->check(CLI::ExistingFile);
-  sub->add_option("--synthetic", o->synthetic, "N display frames of the built-in seated head sway (the default, 90 frames)")
+  sub->add_option("--synthetic", o->synthetic, "N frames of the built-in seated head sway at --display-hz (the default, 90 frames)")
       ->check(CLI::Range(1, 10000000))->excludes(trajectory);
-  sub->add_option("--display-hz", o->displayHz, "Display rate of the synthetic motion")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
+  sub->add_option("--display-hz", o->displayHz, "Display rate of the synthetic motion (its poses are sampled at it)")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
   sub->add_option("--frames", o->frames, "Display frames to play (at most; default the trajectory's or 90)")->check(CLI::Range(1, 10000000));
   sub->add_flag("--headless", o->headless, "Render offscreen (EGL surfaceless)");
   sub->add_option("--out", o->out, "Folder of display frames' eye images (replaced only when complete)");
@@ -176,7 +185,8 @@ Command addPlayCommand(CLI::App& parent) {
   sub->add_option("--eye", o->eye, "Which eyes")->capture_default_str()->check(CLI::IsMember({"left", "right", "both"}));
   sub->add_option("--mode", o->mode, "Render mode 1-6")->capture_default_str()->check(validatorFrom([](const std::string& v) { parseRenderMode(v); }, "MODE"));
   sub->add_option("--ipd", o->ipd, "Interpupillary distance (m)")->capture_default_str();
-  sub->add_flag("--realtime", o->realtime, "Display time is the wall clock: a late decoder or renderer holds and drops frames (else every due frame is waited for)");
+  sub->add_flag("--realtime", o->realtime,
+                "Display time is the wall clock, for as long as the head motion lasts: a late decoder or renderer holds and drops frames (else every due frame is waited for)");
   sub->add_flag("--no-loop", o->noLoop, "Stop at the last content frame instead of looping");
   sub->add_option("--start", o->start, "Content time at the first display frame (s)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--queue", o->queue, "Decoded frames queued ahead at most")->capture_default_str()->check(CLI::Range(1, 64));

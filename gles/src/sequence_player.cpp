@@ -42,28 +42,23 @@ SequencePlayer::SequencePlayer(const std::filesystem::path& sequence, const Rend
   }
   dataset_ = std::make_unique<GpuSosDataset>(manifest().params, sizesOf(*frame), decoder_->source().depthEncoding(), colorLevelsFor(expected));
   upload_ = std::make_unique<SequenceUpload>(*dataset_);
-  const auto start = std::chrono::steady_clock::now();
-  upload_->upload(*frame);
-  uploadMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  newestUploaded_ = frame->frame;
-  decoder_->recycle(std::move(*frame));
+  uploadFrame(std::move(*frame));
   renderer_ = std::make_unique<SosRenderer>(*dataset_, expected);
 }
 
 SequencePlayer::~SequencePlayer() = default;
 
-bool SequencePlayer::takeAndUpload(std::int64_t due) {
-  std::optional<DecodedSosFrame> frame = decoder_->takeUpTo(due);
-  if (!frame) return false;
-  if (frame->frame > newestUploaded_) {
-    const auto start = std::chrono::steady_clock::now();
-    upload_->upload(*frame);
-    glFinish();  // the upload's cost, not deferred into the render's
-    uploadMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    newestUploaded_ = frame->frame;
-  }
-  decoder_->recycle(std::move(*frame));
-  return true;
+void SequencePlayer::uploadFrame(DecodedSosFrame&& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  upload_->upload(frame);
+  glFinish();  // the upload's cost, not deferred into the render's
+  uploadMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  newestUploaded_ = frame.frame;  // the decoder hands frames over in increasing order
+  decoder_->recycle(std::move(frame));
+}
+
+void SequencePlayer::takeAndUpload(std::int64_t due) {
+  if (std::optional<DecodedSosFrame> frame = decoder_->takeUpTo(due)) uploadFrame(std::move(*frame));
 }
 
 PlaybackFrame SequencePlayer::step(std::int64_t displayNs, const std::function<void(SosRenderer&)>& draw) {

@@ -25,7 +25,7 @@ std::size_t aligned(std::size_t offset) { return (offset + 3) & ~std::size_t{3};
 std::size_t frameBytes(const DecodedSosFrame& frame) {
   std::size_t bytes = 0;
   for (const DecodedPanorama& p : frame.panoramas) {
-    for (const auto& plane : p.color.yuv) bytes = aligned(bytes + plane.size());
+    for (const auto& plane : p.color.planes) bytes = aligned(bytes + plane.size());
     bytes = aligned(bytes + p.depth.size() * 2);
   }
   return bytes;
@@ -69,7 +69,7 @@ void SequenceUpload::convert(const VideoFrame& colour, std::size_t offset, const
   for (size_t c = 0; c < 3; ++c) {
     planes_[c].bind(static_cast<int>(c));
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, widths[c], heights[c], GL_RED, GL_UNSIGNED_BYTE, offsetPointer(offset));
-    offset = aligned(offset + colour.yuv[c].size());
+    offset = aligned(offset + colour.planes[c].size());
   }
   const Bound& b = convert_.get();
   b.program.use();
@@ -103,7 +103,7 @@ void SequenceUpload::upload(const DecodedSosFrame& frame) {
   for (size_t k = 0; k < 4; ++k) {
     const DecodedPanorama& p = frame.panoramas[k];
     colourAt[k] = at;
-    for (const auto& plane : p.color.yuv) {
+    for (const auto& plane : p.color.planes) {
       if (!plane.empty()) std::memcpy(mapped + at, plane.data(), plane.size());
       at = aligned(at + plane.size());
     }

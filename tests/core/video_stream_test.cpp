@@ -41,7 +41,7 @@ VideoFrame colourFrame(int w, int h, int k, const YuvColour& colour) {
     }
   VideoFrame f;
   f.width = w, f.height = h, f.colour = colour;
-  rgb8ToYuv420(rgb, w, h, colour, f.yuv);
+  rgb8ToYuv420(rgb, w, h, colour, f.planes);
   return f;
 }
 
@@ -175,7 +175,7 @@ TEST(VideoStream, LosslessH264ColourPlanesAreExactAndTagsSurvive) {
   VideoFrame f;
   for (int k = 0; k < 6; ++k) {
     ASSERT_TRUE(reader.read(f));
-    for (size_t p = 0; p < 3; ++p) EXPECT_EQ(f.yuv[p], source[static_cast<size_t>(k)].yuv[p]) << "frame " << k << " plane " << p;
+    for (size_t p = 0; p < 3; ++p) EXPECT_EQ(f.planes[p], source[static_cast<size_t>(k)].planes[p]) << "frame " << k << " plane " << p;
   }
 }
 
@@ -191,8 +191,8 @@ TEST(VideoStream, LossyColourStaysCloseForEveryCodec) {
     for (int k = 0; k < 3; ++k) {
       ASSERT_TRUE(reader.read(f)) << videoCodecName(codec);
       double sum = 0.0;
-      for (size_t i = 0; i < f.yuv[0].size(); ++i) sum += std::abs(int(f.yuv[0][i]) - int(source[static_cast<size_t>(k)].yuv[0][i]));
-      EXPECT_LT(sum / static_cast<double>(f.yuv[0].size()), 1.5) << videoCodecName(codec) << " frame " << k;
+      for (size_t i = 0; i < f.planes[0].size(); ++i) sum += std::abs(int(f.planes[0][i]) - int(source[static_cast<size_t>(k)].planes[0][i]));
+      EXPECT_LT(sum / static_cast<double>(f.planes[0].size()), 1.5) << videoCodecName(codec) << " frame " << k;
     }
     EXPECT_FALSE(reader.read(f));
   }
@@ -209,7 +209,7 @@ TEST(VideoStream, SeekingLandsOnTheFrameAsked) {
     reader.seek(k);
     ASSERT_TRUE(reader.read(f));
     EXPECT_EQ(f.index, k);
-    EXPECT_EQ(f.yuv[0], source[static_cast<size_t>(k)].yuv[0]) << "frame " << k;
+    EXPECT_EQ(f.planes[0], source[static_cast<size_t>(k)].planes[0]) << "frame " << k;
   }
 }
 

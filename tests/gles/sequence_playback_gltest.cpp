@@ -74,7 +74,7 @@ DecodedSosFrame yuvFrame(int w, int h, const YuvColour& colour, int seed) {
           rgb[(static_cast<size_t>(y) * w + x) * 3 + c] = static_cast<std::uint8_t>((x * (c + 2) + y * (3 - c) * 5 + seed * 40 + static_cast<int>(k) * 60) % 256);
     DecodedPanorama& p = frame.panoramas[k];
     p.color.width = w, p.color.height = h, p.color.colour = colour;
-    rgb8ToYuv420(rgb, w, h, colour, p.color.yuv);
+    rgb8ToYuv420(rgb, w, h, colour, p.color.planes);
     p.depthWidth = w, p.depthHeight = h;
     p.depth.assign(static_cast<size_t>(w) * h, static_cast<std::uint16_t>(1000 + seed));
     DepthImage depth(w, h);

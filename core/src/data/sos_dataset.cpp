@@ -1,9 +1,11 @@
 #include "sosvr/core/data/sos_dataset.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <fstream>
 #include <vector>
 
@@ -40,12 +42,6 @@ DepthImage decodeDepth(const DecodedImage& image, const DepthEncoding& encoding,
   return depth;
 }
 
-bool integerFactorApart(int colorW, int colorH, int depthW, int depthH) {
-  if (colorW <= 0 || colorH <= 0 || depthW <= 0 || depthH <= 0) return false;
-  if (colorW >= depthW) return colorW % depthW == 0 && colorH % depthH == 0 && colorW / depthW == colorH / depthH;
-  return depthW % colorW == 0 && depthH % colorH == 0 && depthW / colorW == depthH / colorH;
-}
-
 // Runs work(i) for the eight images on parallel threads; the first failure in image order is thrown, so the message
 // does not depend on which thread finished first.
 void forEachImage(const std::function<void(size_t)>& work) {
@@ -62,6 +58,13 @@ void forEachImage(const std::function<void(size_t)>& work) {
 }
 
 }  // namespace
+
+bool DatasetSizes::integerFactorApart() const {
+  if (colorWidth <= 0 || colorHeight <= 0 || depthWidth <= 0 || depthHeight <= 0) return false;
+  if (colorWidth >= depthWidth)
+    return colorWidth % depthWidth == 0 && colorHeight % depthHeight == 0 && colorWidth / depthWidth == colorHeight / depthHeight;
+  return depthWidth % colorWidth == 0 && depthHeight % colorHeight == 0 && depthWidth / colorWidth == depthHeight / colorHeight;
+}
 
 std::string DatasetSizes::text() const {
   return "colour " + sizeText(colorWidth, colorHeight) + ", depth " + sizeText(depthWidth, depthHeight);
@@ -83,7 +86,7 @@ void validateSosDataset(const SosDataset& dataset, const std::string& where) {
       throw Error(depthName + ": depth is " + sizeText(p.depth.width, p.depth.height) + " but " +
                   firstFiles.depth + " is " + sizeText(first.depth.width, first.depth.height) +
                   " (all four must share one size)");
-    if (!integerFactorApart(p.color.width, p.color.height, p.depth.width, p.depth.height))
+    if (!DatasetSizes{p.color.width, p.color.height, p.depth.width, p.depth.height}.integerFactorApart())
       throw Error(depthName + ": depth " + sizeText(p.depth.width, p.depth.height) + " and colour " +
                   sizeText(p.color.width, p.color.height) + " are not one integer factor apart");
     for (size_t k = 0; k < p.depth.values.size(); ++k) {
@@ -148,6 +151,25 @@ SosDataset readSosDataset(const fs::path& folder, SosReadTimes* times, std::int6
     times->convertMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - decodedAt).count();
   }
   return dataset;
+}
+
+void requireSequenceSizes(const SosDataset& frame, const DatasetSizes& first, const fs::path& folder) {
+  if (frame.sizes() == first) return;
+  throw Error((folder / frame.manifest.filesOf(0, frame.frame).color).string() + ": frame " + std::to_string(frame.frame) + " is " +
+              frame.sizes().text() + ", frame 0 " + first.text() + " (a sequence keeps one size)");
+}
+
+DepthEncoding sequenceDepthEncoding(const SosDataset& first, std::optional<double> near) {
+  if (first.manifest.depthEncoding.type == DepthEncodingType::InverseU16 && !near) return first.manifest.depthEncoding;
+  if (!near) {
+    float nearest = std::numeric_limits<float>::infinity();
+    for (const auto& p : first.panoramas)
+      for (float d : p.depth.values) nearest = std::min(nearest, d);
+    near = std::isfinite(nearest) ? 0.9 * nearest : 1.0;
+  }
+  DepthEncoding e = DepthEncoding::inverseU16(*near, INFINITY);
+  e.validate();
+  return e;
 }
 
 void writeSosDatasetFiles(const fs::path& staging, SosDataset& dataset, const DatasetWriteOptions& options) {

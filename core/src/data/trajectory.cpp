@@ -117,10 +117,10 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> byte
   return samples;
 }
 
-std::vector<TrajectorySample> syntheticTrajectory(int frames, double radius, double halfHeight) {
+std::vector<TrajectorySample> syntheticTrajectory(int frames, double radius, double halfHeight, double rateHz) {
   std::vector<TrajectorySample> out;
   for (int k = 0; k < frames; ++k) {
-    const double t = k / 90.0, w = 2.0 * 3.14159265358979323846 / 4.0;  // a 4 s cycle
+    const double t = k / rateHz, w = 2.0 * 3.14159265358979323846 / 4.0;  // a 4 s cycle
     TrajectorySample s;
     s.t = t;
     s.pose.position = {0.8 * radius * std::sin(w * t), 0.8 * halfHeight * std::sin(2.0 * w * t), -0.4 * radius * std::sin(2.0 * w * t)};

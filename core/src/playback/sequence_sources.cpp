@@ -1,6 +1,5 @@
 // The two sources of a sequence's frames: eight video streams, or each frame's eight image files.
-#include <cmath>
-#include <limits>
+#include <optional>
 
 #include "sosvr/core/data/frame_pattern.hpp"
 #include "sosvr/core/data/image_io.hpp"
@@ -24,41 +23,34 @@ void buildTilesOf(DecodedPanorama& p, const DepthEncoding& encoding) {
   p.tiles = buildTileGrids(depth);
 }
 
-// Frames as image files: each frame is read as a still is, then converted to the GPU's codes.
+// Frames as image files: each frame is read as a still is, then converted to the GPU's codes. Frame 0, read to
+// learn the sizes and the depth encoding, is kept for its first decode.
 class ImageSequenceSource : public SosFrameSource {
  public:
-  explicit ImageSequenceSource(const fs::path& folder) : folder_(folder) {
-    const SosDataset first = readSosDataset(folder, nullptr, 0);
-    manifest_ = first.manifest;
-    sizes_ = first.sizes();
-    if (manifest_.depthEncoding.type == DepthEncodingType::InverseU16) {
-      encoding_ = manifest_.depthEncoding;
-    } else {
-      // Distances become inverse_u16 codes down to nine tenths of frame 0's nearest (a nearer later frame clamps).
-      float nearest = std::numeric_limits<float>::infinity();
-      for (const auto& p : first.panoramas)
-        for (float d : p.depth.values) nearest = std::min(nearest, d);
-      encoding_ = DepthEncoding::inverseU16(std::isfinite(nearest) ? 0.9 * nearest : 1.0, INFINITY);
-    }
+  explicit ImageSequenceSource(const fs::path& folder) : folder_(folder), first_(readSosDataset(folder, nullptr, 0)) {
+    manifest_ = first_->manifest;
+    sizes_ = first_->sizes();
+    encoding_ = sequenceDepthEncoding(*first_);
   }
   const SosManifest& manifest() const override { return manifest_; }
   const DepthEncoding& depthEncoding() const override { return encoding_; }
 
   void decode(std::int64_t index, DecodedSosFrame& out) override {
-    const SosDataset frame = readSosDataset(folder_, nullptr, index);
-    if (frame.sizes() != sizes_)
-      throw Error((folder_ / frame.manifest.filesOf(0, index).color).string() + ": frame " + std::to_string(index) + " is " +
-                  frame.sizes().text() + ", frame 0 " + sizes_.text() + " (a sequence keeps one size)");
+    SosDataset frame;
+    if (index == 0 && first_) frame = std::move(*first_);
+    else frame = readSosDataset(folder_, nullptr, index);
+    first_.reset();
+    requireSequenceSizes(frame, sizes_, folder_);
     parallelRows(4, 0, [&](int k) {
       const PanoramaImages& src = frame.panoramas[static_cast<size_t>(k)];
       DecodedPanorama& p = out.panoramas[static_cast<size_t>(k)];
       p.color.width = src.color.width;
       p.color.height = src.color.height;
       p.color.pixels = VideoPixels::Rgba8;
-      p.color.yuv[0].resize(static_cast<size_t>(src.color.width) * src.color.height * 4);
+      p.color.planes[0].resize(static_cast<size_t>(src.color.width) * src.color.height * 4);
       for (size_t i = 0, n = static_cast<size_t>(src.color.width) * src.color.height; i < n; ++i) {
-        for (size_t c = 0; c < 3; ++c) p.color.yuv[0][4 * i + c] = linearToSrgb8(src.color.rgb[3 * i + c]);
-        p.color.yuv[0][4 * i + 3] = 255;
+        for (size_t c = 0; c < 3; ++c) p.color.planes[0][4 * i + c] = linearToSrgb8(src.color.rgb[3 * i + c]);
+        p.color.planes[0][4 * i + 3] = 255;
       }
       p.depthWidth = src.depth.width;
       p.depthHeight = src.depth.height;
@@ -70,6 +62,7 @@ class ImageSequenceSource : public SosFrameSource {
 
  private:
   fs::path folder_;
+  std::optional<SosDataset> first_;
   SosManifest manifest_;
   DatasetSizes sizes_;
   DepthEncoding encoding_;
@@ -80,22 +73,22 @@ class VideoSequenceSource : public SosFrameSource {
  public:
   VideoSequenceSource(const fs::path& folder, SosManifest manifest) : manifest_(std::move(manifest)) {
     const std::int64_t frames = manifest_.sequence->frames;
+    readers_.reserve(8);
     for (size_t i = 0; i < 8; ++i) {
       const PanoramaFiles& files = manifest_.panoramas[i / 2];
       VideoReader& r = readers_.emplace_back(folder / (i % 2 == 0 ? files.color : files.depth));
       const VideoStreamInfo& info = r.info();
-      const bool colour = i % 2 == 0;
-      if (info.pixels != (colour ? VideoPixels::Yuv420p8 : VideoPixels::Gray16))
-        throw Error(r.path().string() + ": a " + info.pixelFormat + " stream where " + (colour ? "colour (yuv420p)" : "depth (gray16le, gray12le, gray10le)") +
-                    " belongs");
-      if (info.frames >= 0 && info.frames != frames)
-        throw Error(r.path().string() + ": the stream holds " + std::to_string(info.frames) + " frames, the sequence " + std::to_string(frames));
+      requireSequenceStream(r, i % 2 == 0 ? VideoPixels::Yuv420p8 : VideoPixels::Gray16, frames);
       const VideoStreamInfo& first = readers_[i % 2].info();
       if (info.width != first.width || info.height != first.height)
         throw Error(r.path().string() + ": the stream is " + std::to_string(info.width) + "x" + std::to_string(info.height) + " but " +
                     readers_[i % 2].path().filename().string() + " is " + std::to_string(first.width) + "x" + std::to_string(first.height) +
                     " (all four panoramas share one size)");
     }
+    const DatasetSizes sizes{readers_[0].info().width, readers_[0].info().height, readers_[1].info().width, readers_[1].info().height};
+    if (!sizes.integerFactorApart())
+      throw Error(readers_[1].path().string() + ": depth " + std::to_string(sizes.depthWidth) + "x" + std::to_string(sizes.depthHeight) +
+                  " and colour " + std::to_string(sizes.colorWidth) + "x" + std::to_string(sizes.colorHeight) + " are not one integer factor apart");
     next_.fill(0);
   }
   const SosManifest& manifest() const override { return manifest_; }

@@ -1,9 +1,6 @@
 #include "sosvr/core/video/sequence_encoder.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <fstream>
-#include <limits>
 
 #include "sosvr/core/data/sos_dataset.hpp"
 #include "sosvr/core/data/staging_directory.hpp"
@@ -31,7 +28,7 @@ VideoFrame colourFrameOf(const ColorImage& image, const YuvColour& colour) {
   f.width = image.width;
   f.height = image.height;
   f.colour = colour;
-  rgb8ToYuv420(codes, image.width, image.height, colour, f.yuv);
+  rgb8ToYuv420(codes, image.width, image.height, colour, f.planes);
   return f;
 }
 
@@ -43,17 +40,6 @@ VideoFrame depthFrameOf(const DepthImage& depth, const DepthEncoding& encoding) 
   f.gray.resize(depth.values.size());
   for (size_t i = 0; i < f.gray.size(); ++i) f.gray[i] = encodeInverseU16(depth.values[i], encoding);
   return f;
-}
-
-DepthEncoding depthEncodingFor(const SosDataset& first, const SequenceEncodeOptions& options) {
-  if (first.manifest.depthEncoding.type == DepthEncodingType::InverseU16 && !options.near) return first.manifest.depthEncoding;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const auto& p : first.panoramas)
-    for (float d : p.depth.values) nearest = std::min(nearest, static_cast<double>(d));
-  const double near = options.near ? *options.near : std::isfinite(nearest) ? nearest * 0.9 : 1.0;
-  DepthEncoding e = DepthEncoding::inverseU16(near, INFINITY);
-  e.validate();
-  return e;
 }
 
 }  // namespace
@@ -71,7 +57,7 @@ SequenceEncodeReport encodeSequence(const fs::path& source, const fs::path& out,
   if (!frame.manifest.sequence) throw Error(source.string() + ": not a sequence (sos.json has no \"sequence\"): nothing to encode");
   const SequenceInfo sequence = *frame.manifest.sequence;
   SosManifest manifest = frame.manifest;
-  manifest.depthEncoding = depthEncodingFor(frame, options);
+  manifest.depthEncoding = sequenceDepthEncoding(frame, options.near);
 
   StagingDirectory staging(out);
   SequenceEncodeReport report;
@@ -90,9 +76,7 @@ SequenceEncodeReport encodeSequence(const fs::path& source, const fs::path& out,
   const DatasetSizes sizes = frame.sizes();
   for (std::int64_t k = 0; k < sequence.frames; ++k) {
     if (k > 0) frame = readSosDataset(source, nullptr, k);
-    if (frame.sizes() != sizes)  // a stream keeps one size
-      throw Error((source / frame.manifest.filesOf(0, k).color).string() + ": frame " + std::to_string(k) + " is " + frame.sizes().text() +
-                  ", frame 0 " + sizes.text() + " (a sequence keeps one size)");
+    requireSequenceSizes(frame, sizes, source);  // a stream keeps one size
     for (size_t i = 0; i < 4; ++i) {
       const auto& p = frame.panoramas[i];
       writers[2 * i].write(colourFrameOf(p.color, colour.colour));

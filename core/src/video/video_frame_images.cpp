@@ -8,7 +8,7 @@ namespace sosvr {
 
 ColorImage colorImageOf(const VideoFrame& frame) {
   ColorImage image(frame.width, frame.height);
-  const std::vector<float> encoded = yuv420ToRgb(frame.yuv, frame.width, frame.height, frame.colour);
+  const std::vector<float> encoded = yuv420ToRgb(frame.planes, frame.width, frame.height, frame.colour);
   for (size_t i = 0; i < encoded.size(); ++i) image.rgb[i] = srgbToLinear(encoded[i]);
   return image;
 }
@@ -21,13 +21,7 @@ DepthImage depthImageOf(const VideoFrame& frame, const DepthEncoding& encoding) 
 
 VideoFrame readVideoFrame(const std::filesystem::path& path, std::int64_t index, std::int64_t frames, VideoPixels pixels) {
   VideoReader reader(path);
-  const VideoStreamInfo& info = reader.info();
-  const bool colour = pixels == VideoPixels::Yuv420p8;
-  if (info.pixels != pixels)
-    throw Error(path.string() + ": a " + info.pixelFormat + " stream where " + (colour ? "colour (yuv420p)" : "depth (gray16le, gray12le or gray10le)") +
-                " belongs");
-  if (info.frames >= 0 && info.frames != frames)
-    throw Error(path.string() + ": the stream holds " + std::to_string(info.frames) + " frames, the sequence " + std::to_string(frames));
+  requireSequenceStream(reader, pixels, frames);
   if (index > 0) reader.seek(index);
   VideoFrame frame;
   if (!reader.read(frame)) throw Error(path.string() + ": frame " + std::to_string(index) + ": the stream ends before it");

@@ -5,7 +5,6 @@
 
 #include "sosvr/core/error.hpp"
 #include "video/ffmpeg_support.hpp"
-#include "sosvr/core/video/video_writer.hpp"
 
 extern "C" {
 #include <libavutil/pixdesc.h>
@@ -82,14 +81,14 @@ struct VideoReader::State {
       const int widths[3] = {info.width, out.chromaWidth(), out.chromaWidth()};
       const int heights[3] = {info.height, out.chromaHeight(), out.chromaHeight()};
       for (size_t p = 0; p < 3; ++p) {
-        out.yuv[p].resize(static_cast<size_t>(widths[p]) * heights[p]);
+        out.planes[p].resize(static_cast<size_t>(widths[p]) * heights[p]);
         for (int y = 0; y < heights[p]; ++y)
-          std::memcpy(out.yuv[p].data() + static_cast<size_t>(y) * widths[p], f.data[p] + static_cast<std::ptrdiff_t>(y) * f.linesize[p],
+          std::memcpy(out.planes[p].data() + static_cast<size_t>(y) * widths[p], f.data[p] + static_cast<std::ptrdiff_t>(y) * f.linesize[p],
                       static_cast<size_t>(widths[p]));
       }
       return;
     }
-    for (auto& plane : out.yuv) plane.clear();
+    for (auto& plane : out.planes) plane.clear();
     out.gray.resize(static_cast<size_t>(info.width) * info.height);
     for (int y = 0; y < info.height; ++y) {
       const auto* row = reinterpret_cast<const std::uint16_t*>(f.data[0] + static_cast<std::ptrdiff_t>(y) * f.linesize[0]);
@@ -212,6 +211,16 @@ void VideoReader::seek(std::int64_t index) {
   avcodec_flush_buffers(s.codec.get());
   s.flushing = s.ended = false;
   s.skipUntil = s.next = index;
+}
+
+void requireSequenceStream(const VideoReader& reader, VideoPixels pixels, std::int64_t frames) {
+  const VideoStreamInfo& info = reader.info();
+  const bool colour = pixels != VideoPixels::Gray16;
+  if (info.pixels != pixels)
+    throw Error(reader.path().string() + ": a " + info.pixelFormat + " stream where " +
+                (colour ? "colour (yuv420p)" : "depth (gray16le, gray12le or gray10le)") + " belongs");
+  if (info.frames >= 0 && info.frames != frames)
+    throw Error(reader.path().string() + ": the stream holds " + std::to_string(info.frames) + " frames, the sequence " + std::to_string(frames));
 }
 
 }  // namespace sosvr

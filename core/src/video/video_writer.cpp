@@ -74,17 +74,6 @@ void validateVideoEncoding(const VideoEncoding& e) {
   if (e.bits != 10 && e.bits != 12 && e.bits != 16) throw Error("depth streams are 16-bit (lossless) or 10 or 12-bit (lossy)");
 }
 
-std::uint16_t depthCodeToBits(std::uint16_t code16, int bits) {
-  const std::uint32_t top = (1u << bits) - 1u;
-  return static_cast<std::uint16_t>((code16 * top + 32767u) / 65535u);
-}
-
-std::uint16_t depthCodeFromBits(std::uint16_t code, int bits) {
-  const std::uint32_t top = (1u << bits) - 1u;
-  const std::uint32_t clamped = code > top ? top : code;
-  return static_cast<std::uint16_t>((clamped * 65535u + top / 2u) / top);
-}
-
 namespace {
 
 AVPixelFormat pixelFormatOf(const VideoEncoding& e) {
@@ -225,7 +214,7 @@ void VideoWriter::write(const VideoFrame& in) {
     const int heights[3] = {in.height, in.chromaHeight(), in.chromaHeight()};
     for (size_t p = 0; p < 3; ++p)
       for (int y = 0; y < heights[p]; ++y)
-        std::memcpy(f.data[p] + static_cast<std::ptrdiff_t>(y) * f.linesize[p], in.yuv[p].data() + static_cast<size_t>(y) * widths[p],
+        std::memcpy(f.data[p] + static_cast<std::ptrdiff_t>(y) * f.linesize[p], in.planes[p].data() + static_cast<size_t>(y) * widths[p],
                     static_cast<size_t>(widths[p]));
   } else {
     for (int y = 0; y < in.height; ++y) {

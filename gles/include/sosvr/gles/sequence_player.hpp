@@ -62,7 +62,8 @@ class SequencePlayer {
   PlaybackTimes times() const;
 
  private:
-  bool takeAndUpload(std::int64_t due);
+  void uploadFrame(DecodedSosFrame&& frame);
+  void takeAndUpload(std::int64_t due);
   PlaybackOptions options_;
   std::unique_ptr<SequenceDecoder> decoder_;
   ContentClock clock_;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "sosvr/core/data/image.hpp"
@@ -21,6 +22,7 @@ struct PanoramaImages {
 struct DatasetSizes {
   int colorWidth = 0, colorHeight = 0, depthWidth = 0, depthHeight = 0;
   bool operator==(const DatasetSizes&) const = default;
+  bool integerFactorApart() const;  ///< colour and depth one integer factor apart on both axes (1 included)
   std::string text() const;  ///< "colour 64x32, depth 32x16"
 };
 
@@ -54,6 +56,15 @@ SosDataset readSosDataset(const std::filesystem::path& folder, SosReadTimes* tim
 /// Throws sosvr::Error naming the first inconsistency of sizes or depth values (what readSosDataset checks after
 /// decoding); `where` prefixes every message.
 void validateSosDataset(const SosDataset& dataset, const std::string& where);
+
+/// Throws sosvr::Error naming frame `frame`'s first colour file (under `folder`) unless its sizes are `first`'s:
+/// a sequence keeps frame 0's sizes.
+void requireSequenceSizes(const SosDataset& frame, const DatasetSizes& first, const std::filesystem::path& folder);
+
+/// The inverse_u16 encoding a sequence's depth codes use when streamed (video, the GPU): the dataset's own when it is
+/// inverse_u16, else one from nine tenths of `first`'s nearest depth (a nearer later frame clamps) to infinity;
+/// `near` overrides the near plane.
+DepthEncoding sequenceDepthEncoding(const SosDataset& first, std::optional<double> near = std::nullopt);
 
 /// Options for writing: the colour file type (".png", ".jpg", ".tif" or ".exr"). Depth goes to ".exr" for `distance`,
 /// 16-bit ".png" for `inverse_u16`.

@@ -31,9 +31,10 @@ struct TrajectorySample {
 /// columns given only in part, with an invalid FOV (Fov::validate) or a size not a whole number in 1..16384.
 std::vector<TrajectorySample> parseTrajectoryCsv(std::span<const std::byte> text, const std::string& source);
 
-/// A smooth seated-viewer head motion at 90 Hz: a figure-eight sway within the SOS viewing volume (radius and half
-/// height scaled by 0.8), a slow look-around in yaw and a little pitch. Frame k is at t = k/90 s.
-std::vector<TrajectorySample> syntheticTrajectory(int frames, double radius = 0.2, double halfHeight = 0.1);
+/// A smooth seated-viewer head motion sampled at `rateHz` (90: a headset's): a figure-eight sway within the SOS viewing
+/// volume (radius and half height scaled by 0.8), a slow look-around in yaw and a little pitch. Frame k is at
+/// t = k / rateHz s.
+std::vector<TrajectorySample> syntheticTrajectory(int frames, double radius = 0.2, double halfHeight = 0.1, double rateHz = 90.0);
 
 /// Writes the CSV with full double precision; the name column comes first when `withNames`, the camera columns
 /// follow where every sample has a camera.

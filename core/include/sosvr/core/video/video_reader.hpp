@@ -45,4 +45,8 @@ class VideoReader {
   std::unique_ptr<State> state_;
 };
 
+/// Throws sosvr::Error ("<path>: …") unless the stream carries `pixels` (colour or depth) and, where its container
+/// states a count, `frames` frames: what every stream of a sequence must.
+void requireSequenceStream(const VideoReader& reader, VideoPixels pixels, std::int64_t frames);
+
 }  // namespace sosvr

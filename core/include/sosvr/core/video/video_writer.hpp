@@ -55,8 +55,4 @@ class VideoWriter {
   std::unique_ptr<State> state_;
 };
 
-/// Depth codes between 16 bits and a stream's `bits`, rounded (0 stays 0: infinity).
-std::uint16_t depthCodeToBits(std::uint16_t code16, int bits);
-std::uint16_t depthCodeFromBits(std::uint16_t code, int bits);
-
 }  // namespace sosvr

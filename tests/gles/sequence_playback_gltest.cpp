@@ -4,7 +4,7 @@
 #include <fstream>
 #include <set>
 
-#include <unistd.h>
+#include <malloc.h>
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__clang__)
 #include <sanitizer/allocator_interface.h>
@@ -177,16 +177,16 @@ TEST(SequencePlayer, AFrameOfADecodedSequenceRendersAsItsStill) {
 #define SOSVR_TEST_ASAN 1
 #endif
 
-// Resident memory; under AddressSanitizer the live heap instead, since its quarantine keeps freed memory resident
-// (the sanitizer's retention, not the player's: soak's test says the same).
-std::size_t residentBytes() {
+// Bytes the process holds on its heap: the player's buffers, FFmpeg's frames and llvmpipe's textures and pixel
+// buffers are all allocated there. Not resident memory: under qemu (the arm64 suite) that counts the emulator's
+// growing translation cache, and under AddressSanitizer its quarantine of freed blocks.
+std::size_t liveHeapBytes() {
 #ifdef SOSVR_TEST_ASAN
   return __sanitizer_get_current_allocated_bytes();
+#else
+  const struct mallinfo2 heap = mallinfo2();
+  return heap.uordblks + heap.hblkhd;
 #endif
-  std::ifstream statm("/proc/self/statm");
-  std::size_t pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
 }
 
 TEST(SequencePlayer, MemoryStaysFlatOverAThousandFrameLoop) {
@@ -201,15 +201,19 @@ TEST(SequencePlayer, MemoryStaysFlatOverAThousandFrameLoop) {
   const EyeCamera eye = test::testEye(Pose{}, 32);
   std::size_t warm = 0;
   for (int f = 0; f < 1000; ++f) {
-    // Display at the content's 30 Hz: every display frame uploads a new content frame, looping every three.
-    player.step((std::int64_t{f} * 1'000'000'000 + 29) / 30, [&](SosRenderer& r) { r.renderEye(eye, settings); });
-    if (f == 100) warm = residentBytes();
+    // Display at the content's 30 Hz: every display frame uploads a new content frame, looping every three. Every
+    // 25th is also rendered from the streamed set (rendering all of them tripled the test's time, 190 s under qemu).
+    player.step((std::int64_t{f} * 1'000'000'000 + 29) / 30, [&](SosRenderer& r) {
+      if (f % 25 == 0) r.renderEye(eye, settings);
+    });
+    if (f == 100) warm = liveHeapBytes();
   }
   EXPECT_EQ(player.counts().contentFramesShown, 1000);
   EXPECT_EQ(player.counts().held + player.counts().dropped, 0);
-  const double grownMb = (static_cast<double>(residentBytes()) - static_cast<double>(warm)) / 1048576.0;
-  EXPECT_LT(grownMb, 4.0) << "resident memory grew " << grownMb << " MB over 900 frames after warm-up";
-  std::printf("resident memory after warm-up: %+.2f MB over 900 frames\n", grownMb);
+  const double grownMb = (static_cast<double>(liveHeapBytes()) - static_cast<double>(warm)) / 1048576.0;
+  // The heap is flat to 0.02 MB here: 1 MB is a leak of 1.2 kB per upload, or 28 kB per render.
+  EXPECT_LT(grownMb, 1.0) << "the heap grew " << grownMb << " MB over 900 frames after warm-up";
+  std::printf("heap after warm-up: %+.2f MB over 900 frames\n", grownMb);
 }
 
 }  // namespace

@@ -49,6 +49,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/blender_import_test.cpp
   core/depth_encoding_test.cpp
   core/image_hardening_test.cpp
+  core/moving_scene_test.cpp
   core/plot_test.cpp
   core/quality_summary_test.cpp
   core/rating_screen_test.cpp

@@ -80,37 +80,69 @@ int checkBounds(const EvalOptions& o, const QualitySummary& overall) {
   return code;
 }
 
-// --sos DIR: the dataset's stored ground truth (make-scene --gt-*, import-blender), each view at its own eye pose.
-int runEvalStored(const EvalOptions& o) {
-  const RenderSettings settings = o.knobs.settings();
-  const SosDataset dataset = readSosDatasetWarning(o.sos);
-  const std::filesystem::path folder = std::filesystem::path(o.sos) / "ground_truth";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec))
-    throw Error(o.sos + ": no ground_truth/ folder (make-scene --gt-random N or import-blender with views writes one)");
-  const GroundTruthIndex index = readGroundTruthIndex(folder);
-  const platform::HeadlessContext context = platform::HeadlessContext::create();
-  gles::requireRendererCapabilities();
+// Scores a dataset frame's stored views into `views`, with a JSON entry per view (and a table row, `printViews`).
+void scoreStoredViews(const SosDataset& dataset, const std::filesystem::path& folder, const GroundTruthIndex& index,
+                      const RenderSettings& settings, bool printViews, std::vector<ViewQuality>& views, nlohmann::json& viewDoc) {
   const gles::GpuSosDataset gpu(dataset, gles::colorLevelsFor(settings));
   gles::SosRenderer renderer(gpu, settings);
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<ViewQuality> views;
-  nlohmann::json doc;
-  printHeader();
   for (const auto& view : index.views) {
     const EyeView truth = readGroundTruthView(folder, view.name, index.camera);
     const EyeCamera eye{view.pose, index.camera.fov, index.camera.width, index.camera.height};
     views.push_back(gles::evaluateView(renderer, truth, eye, settings));
     const QualitySummary one = summarize({views.back()});
-    printRow(view.name.substr(0, 9), one);
-    doc["views"][view.name] = toJson(one);
+    if (printViews) printRow(view.name.substr(0, 9), one);
+    viewDoc[view.name] = toJson(one);
+  }
+}
+
+// --sos DIR: the dataset's stored ground truth (make-scene --gt-*, import-blender), each view at its own eye pose; a
+// sequence frame by frame, each frame against its own ground_truth/NNNNN/.
+int runEvalStored(const EvalOptions& o) {
+  const RenderSettings settings = o.knobs.settings();
+  const SosDataset first = readSosDatasetWarning(o.sos);
+  const std::optional<SequenceInfo> sequence = first.manifest.sequence;
+  const std::int64_t frames = sequence ? sequence->frames : 1;
+  const auto folderOf = [&](std::int64_t k) { return groundTruthFolder(o.sos, sequence ? std::optional(k) : std::nullopt); };
+  // Every frame's ground truth is found before the first view is rendered.
+  std::vector<GroundTruthIndex> indices;
+  for (std::int64_t k = 0; k < frames; ++k) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folderOf(k), ec))
+      throw Error(folderOf(k).string() + ": no such folder (make-scene --gt-random N" + (sequence ? " --frames N" : std::string(" or import-blender with views")) +
+                  " writes one" + (sequence ? " per frame)" : ")"));
+    indices.push_back(readGroundTruthIndex(folderOf(k)));
+  }
+  const platform::HeadlessContext context = platform::HeadlessContext::create();
+  gles::requireRendererCapabilities();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<ViewQuality> views;
+  nlohmann::json doc;
+  printHeader();
+  for (std::int64_t k = 0; k < frames; ++k) {
+    if (!sequence) {
+      scoreStoredViews(first, folderOf(k), indices[k], settings, true, views, doc["views"]);
+      continue;
+    }
+    const SosDataset frame = k == 0 ? first : readSosDataset(o.sos, nullptr, k);
+    requireSequenceSizes(frame, first.sizes(), o.sos);
+    std::vector<ViewQuality> frameViews;
+    nlohmann::json viewDoc;
+    scoreStoredViews(frame, folderOf(k), indices[k], settings, false, frameViews, viewDoc);
+    const QualitySummary summary = summarize(frameViews);
+    printRow("frame " + std::to_string(k), summary);  // a sequence's table: a row per frame
+    doc["frames"].push_back(toJson(summary));
+    doc["frames"].back()["frame"] = k;
+    doc["frames"].back()["views"] = viewDoc;
+    views.insert(views.end(), frameViews.begin(), frameViews.end());
   }
   const QualitySummary overall = summarize(views);
   printRow("overall", overall);
   doc["overall"] = toJson(overall);
+  doc["overall"]["frames"] = frames;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%d stored views of %s, eye %dx%d, SOS %dx%d, %s, in %.1f s\n", overall.viewpoints, o.sos.c_str(),
-              index.camera.width, index.camera.height, dataset.colorWidth(), dataset.colorHeight(), o.knobs.describe().c_str(), seconds);
+  std::printf("%d stored views of %s%s, eye %dx%d, SOS %dx%d, %s, in %.1f s\n", overall.viewpoints, o.sos.c_str(),
+              sequence ? (" (" + std::to_string(frames) + " frames)").c_str() : "", indices[0].camera.width, indices[0].camera.height,
+              first.colorWidth(), first.colorHeight(), o.knobs.describe().c_str(), seconds);
   if (!o.json.empty()) writeJsonFile(o.json, doc);
   return checkBounds(o, overall);
 }
@@ -230,7 +262,7 @@ int runEval(const EvalOptions& o) {
 Command addEvalCommand(CLI::App& parent) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* sub = parent.add_subcommand("eval", "Quality against ground truth over random viewpoints (PSNR, SSIM, holes)");
-  auto* sos = sub->add_option("--sos", o->sos, "A dataset with stored ground truth (ground_truth/): its views, poses, size and FOV")
+  auto* sos = sub->add_option("--sos", o->sos, "A dataset with stored ground truth (ground_truth/; per frame for a sequence): its views, poses, size and FOV")
                   ->check(CLI::ExistingDirectory);
   auto* scene = sub->add_option("--scene", o->scene, "One built-in scene")->excludes(sos);
   sub->add_flag("--all", o->all, "Every built-in scene (viewpoints split equally)")->excludes(scene)->excludes(sos);

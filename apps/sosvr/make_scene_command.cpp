@@ -40,12 +40,14 @@ struct MakeSceneOptions {
   std::string gtPoses;
   std::string gtSize = "1344x1600";
   std::string gtFov = kDefaultEyeFovDegrees;
+  std::int64_t frames = 0;  ///< 0: a still; N: a sequence of the scene in motion
+  std::string fps = "30";
 };
 
 int listScenes() {
   for (const auto& s : builtinScenes())
-    std::printf("%-10s %s%s\n", std::string(s.name).c_str(), std::string(s.description).c_str(),
-                s.name == kDefaultScene ? " (default)" : "");
+    std::printf("%-10s %s%s; moving: %s\n", std::string(s.name).c_str(), std::string(s.description).c_str(),
+                s.name == kDefaultScene ? " (default)" : "", std::string(s.motion).c_str());
   return 0;
 }
 
@@ -85,31 +87,46 @@ int runMakeScene(const MakeSceneOptions& o) {
   std::tie(camera.width, camera.height) = parseSize(o.gtSize);
   camera.fov = parseFovDegrees(o.gtFov);
 
+  const std::optional<SequenceInfo> sequence =
+      o.frames > 0 ? std::optional(SequenceInfo{parseFrameRate(o.fps), o.frames, 0, true}) : std::nullopt;
+
   StagingDirectory staging(o.out);
   TraceOptions trace;
   trace.samplesPerAxis = o.samples;
   trace.threads = o.threads;
   const auto start = std::chrono::steady_clock::now();
-  SosDataset dataset;
-  {
-    ProgressBar bar("tracing " + o.scene + " panoramas");
-    trace.progress = [&](double f) { bar.update(f); };
-    dataset = traceSos(scene, params, width, height, trace);
-  }
-  dataset.manifest.depthEncoding = encoding;
-  dataset.manifest.sceneSeed = o.sceneSeed;
-  writeSosDatasetFiles(staging.path(), dataset, {"." + o.colorFormat});
-  const double panoramaSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!views.empty()) {
-    ProgressBar bar("tracing ground truth");
-    trace.progress = [&](double f) { bar.update(f); };
-    writeGroundTruth(staging.path() / "ground_truth", scene, views, camera, trace);
+  const std::int64_t frames = sequence ? sequence->frames : 1;
+  const DatasetWriteOptions files{"." + o.colorFormat};
+  for (std::int64_t k = 0; k < frames; ++k) {
+    // Frame k is the scene k/fps seconds into its motion, and so is its ground truth.
+    const std::string frameText = sequence ? " frame " + std::to_string(k + 1) + "/" + std::to_string(frames) : "";
+    const Scene moved = sequence ? makeBuiltinScene(o.scene, o.sceneSeed, sequence->rate.secondsOf(k)) : scene;
+    SosDataset dataset;
+    {
+      ProgressBar bar("tracing " + o.scene + " panoramas" + frameText);
+      trace.progress = [&](double f) { bar.update(f); };
+      dataset = traceSos(moved, params, width, height, trace);
+    }
+    dataset.manifest.depthEncoding = encoding;
+    dataset.manifest.sceneSeed = o.sceneSeed;
+    if (sequence) {
+      writeSosSequenceFrame(staging.path(), dataset, k, files);
+      if (k == 0) writeSosSequenceManifest(staging.path(), dataset.manifest, *sequence, files);
+    } else {
+      writeSosDatasetFiles(staging.path(), dataset, files);
+    }
+    if (!views.empty()) {
+      ProgressBar bar("tracing ground truth" + frameText);
+      trace.progress = [&](double f) { bar.update(f); };
+      writeGroundTruth(groundTruthFolder(staging.path(), sequence ? std::optional(k) : std::nullopt), moved, views, camera, trace);
+    }
   }
   staging.commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("wrote %s: scene %s, 4 panoramas %dx%d (%s, %s depth) in %.1f s", o.out.c_str(), o.scene.c_str(), width,
-              height, o.profile.c_str(), o.depthEncoding.c_str(), panoramaSeconds);
-  if (!views.empty()) std::printf(", %zu ground-truth views %dx%d", views.size(), camera.width, camera.height);
+  std::printf("wrote %s: scene %s, 4 panoramas %dx%d (%s, %s depth)", o.out.c_str(), o.scene.c_str(), width, height,
+              o.profile.c_str(), o.depthEncoding.c_str());
+  if (sequence) std::printf(", %lld frames at %s fps, the scene moving", static_cast<long long>(frames), frameRateText(sequence->rate).c_str());
+  if (!views.empty()) std::printf(", %zu ground-truth views %dx%d%s", views.size(), camera.width, camera.height, sequence ? " per frame" : "");
   std::printf(" (%.1f s total)\n", seconds);
   return 0;
 }
@@ -148,6 +165,10 @@ Command addMakeSceneCommand(CLI::App& parent) {
       ->check(validatorFrom(parseSize, "WxH"));
   sub->add_option("--gt-fov", o->gtFov, "Ground-truth field of view L,R,U,D (degrees)")->capture_default_str()
       ->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
+  sub->add_option("--frames", o->frames, "Make a sequence of N frames of the scene in motion (see --list; ground truth per frame)")
+      ->check(CLI::Range(std::int64_t{1}, kMaxSequenceFrames));
+  sub->add_option("--fps", o->fps, "The sequence's frame rate: N or N/D (e.g. 30000/1001)")->capture_default_str()
+      ->check(validatorFrom(parseFrameRate, "N or N/D"));
   return {sub, [o] { return runMakeScene(*o); }};
 }
 

@@ -86,6 +86,45 @@ TEST(SosSequence, TheManifestReadsValidatesAndWritesTheSequence) {
   const SosManifest still = parseSosManifest(bytesOf(serializeSosManifest(plain)), "still");
   EXPECT_FALSE(still.sequence);
   EXPECT_NE(errorOf([&] { still.filesOf(0, 1); }).find("frame 1 of a still dataset"), std::string::npos);
+  // A moving scene: frame k shows the scene k/fps seconds into its motion; a still scene, or a still, stays at 0 s.
+  EXPECT_EQ(m.sceneSeconds(15), 0.0);
+  SosManifest moving = m;
+  moving.scene = "room";
+  moving.sequence->sceneMoves = true;
+  const SosManifest movingBack = parseSosManifest(bytesOf(serializeSosManifest(moving)), "moving");
+  EXPECT_TRUE(movingBack.sequence->sceneMoves);
+  EXPECT_DOUBLE_EQ(movingBack.sceneSeconds(15), 15.0 * 1001.0 / 30000.0);
+  EXPECT_FALSE(back.sequence->sceneMoves);
+}
+
+// The sequence writer's files read back frame by frame, in the names docs/sequences.md gives.
+TEST(SosSequence, WrittenFramesReadBackAsTheSequence) {
+  test::ScratchFolder scratch;
+  std::vector<SosDataset> frames;
+  for (int k = 0; k < 2; ++k) {
+    frames.push_back(test::syntheticDataset(16, 8, 1, 20 + k));
+    frames.back().manifest.depthEncoding = DepthEncoding::inverseU16(0.5, INFINITY);
+    writeSosSequenceFrame(scratch.path(), frames.back(), k);
+  }
+  writeSosSequenceManifest(scratch.path(), frames[0].manifest, SequenceInfo{parseFrameRate("25"), 2, 0});
+  EXPECT_TRUE(fs::exists(scratch.path() / "bottom_right_depth_00001.png"));
+  for (int k = 0; k < 2; ++k) {
+    const SosDataset read = readSosDataset(scratch.path(), nullptr, k);
+    EXPECT_EQ(read.manifest.panoramas[0].color, "top_left_%05d.png");
+    for (size_t i = 0; i < 4; ++i) {
+      const auto& depth = read.panoramas[i].depth.values;
+      for (size_t t = 0; t < depth.size(); ++t) {
+        const float want = decodeInverseU16(encodeInverseU16(frames[k].panoramas[i].depth.values[t], read.manifest.depthEncoding), read.manifest.depthEncoding);
+        ASSERT_EQ(depth[t], want) << "frame " << k << " panorama " << i << " texel " << t;
+      }
+    }
+  }
+  // A manifest that would not read back is refused before it is written.
+  SosManifest noScene = frames[0].manifest;
+  noScene.scene.clear();
+  EXPECT_NE(errorOf([&] { writeSosSequenceManifest(scratch.path() / "x", noScene, SequenceInfo{parseFrameRate("25"), 2, 0, true}); })
+                .find("\"scene_moves\" needs the \"scene\""),
+            std::string::npos);
 }
 
 TEST(SosSequence, BadSequenceFieldsAreNamedByFileAndField) {
@@ -99,6 +138,8 @@ TEST(SosSequence, BadSequenceFieldsAreNamedByFileAndField) {
       {R"({"fps": 30, "frames": 0})", "\"frames\" must be a whole number from 1 to 10000000"},
       {R"({"fps": 30, "frames": -2})", "\"frames\" must be a whole number"},
       {R"({"fps": 30, "frames": 3, "first": -1})", "\"first\" must be a whole number from 0"},
+      {R"({"fps": 30, "frames": 3, "scene_moves": 1})", "s/sos.json: sequence: \"scene_moves\" must be true or false"},
+      {R"({"fps": 30, "frames": 3, "scene_moves": true})", "s/sos.json: sequence: \"scene_moves\" needs the \"scene\" that moves"},
   };
   for (const auto& c : cases) {
     const std::string error = errorOf([&] { parseSosManifest(bytesOf(manifestWith(c.first)), "s/sos.json"); });

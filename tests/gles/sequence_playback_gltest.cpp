@@ -1,7 +1,6 @@
 // Sequences on the GPU: Y'CbCr planes converted by the upload's shader as core converts them, uploads that never
 // write the texture set being drawn, a played frame of a decoded sequence rendering as the still of that frame, and
 // memory that stays flat over a thousand-frame loop.
-#include <fstream>
 #include <set>
 
 #include <malloc.h>
@@ -36,22 +35,9 @@ void writeImageSequence(const fs::path& folder, std::vector<SosDataset> datasets
   fs::create_directories(folder);
   for (size_t k = 0; k < datasets.size(); ++k) {
     datasets[k].manifest.depthEncoding = DepthEncoding::inverseU16(0.3, INFINITY);
-    const fs::path still = folder / ("still" + std::to_string(k));
-    writeSosDataset(still, datasets[k]);
-    for (size_t i = 0; i < 4; ++i) {
-      const std::string base(panoramaName(kPanoramas[i]));
-      fs::rename(still / (base + ".png"), folder / (base + "_" + std::to_string(k) + ".png"));
-      fs::rename(still / (base + "_depth.png"), folder / (base + "_depth_" + std::to_string(k) + ".png"));
-    }
-    fs::remove_all(still);
+    writeSosSequenceFrame(folder, datasets[k], static_cast<std::int64_t>(k));
   }
-  SosManifest m = datasets[0].manifest;
-  for (size_t i = 0; i < 4; ++i) {
-    const std::string base(panoramaName(kPanoramas[i]));
-    m.panoramas[i] = {base + "_%d.png", base + "_depth_%d.png"};
-  }
-  m.sequence = SequenceInfo{FrameRate{30, 1}, static_cast<std::int64_t>(datasets.size()), 0};
-  std::ofstream(folder / "sos.json") << serializeSosManifest(m);
+  writeSosSequenceManifest(folder, datasets[0].manifest, SequenceInfo{FrameRate{30, 1}, static_cast<std::int64_t>(datasets.size()), 0});
 }
 
 // A colour texture's sRGB8 codes.

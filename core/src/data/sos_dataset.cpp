@@ -5,8 +5,9 @@
 #include <cmath>
 #include <exception>
 #include <functional>
-#include <limits>
 #include <fstream>
+#include <limits>
+#include <span>
 #include <vector>
 
 #include "sosvr/core/data/image_io.hpp"
@@ -172,33 +173,68 @@ DepthEncoding sequenceDepthEncoding(const SosDataset& first, std::optional<doubl
   return e;
 }
 
+namespace {
+
+// Panorama i's file names: "<base><suffix><ext>" for colour and "<base>_depth<suffix><ext>" for depth.
+PanoramaFiles panoramaFiles(size_t i, const std::string& suffix, const DatasetWriteOptions& options, const DepthEncoding& encoding) {
+  const std::string base(panoramaName(kPanoramas[i]));
+  const bool inverse = encoding.type == DepthEncodingType::InverseU16;
+  return {base + suffix + options.colorExtension, base + "_depth" + suffix + (inverse ? ".png" : ".exr")};
+}
+
+void writePanoramaFiles(const fs::path& staging, const PanoramaImages& p, const PanoramaFiles& files, const DepthEncoding& encoding) {
+  writeColorImage(staging / files.color, p.color);
+  if (encoding.type == DepthEncodingType::InverseU16) {
+    std::vector<std::uint16_t> codes(p.depth.values.size());
+    for (size_t k = 0; k < codes.size(); ++k) codes[k] = encodeInverseU16(p.depth.values[k], encoding);
+    writeU16Image(staging / files.depth, p.depth.width, p.depth.height, codes);
+  } else {
+    writeFloatImage(staging / files.depth, p.depth);
+  }
+}
+
+void writeManifest(const fs::path& staging, const SosManifest& manifest) {
+  std::ofstream out(staging / "sos.json", std::ios::binary);
+  out << serializeSosManifest(manifest);
+  out.close();
+  if (!out) throw Error((staging / "sos.json").string() + ": write failed");
+}
+
+constexpr const char* kSequenceSuffix = "_%05d";
+
+}  // namespace
+
 void writeSosDatasetFiles(const fs::path& staging, SosDataset& dataset, const DatasetWriteOptions& options) {
   dataset.manifest.depthEncoding.validate();
   dataset.manifest.params.validate();
   validateSosDataset(dataset, staging.string());
   dataset.manifest.sequence.reset();  // one frame, written as a still
   dataset.frame = 0;
-  const bool inverse = dataset.manifest.depthEncoding.type == DepthEncodingType::InverseU16;
   for (size_t i = 0; i < 4; ++i) {
-    const std::string base(panoramaName(kPanoramas[i]));
-    auto& files = dataset.manifest.panoramas[i];
-    files.color = base + options.colorExtension;
-    files.depth = base + (inverse ? "_depth.png" : "_depth.exr");
-    const auto& p = dataset.panoramas[i];
-    writeColorImage(staging / files.color, p.color);
-    if (inverse) {
-      std::vector<std::uint16_t> codes(p.depth.values.size());
-      for (size_t k = 0; k < codes.size(); ++k)
-        codes[k] = encodeInverseU16(p.depth.values[k], dataset.manifest.depthEncoding);
-      writeU16Image(staging / files.depth, p.depth.width, p.depth.height, codes);
-    } else {
-      writeFloatImage(staging / files.depth, p.depth);
-    }
+    dataset.manifest.panoramas[i] = panoramaFiles(i, "", options, dataset.manifest.depthEncoding);
+    writePanoramaFiles(staging, dataset.panoramas[i], dataset.manifest.panoramas[i], dataset.manifest.depthEncoding);
   }
-  std::ofstream out(staging / "sos.json", std::ios::binary);
-  out << serializeSosManifest(dataset.manifest);
-  out.close();
-  if (!out) throw Error((staging / "sos.json").string() + ": write failed");
+  writeManifest(staging, dataset.manifest);
+}
+
+void writeSosSequenceFrame(const fs::path& staging, const SosDataset& frame, std::int64_t index, const DatasetWriteOptions& options) {
+  frame.manifest.depthEncoding.validate();
+  validateSosDataset(frame, staging.string());
+  for (size_t i = 0; i < 4; ++i) {
+    const PanoramaFiles patterns = panoramaFiles(i, kSequenceSuffix, options, frame.manifest.depthEncoding);
+    writePanoramaFiles(staging, frame.panoramas[i], {framePatternName(patterns.color, index), framePatternName(patterns.depth, index)},
+                       frame.manifest.depthEncoding);
+  }
+}
+
+void writeSosSequenceManifest(const fs::path& staging, SosManifest manifest, const SequenceInfo& sequence, const DatasetWriteOptions& options) {
+  manifest.params.validate();
+  for (size_t i = 0; i < 4; ++i) manifest.panoramas[i] = panoramaFiles(i, kSequenceSuffix, options, manifest.depthEncoding);
+  manifest.sequence = sequence;
+  // What the reader will check, checked before the manifest claims the files.
+  const std::string text = serializeSosManifest(manifest);
+  parseSosManifest(std::as_bytes(std::span(text)), (staging / "sos.json").string());
+  writeManifest(staging, manifest);
 }
 
 void writeSosDataset(const fs::path& folder, SosDataset dataset, const DatasetWriteOptions& options) {

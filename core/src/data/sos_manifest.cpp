@@ -37,6 +37,11 @@ SequenceInfo parseSequence(const json& doc, const std::array<PanoramaFiles, 4>& 
       if (!first.is_number_unsigned() || first.get<std::uint64_t>() > 999'999'999) throw Error("\"first\" must be a whole number from 0 to 999999999");
       s.firstNumber = first.get<std::int64_t>();
     }
+    if (sequence.contains("scene_moves")) {
+      if (!sequence["scene_moves"].is_boolean()) throw Error("\"scene_moves\" must be true or false");
+      s.sceneMoves = sequence["scene_moves"].get<bool>();
+      if (s.sceneMoves && !doc.contains("scene")) throw Error("\"scene_moves\" needs the \"scene\" that moves");
+    }
     for (size_t i = 0; i < 4; ++i) {
       const std::string name(panoramaName(kPanoramas[i]));
       for (const auto& [what, pattern] : {std::pair{"color", &files[i].color}, std::pair{"depth", &files[i].depth}}) {
@@ -56,6 +61,10 @@ SequenceInfo parseSequence(const json& doc, const std::array<PanoramaFiles, 4>& 
 }
 
 }  // namespace
+
+double SosManifest::sceneSeconds(std::int64_t frame) const {
+  return sequence && sequence->sceneMoves ? sequence->rate.secondsOf(frame) : 0.0;
+}
 
 PanoramaFiles SosManifest::filesOf(size_t k, std::int64_t frame) const {
   if (!sequence) {
@@ -154,6 +163,7 @@ std::string serializeSosManifest(const SosManifest& m) {
   if (m.sequence) {
     doc["sequence"] = {{"fps", frameRateText(m.sequence->rate)}, {"frames", m.sequence->frames}};
     if (m.sequence->firstNumber != 0) doc["sequence"]["first"] = m.sequence->firstNumber;
+    if (m.sequence->sceneMoves) doc["sequence"]["scene_moves"] = true;
   }
   return doc.dump(2) + "\n";
 }

@@ -25,11 +25,55 @@ class Rng {
     const double z = uniform(-1.0, 1.0), a = uniform(-kPi, kPi), r = std::sqrt(1.0 - z * z);
     return {r * std::cos(a), z, r * std::sin(a)};
   }
+  dvec3 horizontal() {  // uniform on the horizontal circle
+    const double a = uniform(-kPi, kPi);
+    return {std::cos(a), 0.0, std::sin(a)};
+  }
   glm::dquat rotation() { return glm::normalize(glm::dquat(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))); }
 
  private:
   std::mt19937_64 engine_;
 };
+
+// The objects of a moving scene that move, as rigid groups: objects [first, last) of the scene, standing on the
+// ground (they slide horizontally) or floating (they drift in any direction).
+struct MotionGroup {
+  size_t first = 0, last = 0;
+  bool grounded = false;
+};
+using MotionGroups = std::vector<MotionGroup>;
+
+// Marks the objects added since `first` as one group.
+void moves(const Scene& s, MotionGroups& groups, size_t first, bool grounded) { groups.push_back({first, s.objects.size(), grounded}); }
+constexpr bool kGrounded = true, kFloating = false;
+
+// Rotation about the vertical axis through a box's centre; spheres and cylinders (textured about their centre, axis
+// vertical) look the same turned, so only their place moves.
+Shape moved(const Shape& shape, const dvec3& offset, double yaw) {
+  if (const auto* b = std::get_if<Box>(&shape)) return Box{b->centre + offset, b->halfSize, glm::angleAxis(yaw, dvec3(0, 1, 0)) * b->orientation};
+  if (const auto* s = std::get_if<Sphere>(&shape)) return Sphere{s->centre + offset, s->radius};
+  if (const auto* c = std::get_if<Cylinder>(&shape)) return Cylinder{c->base + offset, c->radius, c->height};
+  throw Error("a plane cannot move");  // the scenes never group one: planes are the fixed background
+}
+
+// Each group's seeded oscillation (docs/sequences.md, "Moving scenes"): period 3–6 s; a translation of amplitude
+// 3–12 cm along a random direction (horizontal when grounded); a group of one object also turns about its vertical
+// axis by up to 10–30°. Both as a·(sin(2πt/T + φ) − sin φ), so 0 s is the still scene and no point strays more than
+// twice the amplitude from its place. The layout's own random numbers are untouched: a seed lays out the same scene.
+void applyMotion(Scene& scene, const MotionGroups& groups, std::uint64_t seed, double seconds) {
+  if (seconds == 0.0) return;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    Rng rng(seed * 0x9E3779B97F4A7C15ull + 0xD1B54A32D192ED03ull * (g + 1));
+    const double omega = 2.0 * kPi / rng.uniform(3.0, 6.0);
+    const dvec3 direction = groups[g].grounded ? rng.horizontal() : rng.direction();
+    const double amplitude = rng.uniform(0.03, 0.12), phase = rng.uniform(-kPi, kPi);
+    const double turn = rng.uniform(10.0, 30.0) * kPi / 180.0, turnPhase = rng.uniform(-kPi, kPi);
+    const auto wave = [&](double a, double p) { return a * (std::sin(omega * seconds + p) - std::sin(p)); };
+    const dvec3 offset = wave(amplitude, phase) * direction;
+    const double yaw = groups[g].last - groups[g].first == 1 ? wave(turn, turnPhase) : 0.0;
+    for (size_t k = groups[g].first; k < groups[g].last; ++k) scene.objects[k].shape = moved(scene.objects[k].shape, offset, yaw);
+  }
+}
 
 Material lambert(Texture::Kind kind, dvec3 a, dvec3 b, double scale) { return Material{{kind, a, b, scale}, dvec3(0.0), 1.0}; }
 
@@ -37,7 +81,7 @@ Material lambert(Texture::Kind kind, dvec3 a, dvec3 b, double scale) { return Ma
 Box slab(dvec3 lo, dvec3 hi) { return Box{0.5 * (lo + hi), 0.5 * (hi - lo), glm::dquat(1, 0, 0, 0)}; }
 
 // The paper's test scene (Fig. 1): equal cubes floating 1–4 m away against stars at infinity.
-Scene study(std::uint64_t seed) {
+Scene study(std::uint64_t seed, MotionGroups& groups) {
   Scene s;
   s.background = Background::Stars;
   s.ambient = dvec3(0.45);
@@ -52,12 +96,13 @@ Scene study(std::uint64_t seed) {
     const auto kind = rng.uniform(0, 1) < 0.5 ? Texture::Kind::Checker : Texture::Kind::Noise;
     const int m = s.addMaterial(lambert(kind, rng.color(), rng.color(), kind == Texture::Kind::Checker ? 0.06 : 0.08));
     s.add(Box{c, dvec3(0.15), rng.rotation()}, m);
+    moves(s, groups, s.objects.size() - 1, kFloating);
   }
   return s;
 }
 
 // A shiny sphere near the viewer (the paper's Fig. 9): its highlight and reflections move with the eye.
-Scene specular(std::uint64_t seed) {
+Scene specular(std::uint64_t seed, MotionGroups& groups) {
   Scene s;
   s.background = Background::Sky;
   Rng rng(seed);
@@ -65,22 +110,25 @@ Scene specular(std::uint64_t seed) {
   shiny.specular = dvec3(0.8);
   shiny.shininess = 80.0;
   s.add(Sphere{dvec3(0.0, -0.15, -1.1), 0.35}, s.addMaterial(shiny));
+  moves(s, groups, s.objects.size() - 1, kFloating);
   Material chrome = lambert(Texture::Kind::Solid, dvec3(0.05), dvec3(0.05), 1.0);
   chrome.specular = dvec3(0.9);
   chrome.shininess = 200.0;
   s.add(Sphere{dvec3(0.9, -0.5, 0.6), 0.25}, s.addMaterial(chrome));
+  moves(s, groups, s.objects.size() - 1, kFloating);
   s.add(Plane{dvec3(0.0, -0.9, 0.0), dvec3(0, 1, 0)},
         s.addMaterial(lambert(Texture::Kind::Checker, dvec3(0.8), dvec3(0.1, 0.1, 0.3), 0.25)));
   for (int k = 0; k < 8; ++k) {
     const double a = 2 * kPi * k / 8 + 0.3, r = rng.uniform(1.8, 3.0);
     s.add(Box{dvec3(r * std::sin(a), -0.9 + 0.3, -r * std::cos(a)), dvec3(0.25, 0.3, 0.25), rng.rotation()},
           s.addMaterial(lambert(Texture::Kind::Bricks, rng.color(0.3, 0.8), dvec3(0.85), 0.06)));
+    moves(s, groups, s.objects.size() - 1, kGrounded);
   }
   return s;
 }
 
 // An indoor room, walls 1.5–3 m away, furniture-like boxes.
-Scene room(std::uint64_t seed) {
+Scene room(std::uint64_t seed, MotionGroups& groups) {
   Scene s;
   s.background = Background::Stars;  // never seen: the room is closed
   s.shadows = false;                 // a closed room would shadow the sun entirely: light it like a lamp-lit room
@@ -100,24 +148,29 @@ Scene room(std::uint64_t seed) {
   s.add(slab({x0, y1, z0}, {x1, y1 + t, z1}), ceiling);
   // Table with legs, a cabinet, a sofa, shelves, a lamp.
   const int wood = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.55, 0.35, 0.2), dvec3(0.3, 0.18, 0.1), 0.05));
+  const size_t table = s.objects.size();
   s.add(slab({-0.6, -0.55, -1.9}, {0.6, -0.5, -1.2}), wood);
   for (double lx : {-0.55, 0.5})
     for (double lz : {-1.85, -1.3}) s.add(slab({lx, y0, lz}, {lx + 0.05, -0.55, lz + 0.05}), wood);
+  moves(s, groups, table, kGrounded);
   const int cabinet = s.addMaterial(lambert(Texture::Kind::Checker, dvec3(0.2, 0.4, 0.5), dvec3(0.1, 0.25, 0.35), 0.1));
   s.add(slab({1.7, y0, -2.9}, {2.55, 0.4, -2.3}), cabinet);
   const int sofa = s.addMaterial(lambert(Texture::Kind::Noise, dvec3(0.2, 0.5, 0.25), dvec3(0.1, 0.3, 0.12), 0.04));
+  const size_t sofaFirst = s.objects.size();
   s.add(slab({-2.1, y0, -0.8}, {-1.3, -0.8, 1.2}), sofa);
   s.add(slab({-2.1, -0.8, -0.8}, {-1.9, -0.2, 1.2}), sofa);
+  moves(s, groups, sofaFirst, kGrounded);
   for (int k = 0; k < 4; ++k) s.add(slab({2.2, -0.9 + 0.45 * k, 0.2}, {2.55, -0.87 + 0.45 * k, 1.6}), wood);
   for (int k = 0; k < 10; ++k)  // books on the shelves
     s.add(slab({2.25, -0.87 + 0.45 * (k % 4), 0.25 + 0.12 * k}, {2.5, -0.6 + 0.45 * (k % 4), 0.33 + 0.12 * k}),
           s.addMaterial(lambert(Texture::Kind::Solid, rng.color(), dvec3(0.0), 1.0)));
   s.add(Sphere{dvec3(0.0, 1.1, -0.5), 0.15}, s.addMaterial(lambert(Texture::Kind::Solid, dvec3(1.0, 0.95, 0.8), dvec3(0), 1)));
+  moves(s, groups, s.objects.size() - 1, kFloating);  // the lamp
   return s;
 }
 
 // A ground plane to the horizon, pillars and trees 2–30 m away, sky at infinity.
-Scene outdoor(std::uint64_t seed) {
+Scene outdoor(std::uint64_t seed, MotionGroups& groups) {
   Scene s;
   s.background = Background::Sky;
   Rng rng(seed);
@@ -133,15 +186,17 @@ Scene outdoor(std::uint64_t seed) {
       s.add(Cylinder{base, rng.uniform(0.2, 0.4), rng.uniform(2.5, 6.0)}, stone);
     } else {
       const double h = rng.uniform(2.0, 4.0);
+      const size_t tree = s.objects.size();
       s.add(Cylinder{base, 0.12, h}, bark);
       s.add(Sphere{base + dvec3(0.0, h + 0.6, 0.0), rng.uniform(0.8, 1.4)}, leaves);
+      moves(s, groups, tree, kGrounded);
     }
   }
   return s;
 }
 
 // A long corridor receding along −z, pillars along the walls, open to the stars at the far end.
-Scene corridor(std::uint64_t) {
+Scene corridor(std::uint64_t, MotionGroups& groups) {
   Scene s;
   s.background = Background::Stars;
   s.shadows = false;  // roofed: light it as a lit hallway, not by the sun
@@ -159,12 +214,15 @@ Scene corridor(std::uint64_t) {
   s.add(slab({-w, y1, zFar}, {w, y1 + 0.1, zNear}), ceiling);
   s.add(slab({-w, y0, zNear}, {w, y1, zNear + 0.1}), wall);  // closed behind the viewer
   for (double z = 0.0; z > zFar; z -= 3.0)
-    for (double x : {-w + 0.15, w - 0.15}) s.add(Box{dvec3(x, 0.5 * (y0 + y1), z), dvec3(0.15, 0.5 * (y1 - y0), 0.15), glm::dquat(1, 0, 0, 0)}, pillar);
+    for (double x : {-w + 0.15, w - 0.15}) {
+      s.add(Box{dvec3(x, 0.5 * (y0 + y1), z), dvec3(0.15, 0.5 * (y1 - y0), 0.15), glm::dquat(1, 0, 0, 0)}, pillar);
+      moves(s, groups, s.objects.size() - 1, kGrounded);
+    }
   return s;
 }
 
 // Thin poles and fences in front of a textured backdrop: disocclusion stress.
-Scene thin(std::uint64_t seed) {
+Scene thin(std::uint64_t seed, MotionGroups& groups) {
   Scene s;
   s.background = Background::Stars;
   s.ambient = dvec3(0.45);
@@ -181,7 +239,9 @@ Scene thin(std::uint64_t seed) {
   for (int k = 0; k < 40; ++k) {  // poles 1–3 m away, 1–2 cm radius
     const double a = rng.uniform(-kPi, kPi), r = rng.uniform(1.0, 3.0);
     s.add(Cylinder{dvec3(r * std::sin(a), -1.5, -r * std::cos(a)), rng.uniform(0.01, 0.02), rng.uniform(1.8, 3.0)}, metal);
+    moves(s, groups, s.objects.size() - 1, kGrounded);
   }
+  const size_t fence = s.objects.size();
   for (int k = 0; k < 16; ++k) {  // a fence of thin rails and pickets at 1.5 m, in front
     const double a = -kPi / 3 + k * (2 * kPi / 3) / 15;
     s.add(Box{dvec3(1.5 * std::sin(a), -0.9, -1.5 * std::cos(a)), dvec3(0.015, 0.6, 0.015), glm::angleAxis(-a, dvec3(0, 1, 0))}, rail);
@@ -193,22 +253,23 @@ Scene thin(std::uint64_t seed) {
       const double am = 0.5 * (a0 + a1);
       s.add(Box{0.5 * (p0 + p1), dvec3(0.5 * glm::length(p1 - p0), 0.012, 0.012), glm::angleAxis(-am, dvec3(0, 1, 0))}, rail);
     }
+  moves(s, groups, fence, kGrounded);  // the fence moves as one
   return s;
 }
 
 struct Entry {
   BuiltinSceneInfo info;
-  Scene (*make)(std::uint64_t);
+  Scene (*make)(std::uint64_t, MotionGroups&);
 };
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> list = {
-      {{"study", "the paper's test scene: 150 equal cubes floating 1-4 m away, stars at infinity"}, &study},
-      {{"specular", "a shiny sphere near the viewer (view-dependent highlights), checker floor, sky"}, &specular},
-      {{"room", "an indoor room with brick walls 1.5-3 m away and furniture-like boxes"}, &room},
-      {{"outdoor", "a ground plane to the horizon, pillars and trees 2-30 m away, sky at infinity"}, &outdoor},
-      {{"corridor", "a long corridor receding 60 m, pillars along the walls, stars at the far end"}, &corridor},
-      {{"thin", "thin poles and fences 1-3 m away in front of brick walls: disocclusion stress"}, &thin},
+      {{"study", "the paper's test scene: 150 equal cubes floating 1-4 m away, stars at infinity", "every cube drifts and turns"}, &study},
+      {{"specular", "a shiny sphere near the viewer (view-dependent highlights), checker floor, sky", "both spheres drift, the brick boxes slide and turn"}, &specular},
+      {{"room", "an indoor room with brick walls 1.5-3 m away and furniture-like boxes", "the table and the sofa slide, the lamp drifts"}, &room},
+      {{"outdoor", "a ground plane to the horizon, pillars and trees 2-30 m away, sky at infinity", "the trees slide"}, &outdoor},
+      {{"corridor", "a long corridor receding 60 m, pillars along the walls, stars at the far end", "the pillars slide and turn"}, &corridor},
+      {{"thin", "thin poles and fences 1-3 m away in front of brick walls: disocclusion stress", "the poles slide, the fence slides as one"}, &thin},
   };
   return list;
 }
@@ -224,10 +285,13 @@ const std::vector<BuiltinSceneInfo>& builtinScenes() {
   return infos;
 }
 
-Scene makeBuiltinScene(std::string_view name, std::uint64_t seed) {
+Scene makeBuiltinScene(std::string_view name, std::uint64_t seed, double seconds) {
+  if (!std::isfinite(seconds)) throw Error("scene time " + std::to_string(seconds) + " s is not finite");
   for (const auto& e : entries()) {
     if (e.info.name != name) continue;
-    Scene scene = e.make(seed);
+    MotionGroups groups;
+    Scene scene = e.make(seed, groups);
+    applyMotion(scene, groups, seed, seconds);
     scene.name = std::string(name);
     scene.build();
     return scene;

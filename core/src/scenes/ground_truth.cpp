@@ -6,12 +6,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sosvr/core/data/frame_pattern.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/error.hpp"
 
 namespace sosvr {
 
 namespace fs = std::filesystem;
+
+std::filesystem::path groundTruthFolder(const std::filesystem::path& dataset, std::optional<std::int64_t> frame) {
+  const std::filesystem::path folder = dataset / "ground_truth";
+  return frame ? folder / framePatternName("%05d", *frame) : folder;
+}
 
 std::vector<TrajectorySample> nameViews(const std::vector<Pose>& poses) {
   std::vector<TrajectorySample> views;

@@ -17,7 +17,8 @@ SosSource openSosSource(const SosSourceRequest& request) {
   }
   out.dataset = readDatasetOrBlenderRender(request.folder, request.times, request.frame);
   const SosManifest& manifest = out.dataset.manifest;
-  if (!manifest.scene.empty()) out.scene = makeBuiltinScene(manifest.scene, manifest.sceneSeed);
+  // A moving scene's truth for this frame: the scene at the frame's time into its motion.
+  if (!manifest.scene.empty()) out.scene = makeBuiltinScene(manifest.scene, manifest.sceneSeed, manifest.sceneSeconds(request.frame));
   else if (!request.needTruthFor.empty())
     throw Error(request.folder.string() + ": " + request.needTruthFor + " needs a dataset made from a built-in scene (sos.json has no \"scene\")");
   return out;

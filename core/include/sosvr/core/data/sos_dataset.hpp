@@ -80,4 +80,13 @@ void writeSosDataset(const std::filesystem::path& folder, SosDataset dataset, co
 /// join the same all-or-nothing write.
 void writeSosDatasetFiles(const std::filesystem::path& staging, SosDataset& dataset, const DatasetWriteOptions& options);
 
+/// Writes `frame`'s panoramas as frame `index` of an image sequence into `staging`: top_left_00000.png,
+/// top_left_depth_00000.png (or .exr for distance depth) and so on, in `frame`'s depth encoding.
+void writeSosSequenceFrame(const std::filesystem::path& staging, const SosDataset& frame, std::int64_t index,
+                           const DatasetWriteOptions& options = {});
+/// Writes the sos.json of an image sequence written by writeSosSequenceFrame: `manifest` (the first frame's) with
+/// the frame patterns and `sequence`. Throws sosvr::Error for a manifest that would not read back.
+void writeSosSequenceManifest(const std::filesystem::path& staging, SosManifest manifest, const SequenceInfo& sequence,
+                              const DatasetWriteOptions& options = {});
+
 }  // namespace sosvr

@@ -25,6 +25,7 @@ struct SequenceInfo {
   FrameRate rate;                ///< "fps": "30000/1001" or 30
   std::int64_t frames = 1;       ///< "frames": 1 to kMaxSequenceFrames
   std::int64_t firstNumber = 0;  ///< "first": the number the patterns give frame 0 (default 0)
+  bool sceneMoves = false;       ///< "scene_moves": frame k is the manifest's "scene" at k/fps s into its motion
 };
 
 inline constexpr std::int64_t kMaxSequenceFrames = 10'000'000;
@@ -42,6 +43,8 @@ struct SosManifest {
   /// Panorama k's colour and depth file names for `frame` (the names themselves for a still, frame 0). Throws
   /// sosvr::Error for a frame outside the sequence.
   PanoramaFiles filesOf(size_t k, std::int64_t frame) const;
+  /// The time into the scene's motion that `frame` shows: frame/fps for a sequence whose scene moves, else 0.
+  double sceneSeconds(std::int64_t frame) const;
 };
 
 inline constexpr int kSosFormatVersion = 1;

@@ -11,6 +11,10 @@ struct FrameRate {
   std::int64_t numerator = 30;
   std::int64_t denominator = 1;
   double perSecond() const { return static_cast<double>(numerator) / static_cast<double>(denominator); }
+  /// When frame `frame` starts, seconds from frame 0.
+  double secondsOf(std::int64_t frame) const {
+    return static_cast<double>(frame) * static_cast<double>(denominator) / static_cast<double>(numerator);
+  }
 };
 
 /// The largest numerator and denominator accepted (a million frames per second, or a millionth of one).

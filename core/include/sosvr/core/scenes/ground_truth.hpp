@@ -5,6 +5,7 @@
 // from a built-in scene or imported from another renderer (Blender).
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "sosvr/core/data/trajectory.hpp"
@@ -26,6 +27,10 @@ struct GroundTruthIndex {
   GroundTruthCamera camera;
   std::vector<TrajectorySample> views;
 };
+
+/// Where a dataset keeps its ground truth: `dataset`/ground_truth for a still, and `dataset`/ground_truth/00042 for
+/// frame 42 of a sequence (each frame's folder a ground-truth folder of its own).
+std::filesystem::path groundTruthFolder(const std::filesystem::path& dataset, std::optional<std::int64_t> frame = std::nullopt);
 
 /// Names views view_0000, view_0001, … where a sample has no name, and times them 1/90 s apart where t is unset.
 std::vector<TrajectorySample> nameViews(const std::vector<Pose>& poses);

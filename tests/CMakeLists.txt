@@ -213,6 +213,8 @@ sosvr_add_cli_test(make_scene_negative_radius cpu 1 "invalid SOS radius" make-sc
 sosvr_add_cli_test(make_scene_bad_poses cpu 1 "bad_poses.csv:2: invalid pose: quaternion is zero"
   make-scene --out ${CLI_OUT}/none --size 16x8 --gt-poses ${CLI_OUT}/bad_poses.csv)
 sosvr_add_cli_test(make_scene_bad_far cpu 2 "--far" make-scene --out ${CLI_OUT}/none --depth-encoding inverse_u16 --far -3)
+sosvr_add_cli_test(make_scene_zero_frames cpu 2 "--frames: Value 0 not in range" make-scene --out ${CLI_OUT}/none --frames 0)
+sosvr_add_cli_test(make_scene_bad_fps cpu 2 "--fps: frame rate '30/0'" make-scene --out ${CLI_OUT}/none --frames 2 --fps 30/0)
 sosvr_add_cli_test(make_scene_needs_out cpu 1 "--out DIR is required" make-scene --size 16x8)
 unset(CLI_ABSENT)
 
@@ -370,6 +372,11 @@ add_test(NAME cli.video_sequence
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_sequence.cmake)
 set_tests_properties(cli.video_sequence PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
+# A moving scene: per-frame ground truth that follows the motion, eval frame by frame, through video too.
+add_test(NAME cli.moving_sequence
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/moving_sequence.cmake)
+set_tests_properties(cli.moving_sequence PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
 
 # sosvr study
 file(WRITE ${CLI_OUT}/ratings_ok.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n2,1,1,6,2\n2,2,3,5,1\n")

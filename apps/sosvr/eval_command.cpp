@@ -107,10 +107,14 @@ int runEvalStored(const EvalOptions& o) {
   std::vector<GroundTruthIndex> indices;
   for (std::int64_t k = 0; k < frames; ++k) {
     std::error_code ec;
-    if (!std::filesystem::is_directory(folderOf(k), ec))
-      throw Error(folderOf(k).string() + ": no such folder (make-scene --gt-random N" + (sequence ? " --frames N" : std::string(" or import-blender with views")) +
-                  " writes one" + (sequence ? " per frame)" : ")"));
-    indices.push_back(readGroundTruthIndex(folderOf(k)));
+    if (std::filesystem::is_directory(folderOf(k), ec)) {
+      indices.push_back(readGroundTruthIndex(folderOf(k)));
+      continue;
+    }
+    if (!sequence) throw Error(o.sos + ": no ground_truth/ folder (make-scene --gt-random N or import-blender with views writes one)");
+    const std::string name = folderOf(k).filename().string();
+    throw Error(o.sos + ": no ground_truth/" + name + "/ folder for frame " + std::to_string(k) +
+                " (make-scene --frames N --gt-random V writes one per frame)");
   }
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   gles::requireRendererCapabilities();

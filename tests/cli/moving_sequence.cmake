@@ -77,4 +77,4 @@ endif()
 # A frame whose truth is missing: named, before any rendering.
 file(REMOVE_RECURSE ${dir}/swapped/ground_truth/00001)
 run(1 eval --sos ${dir}/swapped)
-expect("${err}" "swapped/ground_truth/00001: no such folder")
+expect("${err}" "swapped: no ground_truth/00001/ folder for frame 1")

@@ -44,6 +44,7 @@ struct PlayOptions {
   bool noLoop = false;
   double start = 0.0;
   int queue = 3;
+  int decodeThreads = 0;
   RenderKnobs knobs;
 };
 
@@ -100,6 +101,7 @@ int runPlay(const PlayOptions& o) {
   playback.loop = !o.noLoop;
   playback.startSeconds = o.start;
   playback.queue = o.queue;
+  playback.decodeThreads = o.decodeThreads;
   gles::SequencePlayer player(o.sos, settings, playback);
   const SequenceInfo& sequence = *player.manifest().sequence;
   std::printf("%s on %s: %lld frames at %s fps, SOS %dx%d, %zu display frames%s, eye %dx%d, %s\n", o.sos.c_str(), caps.renderer.c_str(),
@@ -190,6 +192,7 @@ Command addPlayCommand(CLI::App& parent) {
   sub->add_flag("--no-loop", o->noLoop, "Stop at the last content frame instead of looping");
   sub->add_option("--start", o->start, "Content time at the first display frame (s)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--queue", o->queue, "Decoded frames queued ahead at most")->capture_default_str()->check(CLI::Range(1, 64));
+  sub->add_option("--decode-threads", o->decodeThreads, "Video streams decoded at a time (0: one per core)")->capture_default_str()->check(CLI::Range(0, 64));
   addRenderKnobs(*sub, o->knobs);
   return {sub, [o] { return runPlay(*o); }};
 }

@@ -28,7 +28,7 @@ DatasetSizes sizesOf(const DecodedSosFrame& frame) {
 
 SequencePlayer::SequencePlayer(const std::filesystem::path& sequence, const RenderSettings& expected, const PlaybackOptions& options)
     : options_(options),
-      decoder_(std::make_unique<SequenceDecoder>(openSequenceSource(sequence), SequenceDecoder::Options{options.queue, options.loop})),
+      decoder_(std::make_unique<SequenceDecoder>(openSequenceSource(sequence, options.decodeThreads), SequenceDecoder::Options{options.queue, options.loop})),
       clock_(clockOptions(decoder_->source().manifest(), options)) {
   if (expected.edgeDensity == EdgeDensity::Full)
     throw Error("--edge-density full needs the depth on the CPU, which playback does not keep (use downsampled)");

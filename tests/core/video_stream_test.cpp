@@ -1,5 +1,6 @@
 // Video streams through FFmpeg: lossless depth bit for bit, colour planes exact at x264's lossless setting and within
-// a stated bound when lossy, the stream's colour tags honoured, seeking frame-exact, damage named by file and frame.
+// a stated bound when lossy, the stream's colour tags honoured, seeking frame-exact, damage named by file and frame,
+// and a sequence's frames the same however many streams decode at a time.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,8 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include "core/dataset_test_util.hpp"
 #include "error_of.hpp"
 #include "scratch_folder.hpp"
+#include "sosvr/core/playback/sequence_decoder.hpp"
+#include "sosvr/core/video/sequence_encoder.hpp"
 #include "sosvr/core/video/video_reader.hpp"
 #include "sosvr/core/video/video_writer.hpp"
 #include "sosvr/core/video/yuv_conversion.hpp"
@@ -244,6 +248,48 @@ TEST(VideoStream, BadFilesAreOneLineNamingFileAndFrame) {
             std::string::npos);
   EXPECT_NE(errorOf([&] { VideoWriter w(scratch.path() / "x.mkv", 8, 8, FrameRate{}, colourEncoding(VideoCodec::H264, 60)); }).find("CRF 60"),
             std::string::npos);
+}
+
+// The eight streams decoded one at a time, three at a time or one per core: the same planes, codes and tile grids,
+// in and out of order (seeking).
+TEST(VideoStream, DecodeThreadsChangeNoFrame) {
+  test::ScratchFolder scratch;
+  const fs::path images = scratch.path() / "images";
+  fs::create_directories(images);
+  std::vector<SosDataset> frames;
+  for (int k = 0; k < 3; ++k) {
+    frames.push_back(test::syntheticDataset(32, 16, 1, 40 + k));
+    frames.back().manifest.depthEncoding = DepthEncoding::inverseU16(0.5, INFINITY);
+    writeSosSequenceFrame(images, frames.back(), k);
+  }
+  writeSosSequenceManifest(images, frames[0].manifest, SequenceInfo{FrameRate{30, 1}, 3, 0});
+  encodeSequence(images, scratch.path() / "video", SequenceEncodeOptions{});
+  const auto decodeAll = [&](int threads) {
+    auto source = openSequenceSource(scratch.path() / "video", threads);
+    std::vector<DecodedSosFrame> out(3);
+    for (std::int64_t k : {2, 0, 1}) source->decode(k, out[static_cast<size_t>(k)]);
+    return out;
+  };
+  const std::vector<DecodedSosFrame> one = decodeAll(1);
+  for (int threads : {3, 0}) {
+    const std::vector<DecodedSosFrame> many = decodeAll(threads);
+    for (size_t k = 0; k < 3; ++k)
+      for (size_t i = 0; i < 4; ++i) {
+        const DecodedPanorama &a = one[k].panoramas[i], &b = many[k].panoramas[i];
+        EXPECT_EQ(a.color.planes, b.color.planes) << threads << " threads, frame " << k << " panorama " << i;
+        EXPECT_EQ(a.depth, b.depth) << threads << " threads, frame " << k << " panorama " << i;
+        for (size_t g = 0; g < 3; ++g) {
+          ASSERT_EQ(a.tiles[g].tiles.size(), b.tiles[g].tiles.size());
+          for (size_t t = 0; t < a.tiles[g].tiles.size(); ++t) {
+            EXPECT_EQ(a.tiles[g].tiles[t].nearest, b.tiles[g].tiles[t].nearest);
+            EXPECT_EQ(a.tiles[g].tiles[t].farthest, b.tiles[g].tiles[t].farthest);
+          }
+        }
+      }
+  }
+  for (int bad : {-1, 65})
+    EXPECT_NE(errorOf([&] { openSequenceSource(scratch.path() / "video", bad); }).find("decode threads " + std::to_string(bad) + " is not 0"),
+              std::string::npos);
 }
 
 }  // namespace

@@ -68,10 +68,10 @@ class ImageSequenceSource : public SosFrameSource {
   DepthEncoding encoding_;
 };
 
-// Frames from eight video streams, decoded in parallel (a thread per stream, up to the machine's cores).
+// Frames from eight video streams, decoded in parallel (`threads` at a time; 0: as many as the machine's cores).
 class VideoSequenceSource : public SosFrameSource {
  public:
-  VideoSequenceSource(const fs::path& folder, SosManifest manifest) : manifest_(std::move(manifest)) {
+  VideoSequenceSource(const fs::path& folder, SosManifest manifest, int threads) : manifest_(std::move(manifest)), threads_(threads) {
     const std::int64_t frames = manifest_.sequence->frames;
     readers_.reserve(8);
     for (size_t i = 0; i < 8; ++i) {
@@ -96,7 +96,7 @@ class VideoSequenceSource : public SosFrameSource {
 
   void decode(std::int64_t index, DecodedSosFrame& out) override {
     std::array<std::exception_ptr, 8> failures;
-    parallelRows(8, 0, [&](int s) {
+    parallelRows(8, threads_, [&](int s) {
       try {
         decodeStream(static_cast<size_t>(s), index, out);
       } catch (...) {
@@ -125,6 +125,7 @@ class VideoSequenceSource : public SosFrameSource {
   }
 
   SosManifest manifest_;
+  int threads_ = 0;
   std::vector<VideoReader> readers_;
   std::array<std::int64_t, 8> next_{};
   std::array<VideoFrame, 4> scratch_;  // depth as decoded, before its codes move into the frame
@@ -132,7 +133,8 @@ class VideoSequenceSource : public SosFrameSource {
 
 }  // namespace
 
-std::unique_ptr<SosFrameSource> openSequenceSource(const fs::path& folder) {
+std::unique_ptr<SosFrameSource> openSequenceSource(const fs::path& folder, int decodeThreads) {
+  if (decodeThreads < 0 || decodeThreads > 64) throw Error("decode threads " + std::to_string(decodeThreads) + " is not 0 (one per core) to 64");
   const fs::path manifestPath = folder / "sos.json";
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) throw Error(folder.string() + ": dataset folder not found");
@@ -140,7 +142,7 @@ std::unique_ptr<SosFrameSource> openSequenceSource(const fs::path& folder) {
   if (!manifest.sequence) throw Error(manifestPath.string() + ": a still dataset (no \"sequence\"): nothing to play");
   int videos = 0;
   for (const PanoramaFiles& f : manifest.panoramas) videos += isVideoStreamName(f.color) + isVideoStreamName(f.depth);
-  if (videos == 8) return std::make_unique<VideoSequenceSource>(folder, std::move(manifest));
+  if (videos == 8) return std::make_unique<VideoSequenceSource>(folder, std::move(manifest), decodeThreads);
   if (videos == 0) return std::make_unique<ImageSequenceSource>(folder);
   throw Error(manifestPath.string() + ": " + std::to_string(videos) +
               " of the eight files are video streams and the rest image patterns; playback reads one kind (sosvr encode makes all eight video)");

@@ -25,6 +25,7 @@ struct PlaybackOptions {
   bool loop = true;
   double startSeconds = 0.0;  ///< content time at display time 0
   int queue = 3;              ///< decoded frames ahead at most
+  int decodeThreads = 0;      ///< video streams decoded at a time (0: one per core)
 };
 
 /// What one display frame showed.

@@ -47,8 +47,9 @@ class SosFrameSource {
 };
 
 /// The source for a sequence folder: its video streams (FFmpeg) or its image patterns (OpenImageIO). Opening reads
-/// frame 0's sizes; every later frame must have them. Throws sosvr::Error for a still dataset.
-std::unique_ptr<SosFrameSource> openSequenceSource(const std::filesystem::path& folder);
+/// frame 0's sizes; every later frame must have them. `decodeThreads` video streams decode at a time (0: one per
+/// core, up to the eight streams). Throws sosvr::Error for a still dataset, or threads outside 0 to 64.
+std::unique_ptr<SosFrameSource> openSequenceSource(const std::filesystem::path& folder, int decodeThreads = 0);
 
 class SequenceDecoder {
  public:

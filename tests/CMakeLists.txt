@@ -120,6 +120,14 @@ if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
   target_link_libraries(view_window_gl_test PRIVATE X11::X11)
   target_compile_definitions(view_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>" SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(view_window_gl_test sosvr)
+  # Sequence playback in a window: real time along the head motion, stopped by the viewer.
+  sosvr_add_test(play_window_gl_test LABEL gl OWN_CONTEXT SOURCES
+    cli/play_window_gltest.cpp
+    tool_process.cpp
+    xvfb_server.cpp)
+  target_link_libraries(play_window_gl_test PRIVATE X11::X11 nlohmann_json::nlohmann_json)
+  target_compile_definitions(play_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>")
+  add_dependencies(play_window_gl_test sosvr)
 endif()
 
 sosvr_add_test(gles_gl_test LABEL gl SOURCES
@@ -233,7 +241,11 @@ sosvr_add_cli_test(encode_needs_a_sequence cpu 1 "sos.json: file not found" enco
 unset(CLI_ABSENT)
 sosvr_add_cli_test(encode_unknown_codec cpu 2 "--codec: vp9 not in" encode ${CLI_OUT} --out ${CLI_OUT}/encode_none --codec vp9)
 sosvr_add_cli_test(encode_bad_depth cpu 2 "--depth: lossy:8 not in" encode ${CLI_OUT} --out ${CLI_OUT}/encode_none --depth lossy:8)
-sosvr_add_cli_test(play_needs_headless cpu 1 "sosvr play needs --headless" play --sos ${CLI_OUT})
+sosvr_add_cli_test(play_out_needs_headless cpu 1 "--out writes offscreen display frames: it needs --headless" play --sos ${CLI_OUT} --out ${CLI_OUT}/play_none)
+sosvr_add_cli_test(play_reads_the_sequence_before_the_window cpu 1 "room_plain/sos.json: a still dataset \\(no \"sequence\"\\): nothing to play"
+  play --sos ${CLI_OUT}/room_plain --display :none)
+set_tests_properties(cli.play_reads_the_sequence_before_the_window PROPERTIES DEPENDS cli.make_scene_without_ground_truth)
+sosvr_add_cli_test(play_pose_source_needs_a_window cpu 1 "--pose-source replay:none.jsonl plays in a window" play --sos ${CLI_OUT} --headless --pose-source replay:none.jsonl)
 sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --scene NAME" render --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_frame_of_a_traced_scene cpu 1 "frame 2 of a traced scene \\(it has frame 0 only" render --scene study --frame 2 --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_negative_frame cpu 2 "--frame" render --scene study --frame -1 --out ${CLI_OUT}/render_none.png)

@@ -18,11 +18,8 @@ platform::WindowOptions windowFor(const HeadsetDisplayOptions& o) {
 
 }  // namespace
 
-HeadsetDisplay::HeadsetDisplay(const HeadsetDisplayOptions& options, const SosDataset& dataset)
-    : context_(platform::WindowContext::create(windowFor(options))),
-      viewer_(options.viewer),
-      gpu_(dataset),
-      renderer_(gpu_) {
+HeadsetDisplay::HeadsetDisplay(const HeadsetDisplayOptions& options)
+    : context_(platform::WindowContext::create(windowFor(options))), viewer_(options.viewer) {
   context_.setSwapInterval(options.vsync ? 1 : 0);
   const int half = context_.window().width() / 2, height = context_.window().height();
   eyeWidth_ = std::max(16, static_cast<int>(std::lround(half * options.eyeScale)));
@@ -55,14 +52,14 @@ const gles::HiddenArea* HeadsetDisplay::hiddenArea(int side, const RenderSetting
 
 gles::ScreenTarget HeadsetDisplay::window() const { return {nullptr, context_.window().width(), context_.window().height()}; }
 
-double HeadsetDisplay::showStimulus(const Pose& head, RenderMode mode, const RenderSettings& settings) {
+double HeadsetDisplay::showStimulus(gles::SosRenderer& renderer, const Pose& head, RenderMode mode, const RenderSettings& settings) {
   const auto eyes = eyePoses(head, mode);
   double ms = 0.0;
   for (int side = 0; side < 2; ++side) {
-    renderer_.setHiddenArea(hiddenArea(side, settings));  // what the lens never shows is not shaded
-    ms += renderer_.renderEye(eyeCamera(eyes[static_cast<size_t>(side)], side), settings).frameMs();
+    renderer.setHiddenArea(hiddenArea(side, settings));  // what the lens never shows is not shaded
+    ms += renderer.renderEye(eyeCamera(eyes[static_cast<size_t>(side)], side), settings).frameMs();
     if (side == 0) screen_.clear(window(), glm::vec3(0.0f));
-    screen_.drawEye(window(), side, renderer_.outputTexture());
+    screen_.drawEye(window(), side, renderer.outputTexture());
   }
   context_.swapBuffers();
   return ms;

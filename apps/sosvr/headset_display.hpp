@@ -1,17 +1,16 @@
 #pragma once
-// What the subject sees during an interactive session: a window (desktop, or fullscreen on the headset's monitor)
-// showing both eyes side by side, predistorted for the headset's lenses when a viewer profile is given. It shows
-// a stimulus (the SOS rendered in a study mode), a blank rest screen, or a panel in the world (the rating screen).
+// What the viewer sees in an interactive session or playback: a window (desktop, or fullscreen on the headset's
+// monitor) showing both eyes side by side, predistorted for the headset's lenses when a viewer profile is given. It
+// shows a stimulus (an SOS rendered in a study mode by the caller's renderer: a still's, or a sequence player's), a
+// blank rest screen, or a panel in the world (the rating screen).
 #include <array>
 #include <map>
 #include <optional>
 #include <vector>
 
-#include "sosvr/core/data/sos_dataset.hpp"
 #include "sosvr/core/geometry/eye_camera.hpp"
 #include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/core/render/render_settings.hpp"
-#include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/panel_pass.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
@@ -33,11 +32,13 @@ struct HeadsetDisplayOptions {
 
 class HeadsetDisplay {
  public:
-  /// Opens the window and uploads the dataset; throws WindowError, EglError or GlError naming what failed.
-  HeadsetDisplay(const HeadsetDisplayOptions& options, const SosDataset& dataset);
+  /// Opens the window and makes its GL context current (renderers are made after it); throws WindowError, EglError
+  /// or GlError naming what failed.
+  explicit HeadsetDisplay(const HeadsetDisplayOptions& options);
 
-  /// Renders both eyes of `head` in `mode` and presents them; returns the frame's render time in milliseconds.
-  double showStimulus(const Pose& head, RenderMode mode, const RenderSettings& settings);
+  /// Renders both eyes of `head` in `mode` with `renderer` and presents them; returns the frame's render time in
+  /// milliseconds.
+  double showStimulus(gles::SosRenderer& renderer, const Pose& head, RenderMode mode, const RenderSettings& settings);
   /// The rest between stimuli: a uniform grey.
   void showBlank();
   /// A world-fixed panel seen from `head` in stereo.
@@ -60,8 +61,6 @@ class HeadsetDisplay {
   std::vector<hmd::DistortionMesh> meshes_;                       // per eye, with a viewer
   std::map<double, std::array<gles::HiddenArea, 2>> hiddenAreas_;  // by margin (hiddenAreaMarginPixels)
   int eyeWidth_ = 0, eyeHeight_ = 0;
-  gles::GpuSosDataset gpu_;
-  gles::SosRenderer renderer_;
   gles::StereoScreen screen_;  // per eye: the lens mesh, or the pass-through quad
   gles::PanelPass panel_;
 };

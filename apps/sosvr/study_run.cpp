@@ -151,7 +151,10 @@ int runStudy(const StudyRunOptions& o) {
     display.viewer = viewer;
     display.eyeScale = o.eyeScale;
     display.vsync = o.vsync;
-    HeadsetDisplay headsetDisplay(display, readSosDatasetWarning(o.sos));
+    const SosDataset dataset = readSosDatasetWarning(o.sos);  // a bad dataset fails before the window opens
+    HeadsetDisplay headsetDisplay(display);
+    const gles::GpuSosDataset gpu(dataset);
+    gles::SosRenderer stimulusRenderer(gpu);
     auto title = [&](const StudyTrial& t, const char* what) {
       headsetDisplay.setTitle("sosvr study: subject " + std::to_string(o.subject) + ", trial " + std::to_string(t.trial) + " of " +
                               std::to_string(trials.size()) + ": " + what);
@@ -183,7 +186,7 @@ int runStudy(const StudyRunOptions& o) {
       if (frame == 0) title(record.trial, record.first ? "first stimulus" : "second stimulus");
       schedule.frame(frame, static_cast<int>(std::lround(record.trial.timing.stimulusSeconds * kTrajectoryRate)), now());
       if (schedule.onTime())
-        renderMs += headsetDisplay.showStimulus(record.trajectory.back().pose, static_cast<RenderMode>(record.mode), RenderSettings{});
+        renderMs += headsetDisplay.showStimulus(stimulusRenderer, record.trajectory.back().pose, static_cast<RenderMode>(record.mode), RenderSettings{});
       if (schedule.resting()) title(record.trial, "rest");  // the rest screen is up before the rating
     };
     hooks.rate = [&](const StudyTrial& t) {

@@ -1,0 +1,92 @@
+// `sosvr play` in a window: the real tool on a private Xvfb plays a video sequence in real time along the head
+// motion until the motion ends, or until the viewer presses Escape or closes the window, with its pacing counts.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "scratch_folder.hpp"
+#include "tool_process.hpp"
+#include "xvfb_server.hpp"
+
+namespace sosvr {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return nlohmann::json::parse(text.str());
+}
+
+class PlayWindow : public testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new test::XvfbServer(1280, 720); }
+  static void TearDownTestSuite() { delete server_; }
+  void SetUp() override {
+    if (server_->display().empty()) GTEST_SKIP() << server_->why();
+    // Three frames of the moving room at 30 fps, encoded: the smallest real video sequence.
+    const fs::path images = scratch_.path() / "images";
+    const test::ToolRun made = test::runTool(SOSVR_TOOL,
+                                             {"make-scene", "--scene", "room", "--frames", "3", "--size", "128x64", "--samples", "1",
+                                              "--depth-encoding", "inverse_u16", "--near", "0.3", "--out", images.string()},
+                                             {}, scratch_.path());
+    ASSERT_EQ(made.exitCode, 0) << made.err;
+    const test::ToolRun encoded = test::runTool(SOSVR_TOOL, {"encode", images.string(), "--out", video().string()}, {}, scratch_.path());
+    ASSERT_EQ(encoded.exitCode, 0) << encoded.err;
+  }
+  fs::path video() const { return scratch_.path() / "video"; }
+
+  std::unique_ptr<test::ToolProcess> start(const std::string& synthetic) {
+    return std::make_unique<test::ToolProcess>(
+        SOSVR_TOOL,
+        std::vector<std::string>{"play", "--sos", video().string(), "--display", server_->display(), "--window", "160x80", "--synthetic",
+                                 synthetic, "--display-hz", "90", "--no-vsync", "--preset", "fast", "--json", json().string()},
+        std::vector<std::string>{}, scratch_.path());
+  }
+  fs::path json() const { return scratch_.path() / "play.json"; }
+
+  static test::XvfbServer* server_;
+  test::ScratchFolder scratch_;
+};
+test::XvfbServer* PlayWindow::server_ = nullptr;
+
+TEST_F(PlayWindow, PlaysInRealTimeUntilTheMotionEnds) {
+  // 90 poses at 90 Hz: a second of wall-clock playback.
+  const test::ToolRun run = start("90")->wait(120);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("window 160x80"), std::string::npos) << run.out;
+  const nlohmann::json doc = readJson(json());
+  EXPECT_TRUE(doc["realtime"].get<bool>());
+  EXPECT_GE(doc["display_frames"].get<int>(), 1);
+  EXPECT_GE(doc["content_frames_shown"].get<int>(), 1);
+  // Every display frame showed a content frame, held one that was late, or both; dropped frames were skipped.
+  EXPECT_LE(doc["held"].get<int>(), doc["display_frames"].get<int>());
+}
+
+TEST_F(PlayWindow, EscapeOrClosingTheWindowStopsItWithItsCounts) {
+  for (const bool close : {false, true}) {
+    auto tool = start("100000");  // 18 minutes of head motion: only the viewer ends it
+    unsigned long id = 0;
+    for (int k = 0; k < 6000 && !id; ++k) {
+      id = server_->findWindow("sosvr play: ").first;
+      if (!id) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_NE(id, 0u) << "no play window";
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    if (close) server_->sendClose(id);
+    else server_->sendKey(id, "Escape");
+    const test::ToolRun run = tool->wait(60);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_NE(run.out.find("content frames shown"), std::string::npos) << run.out;
+    EXPECT_GE(readJson(json())["display_frames"].get<int>(), 1);
+  }
+}
+
+}  // namespace
+}  // namespace sosvr

@@ -1,8 +1,8 @@
 # A video sequence through the command line: an image-pattern sequence of three stills (room, corridor, room) made
 # by `sosvr make-scene` becomes eight Matroska streams (`sosvr encode`); `render --frame` and `play --headless` read
-# them, with the pacing counts in play's JSON. Then the bad inputs: a still to encode or play, a missing stream,
-# streams whose frame count is not the sequence's, a truncated stream (the frames before the damage play, then one
-# line naming the file and the frame, exit 1).
+# them, with the pacing counts in play's JSON. Then the bad inputs: a still to encode or play, a missing stream, a
+# colour stream in a depth stream's place, streams whose frame count is not the sequence's, a truncated stream (the
+# frames before the damage play, then one line naming the file and the frame, exit 1).
 set(dir ${OUT_DIR}/video_sequence)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir}/images)
@@ -62,6 +62,11 @@ run(1 play --sos ${dir}/missing --headless --frames 2 --size 16x16)
 expect("${err}" "missing/top_right_depth.mkv: file not found")
 run(1 render --sos ${dir}/missing --frame 0 --size 16x16 --out ${dir}/none.png)
 expect("${err}" "missing/top_right_depth.mkv: file not found")
+# A colour stream where a depth stream belongs: named with both formats.
+file(COPY ${dir}/video/ DESTINATION ${dir}/swapped)
+file(COPY_FILE ${dir}/swapped/top_left.mkv ${dir}/swapped/top_left_depth.mkv)
+run(1 play --sos ${dir}/swapped --headless --frames 2 --size 16x16)
+expect("${err}" "swapped/top_left_depth.mkv: a yuv420p stream where depth \\(gray16le, gray12le or gray10le\\) belongs")
 file(COPY ${dir}/video/ DESTINATION ${dir}/count)
 file(READ ${dir}/count/sos.json manifest)
 string(REPLACE "\"frames\": 3" "\"frames\": 2" manifest "${manifest}")

@@ -58,7 +58,7 @@ Shape moved(const Shape& shape, const dvec3& offset, double yaw) {
 
 // Each group's seeded oscillation (docs/sequences.md, "Moving scenes"): period 3–6 s; a translation of amplitude
 // 3–12 cm along a random direction (horizontal when grounded); a group of one object also turns about its vertical
-// axis by up to 10–30°. Both as a·(sin(2πt/T + φ) − sin φ), so 0 s is the still scene and no point strays more than
+// axis by up to 10–30°. Both as a·(sin(2πt/T + φ) − sin φ), so 0 s is the still scene and no centre strays more than
 // twice the amplitude from its place. The layout's own random numbers are untouched: a seed lays out the same scene.
 void applyMotion(Scene& scene, const MotionGroups& groups, std::uint64_t seed, double seconds) {
   if (seconds == 0.0) return;

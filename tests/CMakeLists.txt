@@ -126,7 +126,7 @@ if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
     tool_process.cpp
     xvfb_server.cpp)
   target_link_libraries(play_window_gl_test PRIVATE X11::X11 nlohmann_json::nlohmann_json)
-  target_compile_definitions(play_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>")
+  target_compile_definitions(play_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>" SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(play_window_gl_test sosvr)
 endif()
 

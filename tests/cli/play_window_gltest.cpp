@@ -1,5 +1,6 @@
 // `sosvr play` in a window: the real tool on a private Xvfb plays a video sequence in real time along the head
-// motion until the motion ends, or until the viewer presses Escape or closes the window, with its pacing counts.
+// motion (the synthetic sway, or a recorded headset's) until the motion ends, or until the viewer presses Escape or
+// closes the window, with its pacing counts.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -42,12 +43,15 @@ class PlayWindow : public testing::Test {
   }
   fs::path video() const { return scratch_.path() / "video"; }
 
-  std::unique_ptr<test::ToolProcess> start(const std::string& synthetic) {
-    return std::make_unique<test::ToolProcess>(
-        SOSVR_TOOL,
-        std::vector<std::string>{"play", "--sos", video().string(), "--display", server_->display(), "--window", "160x80", "--synthetic",
-                                 synthetic, "--display-hz", "90", "--no-vsync", "--preset", "fast", "--json", json().string()},
-        std::vector<std::string>{}, scratch_.path());
+  // The head from `motion`: {"--synthetic", "N"} or {"--pose-source", SPEC}.
+  std::unique_ptr<test::ToolProcess> start(const std::vector<std::string>& motion) {
+    std::vector<std::string> args = {"play",        "--sos", video().string(), "--display", server_->display(), "--window", "160x80",
+                                     "--no-vsync", "--preset", "fast",         "--json",    json().string()};
+    args.insert(args.end(), motion.begin(), motion.end());
+    return std::make_unique<test::ToolProcess>(SOSVR_TOOL, args, std::vector<std::string>{}, scratch_.path());
+  }
+  std::unique_ptr<test::ToolProcess> startSynthetic(const std::string& frames) {
+    return start(std::vector<std::string>{"--synthetic", frames, "--display-hz", "90"});
   }
   fs::path json() const { return scratch_.path() / "play.json"; }
 
@@ -58,7 +62,7 @@ test::XvfbServer* PlayWindow::server_ = nullptr;
 
 TEST_F(PlayWindow, PlaysInRealTimeUntilTheMotionEnds) {
   // 90 poses at 90 Hz: a second of wall-clock playback.
-  const test::ToolRun run = start("90")->wait(120);
+  const test::ToolRun run = startSynthetic("90")->wait(120);
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("window 160x80"), std::string::npos) << run.out;
   const nlohmann::json doc = readJson(json());
@@ -69,9 +73,17 @@ TEST_F(PlayWindow, PlaysInRealTimeUntilTheMotionEnds) {
   EXPECT_LE(doc["held"].get<int>(), doc["display_frames"].get<int>());
 }
 
+// A recorded headset (the Rift DK2 capture of a head turn) drives the head, for the capture's length.
+TEST_F(PlayWindow, ARecordedHeadsetDrivesTheHead) {
+  const test::ToolRun run = start(std::vector<std::string>{"--pose-source", "replay:" SOSVR_SOURCE_DIR "/tests/data/rift_turn.soshid"})->wait(120);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("head from rift replay of"), std::string::npos) << run.out;
+  EXPECT_GE(readJson(json())["display_frames"].get<int>(), 1);
+}
+
 TEST_F(PlayWindow, EscapeOrClosingTheWindowStopsItWithItsCounts) {
   for (const bool close : {false, true}) {
-    auto tool = start("100000");  // 18 minutes of head motion: only the viewer ends it
+    auto tool = startSynthetic("100000");  // 18 minutes of head motion: only the viewer ends it
     unsigned long id = 0;
     for (int k = 0; k < 6000 && !id; ++k) {
       id = server_->findWindow("sosvr play: ").first;

@@ -127,7 +127,9 @@ int runEvalStored(const EvalOptions& o) {
       scoreStoredViews(first, folderOf(k), indices[k], settings, true, views, doc["views"]);
       continue;
     }
-    const SosDataset frame = k == 0 ? first : readSosDataset(o.sos, nullptr, k);
+    std::optional<SosDataset> later;  // frame 0 is `first`, read already
+    if (k > 0) later = readSosDataset(o.sos, nullptr, k);
+    const SosDataset& frame = later ? *later : first;
     requireSequenceSizes(frame, first.sizes(), o.sos);
     std::vector<ViewQuality> frameViews;
     nlohmann::json viewDoc;

@@ -102,18 +102,15 @@ struct RowHead {
   }
 };
 
-void printSummary(const gles::SequencePlayer& player) {
+// The counts and timing medians on stdout, and with --json the counts and percentiles.
+void report(const PlayOptions& o, const gles::SequencePlayer& player, bool realtime, const std::string& renderer) {
   const PacingCounts& counts = player.counts();
   const gles::PlaybackTimes times = player.times();
   std::printf("%lld display frames, %lld content frames shown, %lld held, %lld dropped; decode %.1f ms, upload %.1f ms, render %.1f ms (medians)\n",
               static_cast<long long>(counts.displayFrames), static_cast<long long>(counts.contentFramesShown), static_cast<long long>(counts.held),
               static_cast<long long>(counts.dropped), times.decodeMs.empty() ? 0.0 : median(times.decodeMs),
               times.uploadMs.empty() ? 0.0 : median(times.uploadMs), times.renderMs.empty() ? 0.0 : median(times.renderMs));
-}
-
-void writePlayJson(const PlayOptions& o, const gles::SequencePlayer& player, bool realtime, const std::string& renderer) {
-  const PacingCounts& counts = player.counts();
-  const gles::PlaybackTimes times = player.times();
+  if (o.json.empty()) return;
   nlohmann::json doc;
   doc["display_frames"] = counts.displayFrames;
   doc["content_frames_shown"] = counts.contentFramesShown;
@@ -196,8 +193,7 @@ int playHeadless(const PlayOptions& o, const RenderSettings& settings, RenderMod
     printShown(!o.realtime && rows.size() <= 20, f, t, shown);
   }
   if (staging) staging->commit();
-  printSummary(player);
-  if (!o.json.empty()) writePlayJson(o, player, o.realtime, caps.renderer);
+  report(o, player, o.realtime, caps.renderer);
   if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
   return 0;
 }
@@ -207,7 +203,7 @@ int playHeadless(const PlayOptions& o, const RenderSettings& settings, RenderMod
 // length; --frames), the content ends (--no-loop), or the viewer closes the window or presses Escape.
 int playWindowed(const PlayOptions& o, const RenderSettings& settings, RenderMode mode) {
   if (!o.out.empty()) throw Error("--out writes offscreen display frames: it needs --headless");
-  openSequenceSource(o.sos, o.decodeThreads);  // a sequence that cannot play fails before the window opens
+  std::unique_ptr<SosFrameSource> source = openSequenceSource(o.sos, o.decodeThreads);  // a bad sequence fails before the window opens
   HeadsetDisplayOptions options;
   std::tie(options.window.width, options.window.height) = parseSize(o.window);
   options.window.title = "sosvr play: " + fs::path(o.sos).filename().string();
@@ -222,14 +218,13 @@ int playWindowed(const PlayOptions& o, const RenderSettings& settings, RenderMod
 
   HeadsetDisplay display(options);
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-  gles::SequencePlayer player(o.sos, settings, playbackOptions(o, true));
+  gles::SequencePlayer player(std::move(source), settings, playbackOptions(o, true));
   printHeader(o, player, caps.renderer, device ? "head from " + device->description : std::to_string(rows.size()) + " poses",
               "window " + o.window + (options.viewer ? " (predistorted)" : ""));
   const auto wallStart = std::chrono::steady_clock::now();
   const std::int64_t lastNs = device ? (device->live() ? INT64_MAX : std::llround(device->replaySeconds * 1e9))
                                      : displayNs(o, rows.back(), rows.size() - 1);
-  std::optional<RowHead> rowHead;
-  if (!device) rowHead.emplace(RowHead{o, rows});
+  RowHead rowHead{o, rows};
   bool closed = false;
   for (size_t f = 0; !closed && (o.frames == 0 || f < static_cast<size_t>(o.frames)); ++f) {
     for (const auto& e : display.events())
@@ -237,12 +232,11 @@ int playWindowed(const PlayOptions& o, const RenderSettings& settings, RenderMod
                (e.type == platform::WindowEvent::Type::KeyPressed && e.key == platform::Key::Escape);
     const std::int64_t t = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - wallStart).count();
     if (closed || t > lastNs || player.ended(t)) break;
-    const Pose head = !device ? rowHead->at(t) : device->poses->estimate(device->live() ? device->now() : static_cast<double>(t) * 1e-9).pose;
+    const Pose head = !device ? rowHead.at(t) : device->poses->estimate(device->live() ? device->now() : static_cast<double>(t) * 1e-9).pose;
     const gles::PlaybackFrame shown = player.step(t, [&](gles::SosRenderer& renderer) { display.showStimulus(renderer, head, mode, settings); });
     printShown(false, f, t, shown);
   }
-  printSummary(player);
-  if (!o.json.empty()) writePlayJson(o, player, true, caps.renderer);
+  report(o, player, true, caps.renderer);
   return 0;
 }
 

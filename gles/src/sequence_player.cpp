@@ -27,8 +27,11 @@ DatasetSizes sizesOf(const DecodedSosFrame& frame) {
 }  // namespace
 
 SequencePlayer::SequencePlayer(const std::filesystem::path& sequence, const RenderSettings& expected, const PlaybackOptions& options)
+    : SequencePlayer(openSequenceSource(sequence, options.decodeThreads), expected, options) {}
+
+SequencePlayer::SequencePlayer(std::unique_ptr<SosFrameSource> source, const RenderSettings& expected, const PlaybackOptions& options)
     : options_(options),
-      decoder_(std::make_unique<SequenceDecoder>(openSequenceSource(sequence, options.decodeThreads), SequenceDecoder::Options{options.queue, options.loop})),
+      decoder_(std::make_unique<SequenceDecoder>(std::move(source), SequenceDecoder::Options{options.queue, options.loop})),
       clock_(clockOptions(decoder_->source().manifest(), options)) {
   if (expected.edgeDensity == EdgeDensity::Full)
     throw Error("--edge-density full needs the depth on the CPU, which playback does not keep (use downsampled)");

@@ -61,16 +61,20 @@ class PlayWindow : public testing::Test {
 test::XvfbServer* PlayWindow::server_ = nullptr;
 
 TEST_F(PlayWindow, PlaysInRealTimeUntilTheMotionEnds) {
-  // 90 poses at 90 Hz: a second of wall-clock playback.
-  const test::ToolRun run = startSynthetic("90")->wait(120);
+  // 180 poses at 90 Hz: two seconds of wall-clock playback.
+  const test::ToolRun run = startSynthetic("180")->wait(120);
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("window 160x80"), std::string::npos) << run.out;
   const nlohmann::json doc = readJson(json());
   EXPECT_TRUE(doc["realtime"].get<bool>());
   EXPECT_GE(doc["display_frames"].get<int>(), 1);
   EXPECT_GE(doc["content_frames_shown"].get<int>(), 1);
-  // Every display frame showed a content frame, held one that was late, or both; dropped frames were skipped.
-  EXPECT_LE(doc["held"].get<int>(), doc["display_frames"].get<int>());
+  // The content moved on with the wall clock, however few display frames llvmpipe managed: the frames shown and
+  // skipped are the 30 fps content frames due over the motion's 2 s (60), less those due after the last display
+  // frame began (54 measured at 17 display frames); 30 unless one frame took a whole second.
+  const int passed = doc["content_frames_shown"].get<int>() + doc["dropped"].get<int>();
+  EXPECT_GE(passed, 30) << doc.dump();
+  EXPECT_LE(passed, 61) << doc.dump();
 }
 
 // A recorded headset (the Rift DK2 capture of a head turn) drives the head, for the capture's length.

@@ -30,6 +30,21 @@ inline SosDataset syntheticDataset(int w, int h, int depthFactor = 1, unsigned s
   return d;
 }
 
+/// `count` synthetic datasets (w×h, seeds seed, seed + 1, …; inverse_u16 depth from 0.5 m to infinity) written into
+/// `folder` (created) as an image sequence at `rate`; returns them as generated.
+inline std::vector<SosDataset> writeSyntheticSequence(const std::filesystem::path& folder, int count, int w, int h, unsigned seed,
+                                                      FrameRate rate = FrameRate{30, 1}) {
+  std::filesystem::create_directories(folder);
+  std::vector<SosDataset> frames;
+  for (int k = 0; k < count; ++k) {
+    frames.push_back(syntheticDataset(w, h, 1, seed + static_cast<unsigned>(k)));
+    frames.back().manifest.depthEncoding = DepthEncoding::inverseU16(0.5, INFINITY);
+    writeSosSequenceFrame(folder, frames.back(), k);
+  }
+  writeSosSequenceManifest(folder, frames[0].manifest, SequenceInfo{rate, count, 0});
+  return frames;
+}
+
 inline void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }

@@ -100,13 +100,7 @@ TEST(SosSequence, TheManifestReadsValidatesAndWritesTheSequence) {
 // The sequence writer's files read back frame by frame, in the names docs/sequences.md gives.
 TEST(SosSequence, WrittenFramesReadBackAsTheSequence) {
   test::ScratchFolder scratch;
-  std::vector<SosDataset> frames;
-  for (int k = 0; k < 2; ++k) {
-    frames.push_back(test::syntheticDataset(16, 8, 1, 20 + k));
-    frames.back().manifest.depthEncoding = DepthEncoding::inverseU16(0.5, INFINITY);
-    writeSosSequenceFrame(scratch.path(), frames.back(), k);
-  }
-  writeSosSequenceManifest(scratch.path(), frames[0].manifest, SequenceInfo{parseFrameRate("25"), 2, 0});
+  const std::vector<SosDataset> frames = test::writeSyntheticSequence(scratch.path(), 2, 16, 8, 20, parseFrameRate("25"));
   EXPECT_TRUE(fs::exists(scratch.path() / "bottom_right_depth_00001.png"));
   for (int k = 0; k < 2; ++k) {
     const SosDataset read = readSosDataset(scratch.path(), nullptr, k);

@@ -255,14 +255,7 @@ TEST(VideoStream, BadFilesAreOneLineNamingFileAndFrame) {
 TEST(VideoStream, DecodeThreadsChangeNoFrame) {
   test::ScratchFolder scratch;
   const fs::path images = scratch.path() / "images";
-  fs::create_directories(images);
-  std::vector<SosDataset> frames;
-  for (int k = 0; k < 3; ++k) {
-    frames.push_back(test::syntheticDataset(32, 16, 1, 40 + k));
-    frames.back().manifest.depthEncoding = DepthEncoding::inverseU16(0.5, INFINITY);
-    writeSosSequenceFrame(images, frames.back(), k);
-  }
-  writeSosSequenceManifest(images, frames[0].manifest, SequenceInfo{FrameRate{30, 1}, 3, 0});
+  test::writeSyntheticSequence(images, 3, 32, 16, 40);
   encodeSequence(images, scratch.path() / "video", SequenceEncodeOptions{});
   const auto decodeAll = [&](int threads) {
     auto source = openSequenceSource(scratch.path() / "video", threads);

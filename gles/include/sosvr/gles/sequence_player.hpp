@@ -45,6 +45,8 @@ class SequencePlayer {
   /// Opens the sequence (a source of either kind, openSequenceSource), allocates its double-buffered textures and the
   /// renderer for `expected`, starts decoding and waits for the first frame due. Throws sosvr::Error / GlError.
   SequencePlayer(const std::filesystem::path& sequence, const RenderSettings& expected, const PlaybackOptions& options);
+  /// As above, from a source already opened (a caller that checks the sequence before it has a GL context).
+  SequencePlayer(std::unique_ptr<SosFrameSource> source, const RenderSettings& expected, const PlaybackOptions& options);
   ~SequencePlayer();
 
   const SosManifest& manifest() const { return decoder_->source().manifest(); }

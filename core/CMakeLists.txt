@@ -50,6 +50,7 @@ add_library(sos_core STATIC
   src/render/render_settings.cpp
   src/render/scene_requirements.cpp
   src/render/splat_tiles.cpp
+  src/render/supersampling.cpp
   src/scenes/builtin_scenes.cpp
   src/scenes/ground_truth.cpp
   src/scenes/procedural.cpp

@@ -67,6 +67,7 @@ set(SOSVR_SHADER_FILES
   shaders/no_distance.glsl
   shaders/panorama_sampling.glsl
   shaders/resolve.frag
+  shaders/resolve_supersampled.frag
   shaders/sos_geometry.glsl
   shaders/splat.frag
   shaders/splat.vert

@@ -55,6 +55,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/rating_screen_test.cpp
   core/ray_tracer_test.cpp
   core/reference_renderer_test.cpp
+  core/supersampling_test.cpp
   core/sos_dataset_test.cpp
   core/sos_sequence_test.cpp
   core/sos_source_test.cpp
@@ -145,6 +146,7 @@ sosvr_add_test(renderer_gl_test LABEL gl SOURCES
   gles/sequence_playback_gltest.cpp
   gles/visibility_mask_gltest.cpp
   gles/sos_renderer_gltest.cpp
+  gles/supersampling_gltest.cpp
   gles/work_counting_gltest.cpp)
 target_compile_definitions(renderer_gl_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -250,8 +252,9 @@ sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --sc
 sosvr_add_cli_test(render_frame_of_a_traced_scene cpu 1 "frame 2 of a traced scene \\(it has frame 0 only" render --scene study --frame 2 --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_negative_frame cpu 2 "--frame" render --scene study --frame -1 --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_bad_knob cpu 2 "--depth-downsample" render --scene room --depth-downsample 3)
-sosvr_add_cli_test(render_bad_eye_scale cpu 2 "--eye-scale: must be in .0, 1., not .0\\.01x" render --scene room --eye-scale 0.01x)
+sosvr_add_cli_test(render_bad_eye_scale cpu 2 "--eye-scale: must be in .0, 1. or 2 to 4, not .0\\.01x" render --scene room --eye-scale 0.01x)
 sosvr_add_cli_test(render_bad_max_point_size cpu 2 "--max-point-size: must be 1 to 64, not .65" render --scene room --max-point-size 65)
+sosvr_add_cli_test(render_fractional_supersampling cpu 2 "--eye-scale: must be in .0, 1. or 2 to 4, not .2\\.5." render --scene room --eye-scale 2.5)
 set(CLI_ABSENT ${CLI_OUT}/render_frames)
 sosvr_add_cli_test(render_bad_trajectory cpu 1 "bad_poses.csv:2: invalid pose"
   render --scene room --trajectory ${CLI_OUT}/bad_poses.csv --out ${CLI_OUT}/render_frames)

@@ -1,18 +1,51 @@
 #include "sosvr/gles/resolve_pass.hpp"
 
-namespace sosvr::gles {
+#include "sosvr/core/render/supersampling.hpp"
 
-ResolvePass::ResolvePass(const RenderSettings& expected) {
-  if (expected.eyeScale < 1.0) resolve_.get();
+namespace sosvr::gles {
+namespace {
+
+std::vector<std::string> rowOrderDefines(bool bottomUp) {
+  return bottomUp ? std::vector<std::string>{"BOTTOM_UP"} : std::vector<std::string>{};
 }
 
-StageWork ResolvePass::draw(EyeTargets& targets) {
-  const Bound& b = resolve_.get(targets.bottomUp ? std::vector<std::string>{"BOTTOM_UP"} : std::vector<std::string>{});
+std::vector<std::string> reduceDefines(int factor, bool bottomUp) {
+  std::vector<std::string> defines = rowOrderDefines(bottomUp);
+  defines.push_back("FACTOR " + std::to_string(factor));
+  return defines;
+}
+
+}  // namespace
+
+ResolvePass::ResolvePass(const RenderSettings& expected) {
+  if (expected.eyeScale < 1.0) upsample_.get();
+  if (expected.eyeScale > 1.0) reduce_.get(reduceDefines(supersamplingFactor(expected), false));
+}
+
+StageWork ResolvePass::draw(EyeTargets& targets, double depthTolerance) {
+  const std::size_t colorRead = 4 * bytesPerTexel(GL_RGBA16F);
+  if (targets.layout.eyeWidth <= targets.layout.outputWidth) {
+    const Upsample& b = upsample_.get(rowOrderDefines(targets.bottomUp));
+    b.program.use();
+    targets.composite.texture.bind(0);
+    b.image.set(0);
+    drawFullscreenInto(targets.finalOutput());
+    return drawWork(targets.finalOutput().pixels(), bytesPerTexel(GL_SRGB8_ALPHA8), colorRead);
+  }
+  const int factor = targets.layout.eyeWidth / targets.layout.outputWidth;
+  const Reduce& b = reduce_.get(reduceDefines(factor, targets.bottomUp));
   b.program.use();
   targets.composite.texture.bind(0);
+  targets.mergeDistance.bind(1);
   b.image.set(0);
+  b.distance.set(1);
+  b.tolerance.set(static_cast<float>(depthTolerance));
   drawFullscreenInto(targets.finalOutput());
-  return drawWork(targets.finalOutput().pixels(), bytesPerTexel(GL_SRGB8_ALPHA8), 4 * bytesPerTexel(GL_RGBA16F));
+  // Per output pixel: its factor² distances and colours, and at an even factor the 4x4 of the centre's Catmull-Rom.
+  const std::size_t covered = static_cast<std::size_t>(factor) * factor;
+  const std::size_t colours = covered + (factor % 2 == 0 ? 16 : 0);
+  return drawWork(targets.finalOutput().pixels(), bytesPerTexel(GL_SRGB8_ALPHA8),
+                  covered * bytesPerTexel(GL_R32F) + colours * bytesPerTexel(GL_RGBA16F));
 }
 
 }  // namespace sosvr::gles

@@ -144,7 +144,7 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
 
   if (targets_.layout.scaled()) {
     timer_->begin(stageName(Stage::Resolve));
-    record(Stage::Resolve, resolve_.draw(targets_));
+    record(Stage::Resolve, resolve_.draw(targets_, s.depthTolerance));
     timer_->end();
   }
 

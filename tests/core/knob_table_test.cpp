@@ -66,7 +66,7 @@ TEST(KnobTable, EveryRowParsesValidatesAndRoundTripsThroughJson) {
 
 TEST(KnobTable, OutOfRangeValuesAreNamedByKnobAndFlag) {
   RenderSettings s;
-  EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("eye_scale"), "0"); }), "eye_scale (--eye-scale) must be in (0, 1], not '0'");
+  EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("eye_scale"), "0"); }), "eye_scale (--eye-scale) must be in (0, 1] or 2 to 4, not '0'");
   EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("--depth-downsample"), "3"); }),
             "depth_downsample (--depth-downsample) must be 1, 2 or 4, not '3'");
   EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("closing_radius"), "2.5"); }), "closing_radius (--closing-radius) must be 0 to 16, not '2.5'");
@@ -80,7 +80,7 @@ TEST(KnobTable, OutOfRangeValuesAreNamedByKnobAndFlag) {
   EXPECT_EQ(errorOf([&] { s.validate(); }), "max_point_size (--max-point-size) must be 1 to 64, not '0'");
   s = RenderSettings{};
   s.eyeScale = 1.5;
-  EXPECT_EQ(errorOf([&] { s.validate(); }), "eye_scale (--eye-scale) must be in (0, 1], not '1.5'");
+  EXPECT_EQ(errorOf([&] { s.validate(); }), "eye_scale (--eye-scale) must be in (0, 1] or 2 to 4, not '1.5'");
   EXPECT_NE(errorOf([] { knobNamed("--no-such-knob"); }).find("unknown knob '--no-such-knob'"), std::string::npos);
 }
 
@@ -104,7 +104,9 @@ TEST(KnobTable, PresetsAreRowsOfTheTable) {
   }
   RenderSettings quality = renderPreset("quality").settings;
   EXPECT_EQ(quality.footprint, Footprint::Trilinear);
+  EXPECT_EQ(quality.eyeScale, 3.0);
   quality.footprint = Footprint::Off;
+  quality.eyeScale = 1.0;
   EXPECT_EQ(describeKnobs(quality), describeKnobs(RenderSettings{}));  // otherwise the paper's algorithm
 }
 

@@ -6,6 +6,7 @@
 
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/render/render_presets.hpp"
+#include "sosvr/core/render/supersampling.hpp"
 
 namespace sosvr {
 namespace {
@@ -24,13 +25,15 @@ TEST(RenderPresets, EveryPresetIsValidAndNamedOnce) {
 TEST(RenderPresets, QualityIsThePapersAlgorithmAndTheOthersTradeResolutionForTime) {
   const RenderSettings paper;
   const RenderSettings& quality = renderPreset("quality").settings;
-  EXPECT_EQ(quality.footprint, Footprint::Trilinear);  // the paper's algorithm, with the lookup's aliasing removed
+  // The paper's algorithm, supersampled (an odd factor: a rendered sample at every output pixel's centre) and with
+  // the lookup's aliasing removed.
+  EXPECT_EQ(quality.footprint, Footprint::Trilinear);
+  EXPECT_EQ(supersamplingFactor(quality), 3);
   EXPECT_EQ(quality.depthDownsample, paper.depthDownsample);
   EXPECT_EQ(quality.binning, paper.binning);
   EXPECT_EQ(quality.closingRadius, paper.closingRadius);
   EXPECT_EQ(quality.filter, paper.filter);
   EXPECT_EQ(quality.hypotheses, paper.hypotheses);
-  EXPECT_EQ(quality.eyeScale, paper.eyeScale);
   EXPECT_EQ(quality.refineIterations, paper.refineIterations);
   // Each faster preset renders fewer internal pixels than the one before it, and keeps all four hypotheses (the
   // nearest two lose 7 dB on the bench's scene: disocclusions then have no second view).

@@ -72,7 +72,7 @@ GpuSosDataset* OpenXrOutput::gpu_ = nullptr;
 // Rows in GL's order come from the composite (or the resolve) reading mirrored coordinates: the same pixels, so the
 // image the runtime reads is the renderer's own turned upside down in memory, and readColor gives it back upright.
 TEST_F(OpenXrOutput, ForeignBottomUpImageHoldsTheSameImageMirrored) {
-  for (double eyeScale : {1.0, 0.5}) {
+  for (double eyeScale : {1.0, 0.5, 2.0}) {
     RenderSettings s;
     s.eyeScale = eyeScale;
     SosRenderer renderer(*gpu_, s);
@@ -85,9 +85,10 @@ TEST_F(OpenXrOutput, ForeignBottomUpImageHoldsTheSameImageMirrored) {
     // The image's memory, read as bottom-up rows: upright only if GL's row 0 holds the image's bottom row.
     const ColorImage raw = readSrgb8Color(&image.target.framebuffer, image.target.width, image.target.height, RowOrder::BottomUp);
     EXPECT_NO_GL_ERROR();
-    if (eyeScale == 1.0) {
-      EXPECT_EQ(largestDifference(own, upright), 0);  // texel fetches at mirrored integer positions: exact
-      EXPECT_EQ(largestDifference(own, raw), 0);
+    if (eyeScale != 0.5) {
+      // Texel fetches at mirrored integer positions (the supersampled resolve's too): exact.
+      EXPECT_EQ(largestDifference(own, upright), 0) << "eye scale " << eyeScale;
+      EXPECT_EQ(largestDifference(own, raw), 0) << "eye scale " << eyeScale;
     } else {
       // The resolve's bilinear read at 1 − v: the weights may differ in their last bit, so one sRGB code at most.
       EXPECT_LE(largestDifference(own, upright), 1) << "eye scale " << eyeScale;

@@ -83,9 +83,11 @@ const std::array<Knob, 18>& knobRows() {
     {"hypotheses", "--hypotheses", Kind::Integer, {"1", "2", "4"}, 1, 4, false, "Panoramas used: 4, or the nearest 2 or 1",
      [](const RenderSettings& s) { return std::to_string(s.hypotheses); },
      [](RenderSettings& s, std::string_view t) { s.hypotheses = integerOf(t); }},
-    {"eye_scale", "--eye-scale", Kind::Real, {}, 0.0, 1.0, true, "Internal resolution relative to the output",
+    {"eye_scale", "--eye-scale", Kind::Real, {}, 0.0, 4.0, true,
+     "Internal resolution relative to the output; 2, 3 or 4 supersample (silhouette pixels average their footprint, "
+     "the rest keep their centre: the factor squared in time and target memory)",
      [](const RenderSettings& s) { return numberText(s.eyeScale); },
-     [](RenderSettings& s, std::string_view t) { s.eyeScale = realOf(t); }},
+     [](RenderSettings& s, std::string_view t) { s.eyeScale = realOf(t); }, 1.0},
     {"beta", "--beta", Kind::Real, {}, 0.0, 1e4, false, "Softmax sharpness of the view-dependent blend (1/m)",
      [](const RenderSettings& s) { return numberText(s.beta); },
      [](RenderSettings& s, std::string_view t) { s.beta = realOf(t); }},
@@ -139,7 +141,8 @@ bool inRangeText(const Knob& knob, std::string_view text) {
     }
     case Kind::Real: {
       const auto v = parseNumber(text);
-      return v && std::isfinite(*v) && (knob.lowOpen ? *v > knob.low : *v >= knob.low) && *v <= knob.high;
+      return v && std::isfinite(*v) && (knob.lowOpen ? *v > knob.low : *v >= knob.low) && *v <= knob.high &&
+             (*v <= knob.wholeAbove || *v == std::floor(*v));
     }
     case Kind::Choice:
       for (const auto c : knob.choices)
@@ -165,7 +168,11 @@ std::string Knob::rangeText() const {
   };
   switch (kind) {
     case Kind::Integer: return choices.empty() ? numberText(low) + " to " + numberText(high) : list();
-    case Kind::Real: return std::string(lowOpen ? "in (" : "in [") + numberText(low) + ", " + numberText(high) + "]";
+    case Kind::Real: {
+      if (!(wholeAbove < high)) return std::string(lowOpen ? "in (" : "in [") + numberText(low) + ", " + numberText(high) + "]";
+      return std::string(lowOpen ? "in (" : "in [") + numberText(low) + ", " + numberText(wholeAbove) + "] or " +
+             numberText(std::floor(wholeAbove) + 1) + " to " + numberText(high);
+    }
     case Kind::Choice: return list();
     case Kind::Switch: return "true or false";
   }

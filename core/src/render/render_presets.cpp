@@ -12,10 +12,11 @@ namespace sosvr {
 namespace {
 
 // Each preset is a row of knob values over the defaults, named as in the knob table.
-// Quality is the paper's algorithm plus the footprint-aware lookup, which changes no pixel where an eye pixel covers
-// under two texels (nearly all of the headset's eye on a 4096-wide SOS) and removes the lookup's aliasing where it
-// covers more.
-constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}};
+// Quality is the paper's algorithm supersampled 3x per axis (silhouette pixels blend foreground and background by
+// coverage; the rest keep their centre, the odd factor putting a rendered sample there) plus the footprint-aware
+// lookup, which changes no pixel where an eye pixel covers under two texels and removes the lookup's aliasing where
+// it covers more. sosvr eval --all --viewpoints 1200: see README "Accuracy"; nine times the default's pixels.
+constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}, {"eye_scale", "3"}};
 // Balanced is the cheapest point of the measured front at 28 dB or more (sosvr bench --quick: 9.5-12.3x the floor
 // in three runs, 28.04 dB): the splat downsampled away from depth edges and at every texel at them.
 constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
@@ -28,7 +29,7 @@ constexpr std::pair<std::string_view, std::string_view> kFast[] = {
 
 std::span<const RenderPreset> renderPresets() {
   static const std::array<RenderPreset, 3> presets = {{
-      {"quality", "the paper's algorithm with the footprint-aware lookup", knobsFromPairs(kQuality)},
+      {"quality", "the paper's algorithm supersampled 3x, with the footprint-aware lookup", knobsFromPairs(kQuality)},
       {"balanced", "integer binning, depth/2 with full edges, bilinear lookup, eye scale 0.75", knobsFromPairs(kBalanced)},
       {"fast", "integer binning, depth/4, closing 1, nearest lookup, eye scale 0.35", knobsFromPairs(kFast)},
   }};

@@ -1,6 +1,7 @@
 #pragma once
 // The renderer's knobs as one table (a row per RenderSettings field): name, command-line flag, range, default and
 // help. Validation, the CLI's options, describe(), bench's JSON and the presets all read it, so a new knob is one row.
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -27,6 +28,8 @@ struct Knob {
   std::string_view help;
   std::string (*get)(const RenderSettings&) = nullptr;       ///< the value as text ("4", "0.75", "bicubic", "true")
   void (*put)(RenderSettings&, std::string_view) = nullptr;  ///< sets it from that text, unchecked beyond its type
+  /// Real: above this, whole numbers only ("(0, 1] or 2 to 4": eye scale, whose supersampling factors are whole).
+  double wholeAbove = std::numeric_limits<double>::infinity();
 
   /// The allowed values in words, for messages and help: "1, 2 or 4", "0 to 16", "(0, 1]", "on or off".
   std::string rangeText() const;

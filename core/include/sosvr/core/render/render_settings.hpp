@@ -37,7 +37,7 @@ struct RenderSettings {
   LookupFilter filter = LookupFilter::Bicubic;
   Footprint footprint = Footprint::Off;
   int hypotheses = 4;            ///< 4, or the 2 or 1 panoramas whose vantage is nearest the eye
-  double eyeScale = 1.0;         ///< internal resolution relative to the output, (0, 1]
+  double eyeScale = 1.0;         ///< internal resolution relative to the output, (0, 2] (above 1: supersampled)
   double beta = 25.0;            ///< softmax sharpness (1/m) of the view-dependent blend
   double depthTolerance = 0.05;  ///< relative: hypotheses nearer than (1 + tol)·nearest blend, farther ones lose
   int refineIterations = 0;      ///< fixed-point steps moving each hypothesis's distance onto its panorama's depth surface

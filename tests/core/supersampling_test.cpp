@@ -1,0 +1,92 @@
+// The supersampled eye's reduction to the output (the CPU twin of resolve_supersampled.frag).
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "sosvr/core/error.hpp"
+#include "sosvr/core/render/knob_table.hpp"
+#include "sosvr/core/render/supersampling.hpp"
+
+namespace sosvr {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+ColorImage ramp(int w, int h) {
+  ColorImage c(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) c.set(x, y, glm::vec3(0.01f * x, 0.02f * y, 0.5f));
+  return c;
+}
+
+DepthImage flat(int w, int h, float d) {
+  DepthImage out(w, h);
+  std::fill(out.values.begin(), out.values.end(), d);
+  return out;
+}
+
+TEST(Supersampling, FactorIsTheEyeScaleAboveOne) {
+  RenderSettings s;
+  EXPECT_EQ(supersamplingFactor(s), 1);
+  s.eyeScale = 0.5;
+  EXPECT_EQ(supersamplingFactor(s), 1);
+  s.eyeScale = 3.0;
+  EXPECT_EQ(supersamplingFactor(s), 3);
+  // Above 1 only whole factors: a fractional one would put no rendered sample at a pixel's centre or footprint edge.
+  for (const char* ok : {"2", "3", "4", "0.5", "1"}) EXPECT_TRUE(knobAccepts(knobNamed("eye_scale"), ok)) << ok;
+  for (const char* bad : {"1.5", "2.5", "5", "0"}) EXPECT_FALSE(knobAccepts(knobNamed("eye_scale"), bad)) << bad;
+}
+
+// Away from silhouettes an odd factor keeps the centre texel and an even one interpolates the centre: on a linear
+// ramp both give the ramp's value at the output pixel's centre (Catmull-Rom reproduces linear functions exactly).
+TEST(Supersampling, SmoothSurfacesKeepTheirCentre) {
+  for (const int factor : {2, 3, 4}) {
+    const int w = 6 * factor, h = 4 * factor;
+    const ColorImage big = ramp(w, h);
+    const ColorImage out = reduceSupersampled(big, flat(w, h, 2.0f), factor, 0.05);
+    ASSERT_EQ(out.width, 6);
+    ASSERT_EQ(out.height, 4);
+    for (int oy = 1; oy + 1 < out.height; ++oy)  // the border rows clamp their Catmull-Rom taps
+      for (int ox = 1; ox + 1 < out.width; ++ox) {
+        const double cx = (ox + 0.5) * factor - 0.5, cy = (oy + 0.5) * factor - 0.5;  // centre, in big texels
+        EXPECT_NEAR(out.at(ox, oy).r, 0.01 * cx, 1e-6) << factor;
+        EXPECT_NEAR(out.at(ox, oy).g, 0.02 * cy, 1e-6) << factor;
+      }
+  }
+}
+
+// Where the distances under a pixel spread beyond the tolerance, the pixel is the mean of its footprint: a
+// silhouette covering 3 of 9 texels gives a third of the foreground's colour.
+TEST(Supersampling, SilhouettesBlendByCoverage) {
+  ColorImage big(3, 3);
+  DepthImage distance = flat(3, 3, 10.0f);
+  for (int y = 0; y < 3; ++y) {
+    big.set(0, y, glm::vec3(0.9f));
+    distance.values[static_cast<size_t>(y) * 3] = 1.0f;
+  }
+  EXPECT_NEAR(reduceSupersampled(big, distance, 3, 0.05).at(0, 0).r, 0.3, 1e-6);
+  // Geometry beside the far field is a silhouette too; far field alone is not (it keeps the centre).
+  distance = flat(3, 3, kInf);
+  distance.values[0] = 1.0f;
+  EXPECT_NEAR(reduceSupersampled(big, distance, 3, 0.05).at(0, 0).r, 0.3, 1e-6);
+  EXPECT_NEAR(reduceSupersampled(big, flat(3, 3, kInf), 3, 0.05).at(0, 0).r, 0.0, 1e-9);
+  // Within the tolerance it is one surface: the centre.
+  distance = flat(3, 3, 10.0f);
+  distance.values[0] = 10.4f;
+  EXPECT_NEAR(reduceSupersampled(big, distance, 3, 0.05).at(0, 0).r, 0.0, 1e-9);
+}
+
+TEST(Supersampling, NeverUndershootsBlackAndRefusesPartialPixels) {
+  ColorImage step(8, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 4; x < 8; ++x) step.set(x, y, glm::vec3(1.0f));
+  const ColorImage out = reduceSupersampled(step, flat(8, 8, 3.0f), 2, 0.05);
+  for (const float v : out.rgb) EXPECT_GE(v, 0.0f);
+  EXPECT_GT(out.at(2, 1).r, 1.0f);  // the overshoot on the bright side stays: it is what the centre interpolates
+  EXPECT_THROW(reduceSupersampled(step, flat(8, 8, 3.0f), 3, 0.05), Error);
+  EXPECT_THROW(reduceSupersampled(step, flat(8, 6, 3.0f), 2, 0.05), Error);
+}
+
+}  // namespace
+}  // namespace sosvr

@@ -1,0 +1,82 @@
+// Supersampling (eye scale 2, 3, 4): the GL resolve against the CPU reference reduced by its C++ twin, and what it
+// buys against ray-traced ground truth at object boundaries.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gl_test_context.hpp"
+#include "gles/render_fixture.hpp"
+#include "sosvr/core/metrics/metrics.hpp"
+#include "sosvr/core/render/reference_renderer.hpp"
+#include "sosvr/core/render/supersampling.hpp"
+#include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/view_evaluation.hpp"
+
+namespace sosvr::gles {
+namespace {
+
+using test::testEye;
+
+// As the unscaled renderer against the reference (sos_renderer_gltest.cpp: 45–59 dB measured, bound 40 dB); a pixel
+// whose merged distances sit within float rounding of the tolerance may take the box on one side and the centre on
+// the other. Measured here: 55.4 dB at factor 2, 55.8 at 3.
+constexpr double kGlVersusReferenceDb = 40.0;
+
+TEST(Supersampling, MatchesTheCpuReferenceReduced) {
+  const Scene scene = makeBuiltinScene("study");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(Pose{{0.06, -0.03, 0.04}, glm::angleAxis(0.6, glm::dvec3(0, 1, 0))}, 64);
+  for (const int factor : {2, 3}) {
+    RenderSettings s;
+    s.eyeScale = factor;
+    const EyeStats stats = renderer.renderEye(eye, s);
+    const ColorImage gl = renderer.readColor();
+    ASSERT_EQ(gl.width, eye.width);
+    ASSERT_EQ(gl.height, eye.height);
+    const RenderedEye cpu = renderReference(gpu.quantizedReference(), eye, s);
+    ASSERT_EQ(cpu.color.width, factor * eye.width);
+    const ColorImage reduced = reduceSupersampled(cpu.color, cpu.distance, factor, s.depthTolerance);
+    const double db = psnr(gl, reduced);
+    std::printf("[ factor %d ] GL against the reduced reference: %.2f dB\n", factor, db);
+    EXPECT_GT(db, kGlVersusReferenceDb) << "factor " << factor;
+    EXPECT_NEAR(stats.holeFraction, cpu.holeFraction, 0.002) << "factor " << factor;
+    EXPECT_NO_GL_ERROR();
+  }
+}
+
+// Measured at the tests' sizes (512x256 panoramas, 128² eyes over 90°, 2x2-supersampled truth, 4 views), factor 3:
+// thin 17.94 -> 18.80 dB at edges, corridor 30.00 -> 32.65; interiors +0.14 and +0.01; whole views +0.53 and +0.31.
+// Bounds: +0.5 dB at edges, the interior no more than 0.2 dB lower, the whole view not lower.
+TEST(Supersampling, SilhouettesGainAgainstGroundTruth) {
+  for (const std::string name : {"thin", "corridor"}) {
+    const Scene scene = makeBuiltinScene(name);
+    const GpuSosDataset gpu(test::traceTestDataset(scene));
+    SosRenderer renderer(gpu);
+    RenderSettings plain, supersampled;
+    supersampled.eyeScale = 3;
+    std::map<std::string, double> edge, interior, whole;
+    const auto poses = randomViewpoints(4, 7, SosParams{}, ViewpointRegion::Volume);
+    for (const Pose& p : poses) {
+      const EyeCamera eye = testEye(p);
+      const EyeView truth = traceEyeView(scene, eye, test::traceOptions(2));
+      for (const auto& [label, s] : {std::pair{"plain", plain}, std::pair{"x3", supersampled}}) {
+        const ViewQuality q = evaluateView(renderer, truth, eye, s);
+        edge[label] += q.edgePsnr / poses.size();
+        interior[label] += q.interiorPsnr / poses.size();
+        whole[label] += q.psnr / poses.size();
+      }
+    }
+    std::printf("[ %s ] edge %.2f -> %.2f dB, interior %.2f -> %.2f, whole %.2f -> %.2f\n", name.c_str(), edge["plain"],
+                edge["x3"], interior["plain"], interior["x3"], whole["plain"], whole["x3"]);
+    EXPECT_GT(edge["x3"], edge["plain"] + 0.5) << name;
+    EXPECT_GT(interior["x3"], interior["plain"] - 0.2) << name;
+    EXPECT_GT(whole["x3"], whole["plain"]) << name;
+  }
+}
+
+}  // namespace
+}  // namespace sosvr::gles

@@ -29,6 +29,7 @@ add_library(sos_core STATIC
   src/geometry/sos_mapping.cpp
   src/geometry/sos_params.cpp
   src/geometry/srgb.cpp
+  src/metrics/duration_histogram.cpp
   src/metrics/metrics.cpp
   src/playback/content_clock.cpp
   src/playback/frame_rate.cpp

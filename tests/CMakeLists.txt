@@ -48,6 +48,7 @@ target_link_libraries(core_geometry_test PRIVATE nlohmann_json::nlohmann_json)  
 sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/blender_import_test.cpp
   core/depth_encoding_test.cpp
+  core/duration_histogram_test.cpp
   core/image_hardening_test.cpp
   core/moving_scene_test.cpp
   core/plot_test.cpp

@@ -18,7 +18,7 @@
 #include "sosvr/core/data/trajectory.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/eye_camera.hpp"
-#include "sosvr/core/metrics/quality_summary.hpp"
+#include "sosvr/core/metrics/duration_histogram.hpp"
 #include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/sequence_player.hpp"
@@ -86,9 +86,9 @@ std::int64_t displayNs(const PlayOptions& o, const TrajectorySample& row, size_t
   return static_cast<std::int64_t>(std::ceil(static_cast<double>(k) * 1e9 / hz));
 }
 
-void addPercentiles(const std::string& name, const std::vector<double>& values, nlohmann::json& doc) {
-  doc[name + "_ms_p50"] = values.empty() ? 0.0 : percentileNearestRank(values, 0.5);
-  doc[name + "_ms_p99"] = values.empty() ? 0.0 : percentileNearestRank(values, 0.99);
+void addPercentiles(const std::string& name, const DurationHistogram& times, nlohmann::json& doc) {
+  doc[name + "_ms_p50"] = times.percentileMs(0.5);
+  doc[name + "_ms_p99"] = times.percentileMs(0.99);
 }
 
 // Where the head is at display time `t` (ns from the first display frame): the trajectory row at or before it.
@@ -108,8 +108,8 @@ void report(const PlayOptions& o, const gles::SequencePlayer& player, bool realt
   const gles::PlaybackTimes times = player.times();
   std::printf("%lld display frames, %lld content frames shown, %lld held, %lld dropped; decode %.1f ms, upload %.1f ms, render %.1f ms (medians)\n",
               static_cast<long long>(counts.displayFrames), static_cast<long long>(counts.contentFramesShown), static_cast<long long>(counts.held),
-              static_cast<long long>(counts.dropped), times.decodeMs.empty() ? 0.0 : median(times.decodeMs),
-              times.uploadMs.empty() ? 0.0 : median(times.uploadMs), times.renderMs.empty() ? 0.0 : median(times.renderMs));
+              static_cast<long long>(counts.dropped), times.decodeMs.percentileMs(0.5), times.uploadMs.percentileMs(0.5),
+              times.renderMs.percentileMs(0.5));
   if (o.json.empty()) return;
   nlohmann::json doc;
   doc["display_frames"] = counts.displayFrames;

@@ -9,7 +9,7 @@
 
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/error.hpp"
-#include "sosvr/core/metrics/quality_summary.hpp"
+#include "sosvr/core/metrics/duration_histogram.hpp"
 #include "sosvr/gles/depth_submit_pass.hpp"
 #include "sosvr/gles/gl_error.hpp"
 #include "sosvr/gles/openxr_poses.hpp"
@@ -169,7 +169,8 @@ class FrameLoop {
     const XrFrameState frame = session_.waitFrame();
     const Clock::time_point frameStart = Clock::now();
     ++report_.framesWaited;
-    periods_.push_back(static_cast<double>(frame.predictedDisplayPeriod) * 1e-6);
+    const double periodMs = static_cast<double>(frame.predictedDisplayPeriod) * 1e-6;
+    periods_.add(periodMs);
     session_.beginFrame();
     // Once the exit is asked for, frames go on until the runtime stops the session, empty: --frames N submits N.
     std::optional<std::array<XrView, 2>> located;
@@ -196,11 +197,11 @@ class FrameLoop {
     layer.viewCount = 2;
     layer.views = views.data();
     session_.endFrame(frame.predictedDisplayTime, {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)});
-    renderMs_.push_back(frameMs);
-    for (const auto& [stage, ms] : frameStages) stageMs_[stage].push_back(ms);
+    renderMs_.add(frameMs);
+    for (const auto& [stage, ms] : frameStages) stageMs_[stage].add(ms);
     const std::optional<XrTime> now = session_.now();
     const bool late = now ? *now > frame.predictedDisplayTime
-                          : std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count() > periods_.back();
+                          : std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count() > periodMs;
     report_.framesLate += late;
     ++report_.framesSubmitted;
   }
@@ -258,9 +259,9 @@ class FrameLoop {
     for (XrSessionState s : session_.stateHistory()) report_.states.push_back(platform::sessionStateName(s));
     report_.endReason = session_.endReason();
     report_.lost = session_.lost();
-    if (!periods_.empty()) report_.displayPeriodMs = median(periods_);
-    if (!renderMs_.empty()) report_.renderMsMedian = median(renderMs_);
-    for (const auto& [stage, values] : stageMs_) report_.stageMsMedian[stage] = median(values);
+    if (!periods_.empty()) report_.displayPeriodMs = periods_.percentileMs(0.5);
+    if (!renderMs_.empty()) report_.renderMsMedian = renderMs_.percentileMs(0.5);
+    for (const auto& [stage, times] : stageMs_) report_.stageMsMedian[stage] = times.percentileMs(0.5);
     if (options_.recordInto) {
       const std::filesystem::path csvPath = *options_.recordInto / "views.csv";
       std::ofstream csv(csvPath);
@@ -277,8 +278,8 @@ class FrameLoop {
   DepthSubmitPass depthPass_;
   OpenXrPlayReport report_;
   std::string views_ = "frame,view,px,py,pz,qx,qy,qz,qw,fov_left,fov_right,fov_up,fov_down,width,height,display_time_ns\n";
-  std::vector<double> periods_, renderMs_;
-  std::map<Stage, std::vector<double>> stageMs_;
+  DurationHistogram periods_, renderMs_;  // fixed memory however long the session runs
+  std::map<Stage, DurationHistogram> stageMs_;
   bool exitRequested_ = false;
   std::array<HiddenArea, 2> masks_;  // each view's hidden triangles, uploaded when the runtime gives them
 };

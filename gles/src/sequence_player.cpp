@@ -55,7 +55,7 @@ void SequencePlayer::uploadFrame(DecodedSosFrame&& frame) {
   const auto start = std::chrono::steady_clock::now();
   upload_->upload(frame);
   glFinish();  // the upload's cost, not deferred into the render's
-  uploadMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  uploadMs_.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   newestUploaded_ = frame.frame;  // the decoder hands frames over in increasing order
   decoder_->recycle(std::move(frame));
 }
@@ -81,7 +81,7 @@ PlaybackFrame SequencePlayer::step(std::int64_t displayNs, const std::function<v
   const auto start = std::chrono::steady_clock::now();
   draw(*renderer_);
   glFinish();
-  renderMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  renderMs_.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   upload_->frameDrawn();
   return out;
 }

@@ -58,7 +58,7 @@ void SequenceDecoder::run() {
     buffer.decodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     lock.lock();
     ++next_;
-    decodeTimes_.push_back(buffer.decodeMs);
+    decodeTimes_.add(buffer.decodeMs);
     queue_.push_back(std::move(buffer));
     changed_.notify_all();
   }
@@ -100,7 +100,7 @@ bool SequenceDecoder::finished() {
   return ended_ && queue_.empty();
 }
 
-std::vector<double> SequenceDecoder::decodeTimes() {
+DurationHistogram SequenceDecoder::decodeTimes() {
   std::lock_guard lock(mutex_);
   return decodeTimes_;
 }

@@ -35,9 +35,9 @@ struct PlaybackFrame {
   bool uploaded = false;       ///< a new content frame was uploaded for it
 };
 
-/// Timings over a playback, milliseconds, one entry per content frame (decode, upload) or display frame (render).
+/// Timings over a playback, one count per content frame (decode, upload) or display frame (render), in fixed memory.
 struct PlaybackTimes {
-  std::vector<double> decodeMs, uploadMs, renderMs;
+  DurationHistogram decodeMs, uploadMs, renderMs;
 };
 
 class SequencePlayer {
@@ -75,7 +75,7 @@ class SequencePlayer {
   std::unique_ptr<SequenceUpload> upload_;
   std::unique_ptr<SosRenderer> renderer_;
   std::int64_t newestUploaded_ = -1;
-  std::vector<double> uploadMs_, renderMs_;
+  DurationHistogram uploadMs_, renderMs_;
 };
 
 }  // namespace sosvr::gles

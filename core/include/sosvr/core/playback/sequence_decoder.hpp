@@ -17,6 +17,7 @@
 
 #include "sosvr/core/data/depth_encoding.hpp"
 #include "sosvr/core/data/sos_manifest.hpp"
+#include "sosvr/core/metrics/duration_histogram.hpp"
 #include "sosvr/core/render/splat_tiles.hpp"
 #include "sosvr/core/video/video_frame.hpp"
 
@@ -74,8 +75,8 @@ class SequenceDecoder {
   void waitFor(std::int64_t frame);
   /// Not looping, every frame has been decoded and taken.
   bool finished();
-  /// Decode times (ms) of the frames kept, in order.
-  std::vector<double> decodeTimes();
+  /// Decode times of the frames kept (fixed memory however long it plays).
+  DurationHistogram decodeTimes();
 
  private:
   void run();
@@ -86,7 +87,7 @@ class SequenceDecoder {
   std::condition_variable changed_;
   std::deque<DecodedSosFrame> queue_;
   std::vector<DecodedSosFrame> spare_;
-  std::vector<double> decodeTimes_;
+  DurationHistogram decodeTimes_;
   std::int64_t next_ = 0;        // the counted frame the thread decodes next
   std::int64_t skipBefore_ = 0;
   bool stop_ = false, ended_ = false;

@@ -7,6 +7,7 @@
 # no GL.
 add_library(sos_core STATIC
   src/data/blender_import.cpp
+  src/data/blender_sequence.cpp
   src/data/captured_stderr.cpp
   src/data/csv.cpp
   src/data/depth_encoding.cpp

@@ -94,8 +94,12 @@ sosvr_add_test(blender_geometry_test LABEL cpu SOURCES
   blender/blender_geometry_test.cpp)
 target_compile_definitions(blender_geometry_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SOSVR_BLENDER="${SOSVR_BLENDER_PROGRAM}")
 sosvr_add_test(blender_views_gltest LABEL gl SOURCES
-  blender/blender_views_gltest.cpp)
-target_compile_definitions(blender_views_gltest PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SOSVR_BLENDER="${SOSVR_BLENDER_PROGRAM}")
+  blender/blender_views_gltest.cpp
+  blender/blender_sequence_gltest.cpp
+  tool_process.cpp)
+target_compile_definitions(blender_views_gltest PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SOSVR_BLENDER="${SOSVR_BLENDER_PROGRAM}"
+                           SOSVR_TOOL="$<TARGET_FILE:sosvr>")
+add_dependencies(blender_views_gltest sosvr)
 
 sosvr_add_test(platform_gl_test LABEL gl SOURCES
   platform/egl_context_gltest.cpp)

@@ -1,6 +1,7 @@
 // The Blender import without Blender: the manifest parser, Cycles' Z conversions and the multilayer EXR channel
 // reader, on constructed inputs. (tests/blender/ checks the same code against real Cycles renders.)
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <string>
@@ -9,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "core/dataset_test_util.hpp"
+#include "scratch_folder.hpp"
 #include "sosvr/core/data/blender_import.hpp"
+#include "sosvr/core/data/blender_sequence.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/panorama_grid.hpp"
@@ -167,6 +170,59 @@ TEST(ImageChannels, NamedChannelsOfAMultilayerExrInTheOrderAsked) {
     EXPECT_STREQ(e.what(), "layers.exr: no channel 'Scene.Depth.Z'");
   }
   EXPECT_THROW(decodeImage(bytes, "layers.exr"), Error);  // five channels: not a plain colour or depth image
+}
+
+const std::string kSequence = R"({
+  "format": "blender_sos_sequence", "version": 1, "blender": "3.4.1", "fps": "30000/1001",
+  "frame_start": 7, "frame_end": 9, "frames": ["frames/00000", "frames/00001", "frames/00002"]
+})";
+
+std::string sequenceErrorOf(const std::string& json) {
+  try {
+    parseBlenderSequence(bytesOf(json), "r/blender_sequence.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(BlenderSequence, ParsesWhatRenderSosWritesForAnAnimation) {
+  const BlenderSequence s = parseBlenderSequence(bytesOf(kSequence), "blender_sequence.json");
+  EXPECT_EQ(s.rate.numerator, 30000);
+  EXPECT_EQ(s.rate.denominator, 1001);
+  EXPECT_EQ(s.frameStart, 7);
+  EXPECT_EQ(s.frameEnd, 9);
+  EXPECT_EQ(s.frames, (std::vector<std::string>{"frames/00000", "frames/00001", "frames/00002"}));
+  EXPECT_EQ(s.blenderVersion, "3.4.1");
+}
+
+TEST(BlenderSequence, EachProblemIsOneLineNamingTheFileAndField) {
+  const std::string src = "r/blender_sequence.json";
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, "\"blender_sos_sequence\"", "\"blender_sos\"")),
+            src + ": \"format\" must be \"blender_sos_sequence\"");
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, "\"version\": 1", "\"version\": 2")),
+            src + ": unsupported version 2 (this sosvr reads version 1)");
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, "\"30000/1001\"", "\"0\"")).rfind(src + ": \"fps\": frame rate '0'", 0), 0u);
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, "\"frame_end\": 9", "\"frame_end\": 6")),
+            src + ": \"frame_end\" 6 must be at or after \"frame_start\" 7 (at most 10000000 frames)");
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, "\"frame_start\": 7", "\"frame_start\": 7.5")),
+            src + ": \"frame_start\" must be a whole frame number");
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, ", \"frames/00002\"", "")),
+            src + ": \"frames\" must be an array of 3 folders (frame 7 to 9)");
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, "\"frames/00001\"", "\"../elsewhere\"")),
+            src + ": frames[1]: \"folder\" must be a file name inside the dataset folder, not '../elsewhere'");
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, "\"frames/00001\"", "17")).rfind(src + ": frames[1]: ", 0), 0u);
+  EXPECT_EQ(sequenceErrorOf(replaced(kSequence, "\"fps\": \"30000/1001\",", "")), src + ": missing \"fps\"");
+}
+
+// A still render's folder has no blender_sequence.json: import-blender then reads it as one SOS.
+TEST(BlenderSequence, AStillRenderIsNotASequence) {
+  test::ScratchFolder folder;
+  EXPECT_FALSE(readBlenderSequence(folder.path()));
+  std::ofstream(folder.path() / "blender_sequence.json") << kSequence;
+  const auto s = readBlenderSequence(folder.path());
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->frames.size(), 3u);
 }
 
 }  // namespace

@@ -10,6 +10,12 @@ Writes into DIR (replaced only when every render succeeded):
   {top,bottom}_{L,R}_depth.exr   the same cameras' Z pass at one sample per pixel centre (unfiltered depth)
   views/<name>.exr, views/<name>_depth.exr   perspective views at the eye poses of --views (our convention)
 
+With --frame-start A --frame-end B it renders the animation's frames A to B instead, each as above into
+frames/00000/, frames/00001/, ... (its views at the same eye poses, the truth of that frame), and writes
+blender_sequence.json (the frame rate, the frames' folders), which `sosvr import-blender` turns into an SOS
+image sequence with ground truth per frame. The rig stays where the camera is at frame A: the scene moves, not the
+capture.
+
 Blender is Z-up: our (x, y, z) is Blender's (x, -z, y) before the heading; its equirect then matches DESIGN.md's.
 Tested with Debian's Blender 3.4 (panorama settings under `camera.data.cycles`).
 """
@@ -69,7 +75,13 @@ def parse_args():
     p.add_argument("--view-size", default="256x256", help="perspective view size WxH")
     p.add_argument("--view-fov", default="-45,45,45,-45", help="perspective field of view L,R,U,D in degrees")
     p.add_argument("--seed", type=int, default=1, help="Cycles sampling seed")
+    p.add_argument("--frame-start", type=int, help="render the animation from this frame (with --frame-end)")
+    p.add_argument("--frame-end", type=int, help="render the animation up to this frame, included")
     a = p.parse_args(argv)
+    if (a.frame_start is None) != (a.frame_end is None):
+        fail("--frame-start and --frame-end go together")
+    if a.frame_start is not None and not (a.frame_start <= a.frame_end and a.frame_end - a.frame_start < 100000):
+        fail(f"--frame-end {a.frame_end} must be at or after --frame-start {a.frame_start} (at most 100000 frames)")
     a.width, a.height = parse_size(a.size)
     a.view_width, a.view_height = parse_size(a.view_size)
     a.fov_deg = parse_floats(a.view_fov, 4, "--view-fov")
@@ -213,7 +225,8 @@ def make_sos_camera(scene, args):
 
 def make_view_camera(scene, args):
     """A perspective camera with the asymmetric field of view L, R, U, D (see Blender's camera viewplane: with the
-    sensor fitted horizontally, shifts are fractions of the image width, and the pixel aspect sets the vertical extent)."""
+    sensor fitted horizontally, shifts are fractions of the image width, and the pixel aspect sets the vertical
+    extent), and the pixel aspect (x, y) its renders need."""
     left, right, up, down = (math.tan(math.radians(v)) for v in args.fov_deg)
     width_tan, height_tan = right - left, up - down
     data = bpy.data.cameras.new("view_camera")
@@ -226,51 +239,43 @@ def make_view_camera(scene, args):
     data.clip_start, data.clip_end = 1e-4, 1e9
     # Vertical extent = width_tan * (H / W) * (pixel_aspect_y / pixel_aspect_x): set the aspect that gives height_tan.
     ycor = height_tan * args.view_width / (width_tan * args.view_height)
-    if ycor >= 1.0:
-        scene.render.pixel_aspect_x, scene.render.pixel_aspect_y = 1.0, ycor
-    else:
-        scene.render.pixel_aspect_x, scene.render.pixel_aspect_y = 1.0 / ycor, 1.0
     camera = bpy.data.objects.new("view_camera", data)
     scene.collection.objects.link(camera)
-    return camera
+    return camera, ((1.0, ycor) if ycor >= 1.0 else (1.0 / ycor, 1.0))
 
 
-def main():
-    args = parse_args()
-    scene = bpy.context.scene
-    if scene.camera is None:
-        fail("the scene has no active camera (its location is the SOS centre)")
-    views = read_views(args.views) if args.views else []
-    bpy.context.view_layer.update()  # matrix_world follows a script's location/rotation only after an update
-    frame = SosFrame(scene.camera)
-    out = os.path.abspath(args.out)
-    staging = out + ".partial"
-    shutil.rmtree(staging, ignore_errors=True)
-    os.makedirs(staging)
-    configure_cycles(scene, args)
-    set_quality.max_bounces, set_quality.world_sampling = scene.cycles.max_bounces, None  # the scene's own settings
-    started = time.monotonic()
+def fps_text(scene):
+    """The scene's frame rate as sos.json writes it: "30" or a rational such as "30000/1001" (fps / fps_base)."""
+    base = scene.render.fps_base
+    if abs(base - 1.0) < 1e-9:
+        return str(scene.render.fps)
+    numerator, denominator = round(scene.render.fps * 1000), round(base * 1000)
+    divisor = math.gcd(numerator, denominator)
+    return f"{numerator // divisor}/{denominator // divisor}"
 
+
+def render_frame(scene, args, frame, cameras, views, folder):
+    """The four panoramas and the views of the scene as it is now into `folder`; returns its blender_sos.json."""
+    sos_camera, (view_camera, view_aspect) = cameras[0], cameras[1] or (None, None)
     # The four panoramas: Blender's stereo pair around a ring centre at +-lambda; _L is e = -1, _R is e = +1.
     scene.render.use_multiview = True
     scene.render.views_format = "STEREO_3D"
     scene.render.image_settings.views_format = "INDIVIDUAL"
     scene.render.resolution_x, scene.render.resolution_y = args.width, args.height
-    sos_camera = make_sos_camera(scene, args)
+    scene.render.pixel_aspect_x = scene.render.pixel_aspect_y = 1.0
     scene.camera = sos_camera
     panoramas = {}
     for plane, sign, _ in PANORAMAS[::2]:
         sos_camera.matrix_world = frame.camera_matrix((0.0, sign * args.half_height, 0.0), (0.0, 0.0, 0.0, 1.0))
         for depth_only, suffix in ((False, ""), (True, "_depth")):
             set_quality(scene, args, depth_only)
-            render_to(scene, os.path.join(staging, f"{plane}{suffix}.exr"))
+            render_to(scene, os.path.join(folder, f"{plane}{suffix}.exr"))
     for plane, _, eye in PANORAMAS:
         side = "left" if eye == "L" else "right"
         panoramas[f"{plane}_{side}"] = {"color": f"{plane}_{eye}.exr", "depth": f"{plane}_depth_{eye}.exr"}
         for key in ("color", "depth"):
-            if not os.path.exists(os.path.join(staging, panoramas[f"{plane}_{side}"][key])):
+            if not os.path.exists(os.path.join(folder, panoramas[f"{plane}_{side}"][key])):
                 fail(f"Blender did not write {panoramas[f'{plane}_{side}'][key]} (multiview file naming changed?)")
-    panorama_seconds = time.monotonic() - started
 
     manifest = {
         "format": "blender_sos",
@@ -296,32 +301,81 @@ def main():
     if views:
         scene.render.use_multiview = False
         scene.render.resolution_x, scene.render.resolution_y = args.view_width, args.view_height
-        view_camera = make_view_camera(scene, args)
+        scene.render.pixel_aspect_x, scene.render.pixel_aspect_y = view_aspect
         scene.camera = view_camera
-        os.makedirs(os.path.join(staging, "views"))
+        os.makedirs(os.path.join(folder, "views"))
+        rendered = []
         for view in views:
             view_camera.matrix_world = frame.camera_matrix(view["position"], view["orientation_xyzw"])
             for depth_only, suffix in ((False, ""), (True, "_depth")):
                 set_quality(scene, args, depth_only)
-                render_to(scene, os.path.join(staging, "views", view["name"] + suffix + ".exr"))
-            view["color"] = f"views/{view['name']}.exr"
-            view["depth"] = f"views/{view['name']}_depth.exr"
+                render_to(scene, os.path.join(folder, "views", view["name"] + suffix + ".exr"))
+            rendered.append(dict(view, color=f"views/{view['name']}.exr", depth=f"views/{view['name']}_depth.exr"))
         manifest["views"] = {
             "width": args.view_width,
             "height": args.view_height,
             "fov_deg": args.fov_deg,
             "depth": "camera_z",  # Cycles' perspective Z: distance along the view axis, background 1e10
-            "poses": views,
+            "poses": rendered,
         }
+    return manifest
 
-    with open(os.path.join(staging, "blender_sos.json"), "w") as f:
-        json.dump(manifest, f, indent=2)
+
+def write_json(path, document):
+    with open(path, "w") as f:
+        json.dump(document, f, indent=2)
         f.write("\n")
+
+
+def main():
+    args = parse_args()
+    scene = bpy.context.scene
+    if scene.camera is None:
+        fail("the scene has no active camera (its location is the SOS centre)")
+    views = read_views(args.views) if args.views else []
+    if args.frame_start is not None:
+        scene.frame_set(args.frame_start)
+    bpy.context.view_layer.update()  # matrix_world follows a script's location/rotation only after an update
+    frame = SosFrame(scene.camera)  # fixed for a sequence: the rig does not follow an animated camera
+    out = os.path.abspath(args.out)
+    staging = out + ".partial"
+    shutil.rmtree(staging, ignore_errors=True)
+    os.makedirs(staging)
+    configure_cycles(scene, args)
+    set_quality.max_bounces, set_quality.world_sampling = scene.cycles.max_bounces, None  # the scene's own settings
+    started = time.monotonic()
+    cameras = (make_sos_camera(scene, args), make_view_camera(scene, args) if views else None)
+
+    if args.frame_start is None:
+        write_json(os.path.join(staging, "blender_sos.json"), render_frame(scene, args, frame, cameras, views, staging))
+        what = "4 panoramas"
+    else:
+        folders = []
+        numbers = range(args.frame_start, args.frame_end + 1)
+        for index, number in enumerate(numbers):
+            scene.frame_set(number)
+            folders.append(f"frames/{index:05d}")
+            folder = os.path.join(staging, folders[-1])
+            os.makedirs(folder)
+            manifest = render_frame(scene, args, frame, cameras, views, folder)
+            manifest["frame"] = number
+            write_json(os.path.join(folder, "blender_sos.json"), manifest)
+            print(f"render_sos.py: frame {number} ({index + 1} of {len(numbers)}) in {time.monotonic() - started:.1f} s", flush=True)
+        write_json(os.path.join(staging, "blender_sequence.json"), {
+            "format": "blender_sos_sequence",
+            "version": 1,
+            "blender": bpy.app.version_string,
+            "blend_file": bpy.data.filepath,
+            "fps": fps_text(scene),
+            "frame_start": args.frame_start,
+            "frame_end": args.frame_end,
+            "frames": folders,
+        })
+        what = f"{len(folders)} frames of 4 panoramas"
     shutil.rmtree(out, ignore_errors=True)
     os.replace(staging, out)
     total = time.monotonic() - started
-    print(f"render_sos.py: wrote {out}: 4 panoramas {args.width}x{args.height} ({args.samples} samples) in "
-          f"{panorama_seconds:.1f} s, {len(views)} views {args.view_width}x{args.view_height} ({total:.1f} s in all)")
-
+    print(f"render_sos.py: wrote {out}: {what} {args.width}x{args.height} ({args.samples} samples), {len(views)} views "
+          f"{args.view_width}x{args.view_height} per frame, in {total:.1f} s")
 
 main()

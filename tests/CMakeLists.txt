@@ -345,6 +345,9 @@ sosvr_add_cli_test(import_blender_missing_folder cpu 1 "sosvr import-blender: .*
 sosvr_add_cli_test(import_blender_not_a_render cpu 1 "sosvr import-blender: .*room/blender_sos.json: file not found"
   import-blender ${CLI_OUT}/room --out ${CLI_OUT}/blender_none)
 sosvr_add_cli_test(import_blender_needs_out cpu 2 "--out is required" import-blender ${CLI_OUT})
+set(CLI_ABSENT ${CLI_OUT}/blender_none)
+sosvr_add_cli_test(import_blender_missing_frame cpu 1 "sosvr import-blender: .*blender_missing_frame/frames/00000: Blender render folder not found"
+  import-blender ${PROJECT_SOURCE_DIR}/tests/data/blender_missing_frame --out ${CLI_OUT}/blender_none)
 unset(CLI_ABSENT)
 sosvr_add_cli_test(eval_unknown_scene cpu 1 "unknown scene 'moon'" eval --scene moon)
 sosvr_add_cli_test(eval_bad_region cpu 2 "--region" eval --all --region everywhere)

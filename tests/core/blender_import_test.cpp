@@ -36,14 +36,18 @@ const std::string kManifest = R"({
                "color": "views/a.exr", "depth": "views/a_depth.exr"}]}
 })";
 
-std::string errorOf(const std::string& json) {
+// The message a parser throws for `json` ("no error" when it parses).
+template <class Parse>
+std::string errorOfParse(Parse parse, const std::string& json, const std::string& source) {
   try {
-    parseBlenderRender(bytesOf(json), "r/blender_sos.json");
+    parse(bytesOf(json), source);
   } catch (const Error& e) {
     return e.what();
   }
   return "no error";
 }
+
+std::string errorOf(const std::string& json) { return errorOfParse(parseBlenderRender, json, "r/blender_sos.json"); }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
@@ -177,14 +181,7 @@ const std::string kSequence = R"({
   "frame_start": 7, "frame_end": 9, "frames": ["frames/00000", "frames/00001", "frames/00002"]
 })";
 
-std::string sequenceErrorOf(const std::string& json) {
-  try {
-    parseBlenderSequence(bytesOf(json), "r/blender_sequence.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string sequenceErrorOf(const std::string& json) { return errorOfParse(parseBlenderSequence, json, "r/blender_sequence.json"); }
 
 TEST(BlenderSequence, ParsesWhatRenderSosWritesForAnAnimation) {
   const BlenderSequence s = parseBlenderSequence(bytesOf(kSequence), "blender_sequence.json");

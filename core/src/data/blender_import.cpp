@@ -92,12 +92,7 @@ bool isBackground(float z, double backgroundDepth) { return std::isinf(z) || z >
 
 BlenderRender parseBlenderRender(std::span<const std::byte> bytes, const std::string& source) {
   const json doc = parseDocument(bytes, source);
-  if (!doc.is_object()) throw Error(source + ": top level must be a JSON object");
-  if (text(doc, "format", source) != "blender_sos") throw Error(source + ": \"format\" must be \"blender_sos\"");
-  const json& version = field(doc, "version", source);
-  if (!version.is_number_integer() || version.get<long long>() != kBlenderFormatVersion)
-    throw Error(source + ": unsupported version " + version.dump() + " (this sosvr reads version " +
-                std::to_string(kBlenderFormatVersion) + ")");
+  requireFormat(doc, "blender_sos", kBlenderFormatVersion, source);
   requireText(doc, "depth", "distance_from_ring_centre", source);
   BlenderRender r;
   r.params.radius = number(doc, "radius", source);

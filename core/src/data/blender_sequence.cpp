@@ -23,12 +23,7 @@ std::int64_t frameNumber(const json& doc, const char* key, const std::string& so
 
 BlenderSequence parseBlenderSequence(std::span<const std::byte> bytes, const std::string& source) {
   const json doc = parseDocument(bytes, source);
-  if (!doc.is_object()) throw Error(source + ": top level must be a JSON object");
-  if (text(doc, "format", source) != "blender_sos_sequence") throw Error(source + ": \"format\" must be \"blender_sos_sequence\"");
-  const json& version = field(doc, "version", source);
-  if (!version.is_number_integer() || version.get<long long>() != kSequenceFormatVersion)
-    throw Error(source + ": unsupported version " + version.dump() + " (this sosvr reads version " +
-                std::to_string(kSequenceFormatVersion) + ")");
+  requireFormat(doc, "blender_sos_sequence", kSequenceFormatVersion, source);
   BlenderSequence s;
   const std::string fps = text(doc, "fps", source);
   try {

@@ -67,6 +67,15 @@ std::string relativeFile(const json& object, const char* key, const std::string&
   return name;
 }
 
+const json& requireFormat(const json& doc, const char* format, int version, const std::string& source) {
+  if (!doc.is_object()) throw Error(source + ": top level must be a JSON object");
+  if (text(doc, "format", source) != format) throw Error(source + ": \"format\" must be \"" + format + "\"");
+  const json& v = field(doc, "version", source);
+  if (!v.is_number_integer() || v.get<long long>() != version)
+    throw Error(source + ": unsupported version " + v.dump() + " (this sosvr reads version " + std::to_string(version) + ")");
+  return doc;
+}
+
 std::array<PanoramaFiles, 4> panoramaFiles(const json& doc, const std::string& source) {
   const json& panoramas = field(doc, "panoramas", source);
   if (!panoramas.is_object()) throw Error(source + ": \"panoramas\" must be an object");

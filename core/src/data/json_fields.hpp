@@ -25,6 +25,9 @@ double distanceOrInf(const nlohmann::json& object, const char* key, const std::s
 /// A file name that stays inside the manifest's folder (no absolute path, no "..").
 std::string relativeFile(const nlohmann::json& object, const char* key, const std::string& where);
 
+/// A manifest's top level: an object whose "format" is `format` and "version" the integer `version`; it is returned.
+const nlohmann::json& requireFormat(const nlohmann::json& doc, const char* format, int version, const std::string& source);
+
 /// The "panoramas" object of a manifest: top_left … bottom_right, each {"color": FILE, "depth": FILE}, in kPanoramas order.
 std::array<PanoramaFiles, 4> panoramaFiles(const nlohmann::json& doc, const std::string& source);
 

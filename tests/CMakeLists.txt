@@ -63,10 +63,11 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/study_test.cpp
   core/trajectory_test.cpp
   core/video_stream_test.cpp
+  core/odd_video.cpp
   core/view_metrics_test.cpp
   core/viewpoints_test.cpp)
 
-target_link_libraries(core_dataset_test PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
+target_link_libraries(core_dataset_test PRIVATE PkgConfig::OIIO PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
 target_compile_definitions(core_dataset_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # writes a multilayer EXR for the channel reader
 
 sosvr_add_test(gles_cpu_test LABEL cpu SOURCES

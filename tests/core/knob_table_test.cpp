@@ -105,8 +105,10 @@ TEST(KnobTable, PresetsAreRowsOfTheTable) {
   RenderSettings quality = renderPreset("quality").settings;
   EXPECT_EQ(quality.footprint, Footprint::Trilinear);
   EXPECT_EQ(quality.eyeScale, 3.0);
+  EXPECT_EQ(quality.maxPointSize, 3 * RenderSettings{}.maxPointSize);  // splats three times as large, in binned pixels
   quality.footprint = Footprint::Off;
   quality.eyeScale = 1.0;
+  quality.maxPointSize = RenderSettings{}.maxPointSize;
   EXPECT_EQ(describeKnobs(quality), describeKnobs(RenderSettings{}));  // otherwise the paper's algorithm
 }
 

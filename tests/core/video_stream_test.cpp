@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/dataset_test_util.hpp"
+#include "core/odd_video.hpp"
 #include "error_of.hpp"
 #include "scratch_folder.hpp"
 #include "sosvr/core/playback/sequence_decoder.hpp"
@@ -248,6 +249,27 @@ TEST(VideoStream, BadFilesAreOneLineNamingFileAndFrame) {
             std::string::npos);
   EXPECT_NE(errorOf([&] { VideoWriter w(scratch.path() / "x.mkv", 8, 8, FrameRate{}, colourEncoding(VideoCodec::H264, 60)); }).find("CRF 60"),
             std::string::npos);
+}
+
+// Files sosvr's writer never makes, refused by name: a pixel format it does not read (4:4:4 colour), and timestamps
+// off the declared rate's grid (a variable frame rate), the frames before it decoded.
+TEST(VideoStream, AnUnreadPixelFormatAndAVariableFrameRateAreNamed) {
+  test::ScratchFolder scratch;
+  const fs::path full = scratch.path() / "colour444.mkv";
+  test::writeOddVideo(full, {"yuv444p", 32, 16, 30, {0, 33, 67}});
+  EXPECT_EQ(errorOf([&] { VideoReader r(full); }),
+            full.string() + ": pixel format yuv444p is not read (colour: yuv420p or yuvj420p; depth: gray16le, gray12le, gray10le)");
+
+  const fs::path variable = scratch.path() / "variable.mkv";
+  test::writeOddVideo(variable, {"gray16le", 32, 16, 30, {0, 33, 67, 117, 133}});  // the fourth frame 1.5 frames late
+  VideoReader reader(variable);
+  VideoFrame f;
+  int good = 0;
+  const std::string error = errorOf([&] {
+    while (reader.read(f)) ++good;
+  });
+  EXPECT_EQ(good, 3);
+  EXPECT_EQ(error, variable.string() + ": frame 3: timestamp 0.117 s is off the 30 fps grid (a variable frame rate; sosvr needs a constant one)");
 }
 
 // The eight streams decoded one at a time, three at a time or one per core: the same planes, codes and tile grids,

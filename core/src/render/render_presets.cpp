@@ -15,8 +15,11 @@ namespace {
 // Quality is the paper's algorithm supersampled 3x per axis (silhouette pixels blend foreground and background by
 // coverage; the rest keep their centre, the odd factor putting a rendered sample there) plus the footprint-aware
 // lookup, which changes no pixel where an eye pixel covers under two texels and removes the lookup's aliasing where
-// it covers more. sosvr eval --all --viewpoints 1200: see README "Accuracy"; nine times the default's pixels.
-constexpr std::pair<std::string_view, std::string_view> kQuality[] = {{"footprint", "trilinear"}, {"eye_scale", "3"}};
+// it covers more. The largest splat is three times the default's too, since a splat's size in binned pixels grows
+// with the factor: capped at 16, a 2048x1024 SOS at 1344x1600 left 2.7% of the pixels holes and lost 0.4 dB.
+// sosvr eval --all --viewpoints 1200: see README "Accuracy"; nine times the default's pixels.
+constexpr std::pair<std::string_view, std::string_view> kQuality[] = {
+    {"footprint", "trilinear"}, {"eye_scale", "3"}, {"max_point_size", "48"}};
 // Balanced is the cheapest point of the measured front at 28 dB or more (sosvr bench --quick: 9.5-12.3x the floor
 // in three runs, 28.04 dB): the splat downsampled away from depth edges and at every texel at them.
 constexpr std::pair<std::string_view, std::string_view> kBalanced[] = {
@@ -29,7 +32,7 @@ constexpr std::pair<std::string_view, std::string_view> kFast[] = {
 
 std::span<const RenderPreset> renderPresets() {
   static const std::array<RenderPreset, 3> presets = {{
-      {"quality", "the paper's algorithm supersampled 3x, with the footprint-aware lookup", knobsFromPairs(kQuality)},
+      {"quality", "the paper's algorithm supersampled 3x (largest splat 48), with the footprint-aware lookup", knobsFromPairs(kQuality)},
       {"balanced", "integer binning, depth/2 with full edges, bilinear lookup, eye scale 0.75", knobsFromPairs(kBalanced)},
       {"fast", "integer binning, depth/4, closing 1, nearest lookup, eye scale 0.35", knobsFromPairs(kFast)},
   }};

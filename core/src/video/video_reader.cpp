@@ -1,6 +1,7 @@
 #include "sosvr/core/video/video_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "sosvr/core/error.hpp"
@@ -34,6 +35,13 @@ YuvColour colourOf(const AVCodecParameters& p) {
   return c;
 }
 
+// Seconds to the millisecond, as a Matroska timestamp holds them ("0.117").
+std::string secondsText(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", seconds);
+  return text;
+}
+
 }  // namespace
 
 struct VideoReader::State {
@@ -63,7 +71,7 @@ struct VideoReader::State {
     const double frames = static_cast<double>(ts) * timeBase.num / timeBase.den * info.rate.numerator / info.rate.denominator;
     const std::int64_t index = std::llround(frames);
     if (std::fabs(frames - static_cast<double>(index)) > 0.25)
-      failAt(next, "timestamp " + std::to_string(static_cast<double>(ts) * timeBase.num / timeBase.den) + " s is off the " +
+      failAt(next, "timestamp " + secondsText(static_cast<double>(ts) * timeBase.num / timeBase.den) + " s is off the " +
                        frameRateText(info.rate) + " fps grid (a variable frame rate; sosvr needs a constant one)");
     return index;
   }

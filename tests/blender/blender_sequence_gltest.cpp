@@ -38,18 +38,19 @@ TEST(BlenderAnimation, EachFrameMatchesItsOwnCyclesViews) {
   ASSERT_EQ(import.exitCode, 0) << import.err;
   EXPECT_NE(import.out.find("2 frames (30 fps)"), std::string::npos) << import.out;
 
-  const SosManifest manifest = readSosDataset(sequence).manifest;
-  ASSERT_TRUE(manifest.sequence);
-  EXPECT_EQ(manifest.sequence->frames, 2);
-  EXPECT_EQ(manifest.sequence->rate.numerator, 30);
-  EXPECT_EQ(manifest.sequence->rate.denominator, 1);
-
   test::glContext();
   std::vector<GroundTruthIndex> truth;
   std::vector<std::unique_ptr<gles::GpuSosDataset>> frames;
   for (std::int64_t k = 0; k < 2; ++k) {
+    const SosDataset dataset = readSosDataset(sequence, nullptr, k);
+    if (k == 0) {
+      ASSERT_TRUE(dataset.manifest.sequence);
+      EXPECT_EQ(dataset.manifest.sequence->frames, 2);
+      EXPECT_EQ(dataset.manifest.sequence->rate.numerator, 30);
+      EXPECT_EQ(dataset.manifest.sequence->rate.denominator, 1);
+    }
     truth.push_back(readGroundTruthIndex(groundTruthFolder(sequence, k)));
-    frames.push_back(std::make_unique<gles::GpuSosDataset>(readSosDataset(sequence, nullptr, k)));
+    frames.push_back(std::make_unique<gles::GpuSosDataset>(dataset));
   }
   // psnr[f][t]: frame f rendered against frame t's truth, mean over the views.
   double psnr[2][2] = {};

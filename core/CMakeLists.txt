@@ -53,6 +53,7 @@ add_library(sos_core STATIC
   src/render/scene_requirements.cpp
   src/render/splat_tiles.cpp
   src/render/supersampling.cpp
+  src/render/hole_fill.cpp
   src/scenes/builtin_scenes.cpp
   src/scenes/ground_truth.cpp
   src/scenes/procedural.cpp

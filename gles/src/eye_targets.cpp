@@ -33,18 +33,33 @@ void EyeTargets::ensure(const EyeLayout& next) {
     mergeDistance.allocate(GL_R32F, w, h).setFilter(GL_NEAREST, GL_NEAREST).setLabel("merge distance");
     merge.framebuffer.attach(GL_COLOR_ATTACHMENT1, mergeDistance).setDrawBuffers({GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1});
     merge.framebuffer.attach(GL_STENCIL_ATTACHMENT, classes).requireComplete("merge target");
+  }
+  const int fw = next.fillWidth(), fh = next.fillHeight();
+  if (!next.supersampled()) {
+    reduced = RenderTarget{};
+    reducedDistance = Texture2D(NoCreate);
+  } else if (reduced.width != fw || reduced.height != fh) {
+    reduced = makeRenderTarget(GL_RGBA16F, fw, fh, "reduced colour");
+    reducedDistance = Texture2D();
+    reducedDistance.allocate(GL_R32F, fw, fh).setFilter(GL_NEAREST, GL_NEAREST).setLabel("reduced distance");
+    reduced.framebuffer.attach(GL_COLOR_ATTACHMENT1, reducedDistance).setDrawBuffers({GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1});
+    reduced.framebuffer.requireComplete("reduced target");
+  }
+  if (pyramid.empty() || fillWidth_ != fw || fillHeight_ != fh) {
     pyramid.clear();
     pulled.clear();
-    pyramid.emplace_back();  // level 0: the merge target itself
+    pyramid.emplace_back();  // level 0: the fill's source itself
     pulled.emplace_back();
-    for (int lw = w, lh = h; lw > 1 || lh > 1;) {
+    for (int lw = fw, lh = fh; lw > 1 || lh > 1;) {
       lw = (lw + 1) / 2, lh = (lh + 1) / 2;
       pyramid.push_back(makeRenderTarget(GL_RGBA16F, lw, lh, "push level", GL_LINEAR));
       // The top level is its own pull; level 0's pull is folded into the composite.
       pulled.push_back(lw > 1 || lh > 1 ? makeRenderTarget(GL_RGBA16F, lw, lh, "pull level", GL_LINEAR) : RenderTarget{});
     }
+    fillWidth_ = fw;
+    fillHeight_ = fh;
   }
-  if (!next.scaled()) composite = RenderTarget{};
+  if (!next.upsampled()) composite = RenderTarget{};
   else if (composite.width != w || composite.height != h)
     composite = makeRenderTarget(GL_RGBA16F, w, h, "composite", GL_LINEAR);  // bilinear: the resolve resamples it
   if (destination) output = RenderTarget{};
@@ -55,10 +70,11 @@ void EyeTargets::ensure(const EyeLayout& next) {
 }
 
 std::size_t EyeTargets::bytes() const {
-  std::size_t total = splat.bytes() + hypotheses.bytes() + merge.bytes() + composite.bytes() + output.bytes();
+  std::size_t total = splat.bytes() + hypotheses.bytes() + merge.bytes() + reduced.bytes() + composite.bytes() + output.bytes();
   if (splatDepth) total += static_cast<std::size_t>(splatDepth.width()) * splatDepth.height() * bytesPerTexel(splatDepth.internalFormat());
   if (classes) total += static_cast<std::size_t>(merge.width) * merge.height * bytesPerTexel(GL_STENCIL_INDEX8);
-  if (mergeDistance) total += static_cast<std::size_t>(mergeDistance.width()) * mergeDistance.height() * bytesPerTexel(GL_R32F);
+  for (const Texture2D* t : {&mergeDistance, &reducedDistance})
+    if (*t) total += static_cast<std::size_t>(t->width()) * t->height() * bytesPerTexel(GL_R32F);
   for (const auto& t : pyramid) total += t.bytes();
   for (const auto& t : pulled) total += t.bytes();
   return total;

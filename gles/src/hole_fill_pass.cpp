@@ -20,8 +20,8 @@ StageWork HoleFillPass::draw(EyeTargets& targets, bool fill) {
   if (fill) {
     const Push& first = push_.get({"FIRST"});
     first.program.use();
-    targets.merge.texture.bind(0);
-    targets.mergeDistance.bind(1);
+    targets.fillSource().texture.bind(0);
+    targets.fillDistance().bind(1);
     first.color.set(0);
     first.distance.set(1);
     drawFullscreenInto(targets.pyramid[1]);
@@ -45,20 +45,20 @@ StageWork HoleFillPass::draw(EyeTargets& targets, bool fill) {
       work += drawWork(targets.pulled[l].pixels(), half, half + bilinear);
     }
   }
-  const bool scaled = targets.layout.scaled();
+  const bool upsampled = targets.layout.upsampled();
   std::vector<std::string> defines;
-  if (!scaled && targets.bottomUp) defines.emplace_back("BOTTOM_UP");
+  if (!upsampled && targets.bottomUp) defines.emplace_back("BOTTOM_UP");
   if (targets.markHoles) defines.emplace_back("MARK_HOLES");
   const Composite& composite = composite_.get(defines);
   composite.program.use();
-  targets.merge.texture.bind(0);
+  targets.fillSource().texture.bind(0);
   if (fill) (top == 1 ? targets.pyramid[1] : targets.pulled[1]).texture.bind(1);
   composite.color.set(0);
   composite.coarse.set(1);
   composite.fill.set(fill ? 1 : 0);
-  const RenderTarget& out = scaled ? targets.composite : targets.finalOutput();
+  const RenderTarget& out = upsampled ? targets.composite : targets.finalOutput();
   drawFullscreenInto(out);
-  work += drawWork(out.pixels(), bytesPerTexel(scaled ? GL_RGBA16F : GL_SRGB8_ALPHA8), half + (fill ? bilinear : 0));
+  work += drawWork(out.pixels(), bytesPerTexel(upsampled ? GL_RGBA16F : GL_SRGB8_ALPHA8), half + (fill ? bilinear : 0));
   return work;
 }
 

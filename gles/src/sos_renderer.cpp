@@ -138,15 +138,18 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
   }
   timer_->end();
 
+  // A supersampled eye is reduced before its holes are filled (at the output size, as an unscaled eye's); an upsampled
+  // one is filled first and upsampled last.
+  auto resolve = [&] {
+    timer_->begin(stageName(Stage::Resolve));
+    record(Stage::Resolve, resolve_.draw(targets_));
+    timer_->end();
+  };
+  if (targets_.layout.supersampled()) resolve();
   timer_->begin(stageName(Stage::HoleFill));
   record(Stage::HoleFill, holeFill_.draw(targets_, s.holeFill));
   timer_->end();
-
-  if (targets_.layout.scaled()) {
-    timer_->begin(stageName(Stage::Resolve));
-    record(Stage::Resolve, resolve_.draw(targets_, s.depthTolerance));
-    timer_->end();
-  }
+  if (targets_.layout.upsampled()) resolve();
 
   const std::map<std::string, double> times = timer_->collect();
   for (const Stage stage : kStages)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -21,7 +22,7 @@ namespace {
 using test::testEye;
 
 // As the unscaled renderer against the reference (sos_renderer_gltest.cpp: 45–59 dB measured, bound 40 dB); a pixel
-// whose merged distances sit within float rounding of the tolerance may take the box on one side and the centre on
+// whose neighbouring distances step within float rounding of kSilhouetteStep may take the box on one side and the centre on
 // the other. Measured here: 55.4 dB at factor 2, 55.8 at 3.
 constexpr double kGlVersusReferenceDb = 40.0;
 
@@ -29,23 +30,28 @@ TEST(Supersampling, MatchesTheCpuReferenceReduced) {
   const Scene scene = makeBuiltinScene("study");
   const GpuSosDataset gpu(test::traceTestDataset(scene));
   SosRenderer renderer(gpu);
-  const EyeCamera eye = testEye(Pose{{0.06, -0.03, 0.04}, glm::angleAxis(0.6, glm::dvec3(0, 1, 0))}, 64);
-  for (const int factor : {2, 3}) {
-    RenderSettings s;
-    s.eyeScale = factor;
-    const EyeStats stats = renderer.renderEye(eye, s);
-    const ColorImage gl = renderer.readColor();
-    ASSERT_EQ(gl.width, eye.width);
-    ASSERT_EQ(gl.height, eye.height);
-    const RenderedEye cpu = renderReference(gpu.quantizedReference(), eye, s);
-    ASSERT_EQ(cpu.color.width, factor * eye.width);
-    const ColorImage reduced = reduceSupersampled(cpu.color, cpu.distance, factor, s.depthTolerance);
-    const double db = psnr(gl, reduced);
-    std::printf("[ factor %d ] GL against the reduced reference: %.2f dB\n", factor, db);
-    EXPECT_GT(db, kGlVersusReferenceDb) << "factor " << factor;
-    EXPECT_NEAR(stats.holeFraction, cpu.holeFraction, 0.002) << "factor " << factor;
-    EXPECT_NO_GL_ERROR();
-  }
+  // Inside the viewing volume, and outside it where disocclusions leave holes for the fill at the output size.
+  const std::pair<Pose, double> poses[] = {{Pose{{0.06, -0.03, 0.04}, glm::angleAxis(0.6, glm::dvec3(0, 1, 0))}, 0.0},
+                                           {Pose{{0.45, 0.05, 0.3}, glm::angleAxis(-0.9, glm::dvec3(0, 1, 0))}, 0.005}};
+  for (const auto& [pose, minHoles] : poses)
+    for (const int factor : {2, 3}) {
+      const EyeCamera eye = testEye(pose, 64);
+      RenderSettings s;
+      s.eyeScale = factor;
+      const EyeStats stats = renderer.renderEye(eye, s);
+      const ColorImage gl = renderer.readColor();
+      ASSERT_EQ(gl.width, eye.width);
+      ASSERT_EQ(gl.height, eye.height);
+      const RenderedEye cpu = renderReference(gpu.quantizedReference(), eye, s);
+      ASSERT_EQ(cpu.color.width, factor * eye.width);
+      const ColorImage reduced = reduceSupersampled(cpu, factor, s.holeFill).color;
+      const double db = psnr(gl, reduced);
+      std::printf("[ factor %d, holes %.2f%% ] GL against the reduced reference: %.2f dB\n", factor, 100 * cpu.holeFraction, db);
+      EXPECT_GT(db, kGlVersusReferenceDb) << "factor " << factor;
+      EXPECT_NEAR(stats.holeFraction, cpu.holeFraction, 0.002) << "factor " << factor;
+      EXPECT_GE(cpu.holeFraction, minHoles) << "factor " << factor;
+      EXPECT_NO_GL_ERROR();
+    }
 }
 
 // Measured at the tests' sizes (512x256 panoramas, 128² eyes over 90°, 2x2-supersampled truth, 4 views), factor 3:

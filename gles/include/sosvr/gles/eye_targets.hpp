@@ -28,6 +28,10 @@ struct EyeLayout {
   int binnedWidth() const { return eyeWidth * bin + 2 * guard; }
   int binnedHeight() const { return eyeHeight * bin + 2 * guard; }
   bool scaled() const { return outputWidth != eyeWidth || outputHeight != eyeHeight; }
+  bool supersampled() const { return eyeWidth > outputWidth; }  ///< eye scale 2, 3 or 4: reduced before the hole fill
+  bool upsampled() const { return scaled() && !supersampled(); }  ///< eye scale below 1: upsampled after it
+  int fillWidth() const { return supersampled() ? outputWidth : eyeWidth; }  ///< the size the hole fill works at
+  int fillHeight() const { return supersampled() ? outputHeight : eyeHeight; }
   std::size_t eyePixels() const { return static_cast<std::size_t>(eyeWidth) * eyeHeight; }
 };
 
@@ -45,8 +49,10 @@ struct EyeTargets {
   RenderTarget hypotheses;         // distanceFormat(), the closed distance of hypothesis slot k in channel k
   RenderTarget merge;              // RGBA16F colour, a = covered; its framebuffer also writes mergeDistance
   Texture2D mergeDistance{NoCreate};
-  std::vector<RenderTarget> pyramid, pulled;  // push-pull levels (level 0 is the merge itself, never stored)
-  RenderTarget composite;          // only when the eye is scaled (the resolve reads it)
+  RenderTarget reduced;            // supersampled: the merge reduced to the output size (a = coverage), with reducedDistance
+  Texture2D reducedDistance{NoCreate};
+  std::vector<RenderTarget> pyramid, pulled;  // push-pull levels at the fill size (level 0, the fill's source, never stored)
+  RenderTarget composite;          // only when the eye is upsampled (the resolve reads it)
   RenderTarget output;             // sRGB8 at the output size, unless the output goes into `destination`
   const RenderTarget* destination = nullptr;  // the foreign output (an OpenXR swapchain image), for one renderEye
   bool bottomUp = false;                       // the final output's row 0 is the image's bottom row (GL's order)
@@ -54,9 +60,13 @@ struct EyeTargets {
 
   /// Where the eye's final image goes.
   const RenderTarget& finalOutput() const { return destination ? *destination : output; }
+  /// What the hole fill reads: the merge, or a supersampled eye's reduction.
+  const RenderTarget& fillSource() const { return layout.supersampled() ? reduced : merge; }
+  const Texture2D& fillDistance() const { return layout.supersampled() ? reducedDistance : mergeDistance; }
 
  private:
   bool allocated_ = false;
+  int fillWidth_ = 0, fillHeight_ = 0;
 };
 
 }  // namespace sosvr::gles

@@ -1,7 +1,8 @@
 #pragma once
 // 3. Push-pull hole filling and the composite: the merge's coverage pushed down a pyramid (weighted by distance, so
 // the background fills a hole rather than the occluder), pulled back up, and composited over the holes, written
-// straight into the sRGB8 output when the eye is unscaled (else into the composite the resolve reads).
+// straight into the sRGB8 output (into the composite the resolve upsamples, below eye scale 1). A supersampled eye is
+// filled at the output size, after its reduction.
 #include "sosvr/gles/eye_stats.hpp"
 #include "sosvr/gles/eye_targets.hpp"
 #include "sosvr/gles/program_variants.hpp"
@@ -13,7 +14,7 @@ class HoleFillPass {
   /// Builds the programs `expected` uses; throws GlError with the driver's log on failure.
   explicit HoleFillPass(const RenderSettings& expected);
 
-  /// Fills (when `fill`) and composites targets.merge into targets.output or targets.composite.
+  /// Fills (when `fill`) and composites targets.fillSource() into the final output or targets.composite.
   StageWork draw(EyeTargets& targets, bool fill);
 
  private:

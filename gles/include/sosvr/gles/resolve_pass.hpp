@@ -1,6 +1,7 @@
 #pragma once
-// The scaled eye's last step: the composite (eye-scaled, RGBA16F) to the sRGB8 output. Below scale 1 a bilinear
-// upsample; above it (supersampled) a reduction that averages silhouette pixels by coverage and keeps the rest sharp.
+// The scaled eye's change of size. Below scale 1 the last step: the composite (RGBA16F) upsampled bilinearly into the
+// sRGB8 output. Above it (supersampled) the step before the hole fill: the merge reduced to the output size, silhouette
+// pixels averaged by coverage, the rest kept sharp, holes left for the fill.
 #include "sosvr/gles/eye_stats.hpp"
 #include "sosvr/gles/eye_targets.hpp"
 #include "sosvr/gles/program_variants.hpp"
@@ -11,8 +12,7 @@ class ResolvePass {
  public:
   /// Builds the program when `expected` scales the eye (else on first use); throws GlError with the driver's log.
   explicit ResolvePass(const RenderSettings& expected);
-  /// `depthTolerance`: the relative spread of merged distances under an output pixel that makes it a silhouette.
-  StageWork draw(EyeTargets& targets, double depthTolerance);
+  StageWork draw(EyeTargets& targets);
 
  private:
   struct Upsample {
@@ -22,10 +22,10 @@ class ResolvePass {
   };
   struct Reduce {
     explicit Reduce(Program p)
-        : program(std::move(p)), image(program, "uImage"), distance(program, "uDistance"), tolerance(program, "uTolerance") {}
+        : program(std::move(p)), image(program, "uImage"), distance(program, "uDistance"), step(program, "uStep") {}
     Program program;
     Uniform<int> image, distance;
-    Uniform<float> tolerance;
+    Uniform<float> step;
   };
   ProgramVariants<Upsample> upsample_{"fullscreen.vert", "resolve.frag"};
   ProgramVariants<Reduce> reduce_{"fullscreen.vert", "resolve_supersampled.frag"};

@@ -19,7 +19,8 @@ struct RenderedEye {
   double holeFraction = 0.0;
 };
 
-/// Renders `eye` (its size is the output size; settings.eyeScale renders smaller and the result stays at that size).
+/// Renders `eye` (its size is the output size; settings.eyeScale renders at that scale and the result stays at that
+/// size; above 1 its holes stay unfilled, for reduceSupersampled, which fills them at the output size).
 /// Throws sosvr::Error for a footprint lookup (GLES-only: its level comes from screen-space derivatives).
 RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& eye, const RenderSettings& settings);
 

@@ -1,7 +1,8 @@
 #!/bin/sh
 # ARM deployment check (and CI's second stage): installs the aarch64 cross toolchain, qemu and the arm64 -dev
 # packages beside the host's, cross-builds sosvr into build-arm64/, and runs the test suite on arm64 under qemu,
-# GL tests on arm64 llvmpipe included. Runs as root or through sudo. Options after the script name go to ctest.
+# GL tests on arm64 llvmpipe included (less five image-quality measurements: see below). Runs as root or through
+# sudo.
 set -eu
 cd "$(dirname "$0")/.."
 
@@ -45,6 +46,12 @@ qemu-aarch64 build-arm64/apps/sosvr probe > build-arm64/probe.txt
 head -4 build-arm64/probe.txt
 
 cd build-arm64
-# The whole suite, CPU and GL (arm64 llvmpipe), with time limits scaled for qemu; the umockdev tests skip (the
-# arm64 program cannot load umockdev's host preload library), saying so.
-ctest -j2 --output-on-failure "$@"
+# The suite, CPU and GL (arm64 llvmpipe), with time limits scaled for qemu; the umockdev tests skip (the arm64
+# program cannot load umockdev's host preload library), saying so. Left to the native run: the five GL tests that
+# measure image quality against ray-traced ground truth or the full splat. Under qemu they took 547 of the suite's
+# 1973 test-seconds (188, 116, 115, 100 and 28 s), and what they could find on arm64 (a shader computing otherwise)
+# the tests holding the same shaders to the CPU reference find there too. Options after the script name (another
+# -E, say) go to ctest.
+QUALITY_TESTS='AgreesWithGroundTruthForEveryBuiltinScene|ComesCloserToSupersampledTruth|SilhouettesGainAgainstGroundTruth'
+QUALITY_TESTS="$QUALITY_TESTS|FullEdgeDensityKeepsTheFullSplatsSilhouettes|SoftmaxBlendIsCloserToTheSpecularTruth"
+ctest -j2 --output-on-failure -E "$QUALITY_TESTS" "$@"

@@ -3,7 +3,8 @@
 // it spread the occluder's colour further into a disocclusion: study's holes 60% higher in squared error).
 // An output pixel whose centre (the centre texel for an odd factor, any of the four around it for an even one) is a
 // hole or hidden stays so, for the fill. Otherwise, where the merged distances of two neighbouring covered texels
-// differ by more than uStep (a silhouette, or geometry beside the far field), or some of its texels are holes, it is the box average of its covered texels, so foreground and background blend by coverage as a camera's pixel does.
+// differ by more than uStep (a silhouette, or geometry beside the far field), or some of its texels are holes, it is
+// the box average of its covered texels, so foreground and background blend by coverage as a camera's pixel does.
 // Elsewhere it takes the pixel's centre, the way the unscaled renderer samples: the centre texel for an odd factor,
 // Catmull-Rom between the four around the centre for an even one (the box where a Catmull-Rom tap is not covered).
 // A box there would blur the texture a second time, the panoramas being prefiltered already.

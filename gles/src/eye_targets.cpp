@@ -45,7 +45,7 @@ void EyeTargets::ensure(const EyeLayout& next) {
     reduced.framebuffer.attach(GL_COLOR_ATTACHMENT1, reducedDistance).setDrawBuffers({GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1});
     reduced.framebuffer.requireComplete("reduced target");
   }
-  if (pyramid.empty() || fillWidth_ != fw || fillHeight_ != fh) {
+  if (!allocated_ || layout.fillWidth() != fw || layout.fillHeight() != fh) {  // `layout` is still the previous one
     pyramid.clear();
     pulled.clear();
     pyramid.emplace_back();  // level 0: the fill's source itself
@@ -56,8 +56,6 @@ void EyeTargets::ensure(const EyeLayout& next) {
       // The top level is its own pull; level 0's pull is folded into the composite.
       pulled.push_back(lw > 1 || lh > 1 ? makeRenderTarget(GL_RGBA16F, lw, lh, "pull level", GL_LINEAR) : RenderTarget{});
     }
-    fillWidth_ = fw;
-    fillHeight_ = fh;
   }
   if (!next.upsampled()) composite = RenderTarget{};
   else if (composite.width != w || composite.height != h)

@@ -23,7 +23,8 @@ using test::testEye;
 
 // As the unscaled renderer against the reference (sos_renderer_gltest.cpp: 45–59 dB measured, bound 40 dB); a pixel
 // whose neighbouring distances step within float rounding of kSilhouetteStep may take the box on one side and the centre on
-// the other. Measured here: 55.4 dB at factor 2, 55.8 at 3.
+// the other. Measured here: 54.5–56.6 dB at factors 2 and 3 with 0.8–1.9% holes; holes filled at the internal size
+// instead of the output's would score 30.7–32.4 dB.
 constexpr double kGlVersusReferenceDb = 40.0;
 
 TEST(Supersampling, MatchesTheCpuReferenceReduced) {
@@ -55,7 +56,7 @@ TEST(Supersampling, MatchesTheCpuReferenceReduced) {
 }
 
 // Measured at the tests' sizes (512x256 panoramas, 128² eyes over 90°, 2x2-supersampled truth, 4 views), factor 3:
-// thin 17.94 -> 18.80 dB at edges, corridor 30.00 -> 32.65; interiors +0.14 and +0.01; whole views +0.53 and +0.31.
+// thin 17.94 -> 18.75 dB at edges, corridor 30.00 -> 31.76; interiors +0.14 and +0.01; whole views +0.49 and +0.23.
 // Bounds: +0.5 dB at edges, the interior no more than 0.2 dB lower, the whole view not lower.
 TEST(Supersampling, SilhouettesGainAgainstGroundTruth) {
   for (const std::string name : {"thin", "corridor"}) {

@@ -62,7 +62,8 @@ RenderedEye reduceSupersampled(const RenderedEye& eye, int factor, bool holeFill
       const int bx = ox * factor, by = oy * factor;
       const size_t o = static_cast<size_t>(oy) * w + ox;
       const int ax = bx + (factor - 1) / 2, ay = by + (factor - 1) / 2;  // the centre texel, or the first of four
-      const bool centreHole = factor % 2 ? t.hole(ax, ay) : t.hole(ax, ay) || t.hole(ax + 1, ay) || t.hole(ax, ay + 1) || t.hole(ax + 1, ay + 1);
+      const bool centreHole =
+          t.hole(ax, ay) || (factor % 2 == 0 && (t.hole(ax + 1, ay) || t.hole(ax, ay + 1) || t.hole(ax + 1, ay + 1)));
       if (centreHole) {
         out.holes[o] = 1;
         out.distance.values[o] = static_cast<float>(kInf);

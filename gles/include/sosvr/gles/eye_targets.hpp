@@ -66,7 +66,6 @@ struct EyeTargets {
 
  private:
   bool allocated_ = false;
-  int fillWidth_ = 0, fillHeight_ = 0;
 };
 
 }  // namespace sosvr::gles

@@ -4,8 +4,8 @@
 // four around it for an even one) is a hole stays one, and the hole fill runs at the output size, as for an unscaled
 // eye (push-pull is not scale-invariant: at three times the pixels it spread the occluder's colour further into a
 // disocclusion). Where the merged distances of two neighbouring covered texels under a pixel differ by more than
-// kSilhouetteStep (a silhouette, or geometry beside the far field), or some of them are holes, the pixel is the box average
-// of its covered texels, foreground and background blended by coverage as a camera's pixel blends them; elsewhere it
+// kSilhouetteStep (a silhouette, or geometry beside the far field), or some of them are holes, the pixel is the box
+// average of its covered texels, foreground and background blended by coverage as a camera's pixel blends them; elsewhere it
 // keeps its centre (the centre texel for an odd factor, Catmull-Rom between the four around it for an even one, the
 // box where a Catmull-Rom tap is a hole), as the unscaled renderer samples it, because the panoramas are prefiltered
 // already and a box would blur their texture again. The GLES twin is resolve_supersampled.frag.

@@ -45,6 +45,7 @@ target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 gl
 
 # Every file here is also validated offline as GLSL ES 3.00 (see tests/).
 set(SOSVR_SHADER_FILES
+  shaders/background_layer.glsl
   shaders/close_reduce.frag
   shaders/count_fragment.frag
   shaders/count_reduce.frag

@@ -56,6 +56,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/rating_screen_test.cpp
   core/ray_tracer_test.cpp
   core/reference_renderer_test.cpp
+  core/hole_fill_test.cpp
   core/supersampling_test.cpp
   core/sos_dataset_test.cpp
   core/sos_sequence_test.cpp

@@ -15,7 +15,7 @@ RenderSettings RenderKnobs::settings() const {
 std::string RenderKnobs::describe() const { return (preset.empty() ? "" : "preset " + preset + ": ") + describeKnobs(settings()); }
 
 void addRenderKnobs(CLI::App& app, RenderKnobs& k) {
-  app.add_option("--preset", k.preset, "Start from a measured point of the speed/accuracy front: quality (supersampled 3x with the footprint-aware lookup: silhouettes blended by coverage), balanced or fast; knobs given as well apply over it")->check(CLI::IsMember({"quality", "balanced", "fast"}));
+  app.add_option("--preset", k.preset, "Start from a measured point of the speed/accuracy front: quality (supersampled 3x with the footprint-aware lookup: silhouettes blended by coverage; a softer view-dependent blend; holes filled from the background), balanced or fast; knobs given as well apply over it")->check(CLI::IsMember({"quality", "balanced", "fast"}));
   const RenderSettings defaults;
   for (const Knob& knob : knobTable()) {
     const std::string name(knob.name);

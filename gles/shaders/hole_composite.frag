@@ -3,7 +3,11 @@
 // Written straight into the sRGB8 output when the eye is not scaled, else into the composite that resolve resamples.
 // BOTTOM_UP: the output's rows in GL's order (row 0 at the image's bottom, as an OpenXR swapchain image), a mirror.
 // MARK_HOLES (a viewer's display option, not a knob): holes in magenta instead of filled, so they can be seen.
+// BACKGROUND: the pyramid holds rgb and distance, and a hole takes the parents on the farthest surface.
 #include "coverage.glsl"
+#ifdef BACKGROUND
+#include "background_layer.glsl"
+#endif
 
 uniform highp sampler2D uColor;   // merge output, a = coverage
 uniform highp sampler2D uCoarse;  // pulled level 1 (premultiplied), GL_LINEAR
@@ -30,6 +34,10 @@ void main() {
   oColor = vec4(1.0, 0.0, 1.0, 1.0);
   return;
 #endif
+#ifdef BACKGROUND
+  oColor = vec4(backgroundParent(uCoarse, at).rgb, 1.0);
+#else
   vec4 parent = texture(uCoarse, (at * 0.5) / vec2(textureSize(uCoarse, 0)));
   oColor = vec4(parent.a > 0.0 ? parent.rgb / parent.a : vec3(0.0), 1.0);
+#endif
 }

@@ -51,7 +51,9 @@ SampleList listSamples(const TileGrid& grid, const std::function<bool(int j, int
 
 const GpuDepthEdges& GpuSosDataset::depthEdges(int k, int factor) const {
   if (streamed_) throw Error("edge density full needs a dataset's depth on the CPU; a played sequence does not keep it (use --edge-density downsampled)");
-  GpuDepthEdges& out = edges_[static_cast<size_t>(k)][factor == 2 ? 0 : 1];
+  const auto slot = std::find(kDepthFactors.begin() + 1, kDepthFactors.end(), factor);
+  if (slot == kDepthFactors.end()) throw Error("depth edges: no downsampling factor " + std::to_string(factor));
+  GpuDepthEdges& out = edges_[static_cast<size_t>(k)][static_cast<size_t>(slot - kDepthFactors.begin() - 1)];
   if (out.downsampled.ids) return out;
   const DepthImage& depth = quantized_.panoramas[static_cast<size_t>(k)].depth;
   const DepthEdges edges = sosvr::depthEdges(depth, factor);

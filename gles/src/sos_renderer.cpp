@@ -147,7 +147,7 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
   };
   if (targets_.layout.supersampled()) resolve();
   timer_->begin(stageName(Stage::HoleFill));
-  record(Stage::HoleFill, holeFill_.draw(targets_, s.holeFill));
+  record(Stage::HoleFill, holeFill_.draw(targets_, s.holeFill, s.holeFillFrom));
   timer_->end();
   if (targets_.layout.upsampled()) resolve();
 

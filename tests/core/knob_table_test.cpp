@@ -68,7 +68,7 @@ TEST(KnobTable, OutOfRangeValuesAreNamedByKnobAndFlag) {
   RenderSettings s;
   EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("eye_scale"), "0"); }), "eye_scale (--eye-scale) must be in (0, 1] or 2 to 4, not '0'");
   EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("--depth-downsample"), "3"); }),
-            "depth_downsample (--depth-downsample) must be 1, 2 or 4, not '3'");
+            "depth_downsample (--depth-downsample) must be 1, 2, 4 or 8, not '3'");
   EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("closing_radius"), "2.5"); }), "closing_radius (--closing-radius) must be 0 to 16, not '2.5'");
   EXPECT_EQ(errorOf([&] { setKnob(s, knobNamed("filter"), "lanczos"); }), "filter (--filter) must be nearest, bilinear or bicubic, not 'lanczos'");
   EXPECT_FALSE(knobAccepts(knobNamed("beta"), "nan"));
@@ -108,7 +108,11 @@ TEST(KnobTable, PresetsAreRowsOfTheTable) {
   EXPECT_EQ(quality.maxPointSize, 3 * RenderSettings{}.maxPointSize);  // splats three times as large, in binned pixels
   quality.footprint = Footprint::Off;
   quality.eyeScale = 1.0;
+  EXPECT_EQ(quality.beta, 19.0);  // a softer view-dependent blend
   quality.maxPointSize = RenderSettings{}.maxPointSize;
+  quality.beta = RenderSettings{}.beta;
+  EXPECT_EQ(quality.holeFillFrom, HoleFillFrom::Background);
+  quality.holeFillFrom = HoleFillFrom::All;
   EXPECT_EQ(describeKnobs(quality), describeKnobs(RenderSettings{}));  // otherwise the paper's algorithm
 }
 

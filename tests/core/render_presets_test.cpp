@@ -25,8 +25,8 @@ TEST(RenderPresets, EveryPresetIsValidAndNamedOnce) {
 TEST(RenderPresets, QualityIsThePapersAlgorithmAndTheOthersTradeResolutionForTime) {
   const RenderSettings paper;
   const RenderSettings& quality = renderPreset("quality").settings;
-  // The paper's algorithm, supersampled (an odd factor: a rendered sample at every output pixel's centre) and with
-  // the lookup's aliasing removed.
+  // The paper's algorithm, supersampled (an odd factor: a rendered sample at every output pixel's centre), with the
+  // lookup's aliasing removed and the hypotheses blended more evenly.
   EXPECT_EQ(quality.footprint, Footprint::Trilinear);
   EXPECT_EQ(supersamplingFactor(quality), 3);
   EXPECT_EQ(quality.depthDownsample, paper.depthDownsample);
@@ -35,6 +35,9 @@ TEST(RenderPresets, QualityIsThePapersAlgorithmAndTheOthersTradeResolutionForTim
   EXPECT_EQ(quality.filter, paper.filter);
   EXPECT_EQ(quality.hypotheses, paper.hypotheses);
   EXPECT_EQ(quality.refineIterations, paper.refineIterations);
+  // Its view-dependent blend is softer than the paper default's, but still favours the nearest vantage points.
+  EXPECT_LT(quality.beta, paper.beta);
+  EXPECT_GT(quality.beta, 10.0);
   // Each faster preset renders fewer internal pixels than the one before it, and keeps all four hypotheses (the
   // nearest two lose 7 dB on the bench's scene: disocclusions then have no second view).
   EXPECT_LT(renderPreset("balanced").settings.eyeScale, quality.eyeScale);

@@ -76,6 +76,13 @@ TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
   s.binning = Binning::Integer;
   variants.emplace_back("depth/4, full edges, integer binning", s);
   s = {};
+  s.depthDownsample = 8;
+  s.binning = Binning::Integer;
+  s.closingRadius = 1;
+  variants.emplace_back("depth/8, integer binning, closing 1", s);
+  s.edgeDensity = EdgeDensity::Full;
+  variants.emplace_back("depth/8, full edges, integer binning, closing 1", s);
+  s = {};
   s.filter = LookupFilter::Nearest;
   s.hypotheses = 1;
   variants.emplace_back("nearest, 1 hypothesis", s);
@@ -182,6 +189,46 @@ TEST(SosRenderer, HolesAreOnlyWhereNoPanoramaRecordedTheScene) {
   EXPECT_GT(holes, 0);  // the scene does have such gaps
   // A pixel at the edge of a gap can be recorded in a texel neighbouring the nearest one: allow 5% of boundary cases.
   EXPECT_GE(explained, holes * 95 / 100);
+}
+
+// --hole-fill-from background: the GL fill against the CPU reference's over the pixels both leave as holes, from eyes
+// outside the viewing volume where disocclusions beside study's cubes leave 1-2% of the eye holes. Measured (holes
+// only): GL against CPU 41-58 dB for either source, against the other source's CPU fill 16-24 dB. (What it gains
+// against the truth is eval's to measure: at these sizes and eyes, pooled over the six, the background fill is
+// 0.2 dB further from it at eye scale 1 and level at 3, per eye -0.9 to +0.7 dB, a hole's truth here being mostly
+// a star field that neither source can know; see README "Accuracy".)
+TEST(SosRenderer, BackgroundHoleFillMatchesTheCpuReference) {
+  const Scene scene = makeBuiltinScene("study");
+  const SosDataset dataset = test::traceTestDataset(scene);
+  const GpuSosDataset gpu(dataset);
+  SosRenderer renderer(gpu);
+  RenderSettings all, background;
+  background.holeFillFrom = HoleFillFrom::Background;
+  for (int k = 0; k < 6; ++k) {
+    const double around = 2.0 * kPi * k / 6.0;
+    const EyeCamera eye = testEye(poseLooking({0.5 * std::sin(around), 0.08 * (k % 3 - 1), 0.5 * std::cos(around)},
+                                              around + 2.4, 0.15 * (k % 2) - 0.05), 128);
+    const Rendered glAll = render(renderer, eye, all), glBackground = render(renderer, eye, background);
+    const RenderedEye cpuAll = renderReference(gpu.quantizedReference(), eye, all);
+    const RenderedEye cpuBackground = renderReference(gpu.quantizedReference(), eye, background);
+    std::vector<std::uint8_t> notHole(glAll.holes.size());  // psnr's mask leaves out the pixels it marks
+    size_t holes = 0;
+    for (size_t i = 0; i < notHole.size(); ++i) {
+      notHole[i] = !(glAll.holes[i] && cpuAll.holes[i]);
+      holes += !notHole[i];
+    }
+    const double sameAll = psnr(glAll.color, cpuAll.color, &notHole);
+    const double sameBackground = psnr(glBackground.color, cpuBackground.color, &notHole);
+    const double other = psnr(glBackground.color, cpuAll.color, &notHole);
+    std::printf("[ eye %d, %.2f%% holes ] GL against CPU: all %.2f dB, background %.2f dB (against all %.2f)\n", k,
+                100.0 * holes / notHole.size(), sameAll, sameBackground, other);
+    EXPECT_GT(holes, notHole.size() / 200) << "eye " << k;
+    EXPECT_GT(sameAll, 40.0) << "eye " << k;
+    EXPECT_GT(sameBackground, 40.0) << "eye " << k;
+    EXPECT_GT(sameBackground, other + 6.0) << "eye " << k;  // it is the background fill that agrees
+    EXPECT_EQ(glBackground.holes, glAll.holes) << "eye " << k;  // the source changes what fills a hole, not where
+    EXPECT_NO_GL_ERROR();
+  }
 }
 
 TEST(SosRenderer, AnEyeAtTheVantagePointOfADegenerateSosSeesThatPanorama) {

@@ -35,19 +35,22 @@ TEST(Supersampling, MatchesTheCpuReferenceReduced) {
   const std::pair<Pose, double> poses[] = {{Pose{{0.06, -0.03, 0.04}, glm::angleAxis(0.6, glm::dvec3(0, 1, 0))}, 0.0},
                                            {Pose{{0.45, 0.05, 0.3}, glm::angleAxis(-0.9, glm::dvec3(0, 1, 0))}, 0.005}};
   for (const auto& [pose, minHoles] : poses)
-    for (const int factor : {2, 3}) {
+    for (const int factor : {2, 3})
+      for (const HoleFillFrom from : {HoleFillFrom::All, HoleFillFrom::Background}) {
       const EyeCamera eye = testEye(pose, 64);
       RenderSettings s;
       s.eyeScale = factor;
+      s.holeFillFrom = from;
       const EyeStats stats = renderer.renderEye(eye, s);
       const ColorImage gl = renderer.readColor();
       ASSERT_EQ(gl.width, eye.width);
       ASSERT_EQ(gl.height, eye.height);
       const RenderedEye cpu = renderReference(gpu.quantizedReference(), eye, s);
       ASSERT_EQ(cpu.color.width, factor * eye.width);
-      const ColorImage reduced = reduceSupersampled(cpu, factor, s.holeFill).color;
+      const ColorImage reduced = reduceSupersampled(cpu, factor, s.holeFill, s.holeFillFrom).color;
       const double db = psnr(gl, reduced);
-      std::printf("[ factor %d, holes %.2f%% ] GL against the reduced reference: %.2f dB\n", factor, 100 * cpu.holeFraction, db);
+      std::printf("[ factor %d, holes %.2f%%, fill from %s ] GL against the reduced reference: %.2f dB\n", factor,
+                  100 * cpu.holeFraction, holeFillFromName(from).data(), db);
       EXPECT_GT(db, kGlVersusReferenceDb) << "factor " << factor;
       EXPECT_NEAR(stats.holeFraction, cpu.holeFraction, 0.002) << "factor " << factor;
       EXPECT_GE(cpu.holeFraction, minHoles) << "factor " << factor;

@@ -51,6 +51,16 @@ std::vector<KnobPoint> knobSweep(bool quick) {
     s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 4, s.edgeDensity = EdgeDensity::Full;
     s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
   });
+  // Depth/8 at fast's eye sizes: a sample is then 2-4 eye pixels there, and the splat's cost is per point.
+  add("eye 0.35, integer, depth/8, closing 1, nearest", [](RenderSettings& s) {
+    s.eyeScale = 0.35, s.binning = Binning::Integer, s.depthDownsample = 8, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
+  });
+  add("eye 0.35, integer, depth/8, closing 1, bilinear", [](RenderSettings& s) {
+    s.eyeScale = 0.35, s.binning = Binning::Integer, s.depthDownsample = 8, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
+  });
+  add("eye 0.5, integer, depth/8, closing 1, bilinear", [](RenderSettings& s) {
+    s.eyeScale = 0.5, s.binning = Binning::Integer, s.depthDownsample = 8, s.filter = LookupFilter::Bilinear, s.closingRadius = 1;
+  });
   add("balanced before: integer, bilinear, eye scale 0.75", [](RenderSettings& s) {
     s.binning = Binning::Integer, s.filter = LookupFilter::Bilinear, s.eyeScale = 0.75;
   });
@@ -80,6 +90,7 @@ std::vector<KnobPoint> knobSweep(bool quick) {
   add("eye 0.25, integer, depth/4, nearest, closing 1", [](RenderSettings& s) {
     s.eyeScale = 0.25, s.binning = Binning::Integer, s.depthDownsample = 4, s.filter = LookupFilter::Nearest, s.closingRadius = 1;
   });
+  add("depth/8", [](RenderSettings& s) { s.depthDownsample = 8; });
   add("closing 1", [](RenderSettings& s) { s.closingRadius = 1; });
   add("closing 3", [](RenderSettings& s) { s.closingRadius = 3; });
   add("nearest", [](RenderSettings& s) { s.filter = LookupFilter::Nearest; });

@@ -54,14 +54,14 @@ bool switchOf(std::string_view text) {
 std::string switchText(bool on) { return on ? "true" : "false"; }
 
 // Built on first use (not at static initialisation: the presets read it from another file's statics).
-const std::array<Knob, 18>& knobRows() {
-  static const std::array<Knob, 18> rows = {{
-    {"depth_downsample", "--depth-downsample", Kind::Integer, {"1", "2", "4"}, 1, 4, false,
+const std::array<Knob, 19>& knobRows() {
+  static const std::array<Knob, 19> rows = {{
+    {"depth_downsample", "--depth-downsample", Kind::Integer, {"1", "2", "4", "8"}, 1, 8, false,
      "Splat every n-th depth sample per axis (fewer, larger points)",
      [](const RenderSettings& s) { return std::to_string(s.depthDownsample); },
      [](RenderSettings& s, std::string_view t) { s.depthDownsample = integerOf(t); }},
     {"edge_density", "--edge-density", Kind::Choice, {"downsampled", "full"}, 0, 0, false,
-     "With --depth-downsample 2 or 4: depth edges downsampled like the rest, or splatted at every sample (silhouettes "
+     "With --depth-downsample 2, 4 or 8: depth edges downsampled like the rest, or splatted at every sample (silhouettes "
      "where the full splat puts them; only smooth surfaces take fewer points)",
      [](const RenderSettings& s) { return std::string(edgeDensityName(s.edgeDensity)); },
      [](RenderSettings& s, std::string_view t) { s.edgeDensity = parseEdgeDensity(t); }},
@@ -113,6 +113,11 @@ const std::array<Knob, 18>& knobRows() {
     {"hole_fill", "--no-hole-fill", Kind::Switch, {}, 0, 0, false, "Leave holes black",
      [](const RenderSettings& s) { return switchText(s.holeFill); },
      [](RenderSettings& s, std::string_view t) { s.holeFill = switchOf(t); }},
+    {"hole_fill_from", "--hole-fill-from", Kind::Choice, {"all", "background"}, 0, 0, false,
+     "Where a hole's colour comes from: all (the covered pixels around it, weighted by distance) or background (at "
+     "each push-pull level only the farthest surface: a disocclusion takes what it uncovers, not the occluder)",
+     [](const RenderSettings& s) { return std::string(holeFillFromName(s.holeFillFrom)); },
+     [](RenderSettings& s, std::string_view t) { s.holeFillFrom = parseHoleFillFrom(t); }},
     {"cull_tiles", "--no-cull", Kind::Switch, {}, 0, 0, false, "Splat tiles outside the frustum too (for measuring the culling)",
      [](const RenderSettings& s) { return switchText(s.cullTiles); },
      [](RenderSettings& s, std::string_view t) { s.cullTiles = switchOf(t); }},

@@ -209,7 +209,7 @@ RenderedEye renderReference(const SosDataset& dataset, const EyeCamera& outputEy
   }
   out.holeFraction = static_cast<double>(holeCount) / static_cast<double>(out.holes.size());
   // A supersampled eye keeps its holes: reduceSupersampled fills them at the output size, as the renderer does.
-  if (s.holeFill && holeCount > 0 && s.eyeScale <= 1.0) fillHoles(out.color, out.holes, out.distance);
+  if (s.holeFill && holeCount > 0 && s.eyeScale <= 1.0) fillHoles(out.color, out.holes, out.distance, s.holeFillFrom);
   return out;
 }
 

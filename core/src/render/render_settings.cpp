@@ -72,4 +72,12 @@ Footprint parseFootprint(std::string_view name) {
   throw Error("unknown footprint '" + std::string(name) + "' (expected off or trilinear)");
 }
 
+std::string_view holeFillFromName(HoleFillFrom from) { return from == HoleFillFrom::All ? "all" : "background"; }
+
+HoleFillFrom parseHoleFillFrom(std::string_view name) {
+  if (name == "all") return HoleFillFrom::All;
+  if (name == "background") return HoleFillFrom::Background;
+  throw Error("unknown hole fill source '" + std::string(name) + "' (expected all or background)");
+}
+
 }  // namespace sosvr

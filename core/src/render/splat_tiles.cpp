@@ -24,8 +24,8 @@ TileGrid buildTileGrid(const DepthImage& depth, int factor) {
   return g;
 }
 
-std::array<TileGrid, 3> buildTileGrids(const DepthImage& depth) {
-  std::array<TileGrid, 3> out;
+TileGrids buildTileGrids(const DepthImage& depth) {
+  TileGrids out;
   for (size_t f = 0; f < kDepthFactors.size(); ++f) out[f] = buildTileGrid(depth, kDepthFactors[f]);
   return out;
 }

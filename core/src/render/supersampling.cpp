@@ -46,7 +46,7 @@ bool catmullRomCentre(const Texels& t, int ax, int ay, glm::dvec3& out) {
 
 }  // namespace
 
-RenderedEye reduceSupersampled(const RenderedEye& eye, int factor, bool holeFill) {
+RenderedEye reduceSupersampled(const RenderedEye& eye, int factor, bool holeFill, HoleFillFrom from) {
   const ColorImage& color = eye.color;
   const size_t texels = static_cast<size_t>(color.width) * color.height;
   if (factor < 1 || color.width % factor || color.height % factor || eye.distance.width != color.width ||
@@ -95,7 +95,7 @@ RenderedEye reduceSupersampled(const RenderedEye& eye, int factor, bool holeFill
       out.color.set(ox, oy, glm::vec3(c));
       out.distance.values[o] = static_cast<float>(lo);
     }
-  if (holeFill && std::find(out.holes.begin(), out.holes.end(), 1) != out.holes.end()) fillHoles(out.color, out.holes, out.distance);
+  if (holeFill && std::find(out.holes.begin(), out.holes.end(), 1) != out.holes.end()) fillHoles(out.color, out.holes, out.distance, from);
   return out;
 }
 

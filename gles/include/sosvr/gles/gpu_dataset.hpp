@@ -29,7 +29,7 @@ inline constexpr int kTileSize = kSplatTileSize;
 struct GpuPanorama {
   Texture2D color{NoCreate};
   Texture2D depth{NoCreate};
-  std::array<TileGrid, 3> tiles;
+  TileGrids tiles;
   const TileGrid& tilesFor(int factor) const;
 };
 
@@ -82,7 +82,7 @@ class GpuSosDataset {
   double inverseOffset() const { return inverseOffset_; }
   /// The depth the GPU sees, as a CPU dataset: the same quantization, for comparing with the CPU reference.
   const SosDataset& quantizedReference() const { return quantized_; }
-  /// Panorama k's splat split at its depth edges for `factor` (2 or 4), built and uploaded on first use (GL's
+  /// Panorama k's splat split at its depth edges for `factor` (2, 4 or 8), built and uploaded on first use (GL's
   /// thread): only the settings that split the splat pay for it.
   const GpuDepthEdges& depthEdges(int k, int factor) const;
   /// Bytes of GPU memory held (colour and depth textures, and the edge splits' sample lists once built).
@@ -98,7 +98,7 @@ class GpuSosDataset {
   std::array<GpuPanorama, 4> panoramas_;
   double inverseScale_ = 0.0, inverseOffset_ = 0.0;
   SosDataset quantized_;
-  mutable std::array<std::array<GpuDepthEdges, 2>, 4> edges_;  // [panorama][factor 2, 4]
+  mutable std::array<std::array<GpuDepthEdges, kDepthFactors.size() - 1>, 4> edges_;  // [panorama][factor 2, 4, 8]
   mutable std::size_t memoryBytes_ = 0;
   GpuUploadTimes times_;
 };

@@ -28,9 +28,14 @@ enum class LookupFilter { Nearest, Bilinear, Bicubic };
 /// the colour mip chain at that footprint, blended in from level 0's filtered read; elsewhere level 0 alone, exactly
 /// as off. (A single rounded level read with the filter's taps measured 1.3 dB below off: it steps.)
 enum class Footprint { Off, Trilinear };
+/// Where push-pull hole filling takes a hole's colour from. All (the default): every covered pixel around it,
+/// weighted by 1 + min(distance, 100 m). Background: at each level of the pyramid only the farthest surface there
+/// (within kHoleFillLayerTolerance), so a disocclusion takes the colour of what it uncovers, not of the occluder in
+/// front of it, at any depth ratio (the weights lean on the background only where it is many times farther).
+enum class HoleFillFrom { All, Background };
 
 struct RenderSettings {
-  int depthDownsample = 1;       ///< 1, 2 or 4: splat every n-th depth sample per axis (fewer, larger points)
+  int depthDownsample = 1;       ///< 1, 2, 4 or 8: splat every n-th depth sample per axis (fewer, larger points)
   EdgeDensity edgeDensity = EdgeDensity::Downsampled;
   Binning binning = Binning::Half;
   int closingRadius = 2;         ///< morphological closing radius in binned pixels (0: none)
@@ -42,6 +47,7 @@ struct RenderSettings {
   double depthTolerance = 0.05;  ///< relative: hypotheses nearer than (1 + tol)·nearest blend, farther ones lose
   int refineIterations = 0;      ///< fixed-point steps moving each hypothesis's distance onto its panorama's depth surface
   bool holeFill = true;          ///< push-pull inpainting of pixels no hypothesis covers
+  HoleFillFrom holeFillFrom = HoleFillFrom::All;
   bool cullTiles = true;         ///< skip panorama tiles outside the eye's frustum (exact: no pixel changes)
   bool skipFarField = true;      ///< resolve tiles whose parallax is below half an eye pixel by direction alone
   int maxPointSize = 16;         ///< largest splat, in binned pixels
@@ -66,5 +72,7 @@ std::string_view lookupFilterName(LookupFilter filter);
 LookupFilter parseLookupFilter(std::string_view name);   ///< "nearest", "bilinear" or "bicubic"
 std::string_view footprintName(Footprint footprint);
 Footprint parseFootprint(std::string_view name);         ///< "off" or "trilinear"
+std::string_view holeFillFromName(HoleFillFrom from);
+HoleFillFrom parseHoleFillFrom(std::string_view name);   ///< "all" or "background"
 
 }  // namespace sosvr

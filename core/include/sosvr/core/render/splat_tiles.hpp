@@ -24,11 +24,12 @@ struct TileGrid {
   std::vector<DepthTile> tiles;
 };
 
-inline constexpr std::array<int, 3> kDepthFactors = {1, 2, 4};
+inline constexpr std::array<int, 4> kDepthFactors = {1, 2, 4, 8};
+using TileGrids = std::array<TileGrid, kDepthFactors.size()>;
 
 /// The grid at `factor`, each sample read where the splat shader reads it (splatTexel).
 TileGrid buildTileGrid(const DepthImage& depth, int factor);
 /// The grids at every factor of kDepthFactors.
-std::array<TileGrid, 3> buildTileGrids(const DepthImage& depth);
+TileGrids buildTileGrids(const DepthImage& depth);
 
 }  // namespace sosvr

@@ -27,8 +27,8 @@ int supersamplingFactor(const RenderSettings& settings);
 
 /// Reduces a supersampled eye (colour in linear light, merged distance with +∞ for none, and holes, unfilled, all
 /// `factor` times the output per axis) to the output size: colour, the nearest covered distance and the holes there,
-/// which are then filled when `holeFill`. holeFraction stays the supersampled eye's. Throws sosvr::Error when the
+/// which are then filled from `from` when `holeFill`. holeFraction stays the supersampled eye's. Throws sosvr::Error when the
 /// sizes are not a whole multiple of `factor`.
-RenderedEye reduceSupersampled(const RenderedEye& eye, int factor, bool holeFill);
+RenderedEye reduceSupersampled(const RenderedEye& eye, int factor, bool holeFill, HoleFillFrom from = HoleFillFrom::All);
 
 }  // namespace sosvr

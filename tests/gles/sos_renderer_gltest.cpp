@@ -100,6 +100,8 @@ TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
   variants.emplace_back("half targets", s);
   s.splatTargets = SplatTargets::Sequential;
   variants.emplace_back("half targets, sequential", s);
+  s.holeFillFrom = HoleFillFrom::Background;  // the pyramid's distances in half floats whatever the targets
+  variants.emplace_back("half targets, sequential, holes filled from the background", s);
   const EyeCamera eye = testEye(poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2));
   for (const auto& [name, settings] : variants) {
     const Rendered gl = render(renderer, eye, settings);

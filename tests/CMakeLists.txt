@@ -261,6 +261,7 @@ sosvr_add_cli_test(render_negative_frame cpu 2 "--frame" render --scene study --
 sosvr_add_cli_test(render_bad_knob cpu 2 "--depth-downsample" render --scene room --depth-downsample 3)
 sosvr_add_cli_test(render_bad_eye_scale cpu 2 "--eye-scale: must be in .0, 1. or 2 to 4, not .0\\.01x" render --scene room --eye-scale 0.01x)
 sosvr_add_cli_test(render_bad_max_point_size cpu 2 "--max-point-size: must be 1 to 64, not .65" render --scene room --max-point-size 65)
+sosvr_add_cli_test(render_bad_hole_fill_source cpu 2 "--hole-fill-from: must be all or background, not .foreground" render --scene room --hole-fill-from foreground)
 sosvr_add_cli_test(render_fractional_supersampling cpu 2 "--eye-scale: must be in .0, 1. or 2 to 4, not .2\\.5." render --scene room --eye-scale 2.5)
 set(CLI_ABSENT ${CLI_OUT}/render_frames)
 sosvr_add_cli_test(render_bad_trajectory cpu 1 "bad_poses.csv:2: invalid pose"

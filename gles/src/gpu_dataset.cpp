@@ -73,8 +73,14 @@ ColorLevels colorLevelsFor(const RenderSettings& settings) {
   return settings.footprint == Footprint::Off ? ColorLevels::Base : ColorLevels::MipChain;
 }
 
-GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat, ColorLevels colorLevels)
-    : params_(dataset.manifest.params), depthFormat_(depthFormat), colorLevels_(colorLevels) {
+const SosDataset& GpuSosDataset::quantizedReference() const {
+  if (!keepsReference_) throw Error("GpuSosDataset: built without its CPU reference (construct it with CpuReference::Keep)");
+  return quantized_;
+}
+
+GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat, ColorLevels colorLevels, CpuReference reference)
+    : params_(dataset.manifest.params), depthFormat_(depthFormat), colorLevels_(colorLevels),
+      keepsReference_(reference == CpuReference::Keep) {
   const auto start = std::chrono::steady_clock::now();
   quantized_.manifest = dataset.manifest;
   takeGlErrors();
@@ -89,7 +95,8 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
 
   // What the textures hold, converted on parallel threads (a panorama each), then uploaded from this thread (GL's).
   // Three bytes per colour texel (GL_SRGB8): the sampler decodes to linear, and a 4096×2048 SOS fits the memory
-  // budget. quantized_ keeps the same values as CPU images (sRGB-quantized colour, u16-quantized depth).
+  // budget. quantized_ keeps the same values as CPU images (u16-quantized depth; sRGB-quantized colour when asked).
+  // The chain needs the quantized base in floats whether kept or not.
   const bool inverse = depthFormat == GpuDepthFormat::InverseU16;
   std::array<std::vector<std::uint8_t>, 4> rgb;
   std::array<std::vector<std::vector<std::uint8_t>>, 4> coarser;  // levels 1 … N, sRGB codes
@@ -98,16 +105,19 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
     const auto k = static_cast<size_t>(row);
     const PanoramaImages& src = dataset.panoramas[k];
     PanoramaImages& quantized = quantized_.panoramas[k];
-    quantized.color = ColorImage(src.color.width, src.color.height);
     quantized.depth = inverse ? DepthImage(src.depth.width, src.depth.height) : src.depth;
     rgb[k].resize(src.color.rgb.size());
-    for (size_t i = 0; i < rgb[k].size(); ++i) quantized.color.rgb[i] = srgb8ToLinear(rgb[k][i] = linearToSrgb8(src.color.rgb[i]));
+    for (size_t i = 0; i < rgb[k].size(); ++i) rgb[k][i] = linearToSrgb8(src.color.rgb[i]);
+    const bool needsFloats = keepsReference_ || colorLevels == ColorLevels::MipChain;
+    ColorImage base = needsFloats ? ColorImage(src.color.width, src.color.height) : ColorImage();
+    for (size_t i = 0; i < base.rgb.size(); ++i) base.rgb[i] = srgb8ToLinear(rgb[k][i]);
     // The chain averages the quantized base (what level 0 holds), in linear light.
     if (colorLevels == ColorLevels::MipChain)
-      for (const ColorImage& level : coarserLevels(quantized.color)) {
+      for (const ColorImage& level : coarserLevels(base)) {
         std::vector<std::uint8_t>& codes8 = coarser[k].emplace_back(level.rgb.size());
         for (size_t i = 0; i < codes8.size(); ++i) codes8[i] = linearToSrgb8(level.rgb[i]);
       }
+    if (keepsReference_) quantized.color = std::move(base);
     if (inverse) {
       codes[k].resize(src.depth.values.size());
       for (size_t i = 0; i < codes[k].size(); ++i) {

@@ -57,7 +57,7 @@ constexpr double kGlVersusReferenceDb = 40.0;
 TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
   const Scene scene = makeBuiltinScene("study");
   const SosDataset dataset = test::traceTestDataset(scene);
-  const GpuSosDataset gpu(dataset);
+  const GpuSosDataset gpu(dataset, CpuReference::Keep);
   SosRenderer renderer(gpu);
   std::vector<std::pair<const char*, RenderSettings>> variants;
   RenderSettings s;
@@ -202,7 +202,7 @@ TEST(SosRenderer, HolesAreOnlyWhereNoPanoramaRecordedTheScene) {
 TEST(SosRenderer, BackgroundHoleFillMatchesTheCpuReference) {
   const Scene scene = makeBuiltinScene("study");
   const SosDataset dataset = test::traceTestDataset(scene);
-  const GpuSosDataset gpu(dataset);
+  const GpuSosDataset gpu(dataset, CpuReference::Keep);
   SosRenderer renderer(gpu);
   RenderSettings all, background;
   background.holeFillFrom = HoleFillFrom::Background;
@@ -499,6 +499,23 @@ TEST(SosRenderer, FullEdgeDensityKeepsTheFullSplatsSilhouettes) {
       EXPECT_LT(splitFragments, fullFragments) << name << " depth/" << factor;
     }
   }
+}
+
+// The CPU copy of the uploaded colour is for the tests that compare with the CPU reference; a renderer's dataset does
+// without it (403 MB for a 4096x2048 SOS), uploads the same textures and renders the same pixels.
+TEST(GpuSosDataset, KeepsItsCpuReferenceOnlyWhenAsked) {
+  const SosDataset dataset = test::traceTestDataset(makeBuiltinScene("room"));
+  const GpuSosDataset lean(dataset), kept(dataset, CpuReference::Keep);
+  EXPECT_THROW(lean.quantizedReference(), Error);
+  const ColorImage& reference = kept.quantizedReference().panoramas[2].color;
+  ASSERT_EQ(reference.width, dataset.panoramas[2].color.width);
+  for (size_t i = 0; i < reference.rgb.size(); i += 997)
+    EXPECT_EQ(reference.rgb[i], srgb8ToLinear(linearToSrgb8(dataset.panoramas[2].color.rgb[i])));
+  const EyeCamera eye = testEye(poseLooking({0.05, 0.02, -0.03}, 0.8, 0.1));
+  SosRenderer leanRenderer(lean), keptRenderer(kept);
+  const Rendered a = render(leanRenderer, eye, RenderSettings{}), b = render(keptRenderer, eye, RenderSettings{});
+  EXPECT_EQ(a.color.rgb, b.color.rgb);
+  EXPECT_EQ(a.distance.values, b.distance.values);
 }
 
 TEST(SosRenderer, RejectsSizesBeyondTheViewportAndInvalidKnobs) {

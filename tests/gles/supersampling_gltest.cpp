@@ -29,7 +29,7 @@ constexpr double kGlVersusReferenceDb = 40.0;
 
 TEST(Supersampling, MatchesTheCpuReferenceReduced) {
   const Scene scene = makeBuiltinScene("study");
-  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  const GpuSosDataset gpu(test::traceTestDataset(scene), CpuReference::Keep);
   SosRenderer renderer(gpu);
   // Inside the viewing volume, and outside it where disocclusions leave holes for the fill at the output size.
   const std::pair<Pose, double> poses[] = {{Pose{{0.06, -0.03, 0.04}, glm::angleAxis(0.6, glm::dvec3(0, 1, 0))}, 0.0},

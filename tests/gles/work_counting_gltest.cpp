@@ -65,7 +65,7 @@ constexpr double kSplatCountTolerance = 1e-3;
 
 TEST(WorkCounting, SplatFragmentsMatchTheRasterizedSquares) {
   if (!FragmentCounter::supported()) GTEST_SKIP() << "no GL_EXT_float_blend";
-  const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")));
+  const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")), CpuReference::Keep);
   SosRenderer renderer(gpu);
   renderer.setCountWork(true);
   for (const Pose& pose : {poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2), poseLooking({-0.1, 0.05, 0.0}, 2.5, -1.2)}) {

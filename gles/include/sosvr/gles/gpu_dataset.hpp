@@ -19,6 +19,10 @@ namespace sosvr::gles {
 enum class GpuDepthFormat { InverseU16, Float };
 /// Whether the colour textures carry their mip chain (for RenderSettings::footprint; a third more colour memory).
 enum class ColorLevels { Base, MipChain };
+/// Whether the dataset keeps a CPU copy of the colour it uploaded, quantized as the GPU sees it (quantizedReference):
+/// the tests that hold the GPU to the CPU reference need it; rendering does not, and a 4096×2048 SOS's colour in
+/// floats is 403 MB. The quantized depth is kept either way (the edge-density split reads it).
+enum class CpuReference { Omit, Keep };
 
 /// The colour levels the settings read: the chain only where a footprint lookup needs it.
 ColorLevels colorLevelsFor(const RenderSettings& settings);
@@ -59,9 +63,11 @@ class GpuSosDataset {
  public:
   /// Uploads every panorama; throws GlError when the driver refuses a texture (out of memory, too large).
   GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat = GpuDepthFormat::InverseU16,
-                ColorLevels colorLevels = ColorLevels::Base);
+                ColorLevels colorLevels = ColorLevels::Base, CpuReference reference = CpuReference::Omit);
   GpuSosDataset(const SosDataset& dataset, ColorLevels colorLevels)
       : GpuSosDataset(dataset, GpuDepthFormat::InverseU16, colorLevels) {}
+  GpuSosDataset(const SosDataset& dataset, CpuReference reference)
+      : GpuSosDataset(dataset, GpuDepthFormat::InverseU16, ColorLevels::Base, reference) {}
 
   /// A sequence's dataset, streamed (SequenceUpload fills it frame by frame): textures of the sizes, colour renderable
   /// (GL_SRGB8_ALPHA8, written by the upload's Y'CbCr conversion), depth R16UI holding `encoding`'s codes. Holds no
@@ -80,8 +86,9 @@ class GpuSosDataset {
   /// inverse_u16 on the GPU: 1/d = code·scale + offset.
   double inverseScale() const { return inverseScale_; }
   double inverseOffset() const { return inverseOffset_; }
-  /// The depth the GPU sees, as a CPU dataset: the same quantization, for comparing with the CPU reference.
-  const SosDataset& quantizedReference() const { return quantized_; }
+  /// What the GPU sees, as a CPU dataset: the same quantization, for comparing with the CPU reference. Throws
+  /// sosvr::Error unless built with CpuReference::Keep.
+  const SosDataset& quantizedReference() const;
   /// Panorama k's splat split at its depth edges for `factor` (2, 4 or 8), built and uploaded on first use (GL's
   /// thread): only the settings that split the splat pay for it.
   const GpuDepthEdges& depthEdges(int k, int factor) const;
@@ -97,7 +104,8 @@ class GpuSosDataset {
   ColorLevels colorLevels_;
   std::array<GpuPanorama, 4> panoramas_;
   double inverseScale_ = 0.0, inverseOffset_ = 0.0;
-  SosDataset quantized_;
+  SosDataset quantized_;  // colour only with CpuReference::Keep
+  bool keepsReference_ = false;
   mutable std::array<std::array<GpuDepthEdges, kDepthFactors.size() - 1>, 4> edges_;  // [panorama][factor 2, 4, 8]
   mutable std::size_t memoryBytes_ = 0;
   GpuUploadTimes times_;

@@ -46,6 +46,7 @@ add_library(sos_core STATIC
   src/render/reference_renderer.cpp
   src/render/depth_edges.cpp
   src/render/free_look.cpp
+  src/render/hole_fill.cpp
   src/render/text_panel.cpp
   src/render/render_mode.cpp
   src/render/render_presets.cpp
@@ -53,7 +54,6 @@ add_library(sos_core STATIC
   src/render/scene_requirements.cpp
   src/render/splat_tiles.cpp
   src/render/supersampling.cpp
-  src/render/hole_fill.cpp
   src/scenes/builtin_scenes.cpp
   src/scenes/ground_truth.cpp
   src/scenes/procedural.cpp

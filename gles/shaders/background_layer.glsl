@@ -3,7 +3,20 @@
 // disocclusion takes the colour of what it uncovers, not of its occluder.
 uniform float uLayerTolerance;  // kHoleFillLayerTolerance: within it of the farthest distance is the same surface
 
-bool onFarLayer(vec4 v, float farthest) { return v.a > 0.0 && v.a * (1.0 + uLayerTolerance) >= farthest; }
+// The weighted mean of the texels (of positive weight) on the farthest surface among them, or zero.
+vec4 farLayerMean(vec4 v[4], float w[4]) {
+  float farthest = 0.0;
+  for (int i = 0; i < 4; ++i)
+    if (w[i] > 0.0) farthest = max(farthest, v[i].a);
+  vec4 sum = vec4(0.0);
+  float total = 0.0;
+  for (int i = 0; i < 4; ++i)
+    if (w[i] > 0.0 && v[i].a > 0.0 && v[i].a * (1.0 + uLayerTolerance) >= farthest) {
+      sum += w[i] * v[i];
+      total += w[i];
+    }
+  return total > 0.0 ? sum / total : vec4(0.0);
+}
 
 // The bilinear parent of the finer texel centred at `at` (its pixels), from the far layer of its four coarse texels.
 vec4 backgroundParent(highp sampler2D coarse, vec2 at) {
@@ -13,19 +26,10 @@ vec4 backgroundParent(highp sampler2D coarse, vec2 at) {
   vec2 f = c - floor(c);
   vec4 v[4];
   float w[4];
-  float farthest = 0.0;
   for (int i = 0; i < 4; ++i) {
     ivec2 o = ivec2(i & 1, i >> 1);
     v[i] = texelFetch(coarse, clamp(corner + o, ivec2(0), size - 1), 0);
     w[i] = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
-    if (w[i] > 0.0) farthest = max(farthest, v[i].a);
   }
-  vec4 sum = vec4(0.0);
-  float total = 0.0;
-  for (int i = 0; i < 4; ++i)
-    if (w[i] > 0.0 && onFarLayer(v[i], farthest)) {
-      sum += w[i] * v[i];
-      total += w[i];
-    }
-  return total > 0.0 ? sum / total : vec4(0.0);
+  return farLayerMean(v, w);
 }

@@ -46,15 +46,8 @@ void main() {
     v[i] = q.x < size.x && q.y < size.y ? fine(q) : vec4(0.0);
   }
 #ifdef BACKGROUND
-  float farthest = max(max(v[0].a, v[1].a), max(v[2].a, v[3].a));
-  vec4 sum = vec4(0.0);
-  float n = 0.0;
-  for (int i = 0; i < 4; ++i)
-    if (onFarLayer(v[i], farthest)) {
-      sum += v[i];
-      n += 1.0;
-    }
-  oValue = n > 0.0 ? sum / n : vec4(0.0);
+  float equal[4] = float[4](1.0, 1.0, 1.0, 1.0);  // missing texels hold nothing, so they never count
+  oValue = farLayerMean(v, equal);
 #else
   oValue = 0.25 * (v[0] + v[1] + v[2] + v[3]);
 #endif

@@ -34,15 +34,16 @@ Parents parentsOf(int x, int y) {
 
 bool onFarLayer(const glm::dvec4& v, double farthest) { return v.w > 0.0 && v.w * (1.0 + kHoleFillLayerTolerance) >= farthest; }
 
-// Push, background: the mean of the children on the farthest surface among them.
-glm::dvec4 farLayerMean(const glm::dvec4* children, int count) {
+// Background: the weighted mean of the texels (of positive weight) on the farthest surface among them, or zero.
+glm::dvec4 farLayerMean(const glm::dvec4* v, const double* weight, int count) {
   double farthest = 0.0;
-  for (int i = 0; i < count; ++i) farthest = std::max(farthest, children[i].w);
-  glm::dvec4 sum(0.0);
-  int n = 0;
   for (int i = 0; i < count; ++i)
-    if (onFarLayer(children[i], farthest)) sum += children[i], ++n;
-  return n > 0 ? sum / static_cast<double>(n) : glm::dvec4(0.0);
+    if (weight[i] > 0.0) farthest = std::max(farthest, v[i].w);
+  glm::dvec4 sum(0.0);
+  double total = 0.0;
+  for (int i = 0; i < count; ++i)
+    if (weight[i] > 0.0 && onFarLayer(v[i], farthest)) sum += weight[i] * v[i], total += weight[i];
+  return total > 0.0 ? sum / total : glm::dvec4(0.0);
 }
 
 Level push(const Level& f, HoleFillFrom from) {
@@ -55,7 +56,8 @@ Level push(const Level& f, HoleFillFrom from) {
       for (int cy = 2 * y; cy < std::min(2 * y + 2, f.h); ++cy)
         for (int cx = 2 * x; cx < std::min(2 * x + 2, f.w); ++cx) children[count++] = f.v[static_cast<size_t>(cy) * f.w + cx];
       if (from == HoleFillFrom::Background) {
-        c(x, y) = farLayerMean(children, count);
+        constexpr double kEqual[4] = {1.0, 1.0, 1.0, 1.0};
+        c(x, y) = farLayerMean(children, kEqual, count);
       } else {
         for (int i = 0; i < count; ++i) c(x, y) += children[i];
       }
@@ -73,14 +75,7 @@ glm::dvec4 pull(const Level& c, int x, int y, HoleFillFrom from) {
     for (int i = 0; i < 4; ++i) sum += p.weight[i] * parent[i];
     return sum.w > 0.0 ? sum / sum.w * 1e-3 : glm::dvec4(0.0);  // a small weight: coarser levels never override real data
   }
-  double farthest = 0.0;
-  for (int i = 0; i < 4; ++i)
-    if (p.weight[i] > 0.0) farthest = std::max(farthest, parent[i].w);
-  glm::dvec4 sum(0.0);
-  double total = 0.0;
-  for (int i = 0; i < 4; ++i)
-    if (p.weight[i] > 0.0 && onFarLayer(parent[i], farthest)) sum += p.weight[i] * parent[i], total += p.weight[i];
-  return total > 0.0 ? sum / total : glm::dvec4(0.0);
+  return farLayerMean(parent, p.weight, 4);
 }
 
 }  // namespace

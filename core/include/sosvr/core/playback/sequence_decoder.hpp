@@ -27,7 +27,7 @@ struct DecodedPanorama {
   VideoFrame color;                   ///< Yuv420p8 (video) or Rgba8 (image files)
   int depthWidth = 0, depthHeight = 0;
   std::vector<std::uint16_t> depth;   ///< inverse_u16 codes of the source's depthEncoding()
-  TileGrids tiles;      ///< of the depth those codes decode to
+  TileGrids tiles;                    ///< of the depth those codes decode to
 };
 
 struct DecodedSosFrame {

@@ -17,7 +17,6 @@ inline constexpr double kHoleFillLayerTolerance = 0.1;
 
 /// Fills the pixels `holes` marks (1) in place from the others; all three at one size. All: weighted by
 /// 1 + min(distance, 100 m). Background: from the farthest surface at each level (distances positive, +inf far).
-void fillHoles(ColorImage& color, const std::vector<std::uint8_t>& holes, const DepthImage& distance,
-               HoleFillFrom from = HoleFillFrom::All);
+void fillHoles(ColorImage& color, const std::vector<std::uint8_t>& holes, const DepthImage& distance, HoleFillFrom from);
 
 }  // namespace sosvr

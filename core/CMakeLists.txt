@@ -10,6 +10,7 @@ add_library(sos_core STATIC
   src/data/blender_sequence.cpp
   src/data/captured_stderr.cpp
   src/data/csv.cpp
+  src/data/dataset_files.cpp
   src/data/depth_encoding.cpp
   src/data/exr_header_check.cpp
   src/data/frame_pattern.cpp
@@ -18,6 +19,8 @@ add_library(sos_core STATIC
   src/data/json_fields.cpp
   src/data/sos_dataset.cpp
   src/data/sos_manifest.cpp
+  src/data/sos_texels.cpp
+  src/data/srgb_image.cpp
   src/data/staging_directory.cpp
   src/data/trajectory.cpp
   src/data/yuv_image.cpp

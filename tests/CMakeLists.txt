@@ -61,6 +61,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/sos_dataset_test.cpp
   core/sos_sequence_test.cpp
   core/sos_source_test.cpp
+  core/sos_texels_test.cpp
   core/study_test.cpp
   core/trajectory_test.cpp
   core/video_stream_test.cpp

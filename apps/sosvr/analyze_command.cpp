@@ -50,8 +50,8 @@ int runAnalyze(const AnalyzeOptions& o) {
   SosSourceRequest request;
   request.folder = o.sos;
   const SosSource source = openSosSource(request);
-  const SosDataset& dataset = source.dataset;
-  warnImplausible(dataset, (std::filesystem::path(o.sos) / "sos.json").string());
+  const SosTexels& dataset = source.texels;
+  warnImplausible(dataset.manifest.params, (std::filesystem::path(o.sos) / "sos.json").string());
   const SceneRequirements need = analyzeSceneRequirements(dataset, EyeCamera{Pose{}, fov, width, height});
   const SosParams& params = dataset.manifest.params;
 

@@ -184,15 +184,14 @@ int runBench(const BenchOptions& o) {
   std::optional<TemporaryFolder> written;
   std::filesystem::path source = o.sos;
   if (o.sos.empty()) {
-    SosSourceRequest traced;
-    traced.scene = o.scene;
-    std::tie(traced.width, traced.height) = parseSize(o.sosSize);
+    const auto [sosWidth, sosHeight] = parseSize(o.sosSize);
     ProgressBar bar("tracing " + o.scene);
-    traced.trace.samplesPerAxis = 1;
-    traced.trace.progress = [&](double f) { bar.update(f); };
+    TraceOptions trace;
+    trace.samplesPerAxis = 1;
+    trace.progress = [&](double f) { bar.update(f); };
     written.emplace();
     source = written->path() / "sos";
-    writeSosDataset(source, openSosSource(traced).dataset);
+    writeSosDataset(source, traceSos(makeBuiltinScene(o.scene), SosParams{}, sosWidth, sosHeight, trace));
   }
   Startup startup;
   SosReadTimes readTimes;
@@ -201,8 +200,8 @@ int runBench(const BenchOptions& o) {
   request.needTruthFor = "bench";
   request.times = &readTimes;
   const SosSource opened = openSosSource(request);
-  warnImplausible(opened.dataset, (source / "sos.json").string());
-  const SosDataset& dataset = opened.dataset;
+  warnImplausible(opened.texels.manifest.params, (source / "sos.json").string());
+  const SosTexels& dataset = opened.texels;
   const Scene& truthScene = *opened.scene;
   const gles::GpuSosDataset gpu(dataset);
   const auto compileStart = std::chrono::steady_clock::now();

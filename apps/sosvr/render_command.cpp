@@ -161,8 +161,8 @@ int runRender(const RenderOptions& o) {
   request.frame = o.frame;
   const SosSource source = openSosSource(request);
   bar.reset();
-  if (!source.traced) warnImplausible(source.dataset, o.sos);
-  const SosDataset& dataset = source.dataset;
+  if (!source.traced) warnImplausible(source.texels.manifest.params, o.sos);
+  const SosTexels& dataset = source.texels;
   const std::optional<Scene>& scene = source.scene;
 
   const platform::HeadlessContext context = platform::HeadlessContext::create();

@@ -133,7 +133,7 @@ int runStudy(const StudyRunOptions& o) {
     std::unique_ptr<gles::GpuSosDataset> gpu;
     std::unique_ptr<gles::SosRenderer> renderer;
     if (!o.sos.empty()) {
-      const SosDataset dataset = readSosDatasetWarning(o.sos);
+      const SosTexels dataset = readSosTexelsWarning(o.sos);
       context = std::make_unique<platform::HeadlessContext>(platform::HeadlessContext::create());
       gpu = std::make_unique<gles::GpuSosDataset>(dataset);
       renderer = std::make_unique<gles::SosRenderer>(*gpu);
@@ -151,7 +151,7 @@ int runStudy(const StudyRunOptions& o) {
     display.viewer = viewer;
     display.eyeScale = o.eyeScale;
     display.vsync = o.vsync;
-    const SosDataset dataset = readSosDatasetWarning(o.sos);  // a bad dataset fails before the window opens
+    const SosTexels dataset = readSosTexelsWarning(o.sos);  // a bad dataset fails before the window opens
     HeadsetDisplay headsetDisplay(display);
     const gles::GpuSosDataset gpu(dataset);
     gles::SosRenderer stimulusRenderer(gpu);

@@ -221,7 +221,7 @@ int runView(const ViewOptions& o) {
   request.scene = o.scene;
   std::tie(request.width, request.height) = parseSize(o.sceneSize);
   const SosSource source = openSosSource(request);
-  ViewerWindow view(window, source.dataset, state.settings, kVerticalFov);
+  ViewerWindow view(window, source.texels, state.settings, kVerticalFov);
   std::printf("sosvr view: %s in a %dx%d window; H lists the keys\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(), view.width(),
               view.height());
 

@@ -20,7 +20,7 @@ double ViewerFrame::holeFraction() const {
   return eyes.empty() ? 0.0 : sum / static_cast<double>(eyes.size());
 }
 
-ViewerWindow::ViewerWindow(const platform::WindowOptions& window, const SosDataset& dataset, const RenderSettings& expected,
+ViewerWindow::ViewerWindow(const platform::WindowOptions& window, const SosTexels& dataset, const RenderSettings& expected,
                            double verticalFovDegrees)
     : context_(platform::WindowContext::create(window)),
       verticalFovDegrees_(verticalFovDegrees),

@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/data/sos_texels.hpp"
 #include "sosvr/core/geometry/eye_camera.hpp"
 #include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/core/render/render_settings.hpp"
@@ -27,7 +27,7 @@ struct ViewerFrame {
 class ViewerWindow {
  public:
   /// Opens the window and uploads the dataset; throws WindowError, EglError or GlError naming what failed.
-  ViewerWindow(const platform::WindowOptions& window, const SosDataset& dataset, const RenderSettings& expected, double verticalFovDegrees);
+  ViewerWindow(const platform::WindowOptions& window, const SosTexels& dataset, const RenderSettings& expected, double verticalFovDegrees);
 
   /// Renders `head` in `mode` into the window: mono, one view at the mode's head pose (interpupillary distance 0)
   /// filling the window; stereo, the two eyes of eyePoses side by side.

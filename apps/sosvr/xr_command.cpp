@@ -84,7 +84,7 @@ int runXr(const XrOptions& o) {
   std::tie(request.width, request.height) = parseSize(o.sceneSize);
   const SosSource source = openSosSource(request);
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-  const gles::GpuSosDataset gpu(source.dataset,
+  const gles::GpuSosDataset gpu(source.texels,
                                 o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16,
                                 gles::colorLevelsFor(settings));
 

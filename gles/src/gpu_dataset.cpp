@@ -8,7 +8,6 @@
 #include <limits>
 
 #include "sosvr/core/geometry/panorama_pyramid.hpp"
-#include "sosvr/core/geometry/srgb.hpp"
 #include "sosvr/core/render/parallel_rows.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/gles/gl_error.hpp"
@@ -78,45 +77,37 @@ const SosDataset& GpuSosDataset::quantizedReference() const {
   return quantized_;
 }
 
-GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat, ColorLevels colorLevels, CpuReference reference)
-    : params_(dataset.manifest.params), depthFormat_(depthFormat), colorLevels_(colorLevels),
+GpuSosDataset::GpuSosDataset(const SosTexels& texels, GpuDepthFormat depthFormat, ColorLevels colorLevels, CpuReference reference)
+    : params_(texels.manifest.params), depthFormat_(depthFormat), colorLevels_(colorLevels),
       keepsReference_(reference == CpuReference::Keep) {
   const auto start = std::chrono::steady_clock::now();
-  quantized_.manifest = dataset.manifest;
+  quantized_.manifest = texels.manifest;
   takeGlErrors();
   // 16-bit inverse depth over [nearest finite depth, ∞): the step in 1/d is uniform, so the parallax error a code
   // step causes is the same at every distance.
   float nearest = std::numeric_limits<float>::infinity();
-  for (const auto& p : dataset.panoramas)
+  for (const auto& p : texels.panoramas)
     for (float d : p.depth.values) nearest = std::min(nearest, d);
   const DepthEncoding encoding = DepthEncoding::inverseU16(std::isfinite(nearest) ? nearest * 0.999 : 1.0, INFINITY);
   inverseScale_ = 1.0 / encoding.near / 65535.0;
   inverseOffset_ = 0.0;
 
   // What the textures hold, converted on parallel threads (a panorama each), then uploaded from this thread (GL's).
-  // Three bytes per colour texel (GL_SRGB8): the sampler decodes to linear, and a 4096×2048 SOS fits the memory
-  // budget. quantized_ keeps the same values as CPU images (u16-quantized depth; sRGB-quantized colour when asked).
-  // The chain needs the quantized base in floats whether kept or not.
+  // Three bytes per colour texel (GL_SRGB8), the texels' codes as they are: the sampler decodes to linear, and a
+  // 4096×2048 SOS fits the memory budget. quantized_ keeps the same values as CPU images (u16-quantized depth; the
+  // codes' linear colour when asked). The chain averages the base in linear light, so it needs the floats either way.
   const bool inverse = depthFormat == GpuDepthFormat::InverseU16;
-  std::array<std::vector<std::uint8_t>, 4> rgb;
   std::array<std::vector<std::vector<std::uint8_t>>, 4> coarser;  // levels 1 … N, sRGB codes
   std::array<std::vector<std::uint16_t>, 4> codes;
   parallelRows(4, 0, [&](int row) {
     const auto k = static_cast<size_t>(row);
-    const PanoramaImages& src = dataset.panoramas[k];
+    const PanoramaTexels& src = texels.panoramas[k];
     PanoramaImages& quantized = quantized_.panoramas[k];
     quantized.depth = inverse ? DepthImage(src.depth.width, src.depth.height) : src.depth;
-    rgb[k].resize(src.color.rgb.size());
-    for (size_t i = 0; i < rgb[k].size(); ++i) rgb[k][i] = linearToSrgb8(src.color.rgb[i]);
     const bool needsFloats = keepsReference_ || colorLevels == ColorLevels::MipChain;
-    ColorImage base = needsFloats ? ColorImage(src.color.width, src.color.height) : ColorImage();
-    for (size_t i = 0; i < base.rgb.size(); ++i) base.rgb[i] = srgb8ToLinear(rgb[k][i]);
-    // The chain averages the quantized base (what level 0 holds), in linear light.
+    ColorImage base = needsFloats ? decodeSrgb8(src.color) : ColorImage();
     if (colorLevels == ColorLevels::MipChain)
-      for (const ColorImage& level : coarserLevels(base)) {
-        std::vector<std::uint8_t>& codes8 = coarser[k].emplace_back(level.rgb.size());
-        for (size_t i = 0; i < codes8.size(); ++i) codes8[i] = linearToSrgb8(level.rgb[i]);
-      }
+      for (const ColorImage& level : coarserLevels(base)) coarser[k].push_back(encodeSrgb8(level).codes);
     if (keepsReference_) quantized.color = std::move(base);
     if (inverse) {
       codes[k].resize(src.depth.values.size());
@@ -129,14 +120,14 @@ GpuSosDataset::GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthForm
   });
   const auto converted = std::chrono::steady_clock::now();
   for (size_t k = 0; k < 4; ++k) {
-    const PanoramaImages& src = dataset.panoramas[k];
+    const PanoramaTexels& src = texels.panoramas[k];
     GpuPanorama& gpu = panoramas_[k];
     gpu.color = Texture2D();
     gpu.color.allocate(GL_SRGB8, src.color.width, src.color.height, 1 + static_cast<int>(coarser[k].size()))
-        .setImage(0, GL_RGB, GL_UNSIGNED_BYTE, rgb[k].data())
+        .setImage(0, GL_RGB, GL_UNSIGNED_BYTE, src.color.codes.data())
         .setFilter(GL_NEAREST, GL_NEAREST)
         .setLabel("sos colour");
-    memoryBytes_ += rgb[k].size();
+    memoryBytes_ += src.color.codes.size();
     for (size_t level = 0; level < coarser[k].size(); ++level) {
       gpu.color.setImage(static_cast<int>(level) + 1, GL_RGB, GL_UNSIGNED_BYTE, coarser[k][level].data());
       memoryBytes_ += coarser[k][level].size();

@@ -8,6 +8,7 @@
 #include "core/dataset_test_util.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/data/sos_texels.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/srgb.hpp"
 
@@ -17,13 +18,21 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchFolder;
 
-std::string readError(const fs::path& folder) {
+template <class Read>
+std::string errorOf(Read read) {
   try {
-    readSosDataset(folder);
+    read();
   } catch (const Error& e) {
     return e.what();
   }
   return "no error";
+}
+
+// readSosDataset's message; reading the same folder for upload (readSosTexels) must fail with the same line.
+std::string readError(const fs::path& folder) {
+  const std::string message = errorOf([&] { readSosDataset(folder); });
+  EXPECT_EQ(errorOf([&] { readSosTexels(folder); }), message) << "readSosTexels";
+  return message;
 }
 
 // Colour after an 8-bit sRGB round trip: what a PNG can hold.

@@ -235,13 +235,26 @@ EyeView importBlenderView(const fs::path& folder, const BlenderRender& render, s
   return out;
 }
 
-SosDataset readDatasetOrBlenderRender(const fs::path& folder, SosReadTimes* times, std::int64_t frame) {
+namespace {
+
+// Whether `folder` is a Blender render folder (blender_sos.json, no sos.json), which has frame 0 only.
+bool isBlenderRenderFolder(const fs::path& folder, std::int64_t frame) {
   std::error_code ec;
-  if (!fs::exists(folder / "sos.json", ec) && fs::exists(folder / "blender_sos.json", ec)) {
-    if (frame != 0) throw Error(folder.string() + ": frame " + std::to_string(frame) + " of a Blender render (it has frame 0 only)");
-    return importBlenderSos(folder, readBlenderRender(folder));
-  }
+  if (fs::exists(folder / "sos.json", ec) || !fs::exists(folder / "blender_sos.json", ec)) return false;
+  if (frame != 0) throw Error(folder.string() + ": frame " + std::to_string(frame) + " of a Blender render (it has frame 0 only)");
+  return true;
+}
+
+}  // namespace
+
+SosDataset readDatasetOrBlenderRender(const fs::path& folder, SosReadTimes* times, std::int64_t frame) {
+  if (isBlenderRenderFolder(folder, frame)) return importBlenderSos(folder, readBlenderRender(folder));
   return readSosDataset(folder, times, frame);
+}
+
+SosTexels readTexelsOrBlenderRender(const fs::path& folder, SosReadTimes* times, std::int64_t frame) {
+  if (isBlenderRenderFolder(folder, frame)) return toSosTexels(importBlenderSos(folder, readBlenderRender(folder)));
+  return readSosTexels(folder, times, frame);
 }
 
 }  // namespace sosvr

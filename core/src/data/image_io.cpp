@@ -128,8 +128,8 @@ OpenedImage openImage(std::span<const std::byte> bytes, const std::string& name,
   return image;
 }
 
-// Reads every channel of the opened image as float.
-DecodedImage readAllChannels(OpenedImage& opened, const std::string& name) {
+// Reads every channel of the opened image as float, or an 8-bit image's as its codes when asked.
+DecodedImage readAllChannels(OpenedImage& opened, const std::string& name, EightBitSamples eightBit = EightBitSamples::AsFloats) {
   const OIIO::ImageSpec& spec = opened.input->spec();
   DecodedImage image;
   image.width = spec.width;
@@ -137,15 +137,36 @@ DecodedImage readAllChannels(OpenedImage& opened, const std::string& name) {
   image.channels = spec.nchannels;
   image.storedAsFloat = spec.format.is_floating_point();
   image.bitsPerSample = static_cast<int>(spec.format.size() * 8);
-  // Read in the file's own sample types, then convert: asked for float, OpenImageIO converts through a 64 MiB
-  // scratch buffer whatever the image's size (ImageInput::read_scanlines), a cost paid on every panorama.
   const size_t pixels = static_cast<size_t>(spec.width) * spec.height;
-  const size_t pixelBytes = spec.pixel_bytes(true);
-  std::vector<std::byte> native(pixels * pixelBytes);
-  if (!opened.input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, native.data())) {
+  const auto readInto = [&](void* data) {
+    if (opened.input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, data)) return;
     std::string why = lastLine(opened.input->geterror());
     throw Error(name + ": truncated or corrupt image data" + (why.empty() ? "" : " (" + why + ")"));
+  };
+  bool allFloat = true, allBytes = true;
+  for (int c = 0; c < spec.nchannels; ++c) {
+    allFloat = allFloat && spec.channelformat(c) == OIIO::TypeDesc::FLOAT;
+    allBytes = allBytes && spec.channelformat(c) == OIIO::TypeDesc::UINT8;
   }
+  // Where the file's samples are already what is returned, they are read straight into it: no second copy of the
+  // image is made (the memory of a 4096×2048 panorama is touched once instead of twice).
+  if (allBytes && eightBit == EightBitSamples::AsCodes) {
+    image.codes.resize(pixels * spec.nchannels);
+    readInto(image.codes.data());
+    opened.input->close();
+    return image;
+  }
+  if (allFloat) {
+    image.samples.resize(pixels * spec.nchannels);
+    readInto(image.samples.data());
+    opened.input->close();
+    return image;
+  }
+  // Read in the file's own sample types, then convert: asked for float, OpenImageIO converts through a 64 MiB
+  // scratch buffer whatever the image's size (ImageInput::read_scanlines), a cost paid on every panorama.
+  const size_t pixelBytes = spec.pixel_bytes(true);
+  std::vector<std::byte> native(pixels * pixelBytes);
+  readInto(native.data());
   opened.input->close();
   image.samples.resize(pixels * spec.nchannels);
   const auto sourceX = static_cast<OIIO::stride_t>(pixelBytes);
@@ -173,7 +194,7 @@ DecodedImage decodeChannels(std::span<const std::byte> bytes, const std::string&
     picked.push_back(static_cast<size_t>(it - present.begin()));
   }
   DecodedImage all = readAllChannels(opened, name);
-  DecodedImage image = {all.width, all.height, static_cast<int>(channels.size()), all.storedAsFloat, all.bitsPerSample, {}};
+  DecodedImage image = {all.width, all.height, static_cast<int>(channels.size()), all.storedAsFloat, all.bitsPerSample, {}, {}};
   image.samples.assign(static_cast<size_t>(all.width) * all.height * channels.size(), 0.0f);
   const size_t n = static_cast<size_t>(all.width) * all.height;
   for (size_t i = 0; i < n; ++i)
@@ -196,11 +217,12 @@ auto withLibraryMessages(Decode decode) -> decltype(decode()) {
   }
 }
 
-DecodedImage decodeUncaptured(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
+DecodedImage decodeUncaptured(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits,
+                              EightBitSamples eightBit = EightBitSamples::AsFloats) {
   OpenedImage opened = openImage(bytes, name, limits);
   const int channels = opened.input->spec().nchannels;
   if (channels > 4) throw Error(name + ": " + std::to_string(channels) + " channels (at most 4 supported)");
-  return readAllChannels(opened, name);
+  return readAllChannels(opened, name, eightBit);
 }
 
 }  // namespace
@@ -216,14 +238,15 @@ void requireImageFormat(const std::filesystem::path& path) {
     throw Error(path.string() + ": cannot write this format (an image is written as .png, .exr, .tif or .jpg)");
 }
 
-std::vector<DecodedImage> decodeImageFiles(const std::vector<std::filesystem::path>& paths, const ImageLimits& limits) {
+std::vector<DecodedImage> decodeImageFiles(const std::vector<std::filesystem::path>& paths, const ImageLimits& limits,
+                                           EightBitSamples eightBit) {
   std::vector<DecodedImage> images(paths.size());
   std::vector<std::exception_ptr> failures(paths.size());
   CapturedStderr captured;
   parallelRows(static_cast<int>(paths.size()), 0, [&](int i) {
     const auto& path = paths[static_cast<size_t>(i)];
     try {
-      images[static_cast<size_t>(i)] = decodeUncaptured(readFileBytes(path), path.string(), limits);
+      images[static_cast<size_t>(i)] = decodeUncaptured(readFileBytes(path), path.string(), limits, eightBit);
     } catch (...) {
       failures[static_cast<size_t>(i)] = std::current_exception();
     }
@@ -251,9 +274,13 @@ DecodedImage decodeImageChannels(std::span<const std::byte> bytes, const std::st
   return withLibraryMessages([&] { return decodeChannels(bytes, name, channels, limits); });
 }
 
-ColorImage toColorImage(const DecodedImage& image, const std::string& name) {
+void requireColorChannels(const DecodedImage& image, const std::string& name) {
   if (image.channels != 3 && image.channels != 4)
     throw Error(name + ": colour needs 3 or 4 channels (RGB or RGBA), found " + std::to_string(image.channels));
+}
+
+ColorImage toColorImage(const DecodedImage& image, const std::string& name) {
+  requireColorChannels(image, name);
   ColorImage out(image.width, image.height);
   const size_t n = static_cast<size_t>(image.width) * image.height;
   for (size_t i = 0; i < n; ++i) {

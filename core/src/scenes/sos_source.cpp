@@ -11,12 +11,12 @@ SosSource openSosSource(const SosSourceRequest& request) {
   if (request.folder.empty()) {
     if (request.frame != 0) throw Error("frame " + std::to_string(request.frame) + " of a traced scene (it has frame 0 only; a sequence is read with --sos)");
     out.scene = makeBuiltinScene(request.scene);
-    out.dataset = traceSos(*out.scene, SosParams{}, request.width, request.height, request.trace);
+    out.texels = toSosTexels(traceSos(*out.scene, SosParams{}, request.width, request.height, request.trace));
     out.traced = true;
     return out;
   }
-  out.dataset = readDatasetOrBlenderRender(request.folder, request.times, request.frame);
-  const SosManifest& manifest = out.dataset.manifest;
+  out.texels = readTexelsOrBlenderRender(request.folder, request.times, request.frame);
+  const SosManifest& manifest = out.texels.manifest;
   // A moving scene's truth for this frame: the scene at the frame's time into its motion.
   if (!manifest.scene.empty()) out.scene = makeBuiltinScene(manifest.scene, manifest.sceneSeed, manifest.sceneSeconds(request.frame));
   else if (!request.needTruthFor.empty())

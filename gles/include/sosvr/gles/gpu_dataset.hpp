@@ -8,6 +8,7 @@
 
 #include "sosvr/core/data/depth_encoding.hpp"
 #include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/data/sos_texels.hpp"
 #include "sosvr/core/render/depth_edges.hpp"
 #include "sosvr/core/render/render_settings.hpp"
 #include "sosvr/core/render/splat_tiles.hpp"
@@ -61,9 +62,15 @@ struct GpuUploadTimes {
 
 class GpuSosDataset {
  public:
-  /// Uploads every panorama; throws GlError when the driver refuses a texture (out of memory, too large).
-  GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat = GpuDepthFormat::InverseU16,
-                ColorLevels colorLevels = ColorLevels::Base, CpuReference reference = CpuReference::Omit);
+  /// Uploads every panorama's texels (the colour codes as they are); throws GlError when the driver refuses a texture
+  /// (out of memory, too large).
+  explicit GpuSosDataset(const SosTexels& texels, GpuDepthFormat depthFormat = GpuDepthFormat::InverseU16,
+                         ColorLevels colorLevels = ColorLevels::Base, CpuReference reference = CpuReference::Omit);
+  GpuSosDataset(const SosTexels& texels, ColorLevels colorLevels) : GpuSosDataset(texels, GpuDepthFormat::InverseU16, colorLevels) {}
+  /// A dataset in memory, its linear colour encoded to sRGB codes first (toSosTexels; uploadTimes() leaves that out).
+  explicit GpuSosDataset(const SosDataset& dataset, GpuDepthFormat depthFormat = GpuDepthFormat::InverseU16,
+                         ColorLevels colorLevels = ColorLevels::Base, CpuReference reference = CpuReference::Omit)
+      : GpuSosDataset(toSosTexels(dataset), depthFormat, colorLevels, reference) {}
   GpuSosDataset(const SosDataset& dataset, ColorLevels colorLevels)
       : GpuSosDataset(dataset, GpuDepthFormat::InverseU16, colorLevels) {}
   GpuSosDataset(const SosDataset& dataset, CpuReference reference)

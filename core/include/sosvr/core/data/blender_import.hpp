@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/data/sos_texels.hpp"
 #include "sosvr/core/scenes/ground_truth.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
 
@@ -56,5 +57,7 @@ BlenderRender readBlenderRender(const std::filesystem::path& folder);
 /// A dataset folder (sos.json), or a Blender render folder (blender_sos.json, no sos.json) imported in memory, so
 /// that `sosvr render --sos` takes render_sos.py's output directly. `times`: a dataset folder's read phases.
 SosDataset readDatasetOrBlenderRender(const std::filesystem::path& folder, SosReadTimes* times = nullptr, std::int64_t frame = 0);
+/// The same folder read for upload: readSosTexels, or the Blender render's import as texels.
+SosTexels readTexelsOrBlenderRender(const std::filesystem::path& folder, SosReadTimes* times = nullptr, std::int64_t frame = 0);
 
 }  // namespace sosvr

@@ -5,6 +5,7 @@
 #include <array>
 
 #include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/data/sos_texels.hpp"
 #include "sosvr/core/geometry/eye_camera.hpp"
 
 namespace sosvr {
@@ -20,5 +21,7 @@ struct SceneRequirements {
 
 /// The requirements of `dataset` for eyes like `eye` (its size and field of view; its pose is ignored).
 SceneRequirements analyzeSceneRequirements(const SosDataset& dataset, const EyeCamera& eye);
+/// The same for a dataset read for upload: only its depth is read.
+SceneRequirements analyzeSceneRequirements(const SosTexels& texels, const EyeCamera& eye);
 
 }  // namespace sosvr

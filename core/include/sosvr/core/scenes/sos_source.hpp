@@ -1,12 +1,14 @@
 #pragma once
 // What a command renders from: a dataset on disk (a sos.json folder, or a Blender render folder imported in
 // memory) or one traced from a built-in scene, with the analytic scene that is its ground truth wherever it came
-// from one. `render`, `bench` and `analyze` open their input through this one function.
+// from one. `render`, `view`, `xr`, `bench` and `analyze` open their input through this one function, as texels:
+// what the GPU takes, read from 8-bit colour files without making linear floats.
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "sosvr/core/data/sos_dataset.hpp"
+#include "sosvr/core/data/sos_texels.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
 #include "sosvr/core/scenes/scene.hpp"
 
@@ -23,7 +25,7 @@ struct SosSourceRequest {
 };
 
 struct SosSource {
-  SosDataset dataset;
+  SosTexels texels;
   std::optional<Scene> scene;  ///< the built-in scene it was made from (traced here, or named by sos.json's "scene")
   bool traced = false;
 };

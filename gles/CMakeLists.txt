@@ -64,6 +64,8 @@ set(SOSVR_SHADER_FILES
   shaders/hole_pull.frag
   shaders/hole_push.frag
   shaders/panel.frag
+  shaders/point_floor.frag
+  shaders/point_floor.vert
   shaders/lookup_merge.frag
   shaders/no_distance.glsl
   shaders/panorama_sampling.glsl

@@ -106,7 +106,8 @@ nlohmann::json knobsJsonOf(const RenderSettings& s) { return nlohmann::json::par
 nlohmann::json workJson(const std::map<std::string, gles::StageWork>& work) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [stage, w] : work)
-    out[stage] = {{"fragments", w.fragments}, {"draws", w.draws}, {"bytes_written", w.bytesWritten}, {"bytes_read", w.bytesRead}};
+    out[stage] = {{"fragments", w.fragments}, {"draws", w.draws}, {"vertices", w.vertices}, {"points", w.points}, {"bytes_written", w.bytesWritten},
+                  {"bytes_read", w.bytesRead}};
   return out;
 }
 
@@ -151,7 +152,7 @@ int replot(const BenchOptions& o) {
 // is at 90 frames per second (to set against a headset SoC's bandwidth).
 void printWork(const std::vector<Run>& runs) {
   std::printf("\nwork per stereo frame (counted; bytes at most, see EyeStats):\n");
-  std::printf("| run | stage | fragments M | draws | written MB | read MB |\n| --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| run | stage | fragments M | draws | vertices M | written MB | read MB |\n| --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& run : runs) {
     if (run.name != "default" && run.preset.empty()) continue;
     gles::StageWork total;
@@ -160,12 +161,12 @@ void printWork(const std::vector<Run>& runs) {
       if (it == run.work.end()) continue;
       const gles::StageWork& w = it->second;
       total += w;
-      std::printf("| %s | %s | %.1f | %llu | %.0f | %.0f |\n", run.name.c_str(), gles::stageName(s), w.fragments / 1e6,
-                  static_cast<unsigned long long>(w.draws), w.bytesWritten / 1e6, w.bytesRead / 1e6);
+      std::printf("| %s | %s | %.1f | %llu | %.2f | %.0f | %.0f |\n", run.name.c_str(), gles::stageName(s), w.fragments / 1e6,
+                  static_cast<unsigned long long>(w.draws), w.vertices / 1e6, w.bytesWritten / 1e6, w.bytesRead / 1e6);
     }
-    std::printf("| %s | all (at 90 Hz: %.1f GB/s) | %.1f | %llu | %.0f | %.0f |\n", run.name.c_str(),
+    std::printf("| %s | all (at 90 Hz: %.1f GB/s) | %.1f | %llu | %.2f | %.0f | %.0f |\n", run.name.c_str(),
                 90.0 * static_cast<double>(total.bytesWritten + total.bytesRead) / 1e9, total.fragments / 1e6,
-                static_cast<unsigned long long>(total.draws), total.bytesWritten / 1e6, total.bytesRead / 1e6);
+                static_cast<unsigned long long>(total.draws), total.vertices / 1e6, total.bytesWritten / 1e6, total.bytesRead / 1e6);
   }
 }
 
@@ -280,6 +281,15 @@ int runBench(const BenchOptions& o) {
     if (rep > 0) floors.push_back(f);
   }
   const double floorMs = median(floors);
+  // The point floor at the default's splat: as many one-pixel points as it rasterizes, reading nothing.
+  const std::uint64_t defaultPoints = counting ? runs[0].work["splat"].points : 0;
+  std::vector<double> pointFloors;
+  for (int rep = 0; defaultPoints > 0 && rep < o.repeats + 1; ++rep) {
+    double f = 0.0;
+    for (const auto& eye : eyes) f += floor.renderPoints(eye, defaultPoints / eyes.size());
+    if (rep > 0) pointFloors.push_back(f);
+  }
+  const double pointFloorMs = pointFloors.empty() ? 0.0 : median(pointFloors);
   std::vector<TradeoffPoint> points;
   for (const auto& run : runs) points.push_back({run.frameMs, run.psnr});
   const std::vector<bool> front = paretoFront(points);
@@ -301,12 +311,17 @@ int runBench(const BenchOptions& o) {
   else std::printf("work not counted: this driver lacks GL_EXT_float_blend\n");
   std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame; stage times %s\n", floorMs,
               renderer.timingMethod());
+  if (defaultPoints > 0)
+    std::printf("point floor (the default's %.2f M rasterized splat points, one pixel each, reading nothing): %.1f ms per stereo frame, %.0f%% "
+                "of its splat, %.1fx the floor\n",
+                defaultPoints / 1e6, pointFloorMs, 100.0 * pointFloorMs / runs[0].stagesMs["splat"], pointFloorMs / floorMs);
   std::printf("start-up from files: decode %.0f ms, convert %.0f ms, upload %.0f ms, compile %.0f ms, first stereo frame %.0f ms\n",
               startup.decodeMs, startup.convertMs, startup.uploadMs, startup.compileMs, startup.firstFrameMs);
 
   if (!o.json.empty()) {
     nlohmann::json doc;
     doc["floor_ms"] = floorMs;
+    if (defaultPoints > 0) doc["point_floor"] = {{"ms", pointFloorMs}, {"points", defaultPoints}};
     doc["default"] = {{"frame_ms", runs[0].frameMs}, {"frame_over_floor", runs[0].frameMs / floorMs}, {"psnr", runs[0].psnr},
                       {"target_bytes", runs[0].targetBytes}};
     doc["presets"] = nlohmann::json::array();

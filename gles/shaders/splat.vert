@@ -50,6 +50,9 @@ void main() {
   float sampleAngle = float(uFactor) * max(2.0 * kSosPi / float(uDepthSize.x) * cos(angles.y), kSosPi / float(uDepthSize.y));
   float pixels = sampleAngle * d / p.z * inner.x / (uEye.tangents.y - uEye.tangents.x) * (1.0 + xn * xn + yn * yn);
   gl_PointSize = (pixels > 1.0 ? min(uMaxPointSize, ceil(pixels)) : 1.0) + uGrow;
+#ifdef ONE_PIXEL
+  gl_PointSize = 1.0;  // work counting: a fragment per point that is rasterized
+#endif
   // The depth buffer holds the distance: t/(t+1) is monotonic and maps [0, inf) into [0, 1); in a float32 depth
   // buffer it keeps t to about 1e-7 (1 + t) relative (t = z / (1 - z) in close_reduce.frag).
   gl_Position = vec4(2.0 * p.xy / uEye.size - 1.0, 2.0 * (p.z / (p.z + 1.0)) - 1.0, 1.0);

@@ -18,11 +18,13 @@ StageWork& StageWork::operator+=(const StageWork& other) {
   draws += other.draws;
   bytesWritten += other.bytesWritten;
   bytesRead += other.bytesRead;
+  vertices += other.vertices;
+  points += other.points;
   return *this;
 }
 
 StageWork drawWork(std::uint64_t fragments, std::uint64_t bytesOut, std::uint64_t bytesIn) {
-  return {fragments, 1, fragments * bytesOut, fragments * bytesIn};
+  return {fragments, 1, fragments * bytesOut, fragments * bytesIn, 3, 0};  // one full-screen triangle
 }
 
 double EyeStats::frameMs() const {

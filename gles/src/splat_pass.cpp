@@ -34,16 +34,17 @@ SplatPass::SplatPass(const GpuSosDataset& dataset, const RenderSettings& expecte
   splat_.get(defines(expected.splatTargets));  // now, so that a broken driver fails at construction rather than mid-frame
 }
 
-std::vector<std::string> SplatPass::defines(SplatTargets targets) const {
+std::vector<std::string> SplatPass::defines(SplatTargets targets, bool onePixel) const {
   std::vector<std::string> out = datasetDefines_;
   if (targets == SplatTargets::Packed) out.emplace_back("PACKED");
+  if (onePixel) out.emplace_back("ONE_PIXEL");
   return out;
 }
 
 const SplatPass::Bound& SplatPass::prepare(ProgramVariants<Bound>& variants, SplatTargets targets, const EyeCamera& binned,
                                            float guard, int k, const TileGrid& grid, const RenderSettings& s,
-                                           double farDistance) {
-  const Bound& b = variants.get(defines(targets));
+                                           double farDistance, bool onePixel) {
+  const Bound& b = variants.get(defines(targets, onePixel));
   const GpuPanorama& pano = dataset_.panorama(k);
   b.program.use();
   b.sos.set(dataset_.params());
@@ -140,10 +141,15 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   result.work.draws = result.tiles.runs.size() + result.edgeTiles.runs.size();
+  result.work.vertices = points;
   if (counter && reduction) {
     counter->begin(binned.width, binned.height);
     drawTiles(prepare(count_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance));
     result.work.fragments = counter->end(*reduction);
+    // The same points one pixel each: a fragment per point that reaches the rasterizer (its centre in the target).
+    counter->begin(binned.width, binned.height);
+    drawTiles(prepare(count_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance, true));
+    result.work.points = counter->end(*reduction);
   }
   // Each point reads one depth texel (and its id, when listed); each fragment tests and writes the depth buffer (and one
   // float channel, packed).

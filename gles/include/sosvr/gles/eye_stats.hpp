@@ -20,6 +20,8 @@ const char* stageName(Stage stage);
 /// side is counted). The splat's vertex reads of depth texels count in bytesRead.
 struct StageWork {
   std::uint64_t fragments = 0, draws = 0, bytesWritten = 0, bytesRead = 0;
+  std::uint64_t vertices = 0;  ///< submitted: the splat's point ids (its shader drops those it culls), 3 per full-screen pass
+  std::uint64_t points = 0;    ///< the splat's points that reach the rasterizer (centre in the target; counted as fragments)
   StageWork& operator+=(const StageWork& other);
 };
 

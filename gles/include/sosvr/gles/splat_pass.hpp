@@ -54,15 +54,15 @@ class SplatPass {
     Uniform<glm::vec2> size, offset;
     Uniform<float> farDistance, maxPointSize, grow;
   };
-  std::vector<std::string> defines(SplatTargets targets) const;
+  std::vector<std::string> defines(SplatTargets targets, bool onePixel = false) const;
   const Bound& prepare(ProgramVariants<Bound>& variants, SplatTargets targets, const EyeCamera& binned, float guard, int k,
-                       const TileGrid& grid, const RenderSettings& s, double farDistance);
+                       const TileGrid& grid, const RenderSettings& s, double farDistance, bool onePixel = false);
   static void setGrid(const Bound& b, const TileGrid& grid);
 
   const GpuSosDataset& dataset_;
   std::vector<std::string> datasetDefines_;
   ProgramVariants<Bound> splat_{"splat.vert", "splat.frag"};
-  ProgramVariants<Bound> count_{"splat.vert", "count_fragment.frag"};
+  ProgramVariants<Bound> count_{"splat.vert", "count_fragment.frag"};  // fragments, and with ONE_PIXEL the points
 };
 
 }  // namespace sosvr::gles

@@ -97,6 +97,10 @@ GpuSosDataset::GpuSosDataset(const SosTexels& texels, GpuDepthFormat depthFormat
   // 4096×2048 SOS fits the memory budget. quantized_ keeps the same values as CPU images (u16-quantized depth; the
   // codes' linear colour when asked). The chain averages the base in linear light, so it needs the floats either way.
   const bool inverse = depthFormat == GpuDepthFormat::InverseU16;
+  // What each code decodes to on the GPU, once per code rather than once per texel.
+  std::vector<float> decoded(inverse ? 65536 : 0);
+  for (size_t c = 0; c < decoded.size(); ++c)
+    decoded[c] = c == 0 ? INFINITY : static_cast<float>(1.0 / (static_cast<double>(c) * inverseScale_ + inverseOffset_));
   std::array<std::vector<std::vector<std::uint8_t>>, 4> coarser;  // levels 1 … N, sRGB codes
   std::array<std::vector<std::uint16_t>, 4> codes;
   parallelRows(4, 0, [&](int row) {
@@ -111,10 +115,8 @@ GpuSosDataset::GpuSosDataset(const SosTexels& texels, GpuDepthFormat depthFormat
     if (keepsReference_) quantized.color = std::move(base);
     if (inverse) {
       codes[k].resize(src.depth.values.size());
-      for (size_t i = 0; i < codes[k].size(); ++i) {
-        codes[k][i] = encodeInverseU16(src.depth.values[i], encoding);
-        quantized.depth.values[i] = codes[k][i] == 0 ? INFINITY : static_cast<float>(1.0 / (codes[k][i] * inverseScale_ + inverseOffset_));
-      }
+      encodeInverseU16(src.depth.values, encoding, codes[k]);
+      for (size_t i = 0; i < codes[k].size(); ++i) quantized.depth.values[i] = decoded[codes[k][i]];
     }
     panoramas_[k].tiles = buildTileGrids(quantized.depth);
   });

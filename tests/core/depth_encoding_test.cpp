@@ -1,5 +1,7 @@
 // inverse_u16: every code decodes to a distance that encodes back to the same code; infinity is exact.
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +33,24 @@ TEST(DepthEncoding, FormulaMatchesDesign) {
   const DepthEncoding e = DepthEncoding::inverseU16(0.5, 10.0);
   const double expected = 1.0 / (30000.0 / 65535.0 * (2.0 - 0.1) + 0.1);
   EXPECT_NEAR(decodeInverseU16(30000, e), expected, 1e-5);
+}
+
+// The batch encoder gives the scalar encoder's code for every distance, between codes, at them, past both ends.
+TEST(DepthEncoding, EncodingManyDistancesGivesEachOnesCode) {
+  for (const DepthEncoding& e : {DepthEncoding::inverseU16(0.25, INFINITY), DepthEncoding::inverseU16(0.5, 80.0)}) {
+    std::vector<float> distances = {INFINITY, 0.0f, 0.01f, 1e9f, static_cast<float>(e.near), static_cast<float>(e.far)};
+    for (int v = 0; v < 65536; ++v) {
+      const float d = decodeInverseU16(static_cast<std::uint16_t>(v), e);
+      distances.push_back(d);
+      distances.push_back(std::nextafter(d, 0.0f));
+      distances.push_back(d * 1.0000305f);  // about half a code step on
+    }
+    std::vector<std::uint16_t> codes(distances.size());
+    encodeInverseU16(distances, e, codes);
+    for (size_t i = 0; i < distances.size(); ++i) ASSERT_EQ(codes[i], encodeInverseU16(distances[i], e)) << distances[i];
+    std::vector<std::uint16_t> fewer(3);
+    EXPECT_THROW(encodeInverseU16(distances, e, fewer), Error);
+  }
 }
 
 TEST(DepthEncoding, RejectsBadRanges) {

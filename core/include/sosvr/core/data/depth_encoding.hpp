@@ -3,6 +3,7 @@
 // `inverse_u16` = 16-bit codes v with 1/d = v/65535·(1/near − 1/far) + 1/far, far possibly ∞ (v = 0 is then infinity).
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string_view>
 
 namespace sosvr {
@@ -29,5 +30,7 @@ DepthEncodingType parseDepthEncodingType(std::string_view name);
 float decodeInverseU16(std::uint16_t code, const DepthEncoding& encoding);
 /// The nearest code to a distance; distances nearer than `near` clamp to 65535, beyond `far` to 0.
 std::uint16_t encodeInverseU16(float distance, const DepthEncoding& encoding);
+/// encodeInverseU16 of each distance into `codes` (as many): the same codes, the encoding's constants worked out once.
+void encodeInverseU16(std::span<const float> distances, const DepthEncoding& encoding, std::span<std::uint16_t> codes);
 
 }  // namespace sosvr

@@ -1,6 +1,6 @@
 // Images read from memory, as a dataset's panoramas and ground truth are: the first byte picks the format (the name
-// OpenImageIO sees), the rest is the file. Decoding checks the header before allocating; colour conversion and the
-// channel reader (Blender's multilayer EXR) follow.
+// OpenImageIO sees), the rest is the file. Decoding checks the header before allocating; colour conversion, the
+// decode to 8-bit codes and the channel reader (Blender's multilayer EXR) follow.
 #include <string>
 
 #include "fuzz_target.hpp"
@@ -18,6 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const sosvr::DecodedImage image = sosvr::decodeImage(bytes, name, limits);
     if (image.channels >= 3) sosvr::toColorImage(image, name);
   });
+  // As a dataset read for upload decodes it: an 8-bit file's codes as stored.
+  sosvr::fuzz::expectOnlyErrors([&] { sosvr::decodeImage(bytes, name, limits, sosvr::EightBitSamples::AsCodes); });
   sosvr::fuzz::expectOnlyErrors([&] { sosvr::decodeImageChannels(bytes, name, {"ViewLayer.Depth.Z"}, limits); });
   return 0;
 }

@@ -227,8 +227,9 @@ DecodedImage decodeUncaptured(std::span<const std::byte> bytes, const std::strin
 
 }  // namespace
 
-DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
-  return withLibraryMessages([&] { return decodeUncaptured(bytes, name, limits); });
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits,
+                         EightBitSamples eightBit) {
+  return withLibraryMessages([&] { return decodeUncaptured(bytes, name, limits, eightBit); });
 }
 
 void requireImageFormat(const std::filesystem::path& path) {

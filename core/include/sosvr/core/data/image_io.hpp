@@ -50,7 +50,8 @@ std::vector<std::byte> readFileBytes(const std::filesystem::path& path);
 
 /// Decodes an image held in memory; `name` (a file name) picks the format and appears in every message.
 /// Throws sosvr::Error for an unknown format, a bad or truncated file, or an oversized header.
-DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits = {});
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits = {},
+                         EightBitSamples eightBit = EightBitSamples::AsFloats);
 
 /// Reads and decodes several files on parallel threads (one stderr capture around them all, so that decoding is not
 /// serialized): results in `paths` order. A failure throws decodeImage's message for the first failing file in that

@@ -68,6 +68,40 @@ const GpuDepthEdges& GpuSosDataset::depthEdges(int k, int factor) const {
   return out;
 }
 
+const SampleList* GpuSosDataset::finiteSamples(int k, int factor) const {
+  if (streamed_) return nullptr;
+  const auto slot = std::find(kDepthFactors.begin(), kDepthFactors.end(), factor);
+  if (slot == kDepthFactors.end()) throw Error("finite samples: no downsampling factor " + std::to_string(factor));
+  std::optional<SampleList>& out = finite_[static_cast<size_t>(k)][static_cast<size_t>(slot - kDepthFactors.begin())];
+  if (out) return out->ids ? &*out : nullptr;
+  const DepthImage& depth = quantized_.panoramas[static_cast<size_t>(k)].depth;
+  const GpuPanorama& pano = panoramas_[static_cast<size_t>(k)];
+  const TileGrid& grid = pano.tilesFor(factor);
+  const auto finite = [&](int j, int i) { return std::isfinite(depth.at(splatTexel(j, factor, depth.width), splatTexel(i, factor, depth.height))); };
+  // Worth listing only where a drawn tile (one with a finite sample) also holds infinite ones.
+  std::size_t drawnIds = 0, finiteIds = 0;
+  for (int ty = 0; ty < grid.tilesY; ++ty)
+    for (int tx = 0; tx < grid.tilesX; ++tx) {
+      if (!std::isfinite(grid.tiles[static_cast<size_t>(ty * grid.tilesX + tx)].nearest)) continue;
+      drawnIds += kTileSize * kTileSize;
+      for (int a = 0; a < kTileSize; ++a)
+        for (int b = 0; b < kTileSize; ++b) {
+          const int j = tx * kTileSize + b, i = ty * kTileSize + a;
+          if (j < grid.samplesX && i < grid.samplesY && finite(j, i)) ++finiteIds;
+        }
+    }
+  if (finiteIds * 10 > drawnIds * 9) {
+    out = SampleList{};
+    return nullptr;
+  }
+  takeGlErrors();
+  out = listSamples(grid, finite);
+  memoryBytes_ += 4 * out->tileStart.back();
+  const std::string errors = takeGlErrors();
+  if (!errors.empty()) throw GlError("uploading the splat's sample lists failed: " + errors);
+  return &*out;
+}
+
 ColorLevels colorLevelsFor(const RenderSettings& settings) {
   return settings.footprint == Footprint::Off ? ColorLevels::Base : ColorLevels::MipChain;
 }

@@ -106,7 +106,14 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
     }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   };
+  // Where tiles mix finite and infinite samples (a sky at infinity), only the finite ones are drawn, listed: the
+  // others would be dropped by the vertex shader after their depth read. Same points, same order: exact.
+  const SampleList* finite = split || !s.listFiniteSamples ? nullptr : dataset_.finiteSamples(k, grid.factor);
   auto drawTiles = [&](const Bound& b) {
+    if (finite) {
+      drawListed(*finite, result.tiles);
+      return;
+    }
     if (!split) {
       for (const TileRun& run : result.tiles.runs)
         glDrawArrays(GL_POINTS, run.first * kTileSize * kTileSize, run.count * kTileSize * kTileSize);
@@ -117,7 +124,9 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
     drawListed(split->full, result.edgeTiles);
   };
   std::uint64_t points = 0;
-  if (!split)
+  if (finite)
+    for (const TileRun& run : result.tiles.runs) points += finite->count(run.first, run.count);
+  else if (!split)
     for (const TileRun& run : result.tiles.runs) points += static_cast<std::uint64_t>(run.count) * kTileSize * kTileSize;
   else
     for (const auto& [list, selection] : {std::pair{&split->downsampled, &result.tiles}, std::pair{&split->full, &result.edgeTiles}})
@@ -156,7 +165,7 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   const std::uint64_t depthTexel = bytesPerTexel(pano.depth.internalFormat());
   const std::uint64_t depthBytes = bytesPerTexel(layout.depthFormat());
   const std::uint64_t channelBytes = packed ? bytesPerTexel(layout.distanceFormat()) / 4 : 0;
-  result.work.bytesRead = points * (depthTexel + (split ? sizeof(GLuint) : 0)) + result.work.fragments * depthBytes;
+  result.work.bytesRead = points * (depthTexel + (split || finite ? sizeof(GLuint) : 0)) + result.work.fragments * depthBytes;
   result.work.bytesWritten = result.work.fragments * (depthBytes + channelBytes);
   return result;
 }

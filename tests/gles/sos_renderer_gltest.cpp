@@ -19,6 +19,7 @@
 #include "sosvr/core/geometry/srgb.hpp"
 #include "sosvr/core/metrics/metrics.hpp"
 #include "sosvr/core/render/reference_renderer.hpp"
+#include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
 namespace sosvr::gles {
@@ -365,6 +366,34 @@ TEST(SosRenderer, CullingTilesChangesNoPixel) {
   EXPECT_LT(a.stats.tilesDrawn, b.stats.tilesDrawn);
   EXPECT_EQ(a.color.rgb, b.color.rgb);
   EXPECT_EQ(a.distance.values, b.distance.values);
+}
+
+TEST(SosRenderer, FiniteSampleListsChangeNoPixel) {
+  const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")));  // stars at infinity between the cubes
+  SosRenderer renderer(gpu);
+  renderer.setCountWork(FragmentCounter::supported());
+  for (const int factor : {1, 4}) {
+    bool listed = false;
+    for (int k = 0; k < 4; ++k) listed = listed || gpu.finiteSamples(k, factor) != nullptr;
+    EXPECT_TRUE(listed) << "depth/" << factor << ": the study's panoramas mix finite and infinite samples";
+    const EyeCamera eye = testEye(poseLooking({0.05, 0.03, -0.04}, 0.4, 0.2));
+    RenderSettings lists, every;
+    lists.depthDownsample = every.depthDownsample = factor;
+    every.listFiniteSamples = false;
+    const Rendered a = render(renderer, eye, lists);
+    const Rendered b = render(renderer, eye, every);
+    EXPECT_EQ(a.color.rgb, b.color.rgb) << "depth/" << factor;
+    EXPECT_EQ(a.distance.values, b.distance.values) << "depth/" << factor;
+    if (!FragmentCounter::supported()) continue;
+    const StageWork& listedWork = a.stats.work.at(Stage::Splat);
+    const StageWork& everyWork = b.stats.work.at(Stage::Splat);
+    EXPECT_LT(listedWork.vertices, everyWork.vertices) << "depth/" << factor;
+    EXPECT_EQ(listedWork.points, everyWork.points) << "depth/" << factor << ": the same points rasterized";
+    EXPECT_EQ(listedWork.fragments, everyWork.fragments) << "depth/" << factor;
+  }
+  // Where every sample is finite a list would skip nothing, and none is made.
+  const GpuSosDataset room(test::traceTestDataset(makeBuiltinScene("room")));
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(room.finiteSamples(k, 1), nullptr);
 }
 
 // Largest difference of two renders' colour (linear, per channel) and of their finite distances (relative), and

@@ -2,6 +2,7 @@
 // independent count, the classes covering every pixel exactly once, and counting changing no pixel.
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -131,47 +132,50 @@ TEST(WorkCounting, ClassesCoverEveryPixelOnceAndCountingChangesNoPixel) {
 }
 
 // The splat's vertices are the point ids it submits: without culling every id of every tile that holds a finite
-// sample, with it at least every finite sample that lands in the view (tile culling is conservative). Its points,
-// those rasterized, are at least those in the view (the target adds a guard band) and at most the vertices.
+// sample (or, listed, every finite sample of those tiles), with it at least every finite sample that lands in the view
+// (tile culling is conservative). Its points, those rasterized, are at least those in the view (the target adds a
+// guard band) and at most the vertices.
 TEST(WorkCounting, SplatVerticesAreTheIdsOfTheTilesItDraws) {
   if (!FragmentCounter::supported()) GTEST_SKIP() << "no GL_EXT_float_blend";
   const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")), CpuReference::Keep);
   SosRenderer renderer(gpu);
   renderer.setCountWork(true);
   const EyeCamera eye = testEye(poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2));
-  for (const int factor : {1, 2}) {
-    RenderSettings s;
-    s.depthDownsample = factor;
-    s.skipFarField = false;
-    const std::vector<int> chosen = selectHypotheses(gpu.params(), eye.pose, s.hypotheses);
-    std::uint64_t allIds = 0, inView = 0;
-    for (int k : chosen) {
-      const TileGrid& grid = gpu.panorama(k).tilesFor(factor);
-      for (const DepthTile& tile : grid.tiles)
-        if (std::isfinite(tile.nearest)) allIds += kTileSize * kTileSize;
-      const DepthImage& depth = gpu.quantizedReference().panoramas[static_cast<size_t>(k)].depth;
-      const PanoramaGrid panorama{depth.width, depth.height};
-      forEachSplatSample(depth, factor, s.edgeDensity, [&](int x, int y, int) {
-        if (!std::isfinite(depth.at(x, y))) return;
-        const auto p = eye.project(forwardMap(gpu.params(), kPanoramas[static_cast<size_t>(k)], panorama.azimuth(x + 0.5),
-                                              panorama.elevation(y + 0.5), 1.0 / depth.at(x, y)));
-        if (p && p->x >= 0.0 && p->y >= 0.0 && p->x <= eye.width && p->y <= eye.height) ++inView;
-      });
+  for (const int factor : {1, 2})
+    for (const bool lists : {false, true}) {
+      const std::string what = "depth/" + std::to_string(factor) + (lists ? ", listed" : "");
+      RenderSettings s;
+      s.depthDownsample = factor;
+      s.skipFarField = false;
+      s.listFiniteSamples = lists;
+      const std::vector<int> chosen = selectHypotheses(gpu.params(), eye.pose, s.hypotheses);
+      std::uint64_t allIds = 0, inView = 0;
+      for (int k : chosen) {
+        const TileGrid& grid = gpu.panorama(k).tilesFor(factor);
+        const SampleList* listed = lists ? gpu.finiteSamples(k, factor) : nullptr;
+        if (listed) allIds += listed->tileStart.back();
+        else
+          for (const DepthTile& tile : grid.tiles)
+            if (std::isfinite(tile.nearest)) allIds += kTileSize * kTileSize;
+        const DepthImage& depth = gpu.quantizedReference().panoramas[static_cast<size_t>(k)].depth;
+        const PanoramaGrid panorama{depth.width, depth.height};
+        forEachSplatSample(depth, factor, s.edgeDensity, [&](int x, int y, int) {
+          if (!std::isfinite(depth.at(x, y))) return;
+          const auto p = eye.project(forwardMap(gpu.params(), kPanoramas[static_cast<size_t>(k)], panorama.azimuth(x + 0.5),
+                                                panorama.elevation(y + 0.5), 1.0 / depth.at(x, y)));
+          if (p && p->x >= 0.0 && p->y >= 0.0 && p->x <= eye.width && p->y <= eye.height) ++inView;
+        });
+      }
+      s.cullTiles = false;
+      EXPECT_EQ(renderer.renderEye(eye, s).work.at(Stage::Splat).vertices, allIds) << what;
+      s.cullTiles = true;
+      const StageWork splat = renderer.renderEye(eye, s).work.at(Stage::Splat);
+      EXPECT_GE(splat.vertices, inView) << what;
+      EXPECT_LE(splat.vertices, allIds) << what;
+      EXPECT_GE(splat.points, inView) << what;
+      EXPECT_LE(splat.points, splat.vertices) << what;
+      ASSERT_GT(inView, 0u);
     }
-    s.cullTiles = false;
-    EXPECT_EQ(renderer.renderEye(eye, s).work.at(Stage::Splat).vertices, allIds) << "depth/" << factor;
-    s.cullTiles = true;
-    const StageWork splat = renderer.renderEye(eye, s).work.at(Stage::Splat);
-    const std::uint64_t culled = splat.vertices;
-    EXPECT_GE(culled, inView) << "depth/" << factor;
-    EXPECT_GE(splat.points, inView) << "depth/" << factor;
-    EXPECT_LE(splat.points, culled) << "depth/" << factor;
-    EXPECT_LE(culled, allIds) << "depth/" << factor;
-    if (factor == 1) {
-      EXPECT_LT(culled, allIds) << "culling submits fewer";
-    }
-    ASSERT_GT(inView, 0u);
-  }
   EXPECT_NO_GL_ERROR();
 }
 

@@ -54,8 +54,8 @@ bool switchOf(std::string_view text) {
 std::string switchText(bool on) { return on ? "true" : "false"; }
 
 // Built on first use (not at static initialisation: the presets read it from another file's statics).
-const std::array<Knob, 19>& knobRows() {
-  static const std::array<Knob, 19> rows = {{
+const std::array<Knob, 20>& knobRows() {
+  static const std::array<Knob, 20> rows = {{
     {"depth_downsample", "--depth-downsample", Kind::Integer, {"1", "2", "4", "8"}, 1, 8, false,
      "Splat every n-th depth sample per axis (fewer, larger points)",
      [](const RenderSettings& s) { return std::to_string(s.depthDownsample); },
@@ -121,6 +121,10 @@ const std::array<Knob, 19>& knobRows() {
     {"cull_tiles", "--no-cull", Kind::Switch, {}, 0, 0, false, "Splat tiles outside the frustum too (for measuring the culling)",
      [](const RenderSettings& s) { return switchText(s.cullTiles); },
      [](RenderSettings& s, std::string_view t) { s.cullTiles = switchOf(t); }},
+    {"sample_lists", "--no-sample-lists", Kind::Switch, {}, 0, 0, false,
+     "Splat every sample of the drawn tiles, infinite ones too (for measuring the finite-sample lists)",
+     [](const RenderSettings& s) { return switchText(s.listFiniteSamples); },
+     [](RenderSettings& s, std::string_view t) { s.listFiniteSamples = switchOf(t); }},
     {"skip_far_field", "--no-far-field-skip", Kind::Switch, {}, 0, 0, false, "Splat far-field tiles too (for measuring the skip)",
      [](const RenderSettings& s) { return switchText(s.skipFarField); },
      [](RenderSettings& s, std::string_view t) { s.skipFarField = switchOf(t); }},

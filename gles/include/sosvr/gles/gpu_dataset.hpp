@@ -4,6 +4,7 @@
 // for culling. Reports the GPU memory it holds.
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "sosvr/core/data/depth_encoding.hpp"
@@ -99,6 +100,9 @@ class GpuSosDataset {
   /// Panorama k's splat split at its depth edges for `factor` (2, 4 or 8), built and uploaded on first use (GL's
   /// thread): only the settings that split the splat pay for it.
   const GpuDepthEdges& depthEdges(int k, int factor) const;
+  /// Panorama k's finite samples of the `factor` grid (1, 2, 4 or 8), listed tile by tile, built and uploaded on first
+  /// use; null where the grid's tiles hold no infinite sample beside a finite one, so a list would skip nothing.
+  const SampleList* finiteSamples(int k, int factor) const;
   /// Bytes of GPU memory held (colour and depth textures, and the edge splits' sample lists once built).
   std::size_t memoryBytes() const { return memoryBytes_; }
   const GpuUploadTimes& uploadTimes() const { return times_; }
@@ -114,6 +118,7 @@ class GpuSosDataset {
   SosDataset quantized_;  // colour only with CpuReference::Keep
   bool keepsReference_ = false;
   mutable std::array<std::array<GpuDepthEdges, kDepthFactors.size() - 1>, 4> edges_;  // [panorama][factor 2, 4, 8]
+  mutable std::array<std::array<std::optional<SampleList>, kDepthFactors.size()>, 4> finite_;  // [panorama][factor]; empty ids: none
   mutable std::size_t memoryBytes_ = 0;
   GpuUploadTimes times_;
 };

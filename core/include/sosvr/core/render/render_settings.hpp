@@ -49,6 +49,7 @@ struct RenderSettings {
   bool holeFill = true;          ///< push-pull inpainting of pixels no hypothesis covers
   HoleFillFrom holeFillFrom = HoleFillFrom::All;
   bool cullTiles = true;         ///< skip panorama tiles outside the eye's frustum (exact: no pixel changes)
+  bool listFiniteSamples = true; ///< splat only the finite samples of tiles that also hold infinite ones, listed (exact)
   bool skipFarField = true;      ///< resolve tiles whose parallax is below half an eye pixel by direction alone
   int maxPointSize = 16;         ///< largest splat, in binned pixels
   SplatTargets splatTargets = SplatTargets::Packed;

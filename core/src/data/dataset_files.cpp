@@ -1,5 +1,6 @@
 #include "data/dataset_files.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <vector>
@@ -20,6 +21,7 @@ DatasetFrameFiles findDatasetFrameFiles(const fs::path& folder, std::int64_t fra
   const fs::path manifestPath = folder / "sos.json";
   DatasetFrameFiles out;
   out.manifest = parseSosManifest(readFileBytes(manifestPath), manifestPath.string());
+  out.frame = frame;
   for (size_t i = 0; i < 4; ++i) {
     PanoramaFiles files;
     try {
@@ -38,6 +40,9 @@ DatasetFrameFiles findDatasetFrameFiles(const fs::path& folder, std::int64_t fra
   return out;
 }
 
+namespace {
+
+// The image files among `files` decoded on parallel threads; a video slot stays empty.
 std::array<DecodedImage, 8> decodeDatasetImages(const DatasetFrameFiles& files, EightBitSamples eightBit) {
   std::vector<fs::path> imagePaths;
   for (size_t i = 0; i < 8; ++i)
@@ -69,17 +74,42 @@ DepthImage decodeDepthImage(DecodedImage&& image, const DepthEncoding& encoding,
   return depth;
 }
 
-void forEachDatasetImage(const std::function<void(size_t)>& work) {
+std::int64_t framesOf(const DatasetFrameFiles& files) { return files.manifest.sequence ? files.manifest.sequence->frames : 1; }
+
+}  // namespace
+
+void readDatasetFrame(const DatasetFrameFiles& files, EightBitSamples eightBit, SosReadTimes* times,
+                      const std::function<void(size_t slot, DecodedImage&& decoded)>& convert, const std::function<void()>& validate) {
+  const auto start = std::chrono::steady_clock::now();
+  std::array<DecodedImage, 8> decoded = decodeDatasetImages(files, eightBit);
+  const auto decodedAt = std::chrono::steady_clock::now();
   std::array<std::exception_ptr, 8> failures;
   parallelRows(8, 0, [&](int i) {
+    const auto slot = static_cast<size_t>(i);
     try {
-      work(static_cast<size_t>(i));
+      convert(slot, std::move(decoded[slot]));
     } catch (...) {
-      failures[static_cast<size_t>(i)] = std::current_exception();
+      failures[slot] = std::current_exception();
     }
+    decoded[slot] = DecodedImage{};
   });
   for (const auto& failure : failures)
     if (failure) std::rethrow_exception(failure);
+  validate();
+  if (times) {
+    times->decodeMs = std::chrono::duration<double, std::milli>(decodedAt - start).count();
+    times->convertMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - decodedAt).count();
+  }
+}
+
+DepthImage slotDepth(const DatasetFrameFiles& files, size_t slot, DecodedImage&& decoded) {
+  const DepthEncoding& encoding = files.manifest.depthEncoding;
+  if (files.video[slot]) return depthImageOf(readVideoFrame(files.paths[slot], files.frame, framesOf(files), VideoPixels::Gray16), encoding);
+  return decodeDepthImage(std::move(decoded), encoding, files.paths[slot].string());
+}
+
+ColorImage slotVideoColor(const DatasetFrameFiles& files, size_t slot) {
+  return colorImageOf(readVideoFrame(files.paths[slot], files.frame, framesOf(files), VideoPixels::Yuv420p8));
 }
 
 namespace {

@@ -50,29 +50,10 @@ void validateSosDataset(const SosDataset& dataset, const std::string& where) {
 }
 
 SosDataset readSosDataset(const fs::path& folder, SosReadTimes* times, std::int64_t frame) {
-  const DatasetFrameFiles files = findDatasetFrameFiles(folder, frame);
-  SosDataset dataset;
-  dataset.manifest = files.manifest;
-  dataset.frame = frame;
-  const auto start = std::chrono::steady_clock::now();
-  std::array<DecodedImage, 8> decoded = decodeDatasetImages(files, EightBitSamples::AsFloats);
-  const auto decodedAt = std::chrono::steady_clock::now();
-  const std::int64_t frames = dataset.manifest.sequence ? dataset.manifest.sequence->frames : 1;
-  forEachDatasetImage([&](size_t i) {
-    PanoramaImages& p = dataset.panoramas[i / 2];
-    const fs::path& path = files.paths[i];
-    if (files.video[i] && i % 2 == 0) p.color = colorImageOf(readVideoFrame(path, frame, frames, VideoPixels::Yuv420p8));
-    else if (files.video[i]) p.depth = depthImageOf(readVideoFrame(path, frame, frames, VideoPixels::Gray16), dataset.manifest.depthEncoding);
-    else if (i % 2 == 0) p.color = toColorImage(decoded[i], path.string());
-    else p.depth = decodeDepthImage(std::move(decoded[i]), dataset.manifest.depthEncoding, path.string());
-    decoded[i] = DecodedImage{};
-  });
-  validateSosDataset(dataset, folder.string());
-  if (times) {
-    times->decodeMs = std::chrono::duration<double, std::milli>(decodedAt - start).count();
-    times->convertMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - decodedAt).count();
-  }
-  return dataset;
+  return readDatasetFrameAs<SosDataset>(folder, times, frame, EightBitSamples::AsFloats,
+                                        [](const DatasetFrameFiles& files, size_t slot, DecodedImage&& decoded) {
+                                          return files.video[slot] ? slotVideoColor(files, slot) : toColorImage(decoded, files.paths[slot].string());
+                                        });
 }
 
 void requireSequenceSizes(const SosDataset& frame, const DatasetSizes& first, const fs::path& folder) {

@@ -101,7 +101,8 @@ class GpuSosDataset {
   /// thread): only the settings that split the splat pay for it.
   const GpuDepthEdges& depthEdges(int k, int factor) const;
   /// Panorama k's finite samples of the `factor` grid (1, 2, 4 or 8), listed tile by tile, built and uploaded on first
-  /// use; null where the grid's tiles hold no infinite sample beside a finite one, so a list would skip nothing.
+  /// use; null where a list would skip under a tenth of the ids the drawn tiles hold (4 bytes a sample for too little)
+  /// and for a streamed dataset.
   const SampleList* finiteSamples(int k, int factor) const;
   /// Bytes of GPU memory held (colour and depth textures, and the edge splits' sample lists once built).
   std::size_t memoryBytes() const { return memoryBytes_; }

@@ -152,7 +152,8 @@ int replot(const BenchOptions& o) {
 // is at 90 frames per second (to set against a headset SoC's bandwidth).
 void printWork(const std::vector<Run>& runs) {
   std::printf("\nwork per stereo frame (counted; bytes at most, see EyeStats):\n");
-  std::printf("| run | stage | fragments M | draws | vertices M | written MB | read MB |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| run | stage | fragments M | draws | vertices M | points M | written MB | read MB |\n"
+              "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& run : runs) {
     if (run.name != "default" && run.preset.empty()) continue;
     gles::StageWork total;
@@ -161,12 +162,13 @@ void printWork(const std::vector<Run>& runs) {
       if (it == run.work.end()) continue;
       const gles::StageWork& w = it->second;
       total += w;
-      std::printf("| %s | %s | %.1f | %llu | %.2f | %.0f | %.0f |\n", run.name.c_str(), gles::stageName(s), w.fragments / 1e6,
-                  static_cast<unsigned long long>(w.draws), w.vertices / 1e6, w.bytesWritten / 1e6, w.bytesRead / 1e6);
+      std::printf("| %s | %s | %.1f | %llu | %.2f | %.2f | %.0f | %.0f |\n", run.name.c_str(), gles::stageName(s), w.fragments / 1e6,
+                  static_cast<unsigned long long>(w.draws), w.vertices / 1e6, w.points / 1e6, w.bytesWritten / 1e6, w.bytesRead / 1e6);
     }
-    std::printf("| %s | all (at 90 Hz: %.1f GB/s) | %.1f | %llu | %.2f | %.0f | %.0f |\n", run.name.c_str(),
+    std::printf("| %s | all (at 90 Hz: %.1f GB/s) | %.1f | %llu | %.2f | %.2f | %.0f | %.0f |\n", run.name.c_str(),
                 90.0 * static_cast<double>(total.bytesWritten + total.bytesRead) / 1e9, total.fragments / 1e6,
-                static_cast<unsigned long long>(total.draws), total.vertices / 1e6, total.bytesWritten / 1e6, total.bytesRead / 1e6);
+                static_cast<unsigned long long>(total.draws), total.vertices / 1e6, total.points / 1e6, total.bytesWritten / 1e6,
+                total.bytesRead / 1e6);
   }
 }
 

@@ -112,11 +112,7 @@ ColorImage slotVideoColor(const DatasetFrameFiles& files, size_t slot) {
   return colorImageOf(readVideoFrame(files.paths[slot], files.frame, framesOf(files), VideoPixels::Yuv420p8));
 }
 
-namespace {
-
-std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
-
-}  // namespace
+std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 void validatePanoramas(const SosManifest& manifest, std::int64_t frame, const std::array<PanoramaShape, 4>& panoramas,
                        const std::string& where) {

@@ -49,6 +49,18 @@ struct PanoramaShape {
 void validatePanoramas(const SosManifest& manifest, std::int64_t frame, const std::array<PanoramaShape, 4>& panoramas,
                        const std::string& where);
 
+/// validatePanoramas of a Frame (SosDataset or SosTexels).
+template <class Frame>
+void validateFrame(const Frame& frame, const std::string& where) {
+  std::array<PanoramaShape, 4> shapes;
+  for (size_t k = 0; k < 4; ++k)
+    shapes[k] = {frame.panoramas[k].color.width, frame.panoramas[k].color.height, &frame.panoramas[k].depth};
+  validatePanoramas(frame.manifest, frame.frame, shapes, where);
+}
+
+/// "64x32".
+std::string sizeText(int width, int height);
+
 /// Frame `frame` of the dataset in `folder` as a Frame (SosDataset or SosTexels: a manifest, four panoramas of colour
 /// and depth, a frame index): `color(files, slot, decoded)` makes a colour slot's image in Frame's type; the depth,
 /// the checks, the messages and the timing are the same for both.
@@ -66,11 +78,7 @@ Frame readDatasetFrameAs(const std::filesystem::path& folder, SosReadTimes* time
         if (slot % 2 == 1) p.depth = slotDepth(files, slot, std::move(decoded));
         else p.color = color(files, slot, std::move(decoded));
       },
-      [&] {
-        std::array<PanoramaShape, 4> shapes;
-        for (size_t k = 0; k < 4; ++k) shapes[k] = {out.panoramas[k].color.width, out.panoramas[k].color.height, &out.panoramas[k].depth};
-        validatePanoramas(out.manifest, frame, shapes, folder.string());
-      });
+      [&] { validateFrame(out, folder.string()); });
   return out;
 }
 

@@ -1,10 +1,7 @@
 #include "sosvr/core/data/sos_dataset.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <exception>
-#include <functional>
 #include <fstream>
 #include <limits>
 #include <span>
@@ -15,19 +12,11 @@
 #include "sosvr/core/data/staging_directory.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/sos_mapping.hpp"
-#include "sosvr/core/render/parallel_rows.hpp"
 #include "sosvr/core/data/frame_pattern.hpp"
-#include "sosvr/core/video/video_frame_images.hpp"
 
 namespace sosvr {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
-
-}  // namespace
 
 bool DatasetSizes::integerFactorApart() const {
   if (colorWidth <= 0 || colorHeight <= 0 || depthWidth <= 0 || depthHeight <= 0) return false;
@@ -40,14 +29,7 @@ std::string DatasetSizes::text() const {
   return "colour " + sizeText(colorWidth, colorHeight) + ", depth " + sizeText(depthWidth, depthHeight);
 }
 
-void validateSosDataset(const SosDataset& dataset, const std::string& where) {
-  std::array<PanoramaShape, 4> shapes;
-  for (size_t i = 0; i < 4; ++i) {
-    const PanoramaImages& p = dataset.panoramas[i];
-    shapes[i] = {p.color.width, p.color.height, &p.depth};
-  }
-  validatePanoramas(dataset.manifest, dataset.frame, shapes, where);
-}
+void validateSosDataset(const SosDataset& dataset, const std::string& where) { validateFrame(dataset, where); }
 
 SosDataset readSosDataset(const fs::path& folder, SosReadTimes* times, std::int64_t frame) {
   return readDatasetFrameAs<SosDataset>(folder, times, frame, EightBitSamples::AsFloats,

@@ -13,9 +13,6 @@ struct SrgbImage {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> codes;
-
-  SrgbImage() = default;
-  SrgbImage(int w, int h) : width(w), height(h), codes(static_cast<size_t>(w) * h * 3, 0) {}
 };
 
 /// Each linear value to its nearest 8-bit sRGB code (linearToSrgb8).

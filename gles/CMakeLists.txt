@@ -46,7 +46,9 @@ target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 gl
 # Every file here is also validated offline as GLSL ES 3.00 (see tests/).
 set(SOSVR_SHADER_FILES
   shaders/background_layer.glsl
+  shaders/close_mask.frag
   shaders/close_reduce.frag
+  shaders/closing_window.glsl
   shaders/count_fragment.frag
   shaders/count_reduce.frag
   shaders/coverage.glsl

@@ -1,39 +1,17 @@
 // 1b and the reduce to eye pixels. The splat grew every point by RADIUS pixels on each side: a point's square dilated
 // by r covers exactly the pixels whose (2r + 1)² window it touches, so the depth test already took the closing's min
-// filter. This pass takes its max filter over the same window, then the nearest of each BIN x BIN block. The guard
-// band keeps every window inside the target (no bounds tests).
-//   PACKED: the splat target holds every hypothesis, distance k in channel k (kNoDistance: none), all closed at once;
-//   else:   one hypothesis, read from the splat's depth buffer itself, which holds t / (t + 1) (1.0: none); that is
-//           monotonic in t, so min and max commute with decoding.
-// A pixel with no distance in any channel is discarded: it keeps its cleared kNoDistance and stencil 0, and the
-// stencil 1 written elsewhere marks the pixels the merge must treat in full.
-#include "no_distance.glsl"
-#ifndef RADIUS
-#define RADIUS 2
-#endif
-#ifndef BIN
-#define BIN 2
-#endif
-
-uniform highp sampler2D uSplat;
-uniform int uOffset;  // guard band, binned pixels
+// filter. This pass takes its max filter over the same window, then the nearest of each BIN x BIN block
+// (closing_window.glsl). Without a distance the pixel keeps none: kNoDistance, its cleared value.
+// MASKED: drawn under close_mask.frag's stencil, and so without a discard (one would turn the early stencil test off);
+// the pixels it shades that end with no distance get the stencil class 1 too, and the merge treats them in full,
+// which gives what its far-field program gives. Otherwise a pixel with no distance is discarded: it keeps stencil 0,
+// and the stencil 1 written elsewhere marks the pixels the merge must treat in full.
+#include "closing_window.glsl"
 
 out vec4 oDistance;
 
-#ifdef PACKED
-#define VALUE vec4
-#define READ(texel) texelFetch(uSplat, texel, 0)
-const vec4 kNone = vec4(kNoDistance);
-#else
-#define VALUE float
-#define READ(texel) texelFetch(uSplat, texel, 0).r
-const float kNone = 1.0;
-#endif
-
-const int kSpan = BIN + 2 * RADIUS;
-
 void main() {
-  ivec2 base = ivec2(gl_FragCoord.xy) * BIN + (uOffset - RADIUS);
+  ivec2 base = windowBase();
   VALUE v[kSpan * kSpan];
   for (int y = 0; y < kSpan; ++y)
     for (int x = 0; x < kSpan; ++x) v[y * kSpan + x] = READ(base + ivec2(x, y));
@@ -51,11 +29,12 @@ void main() {
       best = min(best, m);
     }
   }
+#ifndef MASKED
+  if (NONE(best)) discard;
+#endif
 #ifdef PACKED
-  if (all(greaterThanEqual(best, vec4(kFiniteLimit)))) discard;
   oDistance = best;
 #else
-  if (!(best < 1.0)) discard;
-  oDistance = vec4(best / (1.0 - best));
+  oDistance = vec4(NONE(best) ? kNoDistance : best / (1.0 - best));
 #endif
 }

@@ -1,9 +1,7 @@
 // Counting by reduction: each texel sums a 4 x 4 block of its input (exact integers in float32 up to 2^24). The first
 // level counts what its define names; later levels (no define) add up the partial sums in r.
 //   COUNT_HOLES: merge colour texels that no hypothesis covered (holes; hidden pixels are not);
-//   COUNT_FAR:   hypotheses texels with no distance in any channel (the merge's far-field class);
 //   else:        the values in r (partial sums, or a fragment counter's target).
-#include "no_distance.glsl"
 #include "coverage.glsl"
 
 uniform highp sampler2D uInput;
@@ -13,8 +11,6 @@ out float oCount;
 float countOf(vec4 v) {
 #if defined(COUNT_HOLES)
   return isHole(v.a) ? 1.0 : 0.0;
-#elif defined(COUNT_FAR)
-  return all(greaterThanEqual(v, vec4(kFiniteLimit))) ? 1.0 : 0.0;
 #else
   return v.r;
 #endif

@@ -1,18 +1,36 @@
 #include "sosvr/gles/closing_pass.hpp"
 
-#include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/no_distance.hpp"
 
 namespace sosvr::gles {
 
+namespace {
+
+// The stencil bit close_mask.frag raises for a slot's reduce (packed: slot -1 takes the first). Each slot has its
+// own, so that none needs clearing between slots; all lie between kFiniteClass and kHiddenBit.
+GLuint maskBit(int slot) { return 0x2u << (slot < 0 ? 0 : slot); }
+static_assert((0x2u << 3) < kHiddenBit);
+
+}  // namespace
+
 ClosingPass::ClosingPass(const RenderSettings& expected) {
-  variants_.get(defines(expected.closingRadius, expected.binFactor(), expected.splatTargets));
+  const auto d = defines(expected, expected.binFactor());
+  reduce_.get(d);
+  if (masked(expected, expected.binFactor())) mask_.get(d);
 }
 
-std::vector<std::string> ClosingPass::defines(int closingRadius, int bin, SplatTargets targets) {
-  std::vector<std::string> out = {"RADIUS " + std::to_string(closingRadius), "BIN " + std::to_string(bin)};
-  if (targets == SplatTargets::Packed) out.emplace_back("PACKED");
+std::vector<std::string> ClosingPass::defines(const RenderSettings& s, int bin) {
+  std::vector<std::string> out = {"RADIUS " + std::to_string(s.closingRadius), "BIN " + std::to_string(bin)};
+  if (s.splatTargets == SplatTargets::Packed) out.emplace_back("PACKED");
+  if (masked(s, bin)) out.emplace_back("MASKED");
   return out;
+}
+
+void ClosingPass::use(const Bound& b, const EyeTargets& targets) {
+  b.program.use();
+  (targets.layout.splatTargets == SplatTargets::Packed ? targets.splat.texture : targets.splatDepth).bind(0);
+  b.splat.set(0);
+  b.offset.set(targets.layout.guard);
 }
 
 void ClosingPass::clear(EyeTargets& targets) const {
@@ -25,30 +43,50 @@ void ClosingPass::clear(EyeTargets& targets) const {
   glClearBufferiv(GL_STENCIL, 0, &noClass);
 }
 
-StageWork ClosingPass::draw(EyeTargets& targets, int closingRadius, int slot) {
+StageWork ClosingPass::draw(EyeTargets& targets, const RenderSettings& s, int slot, FragmentCounter* counter, CountReduction* reduction) {
   const EyeLayout& layout = targets.layout;
   const bool packed = layout.splatTargets == SplatTargets::Packed;
-  const Bound& b = variants_.get(defines(closingRadius, layout.bin, layout.splatTargets));
-  b.program.use();
-  (packed ? targets.splat.texture : targets.splatDepth).bind(0);
-  b.splat.set(0);
-  b.offset.set(layout.guard);
-  if (slot >= 0) glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);
+  const bool mask = masked(s, layout.bin);
+  const std::vector<std::string> d = defines(s, layout.bin);
+  const std::uint64_t pixels = layout.eyePixels();
+  const std::uint64_t splatTexel = bytesPerTexel(packed ? layout.distanceFormat() : layout.depthFormat());
+  const std::uint64_t stencil = bytesPerTexel(GL_STENCIL_INDEX8);
+  StageWork work;
   glEnable(GL_STENCIL_TEST);
-  // Pixels the lens never shows (HiddenAreaPass's bit) are skipped; the others get their class in the low bits.
-  glStencilFunc(GL_EQUAL, kFiniteClass, kHiddenBit);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  glStencilMask(0xFF & ~kHiddenBit);
+  // The lens's hidden pixels (HiddenAreaPass's bit) are left alone throughout.
+  const GLint reduceRef = mask ? static_cast<GLint>(maskBit(slot)) | kFiniteClass : kFiniteClass;
+  const GLuint reduceTest = mask ? maskBit(slot) | kHiddenBit : kHiddenBit;
+  if (mask) {
+    // The slot's bit, raised where the shared texel holds a distance; the reduce is drawn where it is up.
+    use(mask_.get(d), targets);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilFunc(GL_EQUAL, static_cast<GLint>(maskBit(slot)), kHiddenBit);
+    glStencilMask(maskBit(slot));
+    drawFullscreenInto(targets.hypotheses);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    work += drawWork(pixels, stencil, splatTexel + stencil);
+  }
+  use(reduce_.get(d), targets);
+  if (slot >= 0) glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);
+  glStencilFunc(GL_EQUAL, reduceRef, reduceTest);
+  glStencilMask(kFiniteClass);
   drawFullscreenInto(targets.hypotheses);
   glDisable(GL_STENCIL_TEST);
+  glStencilMask(0xFF);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  // Per eye pixel: the (bin + 2r)² window of splat texels; out: the hypotheses' written channels and the stencil (at
-  // most: an empty pixel is discarded).
-  const std::uint64_t span = static_cast<std::uint64_t>(layout.bin + 2 * closingRadius);
+  // The reduce shades what passes its test: counted where asked (the class bit it raises is also the test's own,
+  // masked out of the count's test), else every pixel, at most.
+  const std::uint64_t reduced =
+      counter && reduction && mask ? counter->countStencil(targets.classes, layout.eyeWidth, layout.eyeHeight, static_cast<GLint>(maskBit(slot)),
+                                                           maskBit(slot) | kHiddenBit, *reduction)
+                                   : pixels;
+  // Per shaded pixel: the (bin + 2r)² window of splat texels; out: the hypotheses' written channels and the stencil.
+  const std::uint64_t span = static_cast<std::uint64_t>(layout.bin + 2 * s.closingRadius);
   const std::uint64_t hypotheses = bytesPerTexel(layout.distanceFormat());
-  const std::uint64_t texelIn = packed ? hypotheses : bytesPerTexel(layout.depthFormat());
-  const std::uint64_t texelOut = (slot >= 0 ? hypotheses / 4 : hypotheses) + bytesPerTexel(GL_STENCIL_INDEX8);
-  return drawWork(layout.eyePixels(), texelOut, span * span * texelIn);
+  const std::uint64_t texelOut = (slot >= 0 ? hypotheses / 4 : hypotheses) + stencil;
+  work += drawWork(reduced, texelOut, span * span * splatTexel + (mask ? stencil : 0));
+  return work;
 }
 
 }  // namespace sosvr::gles

@@ -7,7 +7,6 @@ namespace {
 const char* defineOf(CountReduction::Source source) {
   switch (source) {
     case CountReduction::Source::Holes: return "COUNT_HOLES";
-    case CountReduction::Source::FarField: return "COUNT_FAR";
     case CountReduction::Source::Values: return nullptr;
   }
   return nullptr;

@@ -22,4 +22,24 @@ std::uint64_t FragmentCounter::end(CountReduction& reduction) {
   return static_cast<std::uint64_t>(reduction.count(target_.texture, CountReduction::Source::Values));
 }
 
+std::uint64_t FragmentCounter::countStencil(const Renderbuffer& stencil, int width, int height, GLint ref, GLuint mask,
+                                            CountReduction& reduction) {
+  if (stencilTarget_.width != width || stencilTarget_.height != height)
+    stencilTarget_ = makeRenderTarget(GL_R32F, width, height, "stencil count");
+  stencilTarget_.framebuffer.attach(GL_STENCIL_ATTACHMENT, stencil).requireComplete("stencil count");
+  const GLfloat zero[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, zero);
+  fullscreen_.get().program.use();
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, ref, mask);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glStencilMask(0x00);
+  drawFullscreenInto(stencilTarget_);
+  glStencilMask(0xFF);
+  glDisable(GL_STENCIL_TEST);
+  // Detached again (a Renderbuffer without a name is 0), so that a stencil the eye's targets free is freed.
+  stencilTarget_.framebuffer.attach(GL_STENCIL_ATTACHMENT, Renderbuffer(NoCreate));
+  return static_cast<std::uint64_t>(reduction.count(stencilTarget_.texture, CountReduction::Source::Values));
+}
+
 }  // namespace sosvr::gles

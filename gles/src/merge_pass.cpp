@@ -71,11 +71,13 @@ void MergePass::requireColorLevels(const RenderSettings& s) const {
 }
 
 StageWork MergePass::draw(EyeTargets& targets, const EyeCamera& eye, const RenderSettings& s, const std::vector<int>& chosen,
-                          double farDistance, CountReduction* reduction) {
+                          double farDistance, FragmentCounter* counter, CountReduction* reduction) {
   requireColorLevels(s);
   const SosParams& params = dataset_.params();
-  const std::uint64_t farPixels =
-      reduction && s.classifyPixels ? static_cast<std::uint64_t>(reduction->count(targets.hypotheses.texture, CountReduction::Source::FarField)) : 0;
+  // What a draw under the stencil test (ref, mask) shades, where counted.
+  auto shaded = [&](GLint ref, GLuint mask) -> std::uint64_t {
+    return counter && reduction ? counter->countStencil(targets.classes, eye.width, eye.height, ref, mask, *reduction) : 0;
+  };
   // The shader's four slots; with fewer hypotheses the last one fills the unused slots (never read).
   std::array<int, 4> panoramaOfSlot{};
   for (int slot = 0; slot < 4; ++slot) {
@@ -118,28 +120,28 @@ StageWork MergePass::draw(EyeTargets& targets, const EyeCamera& eye, const Rende
   const std::uint64_t allIn = stencil + bytesPerTexel(targets.layout.distanceFormat()) +
                               hyp * (static_cast<std::uint64_t>(std::max(4, 5 * s.refineIterations)) * depthTexel + taps);
   const std::uint64_t out = bytesPerTexel(GL_RGBA16F) + bytesPerTexel(GL_R32F);
-  const std::uint64_t pixels = targets.layout.eyePixels();
   if (!s.classifyPixels) {
-    glEnable(GL_STENCIL_TEST);  // only to leave the lens's hidden pixels alone (none are: always passes)
+    glEnable(GL_STENCIL_TEST);  // only to leave the lens's hidden pixels alone
     glStencilMask(0x00);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     glStencilFunc(GL_EQUAL, 0, kHiddenBit);
     drawClass("kClassAll");
     glDisable(GL_STENCIL_TEST);
     glStencilMask(0xFF);
-    return drawWork(reduction ? pixels : 0, out, allIn);
+    return drawWork(shaded(0, kHiddenBit), out, allIn);
   }
   glEnable(GL_STENCIL_TEST);
   glStencilMask(0x00);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  glStencilFunc(GL_EQUAL, 0, 0xFF);
+  // The class bits only: the closing's mask bits lie between them.
+  glStencilFunc(GL_EQUAL, 0, kClassBits);
   drawClass("kClassFar");
-  glStencilFunc(GL_EQUAL, kFiniteClass, 0xFF);
+  glStencilFunc(GL_EQUAL, kFiniteClass, kClassBits);
   drawClass("kClassAll");
   glDisable(GL_STENCIL_TEST);
   glStencilMask(0xFF);
-  StageWork work = drawWork(farPixels, out, farIn);
-  work += drawWork(reduction ? pixels - farPixels : 0, out, allIn);
+  StageWork work = drawWork(shaded(0, kClassBits), out, farIn);
+  work += drawWork(shaded(kFiniteClass, kClassBits), out, allIn);
   return work;
 }
 

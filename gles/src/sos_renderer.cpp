@@ -120,18 +120,18 @@ EyeStats SosRenderer::render(const EyeCamera& outputEye, const RenderSettings& s
     }
     if (!packed) {
       timer_->begin(stageName(Stage::Closing));
-      record(Stage::Closing, closing_.draw(targets_, s.closingRadius, static_cast<int>(slot)));
+      record(Stage::Closing, closing_.draw(targets_, s, static_cast<int>(slot), counter, counting));
       timer_->end();
     }
   }
   if (packed) {
     timer_->begin(stageName(Stage::Closing));
-    record(Stage::Closing, closing_.draw(targets_, s.closingRadius, -1));
+    record(Stage::Closing, closing_.draw(targets_, s, -1, counter, counting));
     timer_->end();
   }
 
   timer_->begin(stageName(Stage::Merge));
-  record(Stage::Merge, merge_.draw(targets_, eye, s, chosen, farDistance, counting));
+  record(Stage::Merge, merge_.draw(targets_, eye, s, chosen, farDistance, counter, counting));
   if (hiddenArea_) {
     hiddenAreaPass_.fillMerge(targets_, eye.fov, *hiddenArea_);
     vao_.bind();

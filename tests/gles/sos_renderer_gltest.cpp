@@ -438,6 +438,34 @@ TEST(SosRenderer, PixelClassesChangeNoPixel) {
   }
 }
 
+// The closing's mask is an exact optimisation: a pixel whose shared texel holds no distance closes to none, so the
+// reduce, drawn only where the mask passes, writes the same hypotheses. The few pixels it shades that still close
+// to none get the full merge instead of the far-field program (the same computation), so colour within one sRGB
+// code. Every way the mask's texel moves: both binnings, radii 1-3 (radius 0 at half binning has no shared texel
+// and is drawn unmasked), packed and sequential targets.
+TEST(SosRenderer, ClosingMaskChangesNoPixel) {
+  const Scene scene = makeBuiltinScene("outdoor");
+  const GpuSosDataset gpu(test::traceTestDataset(scene));
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(poseLooking({0.1, 0.02, 0.05}, 1.0, 0.3));
+  for (const SplatTargets targets : {SplatTargets::Packed, SplatTargets::Sequential})
+    for (const Binning binning : {Binning::Half, Binning::Integer})
+      for (int radius : {2, 1, 3, 0}) {
+        RenderSettings masked, whole;
+        masked.splatTargets = whole.splatTargets = targets;
+        masked.binning = whole.binning = binning;
+        masked.closingRadius = whole.closingRadius = radius;
+        whole.maskClosing = false;
+        const std::string what = std::string(splatTargetsName(targets)) + ", " + std::string(binningName(binning)) + ", radius " +
+                                 std::to_string(radius);
+        const Difference d = difference(render(renderer, eye, masked), render(renderer, eye, whole));
+        EXPECT_TRUE(d.sameHoles) << what;
+        EXPECT_TRUE(d.sameFarField) << what;
+        EXPECT_EQ(d.distance, 0.0f) << what;
+        EXPECT_LE(d.color, 1.0f / 255.0f) << what;
+      }
+}
+
 // Packed and sequential splat targets compute the same closed distances: the sequential one keeps them in a float32
 // depth buffer as t / (t + 1), good to about 1e-7 (1 + t) relative (the scene lies within 50 m), so merged distances
 // agree to 1e-5 and the colour to one sRGB code.

@@ -1,5 +1,6 @@
 // The renderer's counted work (EyeStats::work, what `sosvr bench --json` reports): each stage's fragments against an
 // independent count, the classes covering every pixel exactly once, and counting changing no pixel.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -117,9 +118,20 @@ TEST(WorkCounting, ClassesCoverEveryPixelOnceAndCountingChangesNoPixel) {
       EXPECT_EQ(merge.fragments, pixels) << "far-field and full classes together shade each pixel once";
       EXPECT_EQ(merge.draws, classify ? 2u : 1u);
       EXPECT_EQ(merge.vertices, 3 * merge.draws) << "one full-screen triangle per draw";
+      // Each closing draws its mask over every pixel, then its reduce where the mask passed: never the sky's.
       const std::uint64_t closings = targets == SplatTargets::Packed ? 1 : 4;
-      EXPECT_EQ(stats.work.at(Stage::Closing).fragments, closings * pixels);
-      EXPECT_EQ(stats.work.at(Stage::Closing).draws, closings);
+      const StageWork& closing = stats.work.at(Stage::Closing);
+      EXPECT_EQ(closing.draws, 2 * closings);
+      EXPECT_GT(closing.fragments, closings * pixels);
+      EXPECT_LT(closing.fragments, 2 * closings * pixels - pixels / 10) << "the far field is masked out";
+      const DepthImage merged = renderer.readDistance();
+      const auto finite = static_cast<std::uint64_t>(std::count_if(merged.values.begin(), merged.values.end(), [](float t) { return std::isfinite(t); }));
+      EXPECT_GE(closing.fragments - closings * pixels, finite) << "a pixel with a distance was closed";
+      RenderSettings unmasked = s;
+      unmasked.maskClosing = false;
+      const EyeStats whole = renderer.renderEye(eye, unmasked);
+      EXPECT_EQ(whole.work.at(Stage::Closing).fragments, closings * pixels);
+      EXPECT_EQ(whole.work.at(Stage::Closing).draws, closings);
       EXPECT_GE(stats.work.at(Stage::HoleFill).fragments, pixels);  // the composite, and the pyramid's levels
       EXPECT_EQ(stats.work.count(Stage::Resolve), 0u);              // unscaled: no resolve
     }

@@ -54,8 +54,8 @@ bool switchOf(std::string_view text) {
 std::string switchText(bool on) { return on ? "true" : "false"; }
 
 // Built on first use (not at static initialisation: the presets read it from another file's statics).
-const std::array<Knob, 20>& knobRows() {
-  static const std::array<Knob, 20> rows = {{
+const std::array<Knob, 21>& knobRows() {
+  static const std::array<Knob, 21> rows = {{
     {"depth_downsample", "--depth-downsample", Kind::Integer, {"1", "2", "4", "8"}, 1, 8, false,
      "Splat every n-th depth sample per axis (fewer, larger points)",
      [](const RenderSettings& s) { return std::to_string(s.depthDownsample); },
@@ -128,6 +128,10 @@ const std::array<Knob, 20>& knobRows() {
     {"skip_far_field", "--no-far-field-skip", Kind::Switch, {}, 0, 0, false, "Splat far-field tiles too (for measuring the skip)",
      [](const RenderSettings& s) { return switchText(s.skipFarField); },
      [](RenderSettings& s, std::string_view t) { s.skipFarField = switchOf(t); }},
+    {"closing_mask", "--no-closing-mask", Kind::Switch, {}, 0, 0, false,
+     "Close every eye pixel, the far field too (for measuring the closing's mask)",
+     [](const RenderSettings& s) { return switchText(s.maskClosing); },
+     [](RenderSettings& s, std::string_view t) { s.maskClosing = switchOf(t); }},
     {"pixel_classes", "--no-pixel-classes", Kind::Switch, {}, 0, 0, false,
      "Merge every pixel with the whole merge (for measuring the classes)",
      [](const RenderSettings& s) { return switchText(s.classifyPixels); },

@@ -3,27 +3,41 @@
 // and the nearest of each bin, into the eye-sized hypotheses: every channel at once from a packed splat target, or
 // one slot's channel from the depth buffer. Writes the stencil class 1 where any distance landed.
 #include <string>
+#include <vector>
 
 #include "sosvr/core/render/render_settings.hpp"
+#include "sosvr/gles/count_reduction.hpp"
 #include "sosvr/gles/eye_stats.hpp"
 #include "sosvr/gles/eye_targets.hpp"
+#include "sosvr/gles/fragment_counter.hpp"
+#include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/program_variants.hpp"
 
 namespace sosvr::gles {
 
-/// The stencil value of eye pixels where some hypothesis holds a distance (0 elsewhere: the far-field class).
+/// The stencil value of eye pixels where some hypothesis holds a distance (0 elsewhere: the far-field class). The
+/// merge's classes are the stencil's bits under kClassBits; the closing's masks use the bits between.
 inline constexpr GLint kFiniteClass = 1;
+inline constexpr GLuint kClassBits = static_cast<GLuint>(kFiniteClass) | kHiddenBit;
 
 class ClosingPass {
  public:
-  /// Builds the variant `expected` uses; throws GlError with the driver's log on failure.
+  /// Builds the variants `expected` uses; throws GlError with the driver's log on failure.
   explicit ClosingPass(const RenderSettings& expected);
+
+  /// Whether a texel lies in all of an eye pixel's windows, so that one read can mask the far field out of the reduce
+  /// (closing_window.glsl): every radius but 0 at half binning.
+  static bool hasSharedTexel(int closingRadius, int bin) { return bin - 1 <= 2 * closingRadius; }
+  /// Whether the reduce is drawn under the mask: asked for (RenderSettings::maskClosing) and possible.
+  static bool masked(const RenderSettings& s, int bin) { return s.maskClosing && hasSharedTexel(s.closingRadius, bin); }
 
   /// Clears the hypotheses and their stencil classes; once per eye, before the first draw.
   void clear(EyeTargets& targets) const;
 
-  /// Closes what the splat target holds into the hypotheses: all channels (slot < 0, packed) or `slot`'s.
-  StageWork draw(EyeTargets& targets, int closingRadius, int slot);
+  /// Closes what the splat target holds into the hypotheses: all channels (slot < 0, packed) or `slot`'s. With a
+  /// counter, the work counts the fragments the reduce shades (those its mask passes).
+  StageWork draw(EyeTargets& targets, const RenderSettings& s, int slot, FragmentCounter* counter = nullptr,
+                 CountReduction* reduction = nullptr);
 
  private:
   struct Bound {
@@ -31,8 +45,11 @@ class ClosingPass {
     Program program;
     Uniform<int> splat, offset;
   };
-  static std::vector<std::string> defines(int closingRadius, int bin, SplatTargets targets);
-  ProgramVariants<Bound> variants_{"fullscreen.vert", "close_reduce.frag"};
+  static std::vector<std::string> defines(const RenderSettings& s, int bin);
+  /// Binds `b` to read the splat target.
+  static void use(const Bound& b, const EyeTargets& targets);
+  ProgramVariants<Bound> reduce_{"fullscreen.vert", "close_reduce.frag"};
+  ProgramVariants<Bound> mask_{"fullscreen.vert", "close_mask.frag"};
 };
 
 }  // namespace sosvr::gles

@@ -1,7 +1,7 @@
 #pragma once
 // Counts over an eye-sized texture on the GPU, summed by 4 x 4 reduction to one texel that is read back: the holes
-// after the merge (every frame), and for SosRenderer::setCountWork the merge's far-field pixels and the fragments a
-// FragmentCounter gathered. Exact integers while a level's texel stays below 2^24, float32's 7 digits beyond.
+// after the merge (every frame), and for SosRenderer::setCountWork the fragments a FragmentCounter gathered. Exact
+// integers while a level's texel stays below 2^24, float32's 7 digits beyond.
 #include <cstddef>
 #include <map>
 #include <utility>
@@ -16,7 +16,6 @@ class CountReduction {
  public:
   enum class Source {
     Holes,     ///< texels of an RGBA colour target with a = 0
-    FarField,  ///< texels of the RGBA32F hypotheses with no distance in any channel
     Values,    ///< the sum of r
   };
 

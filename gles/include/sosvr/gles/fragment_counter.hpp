@@ -5,6 +5,8 @@
 #include <cstdint>
 
 #include "sosvr/gles/count_reduction.hpp"
+#include "sosvr/gles/framebuffer.hpp"
+#include "sosvr/gles/program_variants.hpp"
 #include "sosvr/gles/render_target.hpp"
 
 namespace sosvr::gles {
@@ -19,8 +21,18 @@ class FragmentCounter {
   /// Ends counting: the fragments drawn since begin().
   std::uint64_t end(CountReduction& reduction);
 
+  /// The pixels of a width × height `stencil` that pass glStencilFunc(GL_EQUAL, ref, mask): what a full-screen draw
+  /// under that test shades. Draws with its own program and the caller's (attribute-less) vertex array.
+  std::uint64_t countStencil(const Renderbuffer& stencil, int width, int height, GLint ref, GLuint mask, CountReduction& reduction);
+
  private:
+  struct Bound {
+    explicit Bound(Program p) : program(std::move(p)) {}
+    Program program;
+  };
   RenderTarget target_;
+  RenderTarget stencilTarget_;  // its framebuffer takes the stencil being counted
+  ProgramVariants<Bound> fullscreen_{"fullscreen.vert", "count_fragment.frag"};
 };
 
 }  // namespace sosvr::gles

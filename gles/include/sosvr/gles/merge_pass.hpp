@@ -12,6 +12,7 @@
 #include "sosvr/gles/eye_targets.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/program_variants.hpp"
+#include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/sos_uniforms.hpp"
 
 namespace sosvr::gles {
@@ -21,10 +22,11 @@ class MergePass {
   /// Builds the variants `expected` uses; throws GlError with the driver's log on failure.
   MergePass(const GpuSosDataset& dataset, const RenderSettings& expected);
 
-  /// Merges the hypotheses of panoramas `chosen` (slot order) into targets.merge for `eye`. With `reduction`, the
-  /// far-field class is counted first, so the work's fragments are exact; without, they are left 0.
+  /// Merges the hypotheses of panoramas `chosen` (slot order) into targets.merge for `eye`. With a counter, each
+  /// class's pixels are counted from the stencil its draw tests, so the work's fragments are exact; without, they
+  /// are left 0.
   StageWork draw(EyeTargets& targets, const EyeCamera& eye, const RenderSettings& s, const std::vector<int>& chosen,
-                 double farDistance, CountReduction* reduction = nullptr);
+                 double farDistance, FragmentCounter* counter = nullptr, CountReduction* reduction = nullptr);
 
  private:
   struct Bound {

@@ -55,6 +55,7 @@ struct RenderSettings {
   SplatTargets splatTargets = SplatTargets::Packed;
   TargetPrecision targetPrecision = TargetPrecision::Float;
   bool classifyPixels = true;    ///< merge each class of eye pixels (far field, the rest) with its own program (exact)
+  bool maskClosing = true;       ///< close only the eye pixels whose window can hold a distance, by stencil (exact)
 
   int binFactor() const { return binning == Binning::Half ? 2 : 1; }
   /// Throws sosvr::Error naming the knob when a value is out of its range in the knob table (knob_table.hpp).

@@ -1,0 +1,9 @@
+// 1b's mask: the eye pixels whose closing can find a distance, marked in the stencil (ClosingPass), so that the reduce
+// is drawn under the stencil test and the far field, rejected before shading, costs it nothing. A pixel whose shared
+// texel holds no distance is closed to none whatever the rest of its window holds (closing_window.glsl); the others
+// survive.
+#include "closing_window.glsl"
+
+void main() {
+  if (NONE(READ(windowBase() + SHARED_TEXEL))) discard;
+}

@@ -93,14 +93,16 @@ TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
   s.eyeScale = 0.5;
   variants.emplace_back("bilinear, 2 hypotheses, eye scale 0.5", s);
   s = {};
-  s.splatTargets = SplatTargets::Sequential;
+  s.splatTargets = SplatTargets::Packed;
+  variants.emplace_back("packed splat targets", s);
   s.binning = Binning::Integer;
-  variants.emplace_back("sequential splat targets, integer binning", s);
+  variants.emplace_back("packed splat targets, integer binning", s);
   s = {};
   s.targetPrecision = TargetPrecision::Half;
-  variants.emplace_back("half targets", s);
-  s.splatTargets = SplatTargets::Sequential;
   variants.emplace_back("half targets, sequential", s);
+  s.splatTargets = SplatTargets::Packed;
+  variants.emplace_back("half targets, packed", s);
+  s.splatTargets = SplatTargets::Sequential;
   s.holeFillFrom = HoleFillFrom::Background;  // the pyramid's distances in half floats whatever the targets
   variants.emplace_back("half targets, sequential, holes filled from the background", s);
   const EyeCamera eye = testEye(poseLooking({0.08, -0.04, 0.05}, 0.7, 0.2));

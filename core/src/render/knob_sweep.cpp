@@ -22,7 +22,8 @@ std::vector<KnobPoint> knobSweep(bool quick) {
     s.binning = Binning::Integer, s.depthDownsample = 4, s.closingRadius = 1, s.filter = LookupFilter::Nearest;
     s.hypotheses = 1, s.eyeScale = 0.5;
   });
-  add("sequential splat targets", [](RenderSettings& s) { s.splatTargets = SplatTargets::Sequential; });
+  add("packed splat targets", [](RenderSettings& s) { s.splatTargets = SplatTargets::Packed; });
+  add("no closing mask", [](RenderSettings& s) { s.maskClosing = false; });
   add("footprint trilinear", [](RenderSettings& s) { s.footprint = Footprint::Trilinear; });
   add("half targets", [](RenderSettings& s) { s.targetPrecision = TargetPrecision::Half; });
   // Combinations with all four hypotheses between balanced and fastest, where the front was empty.

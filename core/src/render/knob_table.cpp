@@ -100,9 +100,10 @@ const std::array<Knob, 21>& knobRows() {
     {"max_point_size", "--max-point-size", Kind::Integer, {}, 1, 64, false, "Largest splat (binned pixels)",
      [](const RenderSettings& s) { return std::to_string(s.maxPointSize); },
      [](RenderSettings& s, std::string_view t) { s.maxPointSize = integerOf(t); }},
-    {"splat_targets", "--splat-targets", Kind::Choice, {"packed", "sequential"}, 0, 0, false,
-     "Splat distances: packed (one RGBA32F target for all four) or sequential (the depth buffer, one hypothesis at a "
-     "time: less than half the render-target memory, up to 40% slower on llvmpipe)",
+    {"splat_targets", "--splat-targets", Kind::Choice, {"sequential", "packed"}, 0, 0, false,
+     "Splat distances: sequential (the depth buffer alone, one hypothesis at a time, each closed into its channel) or "
+     "packed (one binned RGBA32F target holding all four, closed once: twice the render-target memory, the same "
+     "distances to 1e-5)",
      [](const RenderSettings& s) { return std::string(splatTargetsName(s.splatTargets)); },
      [](RenderSettings& s, std::string_view t) { s.splatTargets = parseSplatTargets(t); }},
     {"target_precision", "--target-precision", Kind::Choice, {"float", "half"}, 0, 0, false,

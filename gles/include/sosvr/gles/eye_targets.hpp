@@ -18,7 +18,7 @@ struct EyeLayout {
   int bin = 1;    ///< binned pixels per eye pixel, per axis
   int guard = 0;  ///< binned pixels of guard band on each side
   int outputWidth = 0, outputHeight = 0;
-  SplatTargets splatTargets = SplatTargets::Packed;
+  SplatTargets splatTargets = SplatTargets::Sequential;
   TargetPrecision precision = TargetPrecision::Float;
 
   bool half() const { return precision == TargetPrecision::Half; }

@@ -52,7 +52,7 @@ struct RenderSettings {
   bool listFiniteSamples = true; ///< splat only the finite samples of tiles that also hold infinite ones, listed (exact)
   bool skipFarField = true;      ///< resolve tiles whose parallax is below half an eye pixel by direction alone
   int maxPointSize = 16;         ///< largest splat, in binned pixels
-  SplatTargets splatTargets = SplatTargets::Packed;
+  SplatTargets splatTargets = SplatTargets::Sequential;  ///< one hypothesis at a time through the depth buffer (exact to 1e-5)
   TargetPrecision targetPrecision = TargetPrecision::Float;
   bool classifyPixels = true;    ///< merge each class of eye pixels (far field, the rest) with its own program (exact)
   bool maskClosing = true;       ///< close only the eye pixels whose window can hold a distance, by stencil (exact)

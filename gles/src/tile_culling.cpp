@@ -55,14 +55,19 @@ TileSelection selectTiles(const SosParams& params, PanoramaId id, const TileGrid
     const double y0 = ty * kTileSize * grid.factor, y1 = std::min<double>((ty + 1) * kTileSize * grid.factor, depthHeight);
     const double azimuth = pano.azimuth(0.5 * (x0 + x1)), elevation = pano.elevation(0.5 * (y0 + y1));
     const double halfAzimuth = std::numbers::pi * (x1 - x0) / depthWidth, halfElevation = 0.5 * std::numbers::pi * (y1 - y0) / depthHeight;
-    const double maxCos = (pano.elevation(y0) > 0.0 && pano.elevation(y1) < 0.0)
-                              ? 1.0
-                              : std::max(std::cos(pano.elevation(y0)), std::cos(pano.elevation(y1)));
+    const bool equator = pano.elevation(y0) > 0.0 && pano.elevation(y1) < 0.0;
+    const double maxCos = equator ? 1.0 : std::max(std::cos(pano.elevation(y0)), std::cos(pano.elevation(y1)));
     // Any direction of the tile lies within `angle` of the central one; any point within `radius` of the centre.
     const double angle = halfAzimuth * maxCos + halfElevation;
     const double mid = 0.5 * (tile.nearest + tile.farthest);
     const glm::dvec3 centre = rayOrigin(params, id, azimuth, elevation) + mid * rayDirection(azimuth, elevation);
-    const double radius = 2.0 * params.radius + 0.5 * (tile.farthest - tile.nearest) + tile.farthest * std::min(angle, 2.0);
+    // The rays' origins spread too: r(φ) falls with |φ| in every profile, so over the tile it lies between its values at
+    // the tile's smallest and largest |φ|, and the horizontal direction it scales turns by at most halfAzimuth.
+    const double e0 = std::abs(pano.elevation(y0)), e1 = std::abs(pano.elevation(y1));
+    const double rMax = params.rayOriginRadius(equator ? 0.0 : std::min(e0, e1));
+    const double rMin = params.rayOriginRadius(std::max(e0, e1));
+    const double originSpread = (rMax - rMin) + rMax * std::min(halfAzimuth, 2.0);
+    const double radius = originSpread + 0.5 * (tile.farthest - tile.nearest) + tile.farthest * std::min(angle, 2.0);
     if (!sphereVisible(frustum, toEye * (centre - eye.pose.position), radius)) {
       ++out.culledByFrustum;
       return false;

@@ -159,9 +159,9 @@ float footprintLod(vec2 xy, float t, bool valid, vec2 size, vec2 directionFootpr
 // read over the first level so that nothing steps where the footprint crosses two texels. (The filter knob's taps
 // are not used at coarser levels: llvmpipe takes one explicit level per 2 x 2 quad, and texel coordinates computed
 // for another level would read the wrong texels; normalised ones stay right at any level.)
-// Where no pixel of a SIMD group covers two texels the trilinear read is skipped, so the knob costs nothing where it
-// changes nothing (a branch that no lane takes is not run, on llvmpipe as on a GPU; the explicit level needs no
-// derivatives inside it; GL clamps it to the chain's last level).
+// Where no pixel of a SIMD group covers two texels a GPU skips the trilinear read, so there the knob costs nothing
+// where it changes nothing (llvmpipe runs a branch that no lane takes: see close_mask.frag; the explicit level needs
+// no derivatives inside it; GL clamps it to the chain's last level).
 vec3 sampleFootprint(highp sampler2D color, vec2 xy, float lod) {
   vec3 level0 = samplePanorama(color, xy, FILTER);
   if (!(lod > 0.0)) return level0;

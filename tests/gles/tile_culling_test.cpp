@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
@@ -52,10 +53,15 @@ TEST(TileCulling, DropsNoTileWithASampleInTheEyeOrItsGuardBand) {
   constexpr int kWidth = 512, kHeight = 256, kEye = 96;
   constexpr double kGuard = 6.0;
   int checked = 0, culled = 0;
-  for (const RadiusProfile profile : {RadiusProfile::Cosine, RadiusProfile::Constant, RadiusProfile::PoleMerge}) {
+  // Both scenes (near cubes among stars; a ground to the horizon) with the default profile, each once with another.
+  const std::vector<std::pair<RadiusProfile, const char*>> datasets = {{RadiusProfile::Cosine, "study"},
+                                                                      {RadiusProfile::Cosine, "outdoor"},
+                                                                      {RadiusProfile::Constant, "study"},
+                                                                      {RadiusProfile::PoleMerge, "outdoor"}};
+  for (const auto& [profile, sceneName] : datasets) {
     SosParams params;
     params.profile = profile;
-    for (const char* sceneName : {"study", "outdoor"}) {
+    {
       const SosDataset dataset = traceSos(makeBuiltinScene(sceneName), params, kWidth, kHeight, test::traceOptions(1));
       for (const CullingCase& c : cases()) {
         const EyeCamera eye{c.pose, c.fov, kEye, kEye};

@@ -75,8 +75,7 @@ StageWork ClosingPass::draw(EyeTargets& targets, const RenderSettings& s, int sl
   glDisable(GL_STENCIL_TEST);
   glStencilMask(0xFF);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  // The reduce shades what passes its test: counted where asked (the class bit it raises is also the test's own,
-  // masked out of the count's test), else every pixel, at most.
+  // The reduce shades the pixels whose mask bit is up (counted from the stencil, where asked); unmasked, every pixel.
   const std::uint64_t reduced =
       counter && reduction && mask ? counter->countStencil(targets.classes, layout.eyeWidth, layout.eyeHeight, static_cast<GLint>(maskBit(slot)),
                                                            maskBit(slot) | kHiddenBit, *reduction)

@@ -207,6 +207,7 @@ int runRender(const RenderOptions& o) {
   auto eyeSizeOf = [&](const Frame& f) {
     return f.camera && !o.sizeGiven ? std::pair{f.camera->width, f.camera->height} : std::pair{width, height};
   };
+  renderer.prepare(settings);  // its sample lists are GPU memory too
   std::printf("%s on %s; SOS %dx%d in %.1f MiB of GPU memory; mode %s, eye %dx%d, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(),
               caps.renderer.c_str(), dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0,
               std::string(renderModeName(mode)).c_str(), eyeSizeOf(frames[0]).first, eyeSizeOf(frames[0]).second,

@@ -28,6 +28,7 @@ ViewerWindow::ViewerWindow(const platform::WindowOptions& window, const SosTexel
       gpu_(dataset, gles::GpuDepthFormat::InverseU16, gles::ColorLevels::MipChain),
       renderer_(gpu_, expected) {
   context_.setSwapInterval(0);  // as fast as the machine allows: the pose is taken when a frame starts, input never waits
+  renderer_.prepare(expected);  // the first frame takes no longer than the next
 }
 
 EyeCamera ViewerWindow::camera(const Pose& eye, int width, int height) const {

@@ -95,6 +95,7 @@ class FrameLoop {
   FrameLoop(platform::OpenXrSession& session, const platform::OpenXrInstance& instance, const GpuSosDataset& dataset,
             const OpenXrPlayOptions& options)
       : session_(session), options_(options), renderer_(dataset, options.settings) {
+    renderer_.prepare(options.settings);  // built now, not in the first frame the compositor waits for
     report_.runtime = instance.runtimeName();
     report_.system = instance.systemName();
     report_.space = session.baseSpaceType() == XR_REFERENCE_SPACE_TYPE_STAGE ? "stage" : "local";

@@ -73,6 +73,17 @@ void SplatPass::setGrid(const Bound& b, const TileGrid& grid) {
   b.tilesX.set(grid.tilesX);
 }
 
+SplatPass::Lists SplatPass::listsFor(int k, const RenderSettings& s) const {
+  Lists out;
+  if (s.depthDownsample > 1 && s.edgeDensity == EdgeDensity::Full) out.split = &dataset_.depthEdges(k, s.depthDownsample);
+  else if (s.listFiniteSamples) out.finite = dataset_.finiteSamples(k, s.depthDownsample);
+  return out;
+}
+
+void SplatPass::buildLists(const RenderSettings& s) const {
+  for (int k = 0; k < 4; ++k) listsFor(k, s);
+}
+
 SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int k, int slot, const RenderSettings& s,
                                   double farDistance, FragmentCounter* counter, CountReduction* reduction) {
   const EyeLayout& layout = targets.layout;
@@ -90,8 +101,8 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   };
   // Edge density full: the listed samples of both grids, each drawn indexed over the tiles that list any (both grids
   // start at texel 0; gl_VertexID is the listed id, so the shader is the same).
-  const bool edgeSplit = grid.factor > 1 && s.edgeDensity == EdgeDensity::Full;
-  const GpuDepthEdges* split = edgeSplit ? &dataset_.depthEdges(k, grid.factor) : nullptr;
+  const Lists lists = listsFor(k, s);
+  const GpuDepthEdges* split = lists.split;
   const TileGrid& fine = pano.tilesFor(1);
   auto listed = [](const SampleList& list) { return [&list](int tile) { return list.count(tile, 1) > 0; }; };
   result.tiles = select(grid, split ? listed(split->downsampled) : std::function<bool(int)>{});
@@ -108,7 +119,7 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   };
   // Where tiles mix finite and infinite samples (a sky at infinity), only the finite ones are drawn, listed: the
   // others would be dropped by the vertex shader after their depth read. Same points, same order: exact.
-  const SampleList* finite = split || !s.listFiniteSamples ? nullptr : dataset_.finiteSamples(k, grid.factor);
+  const SampleList* finite = lists.finite;
   auto drawTiles = [&](const Bound& b) {
     if (finite) {
       drawListed(*finite, result.tiles);

@@ -370,6 +370,25 @@ TEST(SosRenderer, CullingTilesChangesNoPixel) {
   EXPECT_EQ(a.distance.values, b.distance.values);
 }
 
+// A command prints the dataset's GPU memory before its first frame: prepare builds the sample lists that frame would
+// (finite samples, or the edge split's two lists), so the figure is what the frames hold, and a frame adds nothing.
+TEST(SosRenderer, PrepareBuildsTheListsTheFirstFrameWould) {
+  const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")));  // stars between the cubes: lists
+  SosRenderer renderer(gpu);
+  const EyeCamera eye = testEye(poseLooking({0.05, 0.03, -0.04}, 0.4, 0.2));
+  RenderSettings finite, split;
+  split.depthDownsample = 2;
+  split.edgeDensity = EdgeDensity::Full;
+  for (const RenderSettings& s : {finite, split}) {
+    const std::size_t before = gpu.memoryBytes();
+    renderer.prepare(s);
+    const std::size_t prepared = gpu.memoryBytes();
+    EXPECT_GT(prepared, before) << "depth/" << s.depthDownsample;
+    renderer.renderEye(eye, s);
+    EXPECT_EQ(gpu.memoryBytes(), prepared) << "depth/" << s.depthDownsample;
+  }
+}
+
 TEST(SosRenderer, FiniteSampleListsChangeNoPixel) {
   const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")));  // stars at infinity between the cubes
   SosRenderer renderer(gpu);

@@ -42,6 +42,10 @@ class SosRenderer {
   /// readColor then reads `destination` (top row first), so it must outlive that.
   EyeStats renderEye(const EyeCamera& eye, const RenderSettings& settings, const RenderTarget& destination, RowOrder order);
 
+  /// Builds what renderEye with `settings` would build from the dataset on its first frame (the splat's sample lists),
+  /// so that GpuSosDataset::memoryBytes already counts it and the first frame costs what the next ones do.
+  void prepare(const RenderSettings& settings) const { splat_.buildLists(settings); }
+
   /// With `on`, renderEye also counts each stage's work (EyeStats::work): the splat's points are drawn a second time
   /// into a fragment counter and the merge's classes are counted, so its stage times are not the frame's. Throws
   /// sosvr::Error where the driver cannot count (FragmentCounter::supported).

@@ -39,7 +39,19 @@ class SplatPass {
   Result draw(EyeTargets& targets, const EyeCamera& eye, int k, int slot, const RenderSettings& s, double farDistance,
               FragmentCounter* counter = nullptr, CountReduction* reduction = nullptr);
 
+  /// Builds the sample lists a splat with `s` draws from, for every panorama, ahead of the first draw (which would
+  /// otherwise build them).
+  void buildLists(const RenderSettings& s) const;
+
  private:
+  /// Where a splat of panorama k with `s` takes its ids: the edge split's two lists (edge density full), or its
+  /// finite samples listed, or neither (every id of the drawn tiles). Built on first use.
+  struct Lists {
+    const GpuDepthEdges* split = nullptr;
+    const SampleList* finite = nullptr;
+  };
+  Lists listsFor(int k, const RenderSettings& s) const;
+
   struct Bound {
     explicit Bound(Program p);
     Program program;

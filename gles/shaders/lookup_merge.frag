@@ -115,16 +115,33 @@ void locateFinite(inout Candidate c, inout vec2 angles, float t, DEPTH_SAMPLER d
 // An empty hypothesis reads by direction: valid where the panorama's own depth there is far, clean where its whole
 // 2 x 2 footprint is.
 // The texel under the direction is one of the footprint's four (floor(xy) is corner or corner + 1 on each axis), so
-// four reads answer both.
-void locateFar(inout Candidate c, DEPTH_SAMPLER depth, vec2 direction) {
-  ivec2 size = textureSize(depth, 0);
+// four reads answer both. Every panorama's depth has one size, so the far-field class finds the four texels once.
+struct FarFootprint {
+  ivec2 t00, t10, t01, t11;  // wrapped and clamped
+  bvec2 second;              // the texel under the direction: t1* on x, t*1 on y
+};
+
+FarFootprint farFootprint(ivec2 size, vec2 direction) {
   vec2 xy = sosPixelOf(vec2(size), direction.x, direction.y);
   ivec2 corner = ivec2(floor(xy - 0.5));
-  bvec2 second = greaterThan(ivec2(floor(xy)), corner);
-  bool far00 = isFar(depthTexel(depth, size, corner.x, corner.y)), far10 = isFar(depthTexel(depth, size, corner.x + 1, corner.y));
-  bool far01 = isFar(depthTexel(depth, size, corner.x, corner.y + 1)), far11 = isFar(depthTexel(depth, size, corner.x + 1, corner.y + 1));
-  c.valid = second.y ? (second.x ? far11 : far01) : (second.x ? far10 : far00);
+  FarFootprint f;
+  f.second = greaterThan(ivec2(floor(xy)), corner);
+  f.t00 = panoramaTexel(size, corner.x, corner.y);
+  f.t10 = panoramaTexel(size, corner.x + 1, corner.y);
+  f.t01 = panoramaTexel(size, corner.x, corner.y + 1);
+  f.t11 = panoramaTexel(size, corner.x + 1, corner.y + 1);
+  return f;
+}
+
+void locateFarAt(inout Candidate c, DEPTH_SAMPLER depth, FarFootprint f) {
+  bool far00 = isFar(decodeDepth(depth, f.t00)), far10 = isFar(decodeDepth(depth, f.t10));
+  bool far01 = isFar(decodeDepth(depth, f.t01)), far11 = isFar(decodeDepth(depth, f.t11));
+  c.valid = f.second.y ? (f.second.x ? far11 : far01) : (f.second.x ? far10 : far00);
   c.clean = far00 && far10 && far01 && far11;
+}
+
+void locateFar(inout Candidate c, DEPTH_SAMPLER depth, vec2 direction) {
+  locateFarAt(c, depth, farFootprint(textureSize(depth, 0), direction));
 }
 
 #if FOOTPRINT != kFootprintOff
@@ -162,8 +179,8 @@ float footprintLod(vec2 xy, float t, bool valid, vec2 size, vec2 directionFootpr
 // Where no pixel of a SIMD group covers two texels a GPU skips the trilinear read, so there the knob costs nothing
 // where it changes nothing (llvmpipe runs a branch that no lane takes: see close_mask.frag; the explicit level needs
 // no derivatives inside it; GL clamps it to the chain's last level).
-vec3 sampleFootprint(highp sampler2D color, vec2 xy, float lod) {
-  vec3 level0 = samplePanorama(color, xy, FILTER);
+vec3 sampleFootprint(highp sampler2D color, PanoramaTaps taps, vec2 xy, float lod) {
+  vec3 level0 = sampleTaps(color, taps, FILTER);
   if (!(lod > 0.0)) return level0;
   vec3 prefiltered = textureLod(color, xy / vec2(textureSize(color, 0)), lod).rgb;
   return mix(level0, prefiltered, min(lod, 1.0));
@@ -171,15 +188,22 @@ vec3 sampleFootprint(highp sampler2D color, vec2 xy, float lod) {
 #endif
 
 // Called in uniform control flow (every pixel of a quad reaches it), so that the footprint's derivatives exist.
-void readColor(inout Candidate c, highp sampler2D color, vec2 panorama, vec2 angles, vec2 directionFootprint2) {
+// `xy`: where `angles` falls in the colour panorama; `taps`: the filter's reads there.
+void readColorAt(inout Candidate c, highp sampler2D color, vec2 panorama, vec2 angles, vec2 xy, PanoramaTaps taps,
+                 vec2 directionFootprint2) {
   c.origin = sosRayOrigin(uSos, panorama, angles.x, angles.y);
-  vec2 xy = sosPixelOf(vec2(textureSize(color, 0)), angles.x, angles.y);
 #if FOOTPRINT == kFootprintOff
-  c.color = samplePanorama(color, xy, FILTER);
+  c.color = sampleTaps(color, taps, FILTER);
 #else
   float lod = footprintLod(xy, c.t, c.valid, vec2(textureSize(color, 0)), directionFootprint2);
-  c.color = sampleFootprint(color, xy, lod);
+  c.color = sampleFootprint(color, taps, xy, lod);
 #endif
+}
+
+void readColor(inout Candidate c, highp sampler2D color, vec2 panorama, vec2 angles, vec2 directionFootprint2) {
+  ivec2 size = textureSize(color, 0);
+  vec2 xy = sosPixelOf(vec2(size), angles.x, angles.y);
+  readColorAt(c, color, panorama, angles, xy, panoramaTaps(size, xy, FILTER), directionFootprint2);
 }
 
 Candidate emptyCandidate() {
@@ -201,10 +225,13 @@ Candidate evaluate(float t, highp sampler2D color, DEPTH_SAMPLER depth, vec2 pan
   return c;
 }
 
-Candidate evaluateFar(highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec2 direction, vec2 directionFootprint2) {
+// The far-field class: every panorama read by direction, at the texels and taps found once for all four (every
+// panorama has one size, and every depth one size).
+Candidate evaluateFar(highp sampler2D color, DEPTH_SAMPLER depth, vec2 panorama, vec2 direction, FarFootprint footprint, vec2 xy,
+                      PanoramaTaps taps, vec2 directionFootprint2) {
   Candidate c = emptyCandidate();
-  locateFar(c, depth, direction);
-  readColor(c, color, panorama, direction, directionFootprint2);
+  locateFarAt(c, depth, footprint);
+  readColorAt(c, color, panorama, direction, xy, taps, directionFootprint2);
   return c;
 }
 
@@ -223,13 +250,17 @@ void main() {
 #endif
   Candidate c[HYPOTHESES];
 #if MERGE_CLASS == kClassFar
-  c[0] = evaluateFar(uColor0, uDepth0, uPanorama[0], direction, f2);
+  FarFootprint footprint = farFootprint(textureSize(uDepth0, 0), direction);
+  ivec2 colorSize = textureSize(uColor0, 0);
+  vec2 xy = sosPixelOf(vec2(colorSize), direction.x, direction.y);
+  PanoramaTaps taps = panoramaTaps(colorSize, xy, FILTER);
+  c[0] = evaluateFar(uColor0, uDepth0, uPanorama[0], direction, footprint, xy, taps, f2);
 #if HYPOTHESES > 1
-  c[1] = evaluateFar(uColor1, uDepth1, uPanorama[1], direction, f2);
+  c[1] = evaluateFar(uColor1, uDepth1, uPanorama[1], direction, footprint, xy, taps, f2);
 #endif
 #if HYPOTHESES > 2
-  c[2] = evaluateFar(uColor2, uDepth2, uPanorama[2], direction, f2);
-  c[3] = evaluateFar(uColor3, uDepth3, uPanorama[3], direction, f2);
+  c[2] = evaluateFar(uColor2, uDepth2, uPanorama[2], direction, footprint, xy, taps, f2);
+  c[3] = evaluateFar(uColor3, uDepth3, uPanorama[3], direction, footprint, xy, taps, f2);
 #endif
 #else
   c[0] = evaluate(t.x, uColor0, uDepth0, uPanorama[0], ray, direction, f2);

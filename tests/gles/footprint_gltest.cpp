@@ -18,11 +18,9 @@
 namespace sosvr::gles {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::poseLooking;
 
-Pose poseLooking(const glm::dvec3& position, double yaw, double pitch) {
-  return Pose{position, glm::angleAxis(yaw, glm::dvec3(0, 1, 0)) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0))};
-}
+constexpr double kPi = std::numbers::pi;
 
 RenderSettings withFootprint() {
   RenderSettings s;

@@ -25,12 +25,9 @@
 namespace sosvr::gles {
 namespace {
 
+using test::poseLooking;
 using test::testEye;
 constexpr double kPi = std::numbers::pi;
-
-Pose poseLooking(const glm::dvec3& position, double yaw, double pitch) {
-  return Pose{position, glm::angleAxis(yaw, glm::dvec3(0, 1, 0)) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0))};
-}
 
 struct Rendered {
   ColorImage color;

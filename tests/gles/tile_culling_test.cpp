@@ -23,11 +23,9 @@
 namespace sosvr::gles {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::poseLooking;
 
-Pose poseLooking(const glm::dvec3& position, double yaw, double pitch) {
-  return Pose{position, glm::angleAxis(yaw, glm::dvec3(0, 1, 0)) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0))};
-}
+constexpr double kPi = std::numbers::pi;
 
 struct CullingCase {
   const char* what;
@@ -61,37 +59,35 @@ TEST(TileCulling, DropsNoTileWithASampleInTheEyeOrItsGuardBand) {
   for (const auto& [profile, sceneName] : datasets) {
     SosParams params;
     params.profile = profile;
-    {
-      const SosDataset dataset = traceSos(makeBuiltinScene(sceneName), params, kWidth, kHeight, test::traceOptions(1));
-      for (const CullingCase& c : cases()) {
-        const EyeCamera eye{c.pose, c.fov, kEye, kEye};
-        for (int k = 0; k < 4; ++k) {
-          const DepthImage& depth = dataset.panoramas[static_cast<size_t>(k)].depth;
-          const PanoramaGrid panorama{depth.width, depth.height};
-          for (const int factor : {1, 2}) {
-            const TileGrid grid = buildTileGrid(depth, factor);
-            const TileSelection selection = selectTiles(params, kPanoramas[static_cast<size_t>(k)], grid, depth.width, depth.height, eye,
-                                                        kGuard, true, false, std::numeric_limits<double>::infinity());
-            std::set<int> drawn;
-            for (const TileRun& run : selection.runs)
-              for (int t = run.first; t < run.first + run.count; ++t) drawn.insert(t);
-            culled += selection.culledByFrustum;
-            for (int i = 0; i < grid.samplesY; ++i)
-              for (int j = 0; j < grid.samplesX; ++j) {
-                const int x = splatTexel(j, factor, depth.width), y = splatTexel(i, factor, depth.height);
-                const float d = depth.at(x, y);
-                if (!std::isfinite(d)) continue;
-                const auto p = eye.project(forwardMap(params, kPanoramas[static_cast<size_t>(k)], panorama.azimuth(x + 0.5),
-                                                      panorama.elevation(y + 0.5), 1.0 / d));
-                if (!p || p->x < -kGuard || p->y < -kGuard || p->x > kEye + kGuard || p->y > kEye + kGuard) continue;
-                ++checked;
-                const int tile = (i / kSplatTileSize) * grid.tilesX + j / kSplatTileSize;
-                EXPECT_TRUE(drawn.count(tile)) << c.what << ", " << sceneName << ", profile " << radiusProfileName(profile) << ", panorama "
-                                               << k << ", depth/" << factor << ": sample (" << x << ", " << y << ") at " << d
-                                               << " m lands at (" << p->x << ", " << p->y << ") but its tile was culled";
-                if (!drawn.count(tile)) return;  // one line per failure is enough
-              }
-          }
+    const SosDataset dataset = traceSos(makeBuiltinScene(sceneName), params, kWidth, kHeight, test::traceOptions(1));
+    for (const CullingCase& c : cases()) {
+      const EyeCamera eye{c.pose, c.fov, kEye, kEye};
+      for (int k = 0; k < 4; ++k) {
+        const DepthImage& depth = dataset.panoramas[static_cast<size_t>(k)].depth;
+        const PanoramaGrid panorama{depth.width, depth.height};
+        for (const int factor : {1, 2}) {
+          const TileGrid grid = buildTileGrid(depth, factor);
+          const TileSelection selection = selectTiles(params, kPanoramas[static_cast<size_t>(k)], grid, depth.width, depth.height, eye,
+                                                      kGuard, true, false, std::numeric_limits<double>::infinity());
+          std::set<int> drawn;
+          for (const TileRun& run : selection.runs)
+            for (int t = run.first; t < run.first + run.count; ++t) drawn.insert(t);
+          culled += selection.culledByFrustum;
+          for (int i = 0; i < grid.samplesY; ++i)
+            for (int j = 0; j < grid.samplesX; ++j) {
+              const int x = splatTexel(j, factor, depth.width), y = splatTexel(i, factor, depth.height);
+              const float d = depth.at(x, y);
+              if (!std::isfinite(d)) continue;
+              const auto p = eye.project(forwardMap(params, kPanoramas[static_cast<size_t>(k)], panorama.azimuth(x + 0.5),
+                                                    panorama.elevation(y + 0.5), 1.0 / d));
+              if (!p || p->x < -kGuard || p->y < -kGuard || p->x > kEye + kGuard || p->y > kEye + kGuard) continue;
+              ++checked;
+              const int tile = (i / kSplatTileSize) * grid.tilesX + j / kSplatTileSize;
+              EXPECT_TRUE(drawn.count(tile)) << c.what << ", " << sceneName << ", profile " << radiusProfileName(profile) << ", panorama "
+                                             << k << ", depth/" << factor << ": sample (" << x << ", " << y << ") at " << d
+                                             << " m lands at (" << p->x << ", " << p->y << ") but its tile was culled";
+              if (!drawn.count(tile)) return;  // one line per failure is enough
+            }
         }
       }
     }

@@ -19,11 +19,8 @@
 namespace sosvr::gles {
 namespace {
 
+using test::poseLooking;
 using test::testEye;
-
-Pose poseLooking(const glm::dvec3& position, double yaw, double pitch) {
-  return Pose{position, glm::angleAxis(yaw, glm::dvec3(0, 1, 0)) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0))};
-}
 
 // The fragments GL rasterizes for the splat of panorama k, counted in double on the CPU: every point as core sizes
 // it, grown by twice the closing radius, its pixels those whose centres lie in its square, clipped to the binned

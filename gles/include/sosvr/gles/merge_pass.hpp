@@ -10,9 +10,9 @@
 #include "sosvr/gles/count_reduction.hpp"
 #include "sosvr/gles/eye_stats.hpp"
 #include "sosvr/gles/eye_targets.hpp"
+#include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/program_variants.hpp"
-#include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/sos_uniforms.hpp"
 
 namespace sosvr::gles {

@@ -19,6 +19,7 @@ add_library(sos_gles STATIC
   src/knob_measurement.cpp
   src/merge_pass.cpp
   src/panel_pass.cpp
+  src/point_draw.cpp
   src/program.cpp
   src/query.cpp
   src/readback.cpp
@@ -68,6 +69,7 @@ set(SOSVR_SHADER_FILES
   shaders/panel.frag
   shaders/point_floor.frag
   shaders/point_floor.vert
+  shaders/point_id.glsl
   shaders/lookup_merge.frag
   shaders/no_distance.glsl
   shaders/panorama_sampling.glsl

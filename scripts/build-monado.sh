@@ -32,8 +32,14 @@ for d in ANDROID ARDUINO DAYDREAM DEPTHAI EUROC HANDTRACKING HDK HYDRA ILLIXR NS
          REMOTE RIFT_S SIMULAVR SURVIVE TWRAP ULV2 VF VIVE WMR; do
   off="$off -DXRT_BUILD_DRIVER_$d=OFF"
 done
+# Through ccache where installed (cmake/Ccache.cmake says why), paths hashed relative to the checkout's parent.
+launcher=""
+if command -v ccache > /dev/null; then
+  export CCACHE_BASEDIR="$(cd .. && pwd)" CCACHE_NOHASHDIR=1
+  launcher="-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+fi
 # shellcheck disable=SC2086
-cmake -S "$out/src" -B "$out/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S "$out/src" $launcher -B "$out/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DXRT_FEATURE_SERVICE=OFF -DXRT_FEATURE_IPC=OFF -DXRT_FEATURE_COMPOSITOR_MAIN=OFF -DXRT_FEATURE_COMPOSITOR_NULL=ON \
   -DXRT_HAVE_EGL=ON -DXRT_HAVE_OPENGLES=ON -DXRT_HAVE_OPENGL=ON -DXRT_BUILD_DRIVER_SIMULATED=ON $off \
   -DXRT_FEATURE_STEAMVR_PLUGIN=OFF -DXRT_BUILD_SAMPLES=OFF -DBUILD_TESTING=OFF -DXRT_HAVE_SDL2=OFF -DXRT_HAVE_OPENCV=OFF \

@@ -46,12 +46,13 @@ qemu-aarch64 build-arm64/apps/sosvr probe > build-arm64/probe.txt
 head -4 build-arm64/probe.txt
 
 cd build-arm64
-# The suite, CPU and GL (arm64 llvmpipe), with time limits scaled for qemu; the umockdev tests skip (the arm64
-# program cannot load umockdev's host preload library), saying so. Left to the native run: the five GL tests that
-# measure image quality against ray-traced ground truth or the full splat. Under qemu they took 547 of the suite's
-# 1973 test-seconds (188, 116, 115, 100 and 28 s), and what they could find on arm64 (a shader computing otherwise)
-# the tests holding the same shaders to the CPU reference find there too. Options after the script name (another
-# -E, say) go to ctest.
-QUALITY_TESTS='AgreesWithGroundTruthForEveryBuiltinScene|ComesCloserToSupersampledTruth|SilhouettesGainAgainstGroundTruth'
-QUALITY_TESTS="$QUALITY_TESTS|FullEdgeDensityKeepsTheFullSplatsSilhouettes|SoftmaxBlendIsCloserToTheSpecularTruth"
-ctest -j2 --output-on-failure -E "$QUALITY_TESTS" "$@"
+# Under qemu, what can differ by architecture (the rest runs natively, on two drivers): every CPU test (geometry,
+# parsers, metrics and fusion in arm64's floating point; the umockdev tests skip, since the arm64 program cannot load
+# umockdev's host preload library), and the GL tests that hold arm64 llvmpipe's shaders and limits to the
+# double-precision CPU reference and to what the renderer requires. The image-quality, window, player and work-counting
+# GL tests test what the native run's shaders share with these; they took 1973 test-seconds here, about 16 minutes.
+# Options after the script name go to both ctest runs.
+ARCH_GL_TESTS='^(GlslGeometry\.|SosRenderer\.MatchesTheCpuReferenceForEveryKnob$|SosRenderer\.BackgroundHoleFillMatchesTheCpuReference$'
+ARCH_GL_TESTS="$ARCH_GL_TESTS|Supersampling\\.MatchesTheCpuReferenceReduced$|Capabilities\\.|HeadlessContext\\.|cli\\.probe$)"
+ctest -j2 --output-on-failure -L cpu ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-cpu.xml"} "$@"
+ctest -j2 --output-on-failure -L gl -R "$ARCH_GL_TESTS" ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-gl.xml"} "$@"

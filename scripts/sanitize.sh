@@ -30,7 +30,8 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:log_path="$reports/report" \
 LSAN_OPTIONS=suppressions="$PWD/../tests/sanitizer.supp":print_suppressions=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path="$reports/report" \
 SOSVR_DISABLE_GL_EXTENSIONS=GL_KHR_debug,GL_EXT_disjoint_timer_query,GL_OES_texture_float_linear \
-  ctest -j2 --output-on-failure --timeout 900 -E '^hmd\.umockdev\.|^OpenXr\.' "$@" || status=$?
+  ctest -j2 --output-on-failure --timeout 900 -E '^hmd\.umockdev\.|^OpenXr\.' \
+    ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/sanitize.xml"} "$@" || status=$?
 # The OpenXR tests load the OpenXR loader and Monado (and, through Vulkan, lavapipe) into sosvr's processes; those
 # unload themselves at xrDestroyInstance and leave allocations behind whose frames are then "<unknown module>" (the
 # loader 1.0.20 keeps 1.2 kB of its own per instance too), so there the leak check is off; ASan's memory errors and
@@ -39,7 +40,8 @@ LD_PRELOAD="$driver" \
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:log_path="$reports/report" \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path="$reports/report" \
 SOSVR_DISABLE_GL_EXTENSIONS=GL_KHR_debug,GL_EXT_disjoint_timer_query,GL_OES_texture_float_linear \
-  ctest -j2 --output-on-failure --timeout 900 -R '^OpenXr\.' "$@" || status=$?
+  ctest -j2 --output-on-failure --timeout 900 -R '^OpenXr\.' ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/sanitize-xr.xml"} "$@" \
+  || status=$?
 if grep -l -E "ERROR|runtime error" "$reports"/* > /dev/null 2>&1; then
   grep -h -E "^(==|SUMMARY|    #[0-9])|runtime error" "$reports"/* | head -60 >&2
   echo "sanitize: sanitizer reports above (all of them in build-san/sanitizer-reports/)" >&2

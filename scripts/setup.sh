@@ -3,7 +3,7 @@
 set -eu
 
 PACKAGES="
-  cmake ninja-build pkg-config g++
+  cmake ninja-build pkg-config g++ ccache
   libegl-dev libgles-dev libgl1-mesa-dri
   libglm-dev libopenimageio-dev nlohmann-json3-dev
   libhidapi-dev libusb-1.0-0-dev zlib1g-dev
@@ -43,7 +43,12 @@ for p in $PACKAGES; do
   fi
 done
 
+# ccache keeps builds of the project's clones (CI's included) on this machine: room for the native, sanitizer and
+# arm64 builds together.
+cache_size() { command -v ccache > /dev/null && ccache --max-size=8G > /dev/null || true; }
+
 if [ -z "$missing" ]; then
+  cache_size
   echo "setup: all packages present"
   exit 0
 fi
@@ -53,3 +58,4 @@ echo "setup: installing$missing"
 $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
 # shellcheck disable=SC2086
 $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+cache_size

@@ -7,4 +7,5 @@ cd "$(dirname "$0")/.."
 ./scripts/build.sh -DSOSVR_WERROR=ON
 ./scripts/build-monado.sh build
 cd build
-ctest -j2 --output-on-failure --timeout 600
+# SOSVR_JUNIT_DIR (CI's stage tally) collects the results as JUnit.
+ctest -j2 --output-on-failure --timeout 600 ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/native.xml"}

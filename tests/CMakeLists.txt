@@ -206,7 +206,7 @@ sosvr_add_cli_test(probe_help cpu 0 "--no-extensions" probe --help)
 sosvr_add_cli_test(no_subcommand cpu 2 "sosvr: .*subcommand")
 sosvr_add_cli_test(unknown_subcommand cpu 2 "sosvr: .*" frobnicate)
 sosvr_add_cli_test(unknown_option cpu 2 "sosvr: .*--bogus" probe --bogus)
-sosvr_add_cli_test(probe gl 0 "GL_RENDERER: llvmpipe.*OpenGL ES 3\\.[0-9].*All required capabilities present" probe)
+sosvr_add_cli_test(probe gl 0 "GL_RENDERER: (llvmpipe|softpipe).*OpenGL ES 3\\.[0-9].*All required capabilities present" probe)
 
 # Offline validation of every shader as GLSL ES 3.00 (Debian's glslang-tools).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

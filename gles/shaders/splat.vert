@@ -1,9 +1,10 @@
-// 1a. Forward depth warp: one GL_POINT per (downsampled) depth sample, attribute-less. gl_VertexID walks the panorama
-// tile by tile so that a draw of consecutive ids covers whole tiles (culled tiles are simply not drawn).
+// 1a. Forward depth warp: one GL_POINT per (downsampled) depth sample, attribute-less. The point's id walks the
+// panorama tile by tile so that a draw of consecutive ids covers whole tiles (culled tiles are simply not drawn).
 #include "sos_geometry.glsl"
 #include "eye_projection.glsl"
 #include "no_distance.glsl"
 #include "depth_decoding.glsl"
+#include "point_id.glsl"
 
 uniform SosGeometry uSos;
 uniform vec2 uPanorama;
@@ -30,8 +31,9 @@ void main() {
   vDistance = 0.0;
 #endif
   int perTile = uTileSize * uTileSize;
-  int tile = gl_VertexID / perTile;
-  int within = gl_VertexID - tile * perTile;
+  int id = pointId();
+  int tile = id / perTile;
+  int within = id - tile * perTile;
   int j = (tile % uTilesX) * uTileSize + within % uTileSize;
   int i = (tile / uTilesX) * uTileSize + within / uTileSize;
   if (j >= uSampleGrid.x || i >= uSampleGrid.y) return;

@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cmath>
 
+#include "sosvr/gles/point_draw.hpp"
+
 namespace sosvr::gles {
 
 FloorPass::FloorPass(const GpuSosDataset& dataset)
     : dataset_(dataset), program_(buildProgram("fullscreen.vert", "floor.frag")), eye_(program_), color_(program_, "uColor"),
-      pointProgram_(buildProgram("point_floor.vert", "point_floor.frag")), pointGrid_(pointProgram_, "uGrid") {}
+      pointProgram_(buildProgram("point_floor.vert", "point_floor.frag")), pointGrid_(pointProgram_, "uGrid"), pointBase_(pointProgram_, "uPointBase") {}
 
 double FloorPass::timed(const char* stage, int width, int height, const std::function<void()>& draw) {
   if (target_.width != width || target_.height != height) target_ = makeRenderTarget(GL_RGBA16F, width, height, "floor");
@@ -49,7 +51,7 @@ double FloorPass::renderPoints(const EyeCamera& eye, std::uint64_t points) {
     glViewport(0, 0, eye.width, eye.height);
     pointProgram_.use();
     pointGrid_.set(glm::ivec2(perRow, rows));
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points));
+    drawPointIds(pointBase_, 0, points);
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include "sosvr/core/geometry/render_geometry.hpp"
 #include "sosvr/gles/no_distance.hpp"
+#include "sosvr/gles/point_draw.hpp"
 
 namespace sosvr::gles {
 
@@ -28,7 +29,8 @@ SplatPass::Bound::Bound(Program p)
       offset(program, "uEye.offset"),
       farDistance(program, "uFarDistance"),
       maxPointSize(program, "uMaxPointSize"),
-      grow(program, "uGrow") {}
+      grow(program, "uGrow"),
+      pointBase(program, "uPointBase") {}
 
 SplatPass::SplatPass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset), datasetDefines_(datasetDefines(dataset)) {
   splat_.get(defines(expected.splatTargets));  // now, so that a broken driver fails at construction rather than mid-frame
@@ -100,7 +102,7 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
                        layout.guard, s.cullTiles, s.skipFarField, farDistance, include);
   };
   // Edge density full: the listed samples of both grids, each drawn indexed over the tiles that list any (both grids
-  // start at texel 0; gl_VertexID is the listed id, so the shader is the same).
+  // start at texel 0; the index is the listed id, so the shader is the same).
   const Lists lists = listsFor(k, s);
   const GpuDepthEdges* split = lists.split;
   const TileGrid& fine = pano.tilesFor(1);
@@ -109,7 +111,8 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   if (split) result.edgeTiles = select(fine, listed(split->full));
   binned.width = layout.binnedWidth();
   binned.height = layout.binnedHeight();
-  auto drawListed = [](const SampleList& list, const TileSelection& selection) {
+  auto drawListed = [](const Bound& b, const SampleList& list, const TileSelection& selection) {
+    usePointIndices(b.pointBase);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, list.ids.id());
     for (const TileRun& run : selection.runs) {
       const std::uintptr_t first = list.tileStart[static_cast<size_t>(run.first)] * sizeof(GLuint);
@@ -122,17 +125,18 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   const SampleList* finite = lists.finite;
   auto drawTiles = [&](const Bound& b) {
     if (finite) {
-      drawListed(*finite, result.tiles);
+      drawListed(b, *finite, result.tiles);
       return;
     }
     if (!split) {
+      constexpr std::uint64_t perTile = kTileSize * kTileSize;
       for (const TileRun& run : result.tiles.runs)
-        glDrawArrays(GL_POINTS, run.first * kTileSize * kTileSize, run.count * kTileSize * kTileSize);
+        drawPointIds(b.pointBase, static_cast<std::uint64_t>(run.first) * perTile, static_cast<std::uint64_t>(run.count) * perTile);
       return;
     }
-    drawListed(split->downsampled, result.tiles);
+    drawListed(b, split->downsampled, result.tiles);
     setGrid(b, fine);
-    drawListed(split->full, result.edgeTiles);
+    drawListed(b, split->full, result.edgeTiles);
   };
   std::uint64_t points = 0;
   if (finite)

@@ -1,4 +1,7 @@
 // The headless conformance test for the target driver: the same checks as `sosvr probe`.
+#include <cstdlib>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "gl_test_context.hpp"
@@ -19,9 +22,12 @@ TEST(Capabilities, DriverMeetsEveryRequirementOfTheRenderer) {
   EXPECT_NO_GL_ERROR();
 }
 
-TEST(Capabilities, ThisMachineRunsLlvmpipe) {
-  // CI and the README's figures assume Mesa's software rasterizer; a different driver here means a changed machine.
-  EXPECT_NE(probeCapabilities().renderer.find("llvmpipe"), std::string::npos);
+TEST(Capabilities, ThisMachineRunsTheDriverAskedFor) {
+  // CI's driver matrix runs Mesa's llvmpipe (the default here, and the README's figures) and softpipe
+  // (GALLIUM_DRIVER=softpipe); a driver other than the one asked for means a changed machine, not a second driver.
+  const char* gallium = std::getenv("GALLIUM_DRIVER");
+  const std::string asked = gallium && *gallium ? gallium : "llvmpipe";
+  EXPECT_EQ(probeCapabilities().renderer.rfind(asked, 0), 0u) << probeCapabilities().renderer << " is not " << asked;
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ class FloorPass {
   Uniform<int> color_;
   Program pointProgram_;
   Uniform<glm::ivec2> pointGrid_;
+  Uniform<int> pointBase_;
   VertexArray vao_;
   RenderTarget target_;
   StageTimer timer_;

@@ -65,6 +65,7 @@ class SplatPass {
     Uniform<glm::vec4> tangents;
     Uniform<glm::vec2> size, offset;
     Uniform<float> farDistance, maxPointSize, grow;
+    Uniform<int> pointBase;
   };
   std::vector<std::string> defines(SplatTargets targets, bool onePixel = false) const;
   const Bound& prepare(ProgramVariants<Bound>& variants, SplatTargets targets, const EyeCamera& binned, float guard, int k,

@@ -20,6 +20,7 @@ add_library(sos_gles STATIC
   src/merge_pass.cpp
   src/panel_pass.cpp
   src/point_draw.cpp
+  src/point_raster.cpp
   src/program.cpp
   src/query.cpp
   src/readback.cpp
@@ -70,6 +71,8 @@ set(SOSVR_SHADER_FILES
   shaders/point_floor.frag
   shaders/point_floor.vert
   shaders/point_id.glsl
+  shaders/point_probe.frag
+  shaders/point_probe.vert
   shaders/lookup_merge.frag
   shaders/no_distance.glsl
   shaders/panorama_sampling.glsl

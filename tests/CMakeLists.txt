@@ -138,6 +138,17 @@ if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
   target_link_libraries(play_window_gl_test PRIVATE X11::X11 nlohmann_json::nlohmann_json)
   target_compile_definitions(play_window_gl_test PRIVATE SOSVR_TOOL="$<TARGET_FILE:sosvr>" SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(play_window_gl_test sosvr)
+  # SOSVR_REQUIRE_ALL=1 (CI) turns a missing Xvfb from a skip into a failure that names it: the window test run
+  # with no Xvfb on its PATH must fail saying so.
+  add_test(NAME require_all.missing_xvfb_fails
+           COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent SOSVR_REQUIRE_ALL=1 $<TARGET_FILE:window_gl_test>
+                   --gtest_filter=Window.DrawsWithGles3IntoTheWindowAndPresents)
+  set_tests_properties(require_all.missing_xvfb_fails PROPERTIES LABELS gl WILL_FAIL ON TIMEOUT 60)
+  add_test(NAME require_all.missing_xvfb_says_so
+           COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent SOSVR_REQUIRE_ALL=1 $<TARGET_FILE:window_gl_test>
+                   --gtest_filter=Window.DrawsWithGles3IntoTheWindowAndPresents)
+  set_tests_properties(require_all.missing_xvfb_says_so PROPERTIES LABELS gl TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "SOSVR_REQUIRE_ALL=1, but this test's need is missing: Xvfb is not installed")
 endif()
 
 sosvr_add_test(gles_gl_test LABEL gl SOURCES
@@ -224,6 +235,8 @@ file(WRITE ${CLI_OUT}/bad_poses.csv "t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,0\n")
 sosvr_add_cli_test(make_scene_list cpu 0 "study .*default.*specular.*room.*outdoor.*corridor.*thin" make-scene --list)
 sosvr_add_cli_test(make_scene_writes_dataset_and_ground_truth cpu 0 "wrote .*2 ground-truth views 32x24"
   make-scene --scene room --out ${CLI_OUT}/room --size 64x32 --samples 1 --gt-random 2 --gt-size 32x24)
+# The CLI tests that read it require it as a fixture: `ctest -R` or `-L gl` of one of them makes it first.
+set_tests_properties(cli.make_scene_writes_dataset_and_ground_truth PROPERTIES FIXTURES_SETUP room_with_ground_truth)
 set(CLI_ABSENT ${CLI_OUT}/none)
 sosvr_add_cli_test(make_scene_unknown_scene cpu 1 "sosvr make-scene: unknown scene 'moon'" make-scene --scene moon --out ${CLI_OUT}/none)
 sosvr_add_cli_test(make_scene_bad_size cpu 2 "--size: size '64by32' is not WxH" make-scene --out ${CLI_OUT}/none --size 64by32)
@@ -255,7 +268,7 @@ sosvr_add_cli_test(encode_bad_depth cpu 2 "--depth: lossy:8 not in" encode ${CLI
 sosvr_add_cli_test(play_out_needs_headless cpu 1 "--out writes offscreen display frames: it needs --headless" play --sos ${CLI_OUT} --out ${CLI_OUT}/play_none)
 sosvr_add_cli_test(play_reads_the_sequence_before_the_window cpu 1 "room_plain/sos.json: a still dataset \\(no \"sequence\"\\): nothing to play"
   play --sos ${CLI_OUT}/room_plain --display :none)
-set_tests_properties(cli.play_reads_the_sequence_before_the_window PROPERTIES DEPENDS cli.make_scene_without_ground_truth)
+set_tests_properties(cli.play_reads_the_sequence_before_the_window PROPERTIES FIXTURES_REQUIRED room_plain)
 sosvr_add_cli_test(play_pose_source_needs_a_window cpu 1 "--pose-source replay:none.jsonl plays in a window" play --sos ${CLI_OUT} --headless --pose-source replay:none.jsonl)
 sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --scene NAME" render --out ${CLI_OUT}/render_none.png)
 sosvr_add_cli_test(render_frame_of_a_traced_scene cpu 1 "frame 2 of a traced scene \\(it has frame 0 only" render --scene study --frame 2 --out ${CLI_OUT}/render_none.png)
@@ -286,13 +299,14 @@ sosvr_add_cli_test(eval_stored_ground_truth gl 0 "view_0000 .* overall .*2 store
   eval --sos ${CLI_OUT}/room --json ${CLI_OUT}/eval_stored.json --min-psnr 10 --max-distance-error 0.1)
 sosvr_add_cli_test(eval_stored_below_bound gl 1 "mean PSNR .* dB is below --min-psnr 99.00 dB"
   eval --sos ${CLI_OUT}/room --min-psnr 99)
-set_tests_properties(cli.eval_stored_ground_truth cli.eval_stored_below_bound PROPERTIES DEPENDS cli.make_scene_writes_dataset_and_ground_truth)
+set_tests_properties(cli.eval_stored_ground_truth cli.eval_stored_below_bound PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
 # An implausible SOS length (a unit slip) is one warning line, at make-scene and whenever the dataset is read; it loads.
 sosvr_add_cli_test(make_scene_implausible_radius cpu 0 "wrote .*room_huge.*sosvr: warning: radius 300 m is beyond 10 m .SOS lengths are metres"
   make-scene --scene room --out ${CLI_OUT}/room_huge --size 32x16 --samples 1 --radius 300)
 sosvr_add_cli_test(render_implausible_radius gl 0 "sosvr: warning: .*room_huge: radius 300 m is beyond 10 m .SOS lengths are metres"
   render --sos ${CLI_OUT}/room_huge --size 16x16 --eye left --out ${CLI_OUT}/room_huge.png)
-set_tests_properties(cli.render_implausible_radius PROPERTIES DEPENDS cli.make_scene_implausible_radius)
+set_tests_properties(cli.make_scene_implausible_radius PROPERTIES FIXTURES_SETUP room_huge)
+set_tests_properties(cli.render_implausible_radius PROPERTIES FIXTURES_REQUIRED room_huge)
 # sosvr compare: the field's metrics on an image pair (the reference software's values: tests/data/metrics).
 sosvr_add_cli_test(compare_png_pair cpu 0 "PSNR-YCbCr +44.350779 dB.*IV-PSNR +52.404592 dB"
   compare ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_gt.png ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_sosvr.png --json ${CLI_OUT}/compare.json)
@@ -336,10 +350,11 @@ sosvr_add_cli_test(analyze_room gl 0 "needs 6-DoF.*cheapest within 0.50 dB of th
   analyze --sos ${CLI_OUT}/room --size 32x32 --views 1 --json ${CLI_OUT}/analyze.json)
 sosvr_add_cli_test(analyze_unwritable_json cpu 1 "sosvr analyze: .*no_such_folder/a.json: cannot be written: folder .*no_such_folder does not exist"
   analyze --sos ${CLI_OUT}/room --json ${CLI_OUT}/no_such_folder/a.json)
-set_tests_properties(cli.analyze_room cli.analyze_unwritable_json PROPERTIES DEPENDS cli.make_scene_writes_dataset_and_ground_truth)
+set_tests_properties(cli.analyze_room cli.analyze_unwritable_json PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
 sosvr_add_cli_test(make_scene_without_ground_truth cpu 0 "wrote .*room_plain" make-scene --scene room --out ${CLI_OUT}/room_plain --size 32x16 --samples 1)
 sosvr_add_cli_test(eval_stored_needs_ground_truth cpu 1 "room_plain: no ground_truth/ folder" eval --sos ${CLI_OUT}/room_plain)
-set_tests_properties(cli.eval_stored_needs_ground_truth PROPERTIES DEPENDS cli.make_scene_without_ground_truth)
+set_tests_properties(cli.make_scene_without_ground_truth PROPERTIES FIXTURES_SETUP room_plain)
+set_tests_properties(cli.eval_stored_needs_ground_truth PROPERTIES FIXTURES_REQUIRED room_plain)
 sosvr_add_cli_test(eval_sos_excludes_scene cpu 2 "--scene excludes --sos|--sos excludes --scene" eval --sos ${CLI_OUT} --scene room)
 
 # sosvr import-blender (the Cycles comparison itself is tests/blender/)
@@ -349,6 +364,7 @@ sosvr_add_cli_test(import_blender_missing_folder cpu 1 "sosvr import-blender: .*
   import-blender ${CLI_OUT}/nowhere --out ${CLI_OUT}/blender_none)
 sosvr_add_cli_test(import_blender_not_a_render cpu 1 "sosvr import-blender: .*room/blender_sos.json: file not found"
   import-blender ${CLI_OUT}/room --out ${CLI_OUT}/blender_none)
+set_tests_properties(cli.import_blender_not_a_render PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
 sosvr_add_cli_test(import_blender_needs_out cpu 2 "--out is required" import-blender ${CLI_OUT})
 set(CLI_ABSENT ${CLI_OUT}/blender_none)
 sosvr_add_cli_test(import_blender_missing_frame cpu 1 "sosvr import-blender: .*blender_missing_frame/frames/00000: Blender render folder not found"

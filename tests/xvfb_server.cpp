@@ -42,18 +42,33 @@ XvfbServer::XvfbServer(int width, int height) {
     why_ = "Xvfb is not installed (Debian package xvfb)";
     return;
   }
-  // Xvfb writes the display number and a newline once it accepts connections.
+  // Xvfb writes the display number and a newline once it accepts connections, or exits (the pipe then reads as
+  // closed). Waited for as long as that takes on a loaded machine or under a sanitizer: only a hung server reaches
+  // the limit.
+  constexpr int kHangMs = 180000;
   std::string number;
   pollfd p{pipeFds[0], POLLIN, 0};
-  while (number.find('\n') == std::string::npos && poll(&p, 1, 10000) > 0) {
+  bool closed = false;
+  while (number.find('\n') == std::string::npos && poll(&p, 1, kHangMs) > 0) {
     char buffer[16];
     const ssize_t n = read(pipeFds[0], buffer, sizeof buffer);
-    if (n <= 0) break;
+    if (n <= 0) {
+      closed = true;
+      break;
+    }
     number.append(buffer, static_cast<size_t>(n));
   }
   close(pipeFds[0]);
   if (number.find('\n') == std::string::npos) {
-    why_ = "Xvfb did not report a display within 10 s";
+    int status = 0;
+    if (closed) {
+      kill(pid_, SIGTERM);  // in case it closed the pipe without exiting
+      waitpid(pid_, &status, 0);
+      pid_ = -1;
+      why_ = "Xvfb exited before reporting a display (wait status " + std::to_string(status) + ")";
+    } else {
+      why_ = "Xvfb did not report a display within " + std::to_string(kHangMs / 1000) + " s (hung)";
+    }
     return;
   }
   display_ = number.substr(0, number.find('\n'));

@@ -18,6 +18,7 @@ uniform EyeProjection uEye;
 uniform float uFarDistance;  // samples beyond it are far field (when uSkipFar = 1)
 uniform int uSkipFar;
 uniform float uMaxPointSize;
+uniform vec2 uRasterOffset;  // the driver's point offset, measured (point_raster.hpp): (0, 0) on a conformant one
 uniform float uGrow;  // 2 x closing radius: the closing's min filter, done by the depth test (close_reduce.frag)
 
 #ifdef PACKED
@@ -57,7 +58,7 @@ void main() {
 #endif
   // The depth buffer holds the distance: t/(t+1) is monotonic and maps [0, inf) into [0, 1); in a float32 depth
   // buffer it keeps t to about 1e-7 (1 + t) relative (t = z / (1 - z) in close_reduce.frag).
-  gl_Position = vec4(2.0 * p.xy / uEye.size - 1.0, 2.0 * (p.z / (p.z + 1.0)) - 1.0, 1.0);
+  gl_Position = vec4(2.0 * (p.xy + uRasterOffset) / uEye.size - 1.0, 2.0 * (p.z / (p.z + 1.0)) - 1.0, 1.0);
 #ifdef PACKED
   vDistance = p.z;
 #endif

@@ -7,6 +7,7 @@
 #include "sosvr/core/geometry/render_geometry.hpp"
 #include "sosvr/gles/no_distance.hpp"
 #include "sosvr/gles/point_draw.hpp"
+#include "sosvr/gles/point_raster.hpp"
 
 namespace sosvr::gles {
 
@@ -30,9 +31,11 @@ SplatPass::Bound::Bound(Program p)
       farDistance(program, "uFarDistance"),
       maxPointSize(program, "uMaxPointSize"),
       grow(program, "uGrow"),
-      pointBase(program, "uPointBase") {}
+      pointBase(program, "uPointBase"),
+      rasterOffset(program, "uRasterOffset") {}
 
-SplatPass::SplatPass(const GpuSosDataset& dataset, const RenderSettings& expected) : dataset_(dataset), datasetDefines_(datasetDefines(dataset)) {
+SplatPass::SplatPass(const GpuSosDataset& dataset, const RenderSettings& expected)
+    : dataset_(dataset), datasetDefines_(datasetDefines(dataset)), rasterOffset_(measurePointRasterOffset()) {
   splat_.get(defines(expected.splatTargets));  // now, so that a broken driver fails at construction rather than mid-frame
 }
 
@@ -66,6 +69,7 @@ const SplatPass::Bound& SplatPass::prepare(ProgramVariants<Bound>& variants, Spl
   b.skipFar.set(s.skipFarField ? 1 : 0);
   b.maxPointSize.set(static_cast<float>(s.maxPointSize));
   b.grow.set(static_cast<float>(2 * s.closingRadius));
+  b.rasterOffset.set(rasterOffset_);
   return b;
 }
 

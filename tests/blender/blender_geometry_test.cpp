@@ -54,7 +54,7 @@ class BlenderRoom : public testing::Test {
     if (!folder_.empty()) std::filesystem::remove_all(folder_);
   }
   void SetUp() override {
-    if (!test::haveBlender()) GTEST_SKIP() << test::kNoBlender;
+    if (!test::haveBlender()) SOSVR_SKIP_UNLESS_REQUIRED(test::kNoBlender);
     ASSERT_EQ(failedLog_, "");
   }
   static std::filesystem::path folder_;

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "require.hpp"
+
 namespace sosvr::test {
 
 inline bool haveBlender() { return std::string(SOSVR_BLENDER).size() > 0; }

@@ -22,7 +22,7 @@ constexpr double kMinOwnPsnr = 26.0;
 constexpr double kMinSeparationDb = 3.0;
 
 TEST(BlenderAnimation, EachFrameMatchesItsOwnCyclesViews) {
-  if (!test::haveBlender()) GTEST_SKIP() << test::kNoBlender;
+  if (!test::haveBlender()) SOSVR_SKIP_UNLESS_REQUIRED(test::kNoBlender);
   test::ScratchFolder scratch;
   const auto views = scratch.path() / "views.csv";
   std::ofstream(views) << "name,t,px,py,pz,qx,qy,qz,qw\n"

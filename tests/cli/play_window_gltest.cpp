@@ -11,6 +11,7 @@
 
 #include "scratch_folder.hpp"
 #include "tool_process.hpp"
+#include "require.hpp"
 #include "xvfb_server.hpp"
 
 namespace sosvr {
@@ -30,7 +31,7 @@ class PlayWindow : public testing::Test {
   static void SetUpTestSuite() { server_ = new test::XvfbServer(1280, 720); }
   static void TearDownTestSuite() { delete server_; }
   void SetUp() override {
-    if (server_->display().empty()) GTEST_SKIP() << server_->why();
+    if (server_->display().empty()) SOSVR_SKIP_UNLESS_REQUIRED(server_->why());
     // Three frames of the moving room at 30 fps, encoded: the smallest real video sequence.
     const fs::path images = scratch_.path() / "images";
     const test::ToolRun made = test::runTool(SOSVR_TOOL,

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "require.hpp"
 #include "xvfb_server.hpp"
 
 extern char** environ;
@@ -37,7 +38,7 @@ class StudyWindow : public testing::Test {
     fs::remove_all(dir_);
   }
   void SetUp() override {
-    if (server_->display().empty()) GTEST_SKIP() << server_->why();
+    if (server_->display().empty()) SOSVR_SKIP_UNLESS_REQUIRED(server_->why());
     fs::remove(dir_ / "log.txt");  // each test reads only its own run's words
   }
 

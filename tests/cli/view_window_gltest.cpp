@@ -11,6 +11,7 @@
 
 #include "scratch_folder.hpp"
 #include "tool_process.hpp"
+#include "require.hpp"
 #include "xvfb_server.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/data/trajectory.hpp"
@@ -37,7 +38,7 @@ class ViewWindow : public testing::Test {
   static void SetUpTestSuite() { server_ = new test::XvfbServer(1280, 720); }
   static void TearDownTestSuite() { delete server_; }
   void SetUp() override {
-    if (server_->display().empty()) GTEST_SKIP() << server_->why();
+    if (server_->display().empty()) SOSVR_SKIP_UNLESS_REQUIRED(server_->why());
   }
 
   // The viewer on a 320x240 window of the room scene, screenshots into the test's folder.

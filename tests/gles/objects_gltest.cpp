@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
+#include "require.hpp"
 #include "scratch_folder.hpp"
 #include "gl_test_context.hpp"
 #include "sosvr/gles/buffer.hpp"
@@ -52,7 +53,8 @@ TEST(GlObjects, CreateAndDeleteRealNames) {
 }
 
 TEST(GlObjects, LabelsReachTheDriverWhenKhrDebugIsPresent) {
-  if (!debugOutputAvailable()) GTEST_SKIP() << "GL_KHR_debug missing or masked";
+  if (isExtensionMasked("GL_KHR_debug")) GTEST_SKIP() << "GL_KHR_debug masked (the fallback run)";
+  if (!debugOutputAvailable()) SOSVR_SKIP_UNLESS_REQUIRED("GL_KHR_debug missing");
   Texture2D texture;
   texture.allocate(GL_R32F, 2, 2).setLabel("labelled");
   auto getLabel = reinterpret_cast<PFNGLGETOBJECTLABELKHRPROC>(eglGetProcAddress("glGetObjectLabelKHR"));
@@ -64,7 +66,8 @@ TEST(GlObjects, LabelsReachTheDriverWhenKhrDebugIsPresent) {
 }
 
 TEST(GlObjects, DebugCallbackReceivesDriverMessages) {
-  if (!debugOutputAvailable()) GTEST_SKIP() << "GL_KHR_debug missing or masked";
+  if (isExtensionMasked("GL_KHR_debug")) GTEST_SKIP() << "GL_KHR_debug masked (the fallback run)";
+  if (!debugOutputAvailable()) SOSVR_SKIP_UNLESS_REQUIRED("GL_KHR_debug missing");
   std::vector<std::string> messages;
   ASSERT_TRUE(setDebugCallback([&](const DebugMessage& m) { messages.emplace_back(m.text); }));
   glEnable(0xFFFF);  // GL_INVALID_ENUM, which Mesa also reports through KHR_debug
@@ -157,7 +160,8 @@ TEST(GlObjects, CompileFailureIsTracedToTheFileAndLineThroughIncludes) {
 }
 
 TEST(GlObjects, ExtensionMaskHidesExtensions) {
-  if (isExtensionMasked("GL_KHR_debug") || !hasGlExtension("GL_KHR_debug")) GTEST_SKIP() << "GL_KHR_debug missing or masked already";
+  if (isExtensionMasked("GL_KHR_debug")) GTEST_SKIP() << "GL_KHR_debug masked already (the fallback run)";
+  if (!hasGlExtension("GL_KHR_debug")) SOSVR_SKIP_UNLESS_REQUIRED("GL_KHR_debug missing");
   ::setenv("SOSVR_DISABLE_GL_EXTENSIONS", "GL_OES_texture_float_linear,GL_KHR_debug", 1);
   EXPECT_FALSE(hasGlExtension("GL_KHR_debug"));
   EXPECT_FALSE(debugOutputAvailable());  // the fallback path: labels and callbacks become no-ops

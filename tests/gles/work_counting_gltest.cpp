@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_test_context.hpp"
+#include "require.hpp"
 #include "gles/render_fixture.hpp"
 #include "sosvr/core/geometry/panorama_grid.hpp"
 #include "sosvr/core/geometry/render_geometry.hpp"
@@ -63,7 +64,7 @@ std::uint64_t cpuSplatFragments(const SosDataset& dataset, int k, const EyeCamer
 constexpr double kSplatCountTolerance = 1e-3;
 
 TEST(WorkCounting, SplatFragmentsMatchTheRasterizedSquares) {
-  if (!FragmentCounter::supported()) GTEST_SKIP() << "no GL_EXT_float_blend";
+  if (!FragmentCounter::supported()) SOSVR_SKIP_UNLESS_REQUIRED("no GL_EXT_color_buffer_float with GL_EXT_float_blend");
   const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")), CpuReference::Keep);
   SosRenderer renderer(gpu);
   renderer.setCountWork(true);
@@ -95,7 +96,7 @@ TEST(WorkCounting, SplatFragmentsMatchTheRasterizedSquares) {
 }
 
 TEST(WorkCounting, ClassesCoverEveryPixelOnceAndCountingChangesNoPixel) {
-  if (!FragmentCounter::supported()) GTEST_SKIP() << "no GL_EXT_float_blend";
+  if (!FragmentCounter::supported()) SOSVR_SKIP_UNLESS_REQUIRED("no GL_EXT_color_buffer_float with GL_EXT_float_blend");
   const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("outdoor")));
   SosRenderer renderer(gpu);
   const EyeCamera eye = testEye(poseLooking({0.1, 0.02, 0.05}, 1.0, 0.3));
@@ -145,7 +146,7 @@ TEST(WorkCounting, ClassesCoverEveryPixelOnceAndCountingChangesNoPixel) {
 // (tile culling is conservative). Its points, those rasterized, are at least those in the view (the target adds a
 // guard band) and at most the vertices.
 TEST(WorkCounting, SplatVerticesAreTheIdsOfTheTilesItDraws) {
-  if (!FragmentCounter::supported()) GTEST_SKIP() << "no GL_EXT_float_blend";
+  if (!FragmentCounter::supported()) SOSVR_SKIP_UNLESS_REQUIRED("no GL_EXT_color_buffer_float with GL_EXT_float_blend");
   const GpuSosDataset gpu(test::traceTestDataset(makeBuiltinScene("study")), CpuReference::Keep);
   SosRenderer renderer(gpu);
   renderer.setCountWork(true);

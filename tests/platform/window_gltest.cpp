@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/platform/window_context.hpp"
+#include "require.hpp"
 #include "xvfb_server.hpp"
 
 namespace sosvr::platform {
@@ -18,7 +19,7 @@ class Window : public testing::Test {
   static void SetUpTestSuite() { server_ = new test::XvfbServer(1280, 720); }
   static void TearDownTestSuite() { delete server_; }
   void SetUp() override {
-    if (server_->display().empty()) GTEST_SKIP() << server_->why();
+    if (server_->display().empty()) SOSVR_SKIP_UNLESS_REQUIRED(server_->why());
   }
   static WindowOptions options(int w = 320, int h = 200) {
     WindowOptions o;

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "require.hpp"
 #include "scratch_folder.hpp"
 #include "tool_process.hpp"
 #include "sosvr/core/data/csv.hpp"
@@ -65,7 +66,7 @@ class OpenXr : public testing::Test {
       const char* require = std::getenv("SOSVR_REQUIRE_XR");
       if (require && std::string(require) == "1")
         FAIL() << "SOSVR_REQUIRE_XR=1 but there is no Monado at " << kMonado << " (scripts/build-monado.sh)";
-      GTEST_SKIP() << "no OpenXR runtime to test against: " << kMonado << " is missing (scripts/build-monado.sh builds it)";
+      SOSVR_SKIP_UNLESS_REQUIRED("no OpenXR runtime to test against: " + kMonado + " is missing (scripts/build-monado.sh builds it)");
     }
   }
 

@@ -144,5 +144,12 @@ int main() {
     if (glGetError() != GL_NO_ERROR) std::printf("  GL error\n");
     failed += wrong != 0;
   }
+  glDeleteProgram(program);
+  glDeleteVertexArrays(1, &vao);
+  glDeleteFramebuffers(1, &framebuffer);
+  glDeleteTextures(1, &texture);
+  eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(display, context);
+  eglTerminate(display);
   return failed == 0 ? 0 : 1;
 }

@@ -66,6 +66,7 @@ class SplatPass {
     Uniform<glm::vec2> size, offset;
     Uniform<float> farDistance, maxPointSize, grow;
     Uniform<int> pointBase;
+    Uniform<glm::vec2> rasterOffset;
   };
   std::vector<std::string> defines(SplatTargets targets, bool onePixel = false) const;
   const Bound& prepare(ProgramVariants<Bound>& variants, SplatTargets targets, const EyeCamera& binned, float guard, int k,
@@ -74,6 +75,7 @@ class SplatPass {
 
   const GpuSosDataset& dataset_;
   std::vector<std::string> datasetDefines_;
+  glm::vec2 rasterOffset_;  // measurePointRasterOffset, once: (0, 0) on a conformant driver
   ProgramVariants<Bound> splat_{"splat.vert", "splat.frag"};
   ProgramVariants<Bound> count_{"splat.vert", "count_fragment.frag"};  // fragments, and with ONE_PIXEL the points
 };

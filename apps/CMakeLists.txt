@@ -16,6 +16,7 @@ add_executable(sosvr
   sosvr/progress_bar.cpp
   sosvr/render_command.cpp
   sosvr/render_knobs.cpp
+  sosvr/selftest_command.cpp
   sosvr/soak_command.cpp
   sosvr/study_command.cpp
   sosvr/study_run.cpp

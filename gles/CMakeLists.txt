@@ -19,6 +19,7 @@ add_library(sos_gles STATIC
   src/knob_measurement.cpp
   src/merge_pass.cpp
   src/panel_pass.cpp
+  src/point_checks.cpp
   src/point_draw.cpp
   src/point_raster.cpp
   src/program.cpp
@@ -26,6 +27,8 @@ add_library(sos_gles STATIC
   src/readback.cpp
   src/render_target.cpp
   src/resolve_pass.cpp
+  src/saved_bindings.cpp
+  src/self_test.cpp
   src/sequence_player.cpp
   src/sequence_upload.cpp
   src/shader_sources.cpp
@@ -71,6 +74,8 @@ set(SOSVR_SHADER_FILES
   shaders/point_floor.frag
   shaders/point_floor.vert
   shaders/point_id.glsl
+  shaders/point_id_check.frag
+  shaders/point_id_check.vert
   shaders/point_probe.frag
   shaders/point_probe.vert
   shaders/lookup_merge.frag

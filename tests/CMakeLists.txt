@@ -218,6 +218,19 @@ sosvr_add_cli_test(no_subcommand cpu 2 "sosvr: .*subcommand")
 sosvr_add_cli_test(unknown_subcommand cpu 2 "sosvr: .*" frobnicate)
 sosvr_add_cli_test(unknown_option cpu 2 "sosvr: .*--bogus" probe --bogus)
 sosvr_add_cli_test(probe gl 0 "GL_RENDERER: (llvmpipe|softpipe).*OpenGL ES 3\\.[0-9].*All required capabilities present" probe)
+# sosvr selftest: every check passes on this driver, the JSON holds them; and a shader broken on purpose (bicubic
+# taps a quarter texel off, through SOSVR_SHADER_DIR) fails the checks against the CPU reference, naming them.
+sosvr_add_cli_test(selftest gl 0 "PASS  behaviour  point ids.*PASS  truth      thin.*selftest: .*checks, .* passed, 0 failed"
+  selftest --json ${CLI_OUT}/selftest.json)
+file(READ ${PROJECT_SOURCE_DIR}/gles/shaders/panorama_sampling.glsl sampling)
+string(REPLACE "vec2 s = xy - 0.5;" "vec2 s = xy - 0.25;" broken_sampling "${sampling}")
+if(broken_sampling STREQUAL sampling)
+  message(FATAL_ERROR "cli.selftest_fails_a_broken_shader: panorama_sampling.glsl no longer holds the line it breaks")
+endif()
+file(MAKE_DIRECTORY ${CLI_OUT}/selftest_broken_shaders)
+file(WRITE ${CLI_OUT}/selftest_broken_shaders/panorama_sampling.glsl "${broken_sampling}")
+sosvr_add_cli_test(selftest_fails_a_broken_shader gl 1 "FAIL  reference  study, default: .*sosvr selftest: [0-9]+ of [0-9]+ checks failed" selftest)
+set_tests_properties(cli.selftest_fails_a_broken_shader PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_OUT}/selftest_broken_shaders)
 
 # Offline validation of every shader as GLSL ES 3.00 (Debian's glslang-tools).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

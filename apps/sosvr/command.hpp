@@ -25,6 +25,7 @@ Command addImportBlenderCommand(CLI::App& parent);  ///< `sosvr import-blender`
 Command addMakeSceneCommand(CLI::App& parent);  ///< `sosvr make-scene`
 Command addPlayCommand(CLI::App& parent);       ///< `sosvr play`
 Command addProbeCommand(CLI::App& parent);      ///< `sosvr probe`
+Command addSelfTestCommand(CLI::App& parent);   ///< `sosvr selftest`
 Command addRenderCommand(CLI::App& parent);     ///< `sosvr render`
 Command addSoakCommand(CLI::App& parent);       ///< `sosvr soak`
 Command addStudyCommand(CLI::App& parent);      ///< `sosvr study …`

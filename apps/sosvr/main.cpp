@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
       sosvr::app::addPlayCommand(app),
       sosvr::app::addProbeCommand(app),
       sosvr::app::addRenderCommand(app),
+      sosvr::app::addSelfTestCommand(app),
       sosvr::app::addSoakCommand(app),
       sosvr::app::addStudyCommand(app),
       sosvr::app::addViewCommand(app),

@@ -19,6 +19,7 @@
 #include "sosvr/core/geometry/srgb.hpp"
 #include "sosvr/core/metrics/metrics.hpp"
 #include "sosvr/core/render/reference_renderer.hpp"
+#include "sosvr/gles/conformance_bounds.hpp"
 #include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 
@@ -46,11 +47,8 @@ Rendered render(SosRenderer& renderer, const EyeCamera& eye, const RenderSetting
   return r;
 }
 
-// GL and CPU run the same algorithm; they differ by float32 against double in the geometry (1e-3 px, see
-// GlslGeometry) and by GL's own point rasterization rules, which move a splat edge by a pixel where a projected
-// position lands within rounding of a pixel boundary. Measured: 45–59 dB over every scene; bound 40 dB, still far
-// above the ~25–35 dB at which the algorithm's own error against ground truth sits.
-constexpr double kGlVersusReferenceDb = 40.0;
+// Bounds against the CPU reference and ground truth, shared with `sosvr selftest`: conformance_bounds.hpp says why.
+using conformance::kGlVersusReferenceDb;
 
 TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
   const Scene scene = makeBuiltinScene("study");
@@ -110,30 +108,20 @@ TEST(SosRenderer, MatchesTheCpuReferenceForEveryKnob) {
     if (settings.eyeScale == 1.0) {
       EXPECT_GT(psnr(gl.color, cpu.color), kGlVersusReferenceDb) << name;
     }
-    EXPECT_NEAR(gl.stats.holeFraction, cpu.holeFraction, 0.002) << name;
-    size_t agree = 0, finite = 0;
-    for (size_t i = 0; i < cpu.distance.values.size(); ++i) {
-      if (!std::isfinite(cpu.distance.values[i])) continue;
-      ++finite;
-      agree += std::abs(gl.distance.values[i] - cpu.distance.values[i]) < 1e-3f * cpu.distance.values[i];
-    }
-    EXPECT_GT(agree, finite * 0.98) << name;  // merged distances agree to 0.1% except at a few edge pixels
+    EXPECT_NEAR(gl.stats.holeFraction, cpu.holeFraction, conformance::kHoleFractionTolerance) << name;
+    EXPECT_GT(conformance::distanceAgreement(gl.distance, cpu.distance), conformance::kDistanceAgreement) << name;
   }
 }
 
-// Every built-in scene from random eye poses in the viewing volume. Bounds are per scene, measured at the test's
-// sizes (512×256 panoramas, 128×128 eyes over 90°) with 2×2-supersampled ground truth, minus 1.5 dB; scenes with
-// fine texture near the horizon (specular's checker floor, study's stars) sit lowest.
+// Every built-in scene from random eye poses in the viewing volume, at the per-scene bounds of conformance_bounds.hpp.
 TEST(SosRenderer, AgreesWithGroundTruthForEveryBuiltinScene) {
-  const std::map<std::string, double> minMeanPsnr = {{"study", 18.5}, {"specular", 19.0}, {"room", 30.0},
-                                                     {"outdoor", 27.0}, {"corridor", 30.0}, {"thin", 20.5}};
   for (const auto& info : builtinScenes()) {
     const std::string name(info.name);
     const Scene scene = makeBuiltinScene(name);
     const GpuSosDataset gpu(test::traceTestDataset(scene));
     SosRenderer renderer(gpu);
     double meanPsnr = 0.0, meanHoles = 0.0;
-    const auto poses = randomViewpoints(4, 11, SosParams{}, ViewpointRegion::Volume);
+    const auto poses = randomViewpoints(conformance::kTruthViews, conformance::kTruthSeed, SosParams{}, ViewpointRegion::Volume);
     for (const Pose& p : poses) {
       const EyeCamera eye = testEye(p);
       const Rendered gl = render(renderer, eye, RenderSettings{});
@@ -142,14 +130,8 @@ TEST(SosRenderer, AgreesWithGroundTruthForEveryBuiltinScene) {
       meanHoles += gl.stats.holeFraction / poses.size();
     }
     std::printf("[ %s ] mean PSNR %.2f dB, mean holes %.4f%%\n", name.c_str(), meanPsnr, 100.0 * meanHoles);
-    EXPECT_GT(meanPsnr, minMeanPsnr.at(name)) << name;
-    // The paper's figure is under 0.1% of pixels filled, averaged over its scenes. Here room, corridor and specular
-    // stay under it; objects close to the rig with gaps narrower than its 40 cm (study's cubes 1 m away, outdoor's
-    // tree crowns, thin's poles) hide what lies behind a gap from all four panoramas' parallel rays: missing data, not
-    // a rendering fault (HolesAreOnlyWhereNoPanoramaRecordedTheScene). Bounds from `sosvr eval --all
-    // --viewpoints 1200` (README): study 0.83%, outdoor 0.30%, thin 0.16% mean; twice that here, over 4 views.
-    const std::map<std::string, double> maxMeanHoles = {{"study", 0.016}, {"outdoor", 0.006}, {"thin", 0.0032}};
-    EXPECT_LT(meanHoles, maxMeanHoles.count(name) ? maxMeanHoles.at(name) : 0.001) << name;
+    EXPECT_GT(meanPsnr, conformance::minMeanTruthPsnr().at(name)) << name;
+    EXPECT_LT(meanHoles, conformance::maxMeanTruthHoles(name)) << name;
   }
 }
 
@@ -225,8 +207,8 @@ TEST(SosRenderer, BackgroundHoleFillMatchesTheCpuReference) {
     std::printf("[ eye %d, %.2f%% holes ] GL against CPU: all %.2f dB, background %.2f dB (against all %.2f)\n", k,
                 100.0 * holes / notHole.size(), sameAll, sameBackground, other);
     EXPECT_GT(holes, notHole.size() / 200) << "eye " << k;
-    EXPECT_GT(sameAll, 40.0) << "eye " << k;
-    EXPECT_GT(sameBackground, 40.0) << "eye " << k;
+    EXPECT_GT(sameAll, kGlVersusReferenceDb) << "eye " << k;
+    EXPECT_GT(sameBackground, kGlVersusReferenceDb) << "eye " << k;
     EXPECT_GT(sameBackground, other + 6.0) << "eye " << k;  // it is the background fill that agrees
     EXPECT_EQ(glBackground.holes, glAll.holes) << "eye " << k;  // the source changes what fills a hole, not where
     EXPECT_NO_GL_ERROR();

@@ -13,6 +13,7 @@
 #include "sosvr/core/metrics/metrics.hpp"
 #include "sosvr/core/render/reference_renderer.hpp"
 #include "sosvr/core/render/supersampling.hpp"
+#include "sosvr/gles/conformance_bounds.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
 
@@ -25,7 +26,7 @@ using test::testEye;
 // whose neighbouring distances step within float rounding of kSilhouetteStep may take the box on one side and the centre on
 // the other. Measured here: 54.5–56.6 dB at factors 2 and 3 with 0.8–1.9% holes; holes filled at the internal size
 // instead of the output's would score 30.7–32.4 dB.
-constexpr double kGlVersusReferenceDb = 40.0;
+using conformance::kGlVersusReferenceDb;  // conformance_bounds.hpp
 
 TEST(Supersampling, MatchesTheCpuReferenceReduced) {
   const Scene scene = makeBuiltinScene("study");
@@ -52,7 +53,7 @@ TEST(Supersampling, MatchesTheCpuReferenceReduced) {
       std::printf("[ factor %d, holes %.2f%%, fill from %s ] GL against the reduced reference: %.2f dB\n", factor,
                   100 * cpu.holeFraction, holeFillFromName(from).data(), db);
       EXPECT_GT(db, kGlVersusReferenceDb) << "factor " << factor;
-      EXPECT_NEAR(stats.holeFraction, cpu.holeFraction, 0.002) << "factor " << factor;
+      EXPECT_NEAR(stats.holeFraction, cpu.holeFraction, conformance::kHoleFractionTolerance) << "factor " << factor;
       EXPECT_GE(cpu.holeFraction, minHoles) << "factor " << factor;
       EXPECT_NO_GL_ERROR();
     }

@@ -58,10 +58,16 @@ std::uint64_t cpuSplatFragments(const SosDataset& dataset, int k, const EyeCamer
   return fragments;
 }
 
-// Float32 geometry moves a square's edge by a pixel where a centre lands within rounding of a pixel boundary (see
-// kGlVersusReferenceDb in sos_renderer_gltest): measured up to 1.2e-4 apart on llvmpipe; the two clipping rules are
-// 0.3–4 % apart here, so the bound tells them apart.
-constexpr double kSplatCountTolerance = 1e-3;
+// Float32 geometry and the driver's sub-pixel precision move a square's edge by a pixel where a centre lands within
+// rounding of a pixel boundary (conformance_bounds.hpp): measured up to 1.2e-4 apart on llvmpipe (8 sub-pixel bits),
+// 1.1e-3 on softpipe (4 bits, the least OpenGL ES 3.0.6 allows for SUBPIXEL_BITS): a position rounded to 2^-bits px flips an
+// edge 16 times as often. The bound, 1e-3 at 8 bits or more and 2^-bits / 32 below (2e-3 at 4), stays under the
+// 0.3–4 % by which the two clipping rules differ here, so it still tells them apart.
+double splatCountTolerance() {
+  GLint bits = 0;
+  glGetIntegerv(GL_SUBPIXEL_BITS, &bits);
+  return std::max(1e-3, std::ldexp(1.0, -std::max(bits, 0)) / 32.0);
+}
 
 TEST(WorkCounting, SplatFragmentsMatchTheRasterizedSquares) {
   if (!FragmentCounter::supported()) SOSVR_SKIP_UNLESS_REQUIRED("no GL_EXT_color_buffer_float with GL_EXT_float_blend");
@@ -87,7 +93,7 @@ TEST(WorkCounting, SplatFragmentsMatchTheRasterizedSquares) {
       const double counted = static_cast<double>(stats.work.at(Stage::Splat).fragments);
       ASSERT_GT(dropped, 0.0);
       const double off = std::min(std::abs(counted / dropped - 1.0), std::abs(counted / clipped - 1.0));
-      EXPECT_LT(off, kSplatCountTolerance) << "radius " << radius << ", edges " << edgeDensityName(density) << ": counted " << counted << ", dropped " << dropped
+      EXPECT_LT(off, splatCountTolerance()) << "radius " << radius << ", edges " << edgeDensityName(density) << ": counted " << counted << ", dropped " << dropped
                                            << ", clipped " << clipped;
       EXPECT_GT(stats.work.at(Stage::Splat).bytesWritten, 0u);
     }

@@ -7,7 +7,30 @@
 // conformant driver.
 #include <glm/vec2.hpp>
 
+#include "sosvr/gles/program.hpp"
+#include "sosvr/gles/render_target.hpp"
+#include "sosvr/gles/vertex_array.hpp"
+
 namespace sosvr::gles {
+
+/// One point at a time into a 16x16 target (point_probe.vert), bound on construction (callers save and restore
+/// what was bound: SavedBindings): which pixels it covers.
+class PointProbe {
+ public:
+  static constexpr int kSize = 16;
+  struct Covered {
+    int column = kSize, row = kSize;  ///< the first covered column and row (kSize: none)
+    int pixels = 0;
+  };
+  PointProbe();
+  /// A point of `size` at window position `position`.
+  Covered draw(glm::vec2 position, float size);
+
+ private:
+  VertexArray vao_;
+  RenderTarget target_;
+  Program program_;
+};
 
 /// The window-space offset that makes this driver's points cover the pixels the rule gives: measured by bisection
 /// (to 1/1024 px) on where a one-pixel point's covered column and row step, rounded to 1/256 px, and (0, 0) within

@@ -218,6 +218,19 @@ sosvr_add_cli_test(no_subcommand cpu 2 "sosvr: .*subcommand")
 sosvr_add_cli_test(unknown_subcommand cpu 2 "sosvr: .*" frobnicate)
 sosvr_add_cli_test(unknown_option cpu 2 "sosvr: .*--bogus" probe --bogus)
 sosvr_add_cli_test(probe gl 0 "GL_RENDERER: (llvmpipe|softpipe).*OpenGL ES 3\\.[0-9].*All required capabilities present" probe)
+
+# Offline validation of every shader as GLSL ES 3.00 (Debian's glslang-tools).
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+add_executable(compose_shaders gles/compose_shaders.cpp)
+target_link_libraries(compose_shaders PRIVATE sos_gles sosvr_warnings)
+add_test(NAME gles.shaders_are_glsl_es_300
+  COMMAND ${CMAKE_COMMAND} -DCOMPOSER=$<TARGET_FILE:compose_shaders> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DVALIDATOR=${GLSLANG_VALIDATOR}
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/composed_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/gles/validate_shaders.cmake)
+set_tests_properties(gles.shaders_are_glsl_es_300 PROPERTIES LABELS cpu TIMEOUT ${SOSVR_CLI_TIMEOUT})
+
+# Every CLI test's outputs, under the build tree.
+set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+file(MAKE_DIRECTORY ${CLI_OUT})
 # sosvr selftest: every check passes on this driver, the JSON holds them; and a shader broken on purpose (bicubic
 # taps a quarter texel off, through SOSVR_SHADER_DIR) fails the checks against the CPU reference, naming them.
 sosvr_add_cli_test(selftest gl 0 "PASS  behaviour  point ids.*PASS  truth      thin.*selftest: .*checks, .* passed, 0 failed"
@@ -232,18 +245,7 @@ file(WRITE ${CLI_OUT}/selftest_broken_shaders/panorama_sampling.glsl "${broken_s
 sosvr_add_cli_test(selftest_fails_a_broken_shader gl 1 "FAIL  reference  study, default: .*sosvr selftest: [0-9]+ of [0-9]+ checks failed" selftest)
 set_tests_properties(cli.selftest_fails_a_broken_shader PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_OUT}/selftest_broken_shaders)
 
-# Offline validation of every shader as GLSL ES 3.00 (Debian's glslang-tools).
-find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
-add_executable(compose_shaders gles/compose_shaders.cpp)
-target_link_libraries(compose_shaders PRIVATE sos_gles sosvr_warnings)
-add_test(NAME gles.shaders_are_glsl_es_300
-  COMMAND ${CMAKE_COMMAND} -DCOMPOSER=$<TARGET_FILE:compose_shaders> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DVALIDATOR=${GLSLANG_VALIDATOR}
-          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/composed_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/gles/validate_shaders.cmake)
-set_tests_properties(gles.shaders_are_glsl_es_300 PROPERTIES LABELS cpu TIMEOUT ${SOSVR_CLI_TIMEOUT})
-
 # sosvr make-scene
-set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-file(MAKE_DIRECTORY ${CLI_OUT})
 file(WRITE ${CLI_OUT}/bad_poses.csv "t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,0\n")
 sosvr_add_cli_test(make_scene_list cpu 0 "study .*default.*specular.*room.*outdoor.*corridor.*thin" make-scene --list)
 sosvr_add_cli_test(make_scene_writes_dataset_and_ground_truth cpu 0 "wrote .*2 ground-truth views 32x24"
@@ -471,6 +473,10 @@ math(EXPR SOAK_FRAMES "2000 / ${SOSVR_TIME_FACTOR}")
 sosvr_add_cli_test(soak_small gl 0 "${SOAK_FRAMES} stereo frames at 32x32 .* 0 GL errors"
   soak --frames ${SOAK_FRAMES} --warmup 100 --size 32x32 --scene-size 128x64 --max-gl-errors 0 --max-rss-growth-kb 1024
   --json ${CLI_OUT}/soak.json)
+# 20 s on llvmpipe, about 150 s on softpipe (scripts/test-softpipe.sh scales run_cli's own limit): the ctest limit
+# only catches a hang.
+math(EXPR SOAK_TIMEOUT "5 * ${SOSVR_CLI_TIMEOUT}")
+set_tests_properties(cli.soak_small PROPERTIES TIMEOUT ${SOAK_TIMEOUT})
 if(SOSVR_FUZZ)
   # ASan keeps freed memory in quarantine (256 MB) to catch use after free: it shows up as resident memory growing
   # for as long as it fills, which is the sanitizer's retention, not the renderer's (measured: +2.9 MB over 300

@@ -37,6 +37,7 @@ int runSelfTest(const SelfTestOptions& o) {
                            {"passed", report.checks.size() - static_cast<size_t>(failed)}, {"failed", failed},
                            {"seconds", report.seconds}});
   }
+  std::fflush(stdout);
   if (failed > 0) {
     std::fprintf(stderr, "sosvr selftest: %d of %zu checks failed on %s (marked FAIL above)\n", failed, report.checks.size(),
                  report.renderer.c_str());

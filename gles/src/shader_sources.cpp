@@ -62,8 +62,11 @@ std::string shaderSource(std::string_view name) {
   const std::string_view embedded = embeddedShaderSource(name);  // only the project's file names, also when overridden
   const char* directory = std::getenv("SOSVR_SHADER_DIR");
   if (!directory || !*directory) return std::string(embedded);
-  const std::filesystem::path path = std::filesystem::path(directory) / std::string(name);
   std::error_code ec;
+  // A folder that is not there is a slip (a relative path from elsewhere, a typo), not "no overrides": every shader
+  // would silently be the embedded one.
+  if (!std::filesystem::is_directory(directory, ec)) throw GlError(std::string("SOSVR_SHADER_DIR=") + directory + ": not a folder");
+  const std::filesystem::path path = std::filesystem::path(directory) / std::string(name);
   if (!std::filesystem::exists(path, ec)) return std::string(embedded);
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -75,6 +75,19 @@ TEST(ShaderSources, ShaderDirOverridesEmbeddedFilesByName) {
   EXPECT_EQ(shaderSource("fullscreen.vert"), embeddedShaderSource("fullscreen.vert"));
 }
 
+// A shader folder that is not there (a relative path run from elsewhere, a typo) is an error naming it: falling back
+// to the embedded files would run, and pass, what the user meant to replace.
+TEST(ShaderSources, AShaderDirThatIsNotAFolderIsAnError) {
+  ::setenv("SOSVR_SHADER_DIR", "/nonexistent/shaders", 1);
+  try {
+    shaderSource("splat.frag");
+    ADD_FAILURE() << "no error for a missing SOSVR_SHADER_DIR";
+  } catch (const GlError& e) {
+    EXPECT_STREQ(e.what(), "SOSVR_SHADER_DIR=/nonexistent/shaders: not a folder");
+  }
+  ::unsetenv("SOSVR_SHADER_DIR");
+}
+
 TEST(ShaderSources, NoShaderFileUsesFeaturesBeyondGlslEs300) {
   // The version line is added by composeShader; files must not carry their own or ask for extensions on the
   // required path (glslangValidator checks the rest in its own test).

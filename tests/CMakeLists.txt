@@ -193,7 +193,7 @@ endif()
 function(sosvr_add_cli_test name label expected_code regex)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" "-DARGS=${ARGN}" -DEXPECTED_CODE=${expected_code}
-            "-DEXPECTED_REGEX=${regex}" "-DABSENT=${CLI_ABSENT}" -DTIME_FACTOR=${SOSVR_TIME_FACTOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+            "-DEXPECTED_REGEX=${regex}" "-DABSENT=${CLI_ABSENT}" "-DSCALE_FRAMES=${CLI_SCALE_FRAMES}" -DTIME_FACTOR=${SOSVR_TIME_FACTOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT ${SOSVR_CLI_TIMEOUT})
   # Every misuse and malformed input becomes a row of the bad-input matrix (docs/bad-input.md, checked below).
   if(NOT expected_code EQUAL 0)
@@ -470,11 +470,13 @@ sosvr_add_cli_test(study_run_unknown_subject cpu 1 "no trials for subject 5"
 # sosvr soak: a few thousand small frames (a few hundred under an emulator) with zero GL errors and resident memory
 # growing less than 1 MB after warm-up.
 math(EXPR SOAK_FRAMES "2000 / ${SOSVR_TIME_FACTOR}")
-sosvr_add_cli_test(soak_small gl 0 "${SOAK_FRAMES} stereo frames at 32x32 .* 0 GL errors"
+# CLI_SCALE_FRAMES: a slower driver's run (SOSVR_TIME_FACTOR, scripts/test-softpipe.sh) divides --frames by its factor.
+set(CLI_SCALE_FRAMES ON)
+sosvr_add_cli_test(soak_small gl 0 "[0-9]+ stereo frames at 32x32 .* 0 GL errors"
   soak --frames ${SOAK_FRAMES} --warmup 100 --size 32x32 --scene-size 128x64 --max-gl-errors 0 --max-rss-growth-kb 1024
   --json ${CLI_OUT}/soak.json)
-# 20 s on llvmpipe, about 150 s on softpipe (scripts/test-softpipe.sh scales run_cli's own limit): the ctest limit
-# only catches a hang.
+unset(CLI_SCALE_FRAMES)
+# 20 s on llvmpipe; the ctest limit only catches a hang.
 math(EXPR SOAK_TIMEOUT "5 * ${SOSVR_CLI_TIMEOUT}")
 set_tests_properties(cli.soak_small PROPERTIES TIMEOUT ${SOAK_TIMEOUT})
 if(SOSVR_FUZZ)

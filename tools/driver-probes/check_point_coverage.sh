@@ -13,8 +13,9 @@ driver=$(printf '%s\n' "$out" | head -1)
 moved_wrong=$(printf '%s\n' "$out" | grep "moved by" | grep -vc ":    0 of")
 case $driver in
   softpipe*)
+    steps=$(printf '%s\n' "$out" | grep -c "steps")
     biased=$(printf '%s\n' "$out" | grep -c "steps -0.125 px in x and +0.125 px in y")
-    [ "$status" -eq 1 ] && [ "$biased" -eq 5 ] && [ "$moved_wrong" -eq 0 ] && {
+    [ "$status" -eq 1 ] && [ "$steps" -gt 0 ] && [ "$biased" -eq "$steps" ] && [ "$moved_wrong" -eq 0 ] && {
       echo "driver.point_coverage: softpipe's documented bias, and moved by it every point is right"
       exit 0
     }

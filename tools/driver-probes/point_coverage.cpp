@@ -2,20 +2,18 @@
 // section 3.4.1: a point of size s at window position (xw, yw) is the square [xw - s/2, xw + s/2] x [yw - s/2,
 // yw + s/2], and it produces a fragment for every pixel whose centre (i + 1/2, j + 1/2) lies inside it.
 //
-// Points of sizes 1 to 5 at pseudo-random sub-pixel positions (none within 1/64 px of a tie, where the rule leaves
+// Points of sizes 1 to 23 at pseudo-random sub-pixel positions (none within 1/64 px of a tie, where the rule leaves
 // the edge open) each write their id into an R32UI target, one point at a time; the program reads the target back
 // and counts the points whose covered pixels are not the ones the rule gives. One line per size, exit 0 when every
 // point is right, 1 when any is wrong, 2 when no GLES 3 context can be had.
 //   point_coverage                       (the driver EGL picks: llvmpipe here)
 //   GALLIUM_DRIVER=softpipe point_coverage
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
-#include <GLES3/gl3.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
+
+#include "probe_gl.hpp"
 
 namespace {
 
@@ -35,19 +33,12 @@ layout(location = 0) out uint outValue;
 void main() { outValue = 1u; }
 )";
 
-GLuint compile(GLenum type, const char* source) {
-  GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  return shader;
-}
+constexpr int kSize = 64;
 
-constexpr int kSize = 16;
-
-// Deterministic positions in [4, 12): a small linear congruential generator, the same on every machine.
+// Deterministic positions in [24, 40): a small linear congruential generator, the same on every machine.
 double next(unsigned& state) {
   state = state * 1664525u + 1013904223u;
-  return 4.0 + 8.0 * (state >> 8) / double(1u << 24);
+  return 24.0 + 16.0 * (state >> 8) / double(1u << 24);
 }
 
 bool nearTie(double centre, int size) {
@@ -90,41 +81,9 @@ double stepOffset(GLuint program, int size, bool alongY, std::vector<GLuint>& pi
 }  // namespace
 
 int main() {
-  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  EGLDisplay display = getPlatformDisplay ? getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr) : EGL_NO_DISPLAY;
-  if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) {
-    std::fprintf(stderr, "point_coverage: no surfaceless EGL display\n");
-    return 2;
-  }
-  const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};
-  EGLConfig config;
-  EGLint configs = 0;
-  eglChooseConfig(display, configAttributes, &config, 1, &configs);
-  eglBindAPI(EGL_OPENGL_ES_API);
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
-  EGLContext context = configs ? eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes) : EGL_NO_CONTEXT;
-  if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-    std::fprintf(stderr, "point_coverage: no OpenGL ES 3 context\n");
-    return 2;
-  }
-  std::printf("%s, %s\n", glGetString(GL_RENDERER), glGetString(GL_VERSION));
-
-  GLuint texture, framebuffer, vao;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, kSize, kSize);
-  glGenFramebuffers(1, &framebuffer);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  glViewport(0, 0, kSize, kSize);
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  GLuint program = glCreateProgram();
-  GLuint vs = compile(GL_VERTEX_SHADER, kVertex), fs = compile(GL_FRAGMENT_SHADER, kFragment);
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glUseProgram(program);
+  probe::Gl gl("point_coverage");
+  if (!gl.ok()) return 2;
+  const GLuint program = gl.bindTargetAndProgram(kSize, kVertex, kFragment);
   glUniform2f(glGetUniformLocation(program, "uViewport"), kSize, kSize);
 
   int failed = 0;
@@ -132,11 +91,11 @@ int main() {
   // Where the driver steps, per size, then how many points cover other pixels than the rule's as drawn, and as drawn
   // moved by the measured offset of one-pixel points (what sosvr's splat does: point_raster.hpp).
   const double offsetX = stepOffset(program, 1, false, pixels), offsetY = stepOffset(program, 1, true, pixels);
-  for (int size = 1; size <= 5; ++size)
+  for (int size = 1; size <= 23; size += size < 5 ? 1 : 3)
     std::printf("size %d: the first pixel steps %+.3f px in x and %+.3f px in y from where the rule steps\n", size,
                 stepOffset(program, size, false, pixels), stepOffset(program, size, true, pixels));
   for (const bool moved : {false, true}) {
-    for (int size = 1; size <= 5; ++size) {
+    for (int size = 1; size <= 23; size += size < 5 ? 1 : 3) {
       unsigned state = 12345u + static_cast<unsigned>(size);
       int points = 0, wrong = 0;
       char example[160] = "";
@@ -161,14 +120,5 @@ int main() {
       failed += !moved && wrong != 0;
     }
   }
-  glDeleteProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  glDeleteVertexArrays(1, &vao);
-  glDeleteFramebuffers(1, &framebuffer);
-  glDeleteTextures(1, &texture);
-  eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  eglDestroyContext(display, context);
-  eglTerminate(display);
   return failed == 0 ? 0 : 1;
 }

@@ -9,13 +9,11 @@
 //   GALLIUM_DRIVER=softpipe vertex_id
 // Mesa 22.3.6: llvmpipe gets every form right; softpipe restarts gl_VertexID every 4096 vertices of glDrawArrays
 // (docs/portability.md).
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
-#include <GLES3/gl3.h>
-
 #include <cstdio>
 #include <cstring>
 #include <vector>
+
+#include "probe_gl.hpp"
 
 namespace {
 
@@ -38,20 +36,6 @@ flat in uint vValue;
 layout(location = 0) out uint outValue;
 void main() { outValue = vValue; }
 )";
-
-GLuint compile(GLenum type, const char* source) {
-  GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[1024];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    std::fprintf(stderr, "vertex_id: shader: %s\n", log);
-  }
-  return shader;
-}
 
 constexpr int kWidth = 512;  // 262144 pixels, one per vertex
 
@@ -92,40 +76,9 @@ int wrongPixels(GLuint program, const char* form, int first, int count, int inst
 }  // namespace
 
 int main() {
-  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  EGLDisplay display = getPlatformDisplay ? getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr) : EGL_NO_DISPLAY;
-  if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) {
-    std::fprintf(stderr, "vertex_id: no surfaceless EGL display\n");
-    return 2;
-  }
-  const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};
-  EGLConfig config;
-  EGLint configs = 0;
-  eglChooseConfig(display, configAttributes, &config, 1, &configs);
-  eglBindAPI(EGL_OPENGL_ES_API);
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
-  EGLContext context = configs ? eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes) : EGL_NO_CONTEXT;
-  if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-    std::fprintf(stderr, "vertex_id: no OpenGL ES 3 context\n");
-    return 2;
-  }
-  std::printf("%s, %s\n", glGetString(GL_RENDERER), glGetString(GL_VERSION));
-
-  GLuint texture, framebuffer, vao;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, kWidth, kWidth);
-  glGenFramebuffers(1, &framebuffer);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  glViewport(0, 0, kWidth, kWidth);
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  GLuint program = glCreateProgram();
-  glAttachShader(program, compile(GL_VERTEX_SHADER, kVertex));
-  glAttachShader(program, compile(GL_FRAGMENT_SHADER, kFragment));
-  glLinkProgram(program);
-  glUseProgram(program);
+  probe::Gl gl("vertex_id");
+  if (!gl.ok()) return 2;
+  const GLuint program = gl.bindTargetAndProgram(kWidth, kVertex, kFragment);
 
   struct Case {
     const char* form;
@@ -144,12 +97,5 @@ int main() {
     if (glGetError() != GL_NO_ERROR) std::printf("  GL error\n");
     failed += wrong != 0;
   }
-  glDeleteProgram(program);
-  glDeleteVertexArrays(1, &vao);
-  glDeleteFramebuffers(1, &framebuffer);
-  glDeleteTextures(1, &texture);
-  eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  eglDestroyContext(display, context);
-  eglTerminate(display);
   return failed == 0 ? 0 : 1;
 }

@@ -306,8 +306,11 @@ sosvr_add_cli_test(render_shader_compile_error gl 1 "^sosvr render: shader does 
 set_tests_properties(cli.render_shader_compile_error PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_OUT}/broken_shaders)
 
 # sosvr eval and bench
+# With bounds from its measured figures: mean PSNR 31.47 dB (llvmpipe; 31.46 softpipe) against 29.5, the median
+# distance error 2.6% against 3.5% (32x32 eyes of a 128x64 SOS: coarse, so both are loose in absolute terms).
 sosvr_add_cli_test(eval_one_scene gl 0 "room .* overall .*viewpoints"
-  eval --scene room --viewpoints 2 --size 32x32 --sos-size 128x64 --json ${CLI_OUT}/eval.json --lean ${CLI_OUT}/lean.svg)
+  eval --scene room --viewpoints 2 --size 32x32 --sos-size 128x64 --json ${CLI_OUT}/eval.json --lean ${CLI_OUT}/lean.svg
+  --min-psnr 29.5 --max-distance-error 0.035)
 sosvr_add_cli_test(eval_needs_a_scene cpu 1 "give --scene NAME, --all or --sos DIR" eval)
 # Stored ground truth (what make-scene --gt-* and import-blender write), with its bounds as exit codes.
 sosvr_add_cli_test(eval_stored_ground_truth gl 0 "view_0000 .* overall .*2 stored views of .*room, eye 32x24"
@@ -529,7 +532,8 @@ sosvr_add_cli_test(hmd_decode_rift cpu 0 "\"report_id\":11.*\"samples\":\\[\\{\"
 sosvr_add_cli_test(hmd_decode_short_report cpu 1 "sosvr hmd: Rift sensor report is 2 bytes, expected 64" hmd decode --driver rift 0b00)
 sosvr_add_cli_test(hmd_decode_bad_hex cpu 1 "sosvr hmd: hex bytes: 'g' at position 1 is not a hex digit" hmd decode --driver vive 0g)
 sosvr_add_cli_test(hmd_decode_unknown_driver cpu 2 "--driver" hmd decode --driver psvr 0b00)
-sosvr_add_cli_test(hmd_list cpu 0 "HID devices found through hidapi|driver" hmd list)
+# Either what a machine without a headset prints, whole, or a supported device's line (path, VID:PID, model, driver).
+sosvr_add_cli_test(hmd_list cpu 0 "^(no supported HID devices found through hidapi-(hidraw|libusb) \\(--all lists every HID device\\)|/dev/[^ ]+ +[0-9a-f]{4}:[0-9a-f]{4}  .* driver [a-z]+.*) *$" hmd list)
 sosvr_add_cli_test(hmd_needs_a_tool cpu 2 "sosvr: .*subcommand" hmd)
 sosvr_add_cli_test(hmd_replay cpu 0 "rift driver, 2833:0021 Rift DK2, 2.00 s.*1000 reports \\(500 Hz\\), 2000 samples, 0 dropped.*yaw 28\\.6"
   hmd replay ${HMD_DATA}/rift_turn.soshid --json ${CLI_OUT}/replay.json)

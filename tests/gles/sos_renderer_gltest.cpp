@@ -329,9 +329,11 @@ TEST(SosRenderer, SoftmaxBlendIsCloserToTheSpecularTruthThanNearestOnly) {
     const double a = psnr(render(renderer, eye, softmax).color, truth.color, &outside);
     const double b = psnr(render(renderer, eye, nearest).color, truth.color, &outside);
     std::printf("[ specular ] softmax %.2f dB, nearest only %.2f dB\n", a, b);
+    EXPECT_GT(a - b, 0.1) << "every view gains (measured 0.23-0.45 dB on llvmpipe and softpipe)";
     gain += (a - b) / poses.size();
   }
-  EXPECT_GT(gain, 0.0);
+  // Measured 0.35 dB on llvmpipe and on softpipe; a blend that helped only by chance would not clear 0.2 dB.
+  EXPECT_GT(gain, 0.2);
 }
 
 TEST(SosRenderer, CullingTilesChangesNoPixel) {

@@ -97,7 +97,11 @@ TEST_F(OpenXr, SessionReachesFocusedSubmitsFramesAndEndsCleanlyOnRequest) {
   EXPECT_EQ(states.back(), "exiting");
   EXPECT_EQ(r["frames_submitted"], 8);
   EXPECT_GE(r["frames_waited"].get<int>(), 8);
-  EXPECT_LE(r["frames_late"].get<int>(), 8);
+  // Lateness is a count of the submitted frames, measured as late_measure says; how many are late on a shared
+  // 2-core machine is a benchmark's figure, not a test's (the bound of 8 of 8 could not fail).
+  EXPECT_GE(r["frames_late"].get<int>(), 0);
+  EXPECT_LE(r["frames_late"].get<int>(), r["frames_submitted"].get<int>());
+  EXPECT_FALSE(r["late_measure"].get<std::string>().empty());
   EXPECT_FALSE(r["lost"].get<bool>());
   EXPECT_EQ(r["end_reason"], "exit requested");
   EXPECT_GT(r["display_period_ms"].get<double>(), 0.0);

@@ -15,3 +15,4 @@ endfunction()
 
 sosvr_add_driver_probe(vertex_id)
 sosvr_add_driver_probe(point_coverage)
+sosvr_add_driver_probe(depth16_rounding)

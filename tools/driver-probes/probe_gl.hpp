@@ -62,15 +62,21 @@ class Gl {
     glViewport(0, 0, size, size);
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
-    program_ = glCreateProgram();
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
-    glAttachShader(program_, vs);
-    glAttachShader(program_, fs);
-    glLinkProgram(program_);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
+    program_ = link(vertex, fragment);
     glUseProgram(program_);
     return program_;
+  }
+
+  /// The program of the two sources, linked (a compile error goes to stderr); the caller deletes it.
+  static GLuint link(const char* vertex, const char* fragment) {
+    const GLuint program = glCreateProgram();
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    return program;
   }
 
  private:

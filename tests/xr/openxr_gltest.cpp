@@ -249,11 +249,16 @@ TEST_F(OpenXr, UnwritableRecordingIsRefusedBeforeTheSession) {
   EXPECT_EQ(run.out.find("OpenXR runtime"), std::string::npos) << "refused before connecting";
 }
 
-// SIGINT mid-session: the session is ended, nothing is written, exit 130 with one line of sosvr's.
+// SIGINT mid-session: the session is ended, nothing is written, exit 130 with one line of sosvr's. Sent once the
+// recording's staging folder holds a submitted frame (the session is running, whatever the machine's load), or after
+// 120 s, which only a hang reaches.
 TEST_F(OpenXr, InterruptEndsTheSessionAndLeavesNothing) {
   const fs::path record = scratch_.path() / "record", json = scratch_.path() / "report.json";
+  const std::string folder = scratch_.path().string();
   const std::string script = "XR_RUNTIME_JSON='" + kMonado + "' '" SOSVR_TOOL "' xr --scene room --scene-size 128x64 --record '" +
-                             record.string() + "' --json '" + json.string() + "' & pid=$!; sleep 4; kill -INT $pid; wait $pid";
+                             record.string() + "' --json '" + json.string() + "' & pid=$!; n=0; " +
+                             "until [ -n \"$(find '" + folder + "' -path '*/.record*/*' -type f 2>/dev/null | head -1)\" ] || [ $n -ge 1200 ]; " +
+                             "do sleep 0.1; n=$((n + 1)); done; kill -INT $pid; wait $pid";
   const test::ToolRun run = test::runTool("/bin/sh", {"-c", script}, {}, scratch_.path());
   EXPECT_EQ(run.exitCode, 130) << run.err;
   const std::vector<std::string> lines = test::nonEmptyLines(run.err);

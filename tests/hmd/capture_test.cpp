@@ -270,7 +270,13 @@ TEST(RecordingTransport, ARecordingKilledMidSessionKeepsEveryRecordItWrote) {
     }
     _exit(0);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // Killed once the file holds 150 records of 12 + 64 bytes (it is flushed per report), whatever the machine's load:
+  // mid-session, with reports still to come. The 60 s limit only catches a recorder that never writes.
+  const auto start = std::chrono::steady_clock::now();
+  std::error_code ec;
+  while (std::filesystem::file_size(path, ec) < 150 * (12 + 64) || ec)
+    if (std::chrono::steady_clock::now() - start > std::chrono::seconds(60)) break;
+    else std::this_thread::sleep_for(std::chrono::milliseconds(5));
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
@@ -284,7 +290,7 @@ TEST(RecordingTransport, ARecordingKilledMidSessionKeepsEveryRecordItWrote) {
       EXPECT_EQ(r.payload, source.records[inputs].payload) << inputs;  // in order, none lost before the cut
       ++inputs;
     }
-  EXPECT_GT(inputs, 100u);  // it ran for a while (about 250 reports in 0.5 s)
+  EXPECT_GT(inputs, 100u);  // killed after 150 records.s bytes were on disk (the header and feature records among them)
   EXPECT_LT(inputs, 2500u);
 }
 

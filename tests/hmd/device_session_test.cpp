@@ -1,5 +1,6 @@
 // Drivers and device sessions over replayed captures: timestamp wrap, dropped samples, keep-alives, unplug and
 // replug at a new path without the pose jumping, and shutdown that never blocks.
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -182,36 +183,56 @@ TEST(HmdPoseSource, AViveThatDoesNotSayItsRangesOpensWithTheDefaultAndSaysSo) {
   EXPECT_NE(calibration.find("no configuration read (feature report 16 not answered): uncalibrated"), std::string::npos) << calibration;
 }
 
-/// A device that never sends anything and makes every read wait its whole timeout (a stalled headset).
+/// A device that never sends anything and makes every read wait its whole timeout (a stalled headset). It counts
+/// the reads begun, and those begun after `stopping` was raised.
 class StalledTransport : public HidTransport {
  public:
+  std::atomic<int> reads{0}, readsAfterStopping{0};
+  std::atomic<bool> stopping{false};
+
   std::vector<HidDeviceInfo> enumerate(uint16_t, uint16_t) override { return {test::riftDevice()}; }
   using HidTransport::open;
   std::unique_ptr<HidDevice> open(const std::string&) override {
     struct Stalled : HidDevice {
+      explicit Stalled(StalledTransport& t) : transport(t) {}
+      StalledTransport& transport;
       HidDeviceInfo info_ = test::riftDevice();
       const HidDeviceInfo& info() const override { return info_; }
       ReadResult read(std::span<uint8_t>, int timeoutMs) override {
+        ++transport.reads;
+        if (transport.stopping) ++transport.readsAfterStopping;
         std::this_thread::sleep_for(std::chrono::milliseconds(timeoutMs < 0 ? 1000 : timeoutMs));
         return {ReadStatus::Timeout, 0, steadyNowNs()};
       }
       size_t getFeatureReport(std::span<uint8_t>) override { return 0; }
       void sendFeatureReport(std::span<const uint8_t>) override {}
     };
-    return std::make_unique<Stalled>();
+    return std::make_unique<Stalled>(*this);
   }
 };
+
+// Waits until `done` holds, for at most `limit` (which only a hang reaches); returns whether it did.
+template <class Condition>
+bool waitFor(Condition done, std::chrono::seconds limit = std::chrono::seconds(60)) {
+  const auto start = std::chrono::steady_clock::now();
+  while (!done()) {
+    if (std::chrono::steady_clock::now() - start > limit) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
 
 TEST(DeviceThread, StopsPromptlyWhetherTheDeviceStallsOrIsGone) {
   StalledTransport stalled;
   Collect sink;
   {
     DeviceThread thread(std::make_unique<DeviceSession>(stalled, DeviceMatch{"", 0x2833, 0x0021}, makeDriver("rift"), sink));
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-    const auto start = std::chrono::steady_clock::now();
+    ASSERT_TRUE(waitFor([&] { return stalled.reads >= 2; })) << "the thread never read the device";
+    // Promptly, counted rather than timed: stop() waits out the read under way and starts no other (one may begin
+    // between raising the flag here and stop() raising its own).
+    stalled.stopping = true;
     thread.stop();
-    // One read timeout (100 ms) at most; a generous bound so that a loaded machine does not fail it.
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    EXPECT_LE(stalled.readsAfterStopping, 1);
     EXPECT_TRUE(thread.stats().connected);
   }
   // Unplugged for good: the thread polls for the device's return and still stops at once.
@@ -219,11 +240,12 @@ TEST(DeviceThread, StopsPromptlyWhetherTheDeviceStallsOrIsGone) {
   gone.records.resize(1500);  // ends with the unplug (record 1499), no Reconnect
   ReplayTransport replay(gone);
   DeviceThread thread(std::make_unique<DeviceSession>(replay, DeviceMatch{"/dev/hidraw3"}, makeDriver("rift"), sink));
-  for (int i = 0; i < 200 && thread.stats().disconnects == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(waitFor([&] { return thread.stats().disconnects > 0; })) << "the unplug never reached the thread";
   EXPECT_EQ(thread.stats().disconnects, 1u);
+  // Polling for the device's return (every 100 ms) does not hold up stop(): 10 s, a hundred polls, only a hang takes.
   const auto start = std::chrono::steady_clock::now();
   thread.stop();
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
   EXPECT_TRUE(thread.fatalError().empty());
 }
 

@@ -1,7 +1,10 @@
 // The CPU reference renderer and the per-frame decisions it shares with the GLES renderer.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -114,6 +117,71 @@ TEST(Metrics, SsimOfFlatImagesHasItsClosedForm) {
   const ColorImage map = errorMap(a, b, 4.0);  // error 0.25 × gain 4 = full scale: white
   EXPECT_NEAR(map.rgb[0], 1.0f, 1e-6);
   EXPECT_NEAR(map.rgb[2], 1.0f, 1e-6);
+}
+
+// SSIM against a reference computation written here from the definition (Wang et al. 2004, eq. 13): an 11x11
+// Gaussian window of sigma 1.5 normalized to sum 1, the window's mean, variances and covariance as centred sums
+// (not metrics.cpp's separable E[x^2] - mean^2), K1 = 0.01 and K2 = 0.03 for a range of 1, the map's mean. At the
+// borders the window's samples clamp to the edge, as metrics.cpp documents (Wang's MATLAB code instead averages only
+// the windows wholly inside; both are the same formula). On textured fields, where the structure and contrast terms
+// matter: a ramp with a checker, against a blurred, noisier, shifted and dimmed copy.
+double referenceSsim(const std::vector<double>& x, const std::vector<double>& y, int w, int h) {
+  double window[11][11], total = 0.0;
+  for (int i = 0; i < 11; ++i)
+    for (int j = 0; j < 11; ++j) total += window[i][j] = std::exp(-((i - 5) * (i - 5) + (j - 5) * (j - 5)) / (2 * 1.5 * 1.5));
+  auto at = [&](const std::vector<double>& f, int r, int c) {
+    return f[static_cast<size_t>(std::clamp(r, 0, h - 1)) * w + std::clamp(c, 0, w - 1)];
+  };
+  const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+  double sum = 0.0;
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      double mx = 0, my = 0;
+      for (int i = 0; i < 11; ++i)
+        for (int j = 0; j < 11; ++j) {
+          mx += window[i][j] / total * at(x, r + i - 5, c + j - 5);
+          my += window[i][j] / total * at(y, r + i - 5, c + j - 5);
+        }
+      double vx = 0, vy = 0, cxy = 0;
+      for (int i = 0; i < 11; ++i)
+        for (int j = 0; j < 11; ++j) {
+          const double dx = at(x, r + i - 5, c + j - 5) - mx, dy = at(y, r + i - 5, c + j - 5) - my;
+          vx += window[i][j] / total * dx * dx;
+          vy += window[i][j] / total * dy * dy;
+          cxy += window[i][j] / total * dx * dy;
+        }
+      sum += (2 * mx * my + c1) * (2 * cxy + c2) / ((mx * mx + my * my + c1) * (vx + vy + c2));
+    }
+  return sum / (static_cast<double>(w) * h);
+}
+
+TEST(Metrics, SsimMatchesTheDefinitionOnTexturedImages) {
+  const int w = 40, h = 30;
+  std::vector<double> x(static_cast<size_t>(w) * h), blurred(x.size()), y(x.size());
+  unsigned state = 7u;
+  auto noise = [&] {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) / double(1u << 24) - 0.5;
+  };
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) x[static_cast<size_t>(r) * w + c] = 0.2 + 0.5 * c / w + 0.2 * (((r / 3) + (c / 3)) % 2) + 0.05 * noise();
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      double s = 0.0;
+      for (int d = -1; d <= 1; ++d) s += x[static_cast<size_t>(r) * w + std::clamp(c + 1 + d, 0, w - 1)] / 3.0;  // shifted by 1
+      blurred[static_cast<size_t>(r) * w + c] = s;
+    }
+  for (size_t i = 0; i < y.size(); ++i) y[i] = 0.9 * blurred[i] + 0.08 * noise();
+  const std::vector<std::pair<const std::vector<double>*, const char*>> pairs = {{&x, "itself"}, {&blurred, "blurred"}, {&y, "degraded"}};
+  double previous = 2.0;
+  for (const auto& [other, name] : pairs) {
+    const double expected = referenceSsim(x, *other, w, h);
+    EXPECT_NEAR(ssimOfPlanes(x, *other, w, h), expected, 1e-9) << name;
+    EXPECT_LT(expected, previous) << name << ": each degradation scores lower";  // the reference is not degenerate
+    previous = expected;
+    std::printf("[ %s ] SSIM %.6f\n", name, expected);
+  }
+  EXPECT_NEAR(previous, 0.5, 0.45);  // textured and degraded: far from both 0 and 1
 }
 
 }  // namespace

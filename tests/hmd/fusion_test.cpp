@@ -25,6 +25,20 @@ double headingError(const glm::dquat& estimate, const glm::dquat& truth) {
   return std::abs(std::remainder(std::atan2(-fe.x, -fe.z) - std::atan2(-ft.x, -ft.z), 2 * M_PI));
 }
 
+// The true head, turned by a body-frame rate held for `dt`: q ⊗ (cos(θ/2), sin(θ/2) ω̂), θ = |ω| dt, its product
+// written out here so that the truth does not come from predictOrientation, the function the fusion steps with.
+glm::dquat turnedInItsOwnFrame(const glm::dquat& q, const glm::dvec3& omega, double dt) {
+  const double theta = glm::length(omega) * dt;
+  if (theta == 0.0) return q;
+  const glm::dvec3 v = omega / glm::length(omega) * std::sin(theta / 2);
+  const double w = std::cos(theta / 2);
+  // Hamilton product q ⊗ (w, v).
+  const glm::dvec3 qv(q.x, q.y, q.z);
+  const glm::dvec3 xyz = q.w * v + w * qv + glm::cross(qv, v);
+  const glm::dquat product(q.w * w - glm::dot(qv, v), xyz.x, xyz.y, xyz.z);
+  return glm::normalize(product);
+}
+
 ImuSample sampleAt(int64_t ns, const glm::dquat& truth, const glm::dvec3& omega) {
   return {ns, glm::conjugate(truth) * glm::dvec3(0.0, kGravity, 0.0), omega};
 }
@@ -92,7 +106,7 @@ DriftRun runTenMinutes(const ImuFusionSettings& settings) {
       omega = axis * (peak * std::sin(M_PI * phase) * std::sin(M_PI * phase));
       linear = glm::dvec3(gauss(random), gauss(random), gauss(random)) * 0.5;
     }
-    truth = predictOrientation(truth, omega, dt);
+    truth = turnedInItsOwnFrame(truth, omega, dt);
     t += dt;
     ns += 2'000'000;
     ImuSample s = sampleAt(ns, truth, omega + bias);
@@ -132,6 +146,22 @@ TEST(Prediction, IsExactForAConstantRate) {
   glm::dquat stepped = start;
   for (int i = 0; i < 1000; ++i) stepped = predictOrientation(stepped, omega, 1e-4);
   EXPECT_NEAR(std::abs(glm::dot(stepped, predictOrientation(start, omega, 0.1))), 1.0, 1e-12);
+}
+
+// The gyro measures the rate in the head's frame, so a prediction turns the head about its own axes. Pitched down,
+// then rolling about its own line of sight (head -z): the line of sight stays where it is and the head's up turns
+// by the angle rolled. Turned about the world's -z instead (the other composition), the line of sight would swing.
+TEST(Prediction, TurnsAboutTheHeadsOwnAxes) {
+  const glm::dquat start = glm::angleAxis(-0.5, glm::dvec3(1, 0, 0)) * glm::angleAxis(0.4, glm::dvec3(0, 1, 0));
+  const glm::dvec3 forward(0, 0, -1), up(0, 1, 0);
+  const glm::dquat predicted = predictOrientation(start, glm::dvec3(0.0, 0.0, -1.5), 0.2);  // 0.3 rad of roll
+  EXPECT_LT(glm::length(predicted * forward - start * forward), 1e-12);
+  EXPECT_NEAR(angleBetween(predicted * up, start * up), 0.3, 1e-12);
+  const glm::dquat inTheWorldsFrame = glm::angleAxis(0.3, glm::dvec3(0, 0, -1)) * start;
+  EXPECT_GT(glm::length(inTheWorldsFrame * forward - start * forward), 0.1);  // the test tells the two apart
+  // The same for a rate about all three axes at once, against the test's own product.
+  const glm::dvec3 omega(0.7, -1.1, 0.4);
+  EXPECT_NEAR(std::abs(glm::dot(predictOrientation(start, omega, 0.25), turnedInItsOwnFrame(start, omega, 0.25))), 1.0, 1e-12);
 }
 
 TEST(Prediction, ErrorStaysWithinHalfTheAngularAccelerationTimesTheHorizonSquared) {

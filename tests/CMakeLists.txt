@@ -149,6 +149,12 @@ if(SOSVR_HAVE_X11 AND NOT CMAKE_CROSSCOMPILING)
                    --gtest_filter=Window.DrawsWithGles3IntoTheWindowAndPresents)
   set_tests_properties(require_all.missing_xvfb_says_so PROPERTIES LABELS gl TIMEOUT 60
     PASS_REGULAR_EXPRESSION "SOSVR_REQUIRE_ALL=1, but this test's need is missing: Xvfb is not installed")
+  # The same for Blender and Monado: each test program run with its need taken away must fail, naming it.
+  add_test(NAME require_all.missing_blender_says_so
+           COMMAND ${CMAKE_COMMAND} -E env SOSVR_BLENDER_PROGRAM= SOSVR_REQUIRE_ALL=1 $<TARGET_FILE:blender_geometry_test>
+                   --gtest_filter=BlenderRoom.EveryPanoramaPixelLandsOnAWall)
+  set_tests_properties(require_all.missing_blender_says_so PROPERTIES LABELS cpu TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "SOSVR_REQUIRE_ALL=1, but this test's need is missing: blender is not installed.*FAILED")
 endif()
 
 sosvr_add_test(gles_gl_test LABEL gl SOURCES
@@ -186,6 +192,11 @@ if(SOSVR_HAVE_OPENXR AND NOT CMAKE_CROSSCOMPILING)
                              SOSVR_NO_EGL_RUNTIME_MANIFEST="${no_egl_manifest}")
   target_link_libraries(openxr_gl_test PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(openxr_gl_test sosvr runtime_without_egl)
+  add_test(NAME require_all.missing_monado_says_so
+           COMMAND ${CMAKE_COMMAND} -E env --unset=SOSVR_REQUIRE_XR SOSVR_MONADO_MANIFEST=/nonexistent/openxr_monado-dev.json SOSVR_REQUIRE_ALL=1
+                   $<TARGET_FILE:openxr_gl_test> --gtest_filter=OpenXr.SessionReachesFocusedSubmitsFramesAndEndsCleanlyOnRequest)
+  set_tests_properties(require_all.missing_monado_says_so PROPERTIES LABELS gl TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "SOSVR_REQUIRE_ALL=1, but this test's need is missing: no OpenXR runtime to test against.*FAILED")
 endif()
 
 # The command-line contract: exit codes and the one-line messages. CLI_ABSENT, when set, names a path that must not

@@ -13,7 +13,14 @@
 
 namespace sosvr::test {
 
-inline bool haveBlender() { return std::string(SOSVR_BLENDER).size() > 0; }
+/// The blender to run: SOSVR_BLENDER_PROGRAM from the environment when set (empty: none, for checking what a machine
+/// without Blender does), else the one found at configure time.
+inline std::string blenderProgram() {
+  const char* v = std::getenv("SOSVR_BLENDER_PROGRAM");
+  return v ? std::string(v) : std::string(SOSVR_BLENDER);
+}
+
+inline bool haveBlender() { return !blenderProgram().empty(); }
 
 inline const char* kNoBlender = "blender is not installed (apt-get install blender, then re-run cmake): the Cycles comparison is skipped";
 
@@ -22,7 +29,7 @@ inline const char* kNoBlender = "blender is not installed (apt-get install blend
 inline std::string renderWithBlender(const std::string& sceneScript, const std::filesystem::path& out, const std::string& arguments) {
   const std::string tools = std::string(SOSVR_SOURCE_DIR) + "/tools/blender/";
   const std::string log = out.string() + ".log";
-  const std::string command = std::string(SOSVR_BLENDER) + " -b --factory-startup --python " + tools + sceneScript +
+  const std::string command = blenderProgram() + " -b --factory-startup --python " + tools + sceneScript +
                               " --python " + tools + "render_sos.py -- --out " + out.string() + " " + arguments + " > " + log + " 2>&1";
   if (std::system(command.c_str()) == 0) return {};
   std::ifstream in(log);

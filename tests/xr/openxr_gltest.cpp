@@ -32,7 +32,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kMonado = SOSVR_MONADO_MANIFEST;
+// SOSVR_MONADO_MANIFEST from the environment when set (for checking what a machine without Monado does), else the
+// build tree's.
+const std::string kMonado = std::getenv("SOSVR_MONADO_MANIFEST") ? std::getenv("SOSVR_MONADO_MANIFEST") : SOSVR_MONADO_MANIFEST;
 
 // One row of views.csv, by column name.
 using ViewRow = std::map<std::string, double>;

@@ -130,8 +130,9 @@ void checkScene(Run& run, const std::string& name) {
   const std::string referenceBound = format("> %.0f dB, > %.0f%% of distances within %.1f%%, holes within %.1f points",
                                             bounds::kGlVersusReferenceDb, 100.0 * bounds::kDistanceAgreement,
                                             100.0 * bounds::kDistanceRelativeTolerance, 100.0 * bounds::kHoleFractionTolerance);
-  for (const auto& [knob, settings] : referenceKnobs()) {
-    const std::string what = name + ", " + knob;
+  for (const auto& knob : referenceKnobs()) {  // not a structured binding: clang 14 cannot capture one in a lambda
+    const RenderSettings& settings = knob.second;
+    const std::string what = name + ", " + knob.first;
     run.guarded("reference", what, referenceBound, [&] {
       const EyeStats stats = renderer.renderEye(eye, settings);
       const ColorImage color = renderer.readColor();

@@ -52,7 +52,7 @@ cd build-arm64
 # double-precision CPU reference and to what the renderer requires, and `sosvr selftest` as an integrator runs it. The image-quality, window, player and work-counting
 # GL tests test what the native run's shaders share with these; they took 1973 test-seconds here, about 16 minutes.
 # Options after the script name go to both ctest runs.
-ARCH_GL_TESTS='^(GlslGeometry\.|SosRenderer\.MatchesTheCpuReferenceForEveryKnob$|SosRenderer\.BackgroundHoleFillMatchesTheCpuReference$'
+ARCH_GL_TESTS='^(Profiles/GlslGeometry\.|SosRenderer\.MatchesTheCpuReferenceForEveryKnob$|SosRenderer\.BackgroundHoleFillMatchesTheCpuReference$'
 ARCH_GL_TESTS="$ARCH_GL_TESTS|Supersampling\\.MatchesTheCpuReferenceReduced$|Capabilities\\.|HeadlessContext\\.|cli\\.probe$|cli\\.selftest$)"
 ctest -j2 --output-on-failure -L cpu ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-cpu.xml"} "$@"
 ctest -j2 --output-on-failure -L gl -R "$ARCH_GL_TESTS" ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-gl.xml"} "$@"

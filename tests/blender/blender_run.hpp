@@ -20,7 +20,8 @@ inline std::string blenderProgram() {
   return v ? std::string(v) : std::string(SOSVR_BLENDER);
 }
 
-inline bool haveBlender() { return !blenderProgram().empty(); }
+/// A blender configured but since removed (apt swaps packages) counts as none, so that the tests say so.
+inline bool haveBlender() { return !blenderProgram().empty() && std::filesystem::exists(blenderProgram()); }
 
 inline const char* kNoBlender = "blender is not installed (apt-get install blender, then re-run cmake): the Cycles comparison is skipped";
 

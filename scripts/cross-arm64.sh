@@ -5,6 +5,7 @@
 # sudo.
 set -eu
 cd "$(dirname "$0")/.."
+. scripts/lib/test-selections.sh
 
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
 
@@ -49,10 +50,9 @@ cd build-arm64
 # Under qemu, what can differ by architecture (the rest runs natively, on two drivers): every CPU test (geometry,
 # parsers, metrics and fusion in arm64's floating point; the umockdev tests skip, since the arm64 program cannot load
 # umockdev's host preload library), the GL tests that hold arm64 llvmpipe's shaders and limits to the
-# double-precision CPU reference and to what the renderer requires, and `sosvr selftest` as an integrator runs it. The image-quality, window, player and work-counting
+# double-precision CPU reference and to what the renderer requires, and `sosvr selftest` as an integrator runs it
+# (ARM64_GL_TESTS in scripts/lib/test-selections.sh). The image-quality, window, player and work-counting
 # GL tests test what the native run's shaders share with these; they took 1973 test-seconds here, about 16 minutes.
 # Options after the script name go to both ctest runs.
-ARCH_GL_TESTS='^(Profiles/GlslGeometry\.|SosRenderer\.MatchesTheCpuReferenceForEveryKnob$|SosRenderer\.BackgroundHoleFillMatchesTheCpuReference$'
-ARCH_GL_TESTS="$ARCH_GL_TESTS|Supersampling\\.MatchesTheCpuReferenceReduced$|Capabilities\\.|HeadlessContext\\.|cli\\.probe$|cli\\.selftest$)"
 ctest -j2 --output-on-failure -L cpu ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-cpu.xml"} "$@"
-ctest -j2 --output-on-failure -L gl -R "$ARCH_GL_TESTS" ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-gl.xml"} "$@"
+ctest -j2 --output-on-failure -L gl -R "$ARM64_GL_TESTS" ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-gl.xml"} "$@"

@@ -173,6 +173,7 @@ sosvr_add_test(renderer_gl_test LABEL gl SOURCES
   gles/visibility_mask_gltest.cpp
   gles/sos_renderer_gltest.cpp
   gles/supersampling_gltest.cpp
+  gles/texture_memory_gltest.cpp
   gles/work_counting_gltest.cpp)
 target_compile_definitions(renderer_gl_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -199,24 +200,31 @@ if(SOSVR_HAVE_OPENXR AND NOT CMAKE_CROSSCOMPILING)
     PASS_REGULAR_EXPRESSION "SOSVR_REQUIRE_ALL=1, but this test's need is missing: no OpenXR runtime to test against.*FAILED")
 endif()
 
-# The command-line contract: exit codes and the one-line messages. CLI_ABSENT, when set, names a path that must not
-# exist after the command.
+# The command-line contract: exit codes and the one-line messages. ${OUT} in the arguments is the test's own folder
+# (see CLI_OUT_ROOT below). CLI_ABSENT, when set, names a path that must not exist after the command.
 function(sosvr_add_cli_test name label expected_code regex)
+  set(work_dir ${CLI_OUT_ROOT}/${name})
+  string(REPLACE "${OUT}" "${work_dir}" args "${ARGN}")
+  string(REPLACE "${OUT}" "${work_dir}" absent_path "${CLI_ABSENT}")
   add_test(NAME cli.${name}
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" "-DARGS=${ARGN}" -DEXPECTED_CODE=${expected_code}
-            "-DEXPECTED_REGEX=${regex}" "-DABSENT=${CLI_ABSENT}" "-DSCALE_FRAMES=${CLI_SCALE_FRAMES}" -DTIME_FACTOR=${SOSVR_TIME_FACTOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" "-DARGS=${args}" -DEXPECTED_CODE=${expected_code}
+            "-DEXPECTED_REGEX=${regex}" "-DABSENT=${absent_path}" -DWORK_DIR=${work_dir} "-DSCALE_FRAMES=${CLI_SCALE_FRAMES}" -DTIME_FACTOR=${SOSVR_TIME_FACTOR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT ${SOSVR_CLI_TIMEOUT})
   # Every misuse and malformed input becomes a row of the bad-input matrix (docs/bad-input.md, checked below).
   if(NOT expected_code EQUAL 0)
     string(REPLACE ";" " " command "${ARGN}")
-    string(REPLACE "${CMAKE_CURRENT_BINARY_DIR}/cli_out" "OUT" command "${command}")
+    string(REPLACE "${OUT}" "OUT" command "${command}")
+    string(REPLACE "${CLI_FIXTURES}" "FIXTURES" command "${command}")
+    string(REPLACE "${CLI_INPUTS}" "INPUTS" command "${command}")
     string(REPLACE "${CMAKE_CURRENT_SOURCE_DIR}" "tests" command "${command}")
     string(REPLACE "|" "\\|" shown_regex "${regex}")
     string(REPLACE "|" "\\|" command "${command}")
     string(REPLACE ";" "\\;" shown_regex "${shown_regex}")  # a list separator otherwise
     set(absent "")
     if(CLI_ABSENT)
-      string(REPLACE "${CMAKE_CURRENT_BINARY_DIR}/cli_out" "OUT" absent "${CLI_ABSENT}")
+      string(REPLACE "${OUT}" "OUT" absent "${CLI_ABSENT}")
+      string(REPLACE "${CLI_INPUTS}" "INPUTS" absent "${absent}")
     endif()
     set_property(GLOBAL APPEND PROPERTY SOSVR_BAD_INPUT_ROWS
       "| `${name}` | `` sosvr ${command} `` | ${expected_code} | `` ${shown_regex} `` | ${absent} |")
@@ -239,106 +247,112 @@ add_test(NAME gles.shaders_are_glsl_es_300
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/composed_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/gles/validate_shaders.cmake)
 set_tests_properties(gles.shaders_are_glsl_es_300 PROPERTIES LABELS cpu TIMEOUT ${SOSVR_CLI_TIMEOUT})
 
-# Every CLI test's outputs, under the build tree.
-set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-file(MAKE_DIRECTORY ${CLI_OUT})
+# Every CLI test writes into a folder of its own, cli_out/NAME, emptied before it runs (cli/run_cli.cmake), so no
+# test reads what another left behind: ${OUT} in a test's arguments names that folder. What several tests read is
+# made by a fixture test into cli_fixtures/ (FIXTURES_SETUP, and FIXTURES_REQUIRED on each reader, so that `ctest -R`
+# of any one of them makes it first); files written at configure time are in cli_inputs/.
+set(CLI_OUT_ROOT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+set(OUT "<out>")
+set(CLI_FIXTURES ${CMAKE_CURRENT_BINARY_DIR}/cli_fixtures)
+set(CLI_INPUTS ${CMAKE_CURRENT_BINARY_DIR}/cli_inputs)
+file(MAKE_DIRECTORY ${CLI_OUT_ROOT} ${CLI_FIXTURES} ${CLI_INPUTS})
 # sosvr selftest: every check passes on this driver, the JSON holds them; and a shader broken on purpose (bicubic
 # taps a quarter texel off, through SOSVR_SHADER_DIR) fails the checks against the CPU reference, naming them.
 sosvr_add_cli_test(selftest gl 0 "PASS  behaviour  point ids.*PASS  truth      thin.*selftest: .*checks, .* passed, 0 failed"
-  selftest --json ${CLI_OUT}/selftest.json)
+  selftest --json ${OUT}/selftest.json)
 file(READ ${PROJECT_SOURCE_DIR}/gles/shaders/panorama_sampling.glsl sampling)
 string(REPLACE "vec2 s = xy - 0.5;" "vec2 s = xy - 0.25;" broken_sampling "${sampling}")
 if(broken_sampling STREQUAL sampling)
   message(FATAL_ERROR "cli.selftest_fails_a_broken_shader: panorama_sampling.glsl no longer holds the line it breaks")
 endif()
-file(MAKE_DIRECTORY ${CLI_OUT}/selftest_broken_shaders)
-file(WRITE ${CLI_OUT}/selftest_broken_shaders/panorama_sampling.glsl "${broken_sampling}")
+file(MAKE_DIRECTORY ${CLI_INPUTS}/selftest_broken_shaders)
+file(WRITE ${CLI_INPUTS}/selftest_broken_shaders/panorama_sampling.glsl "${broken_sampling}")
 sosvr_add_cli_test(selftest_fails_a_broken_shader gl 1 "FAIL  reference  study, default: .*sosvr selftest: [0-9]+ of [0-9]+ checks failed" selftest)
-set_tests_properties(cli.selftest_fails_a_broken_shader PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_OUT}/selftest_broken_shaders)
+set_tests_properties(cli.selftest_fails_a_broken_shader PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_INPUTS}/selftest_broken_shaders)
 
 # sosvr make-scene
-file(WRITE ${CLI_OUT}/bad_poses.csv "t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,0\n")
+file(WRITE ${CLI_INPUTS}/bad_poses.csv "t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,0\n")
 sosvr_add_cli_test(make_scene_list cpu 0 "study .*default.*specular.*room.*outdoor.*corridor.*thin" make-scene --list)
 sosvr_add_cli_test(make_scene_writes_dataset_and_ground_truth cpu 0 "wrote .*2 ground-truth views 32x24"
-  make-scene --scene room --out ${CLI_OUT}/room --size 64x32 --samples 1 --gt-random 2 --gt-size 32x24)
+  make-scene --scene room --out ${CLI_FIXTURES}/room --size 64x32 --samples 1 --gt-random 2 --gt-size 32x24)
 # The CLI tests that read it require it as a fixture: `ctest -R` or `-L gl` of one of them makes it first.
 set_tests_properties(cli.make_scene_writes_dataset_and_ground_truth PROPERTIES FIXTURES_SETUP room_with_ground_truth)
-set(CLI_ABSENT ${CLI_OUT}/none)
-sosvr_add_cli_test(make_scene_unknown_scene cpu 1 "sosvr make-scene: unknown scene 'moon'" make-scene --scene moon --out ${CLI_OUT}/none)
-sosvr_add_cli_test(make_scene_bad_size cpu 2 "--size: size '64by32' is not WxH" make-scene --out ${CLI_OUT}/none --size 64by32)
-sosvr_add_cli_test(make_scene_bad_profile cpu 2 "--profile" make-scene --out ${CLI_OUT}/none --profile spiral)
-sosvr_add_cli_test(make_scene_negative_radius cpu 1 "invalid SOS radius" make-scene --out ${CLI_OUT}/none --radius -1)
+set(CLI_ABSENT ${OUT}/none)
+sosvr_add_cli_test(make_scene_unknown_scene cpu 1 "sosvr make-scene: unknown scene 'moon'" make-scene --scene moon --out ${OUT}/none)
+sosvr_add_cli_test(make_scene_bad_size cpu 2 "--size: size '64by32' is not WxH" make-scene --out ${OUT}/none --size 64by32)
+sosvr_add_cli_test(make_scene_bad_profile cpu 2 "--profile" make-scene --out ${OUT}/none --profile spiral)
+sosvr_add_cli_test(make_scene_negative_radius cpu 1 "invalid SOS radius" make-scene --out ${OUT}/none --radius -1)
 sosvr_add_cli_test(make_scene_bad_poses cpu 1 "bad_poses.csv:2: invalid pose: quaternion is zero"
-  make-scene --out ${CLI_OUT}/none --size 16x8 --gt-poses ${CLI_OUT}/bad_poses.csv)
-sosvr_add_cli_test(make_scene_bad_far cpu 2 "--far" make-scene --out ${CLI_OUT}/none --depth-encoding inverse_u16 --far -3)
-sosvr_add_cli_test(make_scene_zero_frames cpu 2 "--frames: Value 0 not in range" make-scene --out ${CLI_OUT}/none --frames 0)
-sosvr_add_cli_test(make_scene_bad_fps cpu 2 "--fps: frame rate '30/0'" make-scene --out ${CLI_OUT}/none --frames 2 --fps 30/0)
+  make-scene --out ${OUT}/none --size 16x8 --gt-poses ${CLI_INPUTS}/bad_poses.csv)
+sosvr_add_cli_test(make_scene_bad_far cpu 2 "--far" make-scene --out ${OUT}/none --depth-encoding inverse_u16 --far -3)
+sosvr_add_cli_test(make_scene_zero_frames cpu 2 "--frames: Value 0 not in range" make-scene --out ${OUT}/none --frames 0)
+sosvr_add_cli_test(make_scene_bad_fps cpu 2 "--fps: frame rate '30/0'" make-scene --out ${OUT}/none --frames 2 --fps 30/0)
 sosvr_add_cli_test(make_scene_needs_out cpu 1 "--out DIR is required" make-scene --size 16x8)
 unset(CLI_ABSENT)
 
 # sosvr render
-set(CLI_ABSENT ${CLI_OUT}/render_none.png)
+set(CLI_ABSENT ${OUT}/render_none.png)
 sosvr_add_cli_test(render_writes_image_with_ground_truth gl 0 "left: .* ms, holes .*PSNR .* dB, SSIM"
-  render --scene room --scene-size 128x64 --size 48x40 --eye left --gt --out ${CLI_OUT}/render_room.png)
-sosvr_add_cli_test(render_nan_pose cpu 2 "--pose: .*not finite" render --scene room --pose nan,0,0,0,0,0,1 --out ${CLI_OUT}/render_none.png)
-sosvr_add_cli_test(render_zero_quaternion cpu 2 "quaternion is zero" render --scene room --pose 0,0,0,0,0,0,0 --out ${CLI_OUT}/render_none.png)
-sosvr_add_cli_test(render_zero_size cpu 2 "--size" render --scene room --size 0x10 --out ${CLI_OUT}/render_none.png)
+  render --scene room --scene-size 128x64 --size 48x40 --eye left --gt --out ${OUT}/render_room.png)
+sosvr_add_cli_test(render_nan_pose cpu 2 "--pose: .*not finite" render --scene room --pose nan,0,0,0,0,0,1 --out ${OUT}/render_none.png)
+sosvr_add_cli_test(render_zero_quaternion cpu 2 "quaternion is zero" render --scene room --pose 0,0,0,0,0,0,0 --out ${OUT}/render_none.png)
+sosvr_add_cli_test(render_zero_size cpu 2 "--size" render --scene room --size 0x10 --out ${OUT}/render_none.png)
 sosvr_add_cli_test(render_beyond_viewport gl 1 "GL_MAX_VIEWPORT_DIMS"
-  render --scene room --scene-size 64x32 --size 16000x16000 --eye left --out ${CLI_OUT}/render_none.png)
-sosvr_add_cli_test(render_bad_dataset cpu 1 "sos.json: file not found" render --sos ${CLI_OUT} --out ${CLI_OUT}/render_none.png)
-set(CLI_ABSENT ${CLI_OUT}/encode_none)
-sosvr_add_cli_test(encode_needs_a_sequence cpu 1 "sos.json: file not found" encode ${CLI_OUT} --out ${CLI_OUT}/encode_none)
+  render --scene room --scene-size 64x32 --size 16000x16000 --eye left --out ${OUT}/render_none.png)
+sosvr_add_cli_test(render_bad_dataset cpu 1 "sos.json: file not found" render --sos ${OUT} --out ${OUT}/render_none.png)
+set(CLI_ABSENT ${OUT}/encode_none)
+sosvr_add_cli_test(encode_needs_a_sequence cpu 1 "sos.json: file not found" encode ${OUT} --out ${OUT}/encode_none)
 unset(CLI_ABSENT)
-sosvr_add_cli_test(encode_unknown_codec cpu 2 "--codec: vp9 not in" encode ${CLI_OUT} --out ${CLI_OUT}/encode_none --codec vp9)
-sosvr_add_cli_test(encode_bad_depth cpu 2 "--depth: lossy:8 not in" encode ${CLI_OUT} --out ${CLI_OUT}/encode_none --depth lossy:8)
-sosvr_add_cli_test(play_out_needs_headless cpu 1 "--out writes offscreen display frames: it needs --headless" play --sos ${CLI_OUT} --out ${CLI_OUT}/play_none)
+sosvr_add_cli_test(encode_unknown_codec cpu 2 "--codec: vp9 not in" encode ${OUT} --out ${OUT}/encode_none --codec vp9)
+sosvr_add_cli_test(encode_bad_depth cpu 2 "--depth: lossy:8 not in" encode ${OUT} --out ${OUT}/encode_none --depth lossy:8)
+sosvr_add_cli_test(play_out_needs_headless cpu 1 "--out writes offscreen display frames: it needs --headless" play --sos ${OUT} --out ${OUT}/play_none)
 sosvr_add_cli_test(play_reads_the_sequence_before_the_window cpu 1 "room_plain/sos.json: a still dataset \\(no \"sequence\"\\): nothing to play"
-  play --sos ${CLI_OUT}/room_plain --display :none)
+  play --sos ${CLI_FIXTURES}/room_plain --display :none)
 set_tests_properties(cli.play_reads_the_sequence_before_the_window PROPERTIES FIXTURES_REQUIRED room_plain)
-sosvr_add_cli_test(play_pose_source_needs_a_window cpu 1 "--pose-source replay:none.jsonl plays in a window" play --sos ${CLI_OUT} --headless --pose-source replay:none.jsonl)
-sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --scene NAME" render --out ${CLI_OUT}/render_none.png)
-sosvr_add_cli_test(render_frame_of_a_traced_scene cpu 1 "frame 2 of a traced scene \\(it has frame 0 only" render --scene study --frame 2 --out ${CLI_OUT}/render_none.png)
-sosvr_add_cli_test(render_negative_frame cpu 2 "--frame" render --scene study --frame -1 --out ${CLI_OUT}/render_none.png)
+sosvr_add_cli_test(play_pose_source_needs_a_window cpu 1 "--pose-source replay:none.jsonl plays in a window" play --sos ${OUT} --headless --pose-source replay:none.jsonl)
+sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --scene NAME" render --out ${OUT}/render_none.png)
+sosvr_add_cli_test(render_frame_of_a_traced_scene cpu 1 "frame 2 of a traced scene \\(it has frame 0 only" render --scene study --frame 2 --out ${OUT}/render_none.png)
+sosvr_add_cli_test(render_negative_frame cpu 2 "--frame" render --scene study --frame -1 --out ${OUT}/render_none.png)
 sosvr_add_cli_test(render_bad_knob cpu 2 "--depth-downsample" render --scene room --depth-downsample 3)
 sosvr_add_cli_test(render_bad_eye_scale cpu 2 "--eye-scale: must be in .0, 1. or 2 to 4, not .0\\.01x" render --scene room --eye-scale 0.01x)
 sosvr_add_cli_test(render_bad_max_point_size cpu 2 "--max-point-size: must be 1 to 64, not .65" render --scene room --max-point-size 65)
 sosvr_add_cli_test(render_bad_hole_fill_source cpu 2 "--hole-fill-from: must be all or background, not .foreground" render --scene room --hole-fill-from foreground)
 sosvr_add_cli_test(render_fractional_supersampling cpu 2 "--eye-scale: must be in .0, 1. or 2 to 4, not .2\\.5." render --scene room --eye-scale 2.5)
-set(CLI_ABSENT ${CLI_OUT}/render_frames)
+set(CLI_ABSENT ${OUT}/render_frames)
 sosvr_add_cli_test(render_bad_trajectory cpu 1 "bad_poses.csv:2: invalid pose"
-  render --scene room --trajectory ${CLI_OUT}/bad_poses.csv --out ${CLI_OUT}/render_frames)
+  render --scene room --trajectory ${CLI_INPUTS}/bad_poses.csv --out ${OUT}/render_frames)
 unset(CLI_ABSENT)
 
 # A shader edited into a compile error (SOSVR_SHADER_DIR): one line naming file and line, exit 1.
-file(MAKE_DIRECTORY ${CLI_OUT}/broken_shaders)
-file(WRITE ${CLI_OUT}/broken_shaders/hole_composite.frag "// composite, edited\nout vec4 oColor;\nvoid main() { oColor = undeclaredThing; }\n")
+file(MAKE_DIRECTORY ${CLI_INPUTS}/broken_shaders)
+file(WRITE ${CLI_INPUTS}/broken_shaders/hole_composite.frag "// composite, edited\nout vec4 oColor;\nvoid main() { oColor = undeclaredThing; }\n")
 sosvr_add_cli_test(render_shader_compile_error gl 1 "^sosvr render: shader does not compile: hole_composite.frag:3: `undeclaredThing' undeclared *$"
   render --scene room --scene-size 64x32 --size 16x16 --eye left)
-set_tests_properties(cli.render_shader_compile_error PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_OUT}/broken_shaders)
+set_tests_properties(cli.render_shader_compile_error PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_INPUTS}/broken_shaders)
 
 # sosvr eval and bench
 # With bounds from its measured figures: mean PSNR 31.47 dB (llvmpipe; 31.46 softpipe) against 29.5, the median
 # distance error 2.6% against 3.5% (32x32 eyes of a 128x64 SOS: coarse, so both are loose in absolute terms).
 sosvr_add_cli_test(eval_one_scene gl 0 "room .* overall .*viewpoints"
-  eval --scene room --viewpoints 2 --size 32x32 --sos-size 128x64 --json ${CLI_OUT}/eval.json --lean ${CLI_OUT}/lean.svg
+  eval --scene room --viewpoints 2 --size 32x32 --sos-size 128x64 --json ${OUT}/eval.json --lean ${OUT}/lean.svg
   --min-psnr 29.5 --max-distance-error 0.035)
 sosvr_add_cli_test(eval_needs_a_scene cpu 1 "give --scene NAME, --all or --sos DIR" eval)
 # Stored ground truth (what make-scene --gt-* and import-blender write), with its bounds as exit codes.
 sosvr_add_cli_test(eval_stored_ground_truth gl 0 "view_0000 .* overall .*2 stored views of .*room, eye 32x24"
-  eval --sos ${CLI_OUT}/room --json ${CLI_OUT}/eval_stored.json --min-psnr 10 --max-distance-error 0.1)
+  eval --sos ${CLI_FIXTURES}/room --json ${OUT}/eval_stored.json --min-psnr 10 --max-distance-error 0.1)
 sosvr_add_cli_test(eval_stored_below_bound gl 1 "mean PSNR .* dB is below --min-psnr 99.00 dB"
-  eval --sos ${CLI_OUT}/room --min-psnr 99)
+  eval --sos ${CLI_FIXTURES}/room --min-psnr 99)
 set_tests_properties(cli.eval_stored_ground_truth cli.eval_stored_below_bound PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
 # An implausible SOS length (a unit slip) is one warning line, at make-scene and whenever the dataset is read; it loads.
 sosvr_add_cli_test(make_scene_implausible_radius cpu 0 "wrote .*room_huge.*sosvr: warning: radius 300 m is beyond 10 m .SOS lengths are metres"
-  make-scene --scene room --out ${CLI_OUT}/room_huge --size 32x16 --samples 1 --radius 300)
+  make-scene --scene room --out ${CLI_FIXTURES}/room_huge --size 32x16 --samples 1 --radius 300)
 sosvr_add_cli_test(render_implausible_radius gl 0 "sosvr: warning: .*room_huge: radius 300 m is beyond 10 m .SOS lengths are metres"
-  render --sos ${CLI_OUT}/room_huge --size 16x16 --eye left --out ${CLI_OUT}/room_huge.png)
+  render --sos ${CLI_FIXTURES}/room_huge --size 16x16 --eye left --out ${OUT}/room_huge.png)
 set_tests_properties(cli.make_scene_implausible_radius PROPERTIES FIXTURES_SETUP room_huge)
 set_tests_properties(cli.render_implausible_radius PROPERTIES FIXTURES_REQUIRED room_huge)
 # sosvr compare: the field's metrics on an image pair (the reference software's values: tests/data/metrics).
 sosvr_add_cli_test(compare_png_pair cpu 0 "PSNR-YCbCr +44.350779 dB.*IV-PSNR +52.404592 dB"
-  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_gt.png ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_sosvr.png --json ${CLI_OUT}/compare.json)
+  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_gt.png ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/room0_sosvr.png --json ${OUT}/compare.json)
 sosvr_add_cli_test(compare_erp_pair cpu 0 "WS-PSNR-YCbCr +37.051182 dB.*IV-PSNR .ERP. +46.728310 dB"
   compare ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/erp_ref.png ${CMAKE_CURRENT_SOURCE_DIR}/data/metrics/erp_jpeg30.png --erp)
 sosvr_add_cli_test(compare_sizes_differ cpu 1 "sosvr compare: images differ in size: 384x384 and 512x256"
@@ -349,74 +363,72 @@ sosvr_add_cli_test(compare_short_yuv cpu 1 "sosvr compare: .*room0_gt.png: .* by
 # Outputs are checked before any work: a missing folder or a format that cannot be written fails at once, naming the
 # path as the user gave it (never a hidden staging name).
 sosvr_add_cli_test(render_out_missing_folder gl 1 "sosvr render: .*no_such_folder/x.png: cannot be written: folder .*no_such_folder does not exist"
-  render --scene room --scene-size 64x32 --size 16x16 --out ${CLI_OUT}/no_such_folder/x.png)
+  render --scene room --scene-size 64x32 --size 16x16 --out ${OUT}/no_such_folder/x.png)
 sosvr_add_cli_test(render_out_unknown_format gl 1 "sosvr render: .*/x.xyz: cannot write this format"
-  render --scene room --scene-size 64x32 --size 16x16 --out ${CLI_OUT}/x.xyz)
+  render --scene room --scene-size 64x32 --size 16x16 --out ${OUT}/x.xyz)
 sosvr_add_cli_test(eval_json_missing_folder cpu 1 "sosvr eval: .*no_such_folder/e.json: cannot be written"
-  eval --scene room --viewpoints 1 --size 16x16 --sos-size 64x32 --json ${CLI_OUT}/no_such_folder/e.json)
+  eval --scene room --viewpoints 1 --size 16x16 --sos-size 64x32 --json ${OUT}/no_such_folder/e.json)
 sosvr_add_cli_test(eval_lean_unknown_format cpu 1 "sosvr eval: .*lean.gif: plots are written as .svg or .png"
-  eval --scene room --viewpoints 1 --size 16x16 --sos-size 64x32 --lean ${CLI_OUT}/lean.gif)
+  eval --scene room --viewpoints 1 --size 16x16 --sos-size 64x32 --lean ${OUT}/lean.gif)
 sosvr_add_cli_test(soak_json_missing_folder cpu 1 "sosvr soak: .*no_such_folder/s.json: cannot be written"
-  soak --frames 3 --warmup 1 --size 16x16 --json ${CLI_OUT}/no_such_folder/s.json)
+  soak --frames 3 --warmup 1 --size 16x16 --json ${OUT}/no_such_folder/s.json)
 sosvr_add_cli_test(hmd_record_missing_folder cpu 1 "sosvr hmd: .*no_such_folder/r.soshid: cannot be written"
-  hmd record --out ${CLI_OUT}/no_such_folder/r.soshid --seconds 1)
+  hmd record --out ${OUT}/no_such_folder/r.soshid --seconds 1)
 sosvr_add_cli_test(study_plan_missing_folder cpu 1 "sosvr study: .*no_such_folder/plan.csv: cannot be written"
-  study plan --out ${CLI_OUT}/no_such_folder/plan.csv)
-file(WRITE ${CLI_OUT}/a_file "not a folder\n")
-set(CLI_ABSENT ${CLI_OUT}/a_file/ds)
+  study plan --out ${OUT}/no_such_folder/plan.csv)
+file(WRITE ${CLI_INPUTS}/a_file "not a folder\n")
+set(CLI_ABSENT ${CLI_INPUTS}/a_file/ds)
 sosvr_add_cli_test(make_scene_out_under_a_file cpu 1 "sosvr make-scene: .*a_file"
-  make-scene --scene room --size 32x16 --samples 1 --out ${CLI_OUT}/a_file/ds)
+  make-scene --scene room --size 32x16 --samples 1 --out ${CLI_INPUTS}/a_file/ds)
 unset(CLI_ABSENT)
 
 # SIGTERM and SIGINT part-way through a trajectory render: nothing staged is left, the previous output stays.
 if(NOT CMAKE_CROSSCOMPILING)
-  add_test(NAME cli.render_interrupted COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_render.sh $<TARGET_FILE:sosvr> ${CLI_OUT}/interrupted)
+  add_test(NAME cli.render_interrupted COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_render.sh $<TARGET_FILE:sosvr> ${CLI_OUT_ROOT}/render_interrupted)
   set_tests_properties(cli.render_interrupted PROPERTIES LABELS gl TIMEOUT 180)
 endif()
 
 # sosvr analyze: what the room dataset needs at a small eye, and the cheapest setting within the loss.
 sosvr_add_cli_test(analyze_room gl 0 "needs 6-DoF.*cheapest within 0.50 dB of the paper default: "
-  analyze --sos ${CLI_OUT}/room --size 32x32 --views 1 --json ${CLI_OUT}/analyze.json)
+  analyze --sos ${CLI_FIXTURES}/room --size 32x32 --views 1 --json ${OUT}/analyze.json)
 sosvr_add_cli_test(analyze_unwritable_json cpu 1 "sosvr analyze: .*no_such_folder/a.json: cannot be written: folder .*no_such_folder does not exist"
-  analyze --sos ${CLI_OUT}/room --json ${CLI_OUT}/no_such_folder/a.json)
+  analyze --sos ${CLI_FIXTURES}/room --json ${OUT}/no_such_folder/a.json)
 set_tests_properties(cli.analyze_room cli.analyze_unwritable_json PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
-sosvr_add_cli_test(make_scene_without_ground_truth cpu 0 "wrote .*room_plain" make-scene --scene room --out ${CLI_OUT}/room_plain --size 32x16 --samples 1)
-sosvr_add_cli_test(eval_stored_needs_ground_truth cpu 1 "room_plain: no ground_truth/ folder" eval --sos ${CLI_OUT}/room_plain)
+sosvr_add_cli_test(make_scene_without_ground_truth cpu 0 "wrote .*room_plain" make-scene --scene room --out ${CLI_FIXTURES}/room_plain --size 32x16 --samples 1)
+sosvr_add_cli_test(eval_stored_needs_ground_truth cpu 1 "room_plain: no ground_truth/ folder" eval --sos ${CLI_FIXTURES}/room_plain)
 set_tests_properties(cli.make_scene_without_ground_truth PROPERTIES FIXTURES_SETUP room_plain)
 set_tests_properties(cli.eval_stored_needs_ground_truth PROPERTIES FIXTURES_REQUIRED room_plain)
-sosvr_add_cli_test(eval_sos_excludes_scene cpu 2 "--scene excludes --sos|--sos excludes --scene" eval --sos ${CLI_OUT} --scene room)
+sosvr_add_cli_test(eval_sos_excludes_scene cpu 2 "--scene excludes --sos|--sos excludes --scene" eval --sos ${OUT} --scene room)
 
 # sosvr import-blender (the Cycles comparison itself is tests/blender/)
 sosvr_add_cli_test(import_blender_help cpu 0 "render_sos.py" import-blender --help)
-set(CLI_ABSENT ${CLI_OUT}/blender_none)
+set(CLI_ABSENT ${OUT}/blender_none)
 sosvr_add_cli_test(import_blender_missing_folder cpu 1 "sosvr import-blender: .*nowhere: Blender render folder not found"
-  import-blender ${CLI_OUT}/nowhere --out ${CLI_OUT}/blender_none)
+  import-blender ${OUT}/nowhere --out ${OUT}/blender_none)
 sosvr_add_cli_test(import_blender_not_a_render cpu 1 "sosvr import-blender: .*room/blender_sos.json: file not found"
-  import-blender ${CLI_OUT}/room --out ${CLI_OUT}/blender_none)
+  import-blender ${CLI_FIXTURES}/room --out ${OUT}/blender_none)
 set_tests_properties(cli.import_blender_not_a_render PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
-sosvr_add_cli_test(import_blender_needs_out cpu 2 "--out is required" import-blender ${CLI_OUT})
-set(CLI_ABSENT ${CLI_OUT}/blender_none)
+sosvr_add_cli_test(import_blender_needs_out cpu 2 "--out is required" import-blender ${OUT})
+set(CLI_ABSENT ${OUT}/blender_none)
 sosvr_add_cli_test(import_blender_missing_frame cpu 1 "sosvr import-blender: .*blender_missing_frame/frames/00000: Blender render folder not found"
-  import-blender ${PROJECT_SOURCE_DIR}/tests/data/blender_missing_frame --out ${CLI_OUT}/blender_none)
+  import-blender ${PROJECT_SOURCE_DIR}/tests/data/blender_missing_frame --out ${OUT}/blender_none)
 unset(CLI_ABSENT)
 sosvr_add_cli_test(eval_unknown_scene cpu 1 "unknown scene 'moon'" eval --scene moon)
 sosvr_add_cli_test(eval_bad_region cpu 2 "--region" eval --all --region everywhere)
 sosvr_add_cli_test(bench_quick gl 0 "default .*fastest .*floor .* ms per stereo frame"
-  bench --sos-size 128x64 --size 40x48 --repeats 1 --quick --json ${CLI_OUT}/bench.json --plot ${CLI_OUT}/bench.png)
+  bench --sos-size 128x64 --size 40x48 --repeats 1 --quick --json ${OUT}/bench.json --plot ${OUT}/bench.png)
 sosvr_add_cli_test(bench_bad_plot gl 1 "plots are written as .svg or .png"
-  bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --plot ${CLI_OUT}/bench.gif)
+  bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --plot ${OUT}/bench.gif)
 sosvr_add_cli_test(bench_unwritable_json cpu 1 "sosvr bench: .*no_such_folder/b.json: cannot be written: folder .*no_such_folder does not exist"
-  bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --json ${CLI_OUT}/no_such_folder/b.json)
-file(MAKE_DIRECTORY ${CLI_OUT}/twice)
+  bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --json ${OUT}/no_such_folder/b.json)
 add_test(NAME cli.eval_is_deterministic_for_a_seed
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
           "-DARGS=eval;--scene;thin;--viewpoints;2;--seed;7;--size;32x32;--sos-size;128x64" -DOUTPUT_FLAG=--json
-          -DOUT_DIR=${CLI_OUT}/twice -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_output_twice.cmake)
+          -DOUT_DIR=${CLI_OUT_ROOT}/eval_is_deterministic_for_a_seed -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_output_twice.cmake)
 set_tests_properties(cli.eval_is_deterministic_for_a_seed PROPERTIES LABELS gl TIMEOUT ${SOSVR_GTEST_TIMEOUT})
 
 # Every kind of bad dataset, through the command line: exit 1, one line naming the file, nothing written.
-file(MAKE_DIRECTORY ${CLI_OUT}/bad)
-add_test(NAME cli.bad_dataset_small_fixture COMMAND sosvr make-scene --scene room --out ${CLI_OUT}/bad/small --size 16x8 --samples 1)
+add_test(NAME cli.bad_dataset_small_fixture COMMAND sosvr make-scene --scene room --out ${CLI_FIXTURES}/small --size 16x8 --samples 1)
 set_tests_properties(cli.bad_dataset_small_fixture PROPERTIES FIXTURES_SETUP small_dataset LABELS cpu)
 foreach(case IN ITEMS
     "garbage_png|top_left.png: not a readable image"
@@ -431,55 +443,55 @@ foreach(case IN ITEMS
   list(GET parts 1 regex)
   add_test(NAME cli.bad_dataset_${break}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DBREAK=${break} "-DEXPECTED_REGEX=${regex}"
-            -DOUT_DIR=${CLI_OUT}/bad -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_dataset.cmake)
+            -DOUT_DIR=${CLI_OUT_ROOT}/bad_dataset_${break} -DFIXTURE=${CLI_FIXTURES}/small -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_dataset.cmake)
   set_tests_properties(cli.bad_dataset_${break} PROPERTIES LABELS cpu TIMEOUT ${SOSVR_CLI_TIMEOUT} FIXTURES_REQUIRED small_dataset)
 endforeach()
 
 # An image-pattern sequence: a frame renders as its still; frames outside it or missing files are named.
 add_test(NAME cli.render_sequence_frames
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT}
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT_ROOT}/render_sequence_frames
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sequence_dataset.cmake)
 set_tests_properties(cli.render_sequence_frames PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
 # A video sequence: encode, render a frame, play with its counts; missing, miscounted and truncated streams named.
 add_test(NAME cli.video_sequence
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT}
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT_ROOT}/video_sequence
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_sequence.cmake)
 set_tests_properties(cli.video_sequence PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
 # A moving scene: per-frame ground truth that follows the motion, eval frame by frame, through video too.
 add_test(NAME cli.moving_sequence
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT}
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DOUT_DIR=${CLI_OUT_ROOT}/moving_sequence
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/moving_sequence.cmake)
 set_tests_properties(cli.moving_sequence PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
 
 # sosvr study
-file(WRITE ${CLI_OUT}/ratings_ok.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n2,1,1,6,2\n2,2,3,5,1\n")
-file(WRITE ${CLI_OUT}/ratings_bad.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-5\n")
+file(WRITE ${CLI_INPUTS}/ratings_ok.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n2,1,1,6,2\n2,2,3,5,1\n")
+file(WRITE ${CLI_INPUTS}/ratings_bad.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-5\n")
 sosvr_add_cli_test(study_plan cpu 0 "subject,trial,first_mode,second_mode.*2,30," study plan --subjects 2 --seed 9)
-sosvr_add_cli_test(study_analyze cpu 0 "4 ratings from 2 subjects.*stereo-6dof.*Findings" study analyze ${CLI_OUT}/ratings_ok.csv
-  --json ${CLI_OUT}/analysis.json --plot ${CLI_OUT}/mos.svg)
-file(WRITE ${CLI_OUT}/ratings_s1.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n")
-file(WRITE ${CLI_OUT}/ratings_s2.csv "subject,trial,first_mode,second_mode,rating\n2,1,1,6,2\n2,2,3,5,1\n")
-sosvr_add_cli_test(study_analyze_sessions cpu 0 "4 ratings from 2 subjects" study analyze ${CLI_OUT}/ratings_s1.csv ${CLI_OUT}/ratings_s2.csv)
-sosvr_add_cli_test(study_analyze_bad_rating cpu 1 "ratings_bad.csv:3: rating -5 is outside -3 ... \\+3" study analyze ${CLI_OUT}/ratings_bad.csv)
-sosvr_add_cli_test(study_head_synth cpu 0 "5400 samples at 90 Hz" study head-synth --seconds 60 --seed 2 --out ${CLI_OUT}/head.csv)
+sosvr_add_cli_test(study_analyze cpu 0 "4 ratings from 2 subjects.*stereo-6dof.*Findings" study analyze ${CLI_INPUTS}/ratings_ok.csv
+  --json ${OUT}/analysis.json --plot ${OUT}/mos.svg)
+file(WRITE ${CLI_INPUTS}/ratings_s1.csv "subject,trial,first_mode,second_mode,rating\n1,1,1,6,3\n1,2,6,1,-2\n")
+file(WRITE ${CLI_INPUTS}/ratings_s2.csv "subject,trial,first_mode,second_mode,rating\n2,1,1,6,2\n2,2,3,5,1\n")
+sosvr_add_cli_test(study_analyze_sessions cpu 0 "4 ratings from 2 subjects" study analyze ${CLI_INPUTS}/ratings_s1.csv ${CLI_INPUTS}/ratings_s2.csv)
+sosvr_add_cli_test(study_analyze_bad_rating cpu 1 "ratings_bad.csv:3: rating -5 is outside -3 ... \\+3" study analyze ${CLI_INPUTS}/ratings_bad.csv)
+sosvr_add_cli_test(study_head_synth cpu 0 "5400 samples at 90 Hz" study head-synth --seconds 60 --seed 2 --out ${OUT}/head.csv)
 sosvr_add_cli_test(study_needs_a_tool cpu 2 "sosvr: .*subcommand" study)
-file(WRITE ${CLI_OUT}/plan2.csv "subject,trial,first_mode,second_mode\n1,1,1,6\n1,2,6,1\n2,1,3,4\n")
+file(WRITE ${CLI_INPUTS}/plan2.csv "subject,trial,first_mode,second_mode\n1,1,1,6\n1,2,6,1\n2,1,3,4\n")
 sosvr_add_cli_test(study_run_headless cpu 0 "subject 1: 2 trials rated, 4 trajectories of 900 samples"
-  study run --plan ${CLI_OUT}/plan2.csv --subject 1 --headless --out ${CLI_OUT}/session)
+  study run --plan ${CLI_INPUTS}/plan2.csv --subject 1 --headless --out ${OUT}/session)
 sosvr_add_cli_test(study_run_headless_from_a_headset_capture cpu 0 "subject 1: 2 trials rated, 4 trajectories of 900 samples"
-  study run --plan ${CLI_OUT}/plan2.csv --subject 1 --headless --pose-source replay:${CMAKE_CURRENT_SOURCE_DIR}/data/rift_turn.soshid
-  --out ${CLI_OUT}/session_hmd)
+  study run --plan ${CLI_INPUTS}/plan2.csv --subject 1 --headless --pose-source replay:${CMAKE_CURRENT_SOURCE_DIR}/data/rift_turn.soshid
+  --out ${OUT}/session_hmd)
 sosvr_add_cli_test(study_run_window_needs_a_dataset cpu 1 "an interactive session shows the stimuli: give --sos DIR"
-  study run --plan ${CLI_OUT}/plan2.csv --subject 1 --out ${CLI_OUT}/session_none)
+  study run --plan ${CLI_INPUTS}/plan2.csv --subject 1 --out ${OUT}/session_none)
 sosvr_add_cli_test(study_run_keyboard_needs_a_window cpu 1 "--rater keyboard answers on the rating screen in the headset: leave out --headless"
-  study run --plan ${CLI_OUT}/plan2.csv --subject 1 --headless --rater keyboard --out ${CLI_OUT}/session_none)
+  study run --plan ${CLI_INPUTS}/plan2.csv --subject 1 --headless --rater keyboard --out ${OUT}/session_none)
 sosvr_add_cli_test(study_plan_short_stimulus cpu 2 "--stimulus-seconds: Value 0.05 not in range"
   study plan --stimulus-seconds 0.05)
-file(WRITE ${CLI_OUT}/plan_uneven.csv "subject,trial,first_mode,second_mode,first_start_s,second_start_s,rating_at_s\n1,1,1,6,0,5,21.5\n")
+file(WRITE ${CLI_INPUTS}/plan_uneven.csv "subject,trial,first_mode,second_mode,first_start_s,second_start_s,rating_at_s\n1,1,1,6,0,5,21.5\n")
 sosvr_add_cli_test(study_run_uneven_stimuli cpu 1 "plan_uneven.csv:2: a rest must last 0 to 600 s"
-  study run --plan ${CLI_OUT}/plan_uneven.csv --subject 1 --headless --out ${CLI_OUT}/session_none)
+  study run --plan ${CLI_INPUTS}/plan_uneven.csv --subject 1 --headless --out ${OUT}/session_none)
 sosvr_add_cli_test(study_run_unknown_subject cpu 1 "no trials for subject 5"
-  study run --plan ${CLI_OUT}/plan2.csv --subject 5 --headless --out ${CLI_OUT}/session_none)
+  study run --plan ${CLI_INPUTS}/plan2.csv --subject 5 --headless --out ${OUT}/session_none)
 
 # sosvr soak: a few thousand small frames (a few hundred under an emulator) with zero GL errors and resident memory
 # growing less than 1 MB after warm-up.
@@ -488,7 +500,7 @@ math(EXPR SOAK_FRAMES "2000 / ${SOSVR_TIME_FACTOR}")
 set(CLI_SCALE_FRAMES ON)
 sosvr_add_cli_test(soak_small gl 0 "[0-9]+ stereo frames at 32x32 .* 0 GL errors"
   soak --frames ${SOAK_FRAMES} --warmup 100 --size 32x32 --scene-size 128x64 --max-gl-errors 0 --max-rss-growth-kb 1024
-  --json ${CLI_OUT}/soak.json)
+  --json ${OUT}/soak.json)
 unset(CLI_SCALE_FRAMES)
 # 20 s on llvmpipe; the ctest limit only catches a hang.
 math(EXPR SOAK_TIMEOUT "5 * ${SOSVR_CLI_TIMEOUT}")
@@ -517,26 +529,26 @@ set(VIVE_PCAP ${HMD_DATA}/hid/vive_cal.pcap.gz)
 set(VIVE_REPORT "200801d2e00c073300cafff5ff44512c6aa90001dee004072c00cefff3ffb30c2d6aaa0801dce0fc062100d5fff5ff22c82d6aab")
 sosvr_add_cli_test(hmd_import_usbmon cpu 0
   "device 1:62 .*HTC Vive headset IMU: the device whose reports the vive driver decodes: 20569 of 36881.*36881 input reports .*59 feature answers .*4 feature reports sent.*wrote .*vive.soshid: 36944 records, usbmon:1-62 28de:2000, 22.66 s"
-  hmd import-usbmon ${VIVE_PCAP} --driver vive --out ${CLI_OUT}/vive.soshid)
+  hmd import-usbmon ${VIVE_PCAP} --driver vive --out ${CLI_FIXTURES}/vive.soshid)
 set_tests_properties(cli.hmd_import_usbmon PROPERTIES FIXTURES_SETUP vive_capture)
 sosvr_add_cli_test(hmd_replay_imported_vive cpu 0
   "vive driver, 28de:2000 HTC Vive headset IMU, 22.66 s.*20569 reports .*22075 samples, 171 dropped, 0 malformed.*configuration of LHR-D8EC5307.*98[0-9]\\.[0-9] samples/s.*\\|a\\| 9\\.81"
-  hmd replay ${CLI_OUT}/vive.soshid --json ${CLI_OUT}/vive_replay.json)
+  hmd replay ${CLI_FIXTURES}/vive.soshid --json ${OUT}/vive_replay.json)
 sosvr_add_cli_test(hmd_decode_vive_with_its_capture cpu 0 "\"scales\":\"ranges .*configuration of LHR-D8EC5307: accel scale"
-  hmd decode --driver vive --capture ${CLI_OUT}/vive.soshid ${VIVE_REPORT})
+  hmd decode --driver vive --capture ${CLI_FIXTURES}/vive.soshid ${VIVE_REPORT})
 set_tests_properties(cli.hmd_replay_imported_vive cli.hmd_decode_vive_with_its_capture PROPERTIES FIXTURES_REQUIRED vive_capture)
 sosvr_add_cli_test(hmd_decode_vive_default cpu 0 "\"scales\":\"ranges .*the default, 8192 counts per g at rest.*uncalibrated"
   hmd decode --driver vive ${VIVE_REPORT})
 sosvr_add_cli_test(hmd_import_usbmon_ambiguous cpu 1 "vive_cal.pcap.gz: 2 devices sent reports: choose with --device N, --vid-pid or --driver"
-  hmd import-usbmon ${VIVE_PCAP} --out ${CLI_OUT}/ambiguous.soshid)
+  hmd import-usbmon ${VIVE_PCAP} --out ${OUT}/ambiguous.soshid)
 sosvr_add_cli_test(hmd_import_usbmon_no_descriptors cpu 1 "holds no device descriptors .*choose with --device N or --driver"
-  hmd import-usbmon ${VIVE_PCAP} --vid-pid 28de:2000 --out ${CLI_OUT}/vidpid.soshid)
+  hmd import-usbmon ${VIVE_PCAP} --vid-pid 28de:2000 --out ${OUT}/vidpid.soshid)
 sosvr_add_cli_test(hmd_import_usbmon_not_a_pcap cpu 1 "rift_turn.soshid: byte 0: not a pcap or pcapng file"
-  hmd import-usbmon ${HMD_DATA}/rift_turn.soshid --out ${CLI_OUT}/not_pcap.soshid)
+  hmd import-usbmon ${HMD_DATA}/rift_turn.soshid --out ${OUT}/not_pcap.soshid)
 sosvr_add_cli_test(hmd_import_usbmon_unwritable cpu 1 "sosvr hmd: .*no_such_folder/v.soshid: cannot be written"
-  hmd import-usbmon ${VIVE_PCAP} --driver vive --out ${CLI_OUT}/no_such_folder/v.soshid)
+  hmd import-usbmon ${VIVE_PCAP} --driver vive --out ${OUT}/no_such_folder/v.soshid)
 sosvr_add_cli_test(hmd_import_usbmon_bad_vid_pid cpu 1 "--vid-pid 'vive': expected VID:PID in hex"
-  hmd import-usbmon ${VIVE_PCAP} --vid-pid vive --out ${CLI_OUT}/bad_vidpid.soshid)
+  hmd import-usbmon ${VIVE_PCAP} --vid-pid vive --out ${OUT}/bad_vidpid.soshid)
 set(RIFT_REPORT "0b00000102002409e80300000000005fb4000000009c4000003fec78000000000000000000000000000000000000000000000000000000000000000000000000")
 sosvr_add_cli_test(hmd_decode_rift cpu 0 "\"report_id\":11.*\"samples\":\\[\\{\"accel\":\\[0\\.0,9\\.8,0\\.0\\],\"gyro\":\\[0\\.5,0\\.0,-0\\.25\\]"
   hmd decode --driver rift ${RIFT_REPORT})
@@ -547,23 +559,23 @@ sosvr_add_cli_test(hmd_decode_unknown_driver cpu 2 "--driver" hmd decode --drive
 sosvr_add_cli_test(hmd_list cpu 0 "^(no supported HID devices found through hidapi-(hidraw|libusb) \\(--all lists every HID device\\)|/dev/[^ ]+ +[0-9a-f]{4}:[0-9a-f]{4}  .* driver [a-z]+.*) *$" hmd list)
 sosvr_add_cli_test(hmd_needs_a_tool cpu 2 "sosvr: .*subcommand" hmd)
 sosvr_add_cli_test(hmd_replay cpu 0 "rift driver, 2833:0021 Rift DK2, 2.00 s.*1000 reports \\(500 Hz\\), 2000 samples, 0 dropped.*yaw 28\\.6"
-  hmd replay ${HMD_DATA}/rift_turn.soshid --json ${CLI_OUT}/replay.json)
+  hmd replay ${HMD_DATA}/rift_turn.soshid --json ${OUT}/replay.json)
 sosvr_add_cli_test(hmd_replay_truncated cpu 1 "rift_truncated.soshid: byte 76147: truncated record \\(payload of 64 bytes, 34 left\\); the recording was cut short \\(--salvage"
   hmd replay ${HMD_DATA}/rift_truncated.soshid)
 sosvr_add_cli_test(hmd_replay_salvage cpu 0 "999 reports.*salvaged: dropped the last 46 bytes: a cut record"
   hmd replay ${HMD_DATA}/rift_truncated.soshid --salvage)
-set(CLI_ABSENT ${CLI_OUT}/pose_none.csv)
-sosvr_add_cli_test(hmd_pose_bad_spec cpu 1 "--hmd 'usb:1': expected replay:FILE, device or device:PATH" hmd pose --hmd usb:1 --out ${CLI_OUT}/pose_none.csv)
+set(CLI_ABSENT ${OUT}/pose_none.csv)
+sosvr_add_cli_test(hmd_pose_bad_spec cpu 1 "--hmd 'usb:1': expected replay:FILE, device or device:PATH" hmd pose --hmd usb:1 --out ${OUT}/pose_none.csv)
 unset(CLI_ABSENT)
 sosvr_add_cli_test(hmd_pose_replay cpu 0 "181 poses at 90 Hz, 1 stale, wrote"
-  hmd pose --hmd replay:${HMD_DATA}/rift_turn.soshid --out ${CLI_OUT}/rift_pose.csv)
-set(CLI_ABSENT ${CLI_OUT}/hmd_frames)
+  hmd pose --hmd replay:${HMD_DATA}/rift_turn.soshid --out ${OUT}/rift_pose.csv)
+set(CLI_ABSENT ${OUT}/hmd_frames)
 sosvr_add_cli_test(render_hmd_bad_profile cpu 1 "rift_turn.soshid: invalid JSON"
-  render --scene room --hmd replay:${HMD_DATA}/rift_turn.soshid --distort ${HMD_DATA}/rift_turn.soshid --out ${CLI_OUT}/hmd_frames)
+  render --scene room --hmd replay:${HMD_DATA}/rift_turn.soshid --distort ${HMD_DATA}/rift_turn.soshid --out ${OUT}/hmd_frames)
 unset(CLI_ABSENT)
 sosvr_add_cli_test(render_hmd_replay_distorted gl 0 "head poses: rift replay.*predistorting for Oculus Rift DK2: 1920x1080 screen.*3 frame\\(s\\), 2 eye\\(s\\)"
   render --scene room --scene-size 128x64 --size 96x112 --hmd replay:${HMD_DATA}/rift_turn.soshid --hmd-rate 10 --hmd-seconds 0.2
-  --distort ${PROJECT_SOURCE_DIR}/profiles/rift_dk2.json --distort-grid 32 --out ${CLI_OUT}/hmd_frames)
+  --distort ${PROJECT_SOURCE_DIR}/profiles/rift_dk2.json --distort-grid 32 --out ${OUT}/hmd_frames)
 
 # hidapi against a fake hidraw device (umockdev): run under umockdev-run where Debian's umockdev is installed;
 # elsewhere the program runs bare and each test skips, saying why.
@@ -594,8 +606,9 @@ set(bad_input_doc "# Bad input: every CLI misuse and malformed input, its exit c
 Generated from \`tests/CMakeLists.txt\` (each row is the CTest test \`cli.NAME\`; the test
 \`docs.bad_input_matrix_is_current\` fails when this file differs from what the build writes to
 \`build/tests/bad-input.md\`: copy it here). Exit 2 is bad usage, 1 a failure; the message is the one line on stderr,
-as a regular expression. \`OUT\` is the tests' scratch folder; *not left* names a path that must not exist after the
-failure (nothing half-written). Malformed files inside the libraries (images, sos.json, blender_sos.json, captures,
+as a regular expression. \`OUT\` is the test's own folder, emptied before it runs; \`FIXTURES\` holds the datasets
+fixture tests make for it, \`INPUTS\` files written at configure time; *not left* names a path that must not exist
+after the failure (nothing half-written). Malformed files inside the libraries (images, sos.json, blender_sos.json, captures,
 HID reports, profiles, CSVs) have their own exact-message unit tests: \`HostileImages\`, \`BadDataset\`,
 \`BlenderManifest\`, \`CaptureFile\`, \`RiftPacket\`, \`VivePacket\`, \`TrackerPacket\`, \`ViewerProfile\`,
 \`FaultInjection\` (HID devices misbehaving), and the fuzz targets in \`fuzz/\`.
@@ -613,4 +626,10 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME docs.bad_input_matrix_is_current
     COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/bad-input.md ${PROJECT_SOURCE_DIR}/docs/bad-input.md)
   set_tests_properties(docs.bad_input_matrix_is_current PROPERTIES LABELS cpu)
+endif()
+# The test counts README.md and docs/ state, against what this build registers: in the configuration the README
+# describes (a native build with OpenXR; the sanitizer build registers other tests, the arm64 stage checks its own).
+if(NOT CMAKE_CROSSCOMPILING AND NOT SOSVR_FUZZ AND SOSVR_HAVE_OPENXR)
+  add_test(NAME docs.readme_counts_are_current COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-readme-counts.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(docs.readme_counts_are_current PROPERTIES LABELS cpu TIMEOUT 60)
 endif()

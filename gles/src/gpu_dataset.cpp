@@ -22,6 +22,12 @@ const TileGrid& GpuPanorama::tilesFor(int factor) const {
 
 namespace {
 
+// A GL_SRGB8 texel's 3 bytes are stored as 4 (RGBX): measured on llvmpipe and softpipe (the TextureMemory test holds
+// memoryBytes() to what the driver keeps), and GPUs commonly pad 24-bit texels the same way.
+constexpr std::size_t kStoredSrgb8Bytes = 4;
+
+std::size_t storedSrgb8Bytes(const std::vector<std::uint8_t>& rgbCodes) { return rgbCodes.size() / 3 * kStoredSrgb8Bytes; }
+
 // The ids, tile by tile, of the grid's samples that `keep` accepts.
 SampleList listSamples(const TileGrid& grid, const std::function<bool(int j, int i)>& keep) {
   SampleList out;
@@ -163,10 +169,10 @@ GpuSosDataset::GpuSosDataset(const SosTexels& texels, GpuDepthFormat depthFormat
         .setImage(0, GL_RGB, GL_UNSIGNED_BYTE, src.color.codes.data())
         .setFilter(GL_NEAREST, GL_NEAREST)
         .setLabel("sos colour");
-    memoryBytes_ += src.color.codes.size();
+    memoryBytes_ += storedSrgb8Bytes(src.color.codes);
     for (size_t level = 0; level < coarser[k].size(); ++level) {
       gpu.color.setImage(static_cast<int>(level) + 1, GL_RGB, GL_UNSIGNED_BYTE, coarser[k][level].data());
-      memoryBytes_ += coarser[k][level].size();
+      memoryBytes_ += storedSrgb8Bytes(coarser[k][level]);
     }
     // texelFetch ignores the sampler; the footprint lookup's textureLod filters trilinearly, wrapping the azimuth
     // seam and clamping at the poles.

@@ -1,5 +1,5 @@
 # Makes a small dataset with `sosvr make-scene`, breaks it one way (BREAK), and checks that `sosvr render --sos` exits
-# 1 with a message matching EXPECTED_REGEX and writes no image.
+# 1 with a message matching EXPECTED_REGEX and writes no image. FIXTURE is another small dataset, of other size.
 set(dir ${OUT_DIR}/${BREAK})
 file(REMOVE_RECURSE ${dir})
 execute_process(COMMAND ${EMULATOR} ${COMMAND} make-scene --scene room --out ${dir} --size 32x16 --samples 1 RESULT_VARIABLE code OUTPUT_QUIET)
@@ -25,7 +25,7 @@ elseif(BREAK STREQUAL "version")
   string(REPLACE "\"version\": 1" "\"version\": 9" manifest "${manifest}")
   file(WRITE ${dir}/sos.json "${manifest}")
 elseif(BREAK STREQUAL "size_mismatch")
-  file(COPY_FILE ${OUT_DIR}/small/top_left.png ${dir}/top_right.png)
+  file(COPY_FILE ${FIXTURE}/top_left.png ${dir}/top_right.png)
 endif()
 execute_process(COMMAND ${EMULATOR} ${COMMAND} render --sos ${dir} --size 16x16 --out ${dir}/out.png RESULT_VARIABLE code
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -1,9 +1,10 @@
 # Runs COMMAND with ARGS (a ;-list), checks the exit code is EXPECTED_CODE and stdout+stderr match EXPECTED_REGEX.
 # EMULATOR (qemu-aarch64 in a cross build) runs COMMAND when set.
-# With ABSENT=path, also checks that path does not exist afterwards (nothing half-written). SETUP=cmd runs first.
-if(SETUP)
-  separate_arguments(setup_args UNIX_COMMAND "${SETUP}")
-  execute_process(COMMAND ${setup_args} RESULT_VARIABLE setup_code)
+# With ABSENT=path, also checks that path does not exist afterwards (nothing half-written). WORK_DIR, the test's own
+# folder, is emptied first and the command runs in it: a test finds there only what it writes itself.
+if(WORK_DIR)
+  file(REMOVE_RECURSE ${WORK_DIR})
+  file(MAKE_DIRECTORY ${WORK_DIR})
 endif()
 if(ABSENT)
   file(REMOVE_RECURSE ${ABSENT})
@@ -30,7 +31,7 @@ if(SCALE_FRAMES AND DEFINED ENV{SOSVR_TIME_FACTOR})
     list(INSERT ARGS ${value_at} ${frames})
   endif()
 endif()
-execute_process(COMMAND ${EMULATOR} ${COMMAND} ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${limit})
+execute_process(COMMAND ${EMULATOR} ${COMMAND} ${ARGS} WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${limit})
 set(all "${out}${err}")
 if(NOT "${code}" STREQUAL "${EXPECTED_CODE}")
   message(FATAL_ERROR "exit code ${code}, expected ${EXPECTED_CODE}\n--- output ---\n${all}")

@@ -1,5 +1,7 @@
 # Runs COMMAND with ARGS twice, writing OUTPUT_FLAG FILE each time, and fails unless both files are identical:
-# the same seed must give the same numbers.
+# the same seed must give the same numbers. OUT_DIR, the test's own folder, is emptied first.
+file(REMOVE_RECURSE ${OUT_DIR})
+file(MAKE_DIRECTORY ${OUT_DIR})
 foreach(run 1 2)
   execute_process(COMMAND ${EMULATOR} ${COMMAND} ${ARGS} ${OUTPUT_FLAG} ${OUT_DIR}/run${run}.json RESULT_VARIABLE code OUTPUT_QUIET)
   if(NOT code EQUAL 0)

@@ -624,19 +624,5 @@ TEST(SosRenderer, CompilesOnlyTheProgramsItsSettingsUse) {
   takeGlErrors();
 }
 
-TEST(GpuSosDataset, A4096By2048SosFitsTheMemoryBudget) {
-  // Texture memory is format × size: GL_SRGB8 colour (3 bytes) and R16UI inverse depth (2 bytes) per texel.
-  Scene stars;
-  stars.build();
-  SosDataset d = traceSos(stars, SosParams{}, 64, 32, test::traceOptions(1));
-  const GpuSosDataset small(d);
-  EXPECT_EQ(small.memoryBytes(), 4u * 64 * 32 * (3 + 2));
-  // The same bytes per texel at 4096×2048 (the README's 168 MB) must stay within the 200 MB budget.
-  const double bytesPerTexel = static_cast<double>(small.memoryBytes()) / (4.0 * 64 * 32);
-  EXPECT_LE(bytesPerTexel * 4 * 4096 * 2048, 200e6);
-  const GpuSosDataset floatDepth(d, GpuDepthFormat::Float);  // float depth costs 4 bytes instead of 2
-  EXPECT_EQ(floatDepth.memoryBytes(), 4u * 64 * 32 * (3 + 4));
-}
-
 }  // namespace
 }  // namespace sosvr::gles

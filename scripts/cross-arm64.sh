@@ -55,4 +55,12 @@ cd build-arm64
 # GL tests test what the native run's shaders share with these; they took 1973 test-seconds here, about 16 minutes.
 # Options after the script name go to both ctest runs.
 ctest -j2 --output-on-failure -L cpu ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-cpu.xml"} "$@"
-ctest -j2 --output-on-failure -L gl -R "$ARM64_GL_TESTS" ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-gl.xml"} "$@"
+# `sosvr selftest` takes as long under qemu as the other GL tests together (182 s against 199 s here), and a fresh
+# tree gives ctest no costs to order by: it runs on one core while the rest run on the other.
+ctest --output-on-failure -L gl -R '^cli\.selftest$' ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-selftest.xml"} "$@" &
+selftest=$!
+status=0
+ctest --output-on-failure -L gl -R "$ARM64_GL_TESTS" -E '^cli\.selftest$' ${SOSVR_JUNIT_DIR:+--output-junit "$SOSVR_JUNIT_DIR/arm64-gl.xml"} "$@" \
+  || status=$?
+wait "$selftest" || status=$?
+exit "$status"

@@ -9,7 +9,9 @@ cd "$(dirname "$0")/.."
 SOSVR_WITH_CLANG=1 ./scripts/setup.sh
 
 # The xr tests talk to the Monado of the plain build tree (scripts/build-monado.sh), built once, not instrumented.
+# Reports need file and line, not full debug information: -gline-tables-only compiles faster than -g.
 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
   -DSOSVR_FUZZ=ON -DSOSVR_BUILD_TESTS=ON -DSOSVR_BUILD_BENCH=OFF -DSOSVR_WERROR=ON \
   -DSOSVR_MONADO_MANIFEST="$PWD/build/monado/build/openxr_monado-dev.json"
 cmake --build build-san -j2

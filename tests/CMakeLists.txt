@@ -231,6 +231,18 @@ function(sosvr_add_cli_test name label expected_code regex)
   endif()
 endfunction()
 
+# sosvr_add_cli_check(NAME LABEL SCRIPT JSON_FILE ARGS...): cli/SCRIPT.cmake runs sosvr with ARGS in the test's own
+# folder (${OUT}) and holds the JSON_FILE it writes to what the command claims, beyond its format.
+function(sosvr_add_cli_check name label script json_file)
+  set(work_dir ${CLI_OUT_ROOT}/${name})
+  string(REPLACE "${OUT}" "${work_dir}" args "${ARGN}")
+  string(REPLACE "${OUT}" "${work_dir}" json_file "${json_file}")
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" "-DARGS=${args}"
+            -DWORK_DIR=${work_dir} -DJSON_FILE=${json_file} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT ${SOSVR_CLI_TIMEOUT})
+endfunction()
+
 sosvr_add_cli_test(help cpu 0 "probe" --help)
 sosvr_add_cli_test(probe_help cpu 0 "--no-extensions" probe --help)
 sosvr_add_cli_test(no_subcommand cpu 2 "sosvr: .*subcommand")
@@ -389,7 +401,7 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 
 # sosvr analyze: what the room dataset needs at a small eye, and the cheapest setting within the loss.
-sosvr_add_cli_test(analyze_room gl 0 "needs 6-DoF.*cheapest within 0.50 dB of the paper default: "
+sosvr_add_cli_check(analyze_room gl analyze_room ${OUT}/analyze.json
   analyze --sos ${CLI_FIXTURES}/room --size 32x32 --views 1 --json ${OUT}/analyze.json)
 sosvr_add_cli_test(analyze_unwritable_json cpu 1 "sosvr analyze: .*no_such_folder/a.json: cannot be written: folder .*no_such_folder does not exist"
   analyze --sos ${CLI_FIXTURES}/room --json ${OUT}/no_such_folder/a.json)
@@ -415,7 +427,7 @@ sosvr_add_cli_test(import_blender_missing_frame cpu 1 "sosvr import-blender: .*b
 unset(CLI_ABSENT)
 sosvr_add_cli_test(eval_unknown_scene cpu 1 "unknown scene 'moon'" eval --scene moon)
 sosvr_add_cli_test(eval_bad_region cpu 2 "--region" eval --all --region everywhere)
-sosvr_add_cli_test(bench_quick gl 0 "default .*fastest .*floor .* ms per stereo frame"
+sosvr_add_cli_check(bench_quick gl bench_quick ${OUT}/bench.json
   bench --sos-size 128x64 --size 40x48 --repeats 1 --quick --json ${OUT}/bench.json --plot ${OUT}/bench.png)
 sosvr_add_cli_test(bench_bad_plot gl 1 "plots are written as .svg or .png"
   bench --sos-size 64x32 --size 16x16 --repeats 1 --quick --plot ${OUT}/bench.gif)
@@ -499,7 +511,7 @@ math(EXPR SOAK_FRAMES "2000 / ${SOSVR_TIME_FACTOR}")
 # CLI_SCALE_FRAMES: a slower driver's run (SOSVR_TIME_FACTOR, scripts/test-softpipe.sh) divides --frames by its factor.
 set(CLI_SCALE_FRAMES ON)
 sosvr_add_cli_test(soak_small gl 0 "[0-9]+ stereo frames at 32x32 .* 0 GL errors"
-  soak --frames ${SOAK_FRAMES} --warmup 100 --size 32x32 --scene-size 128x64 --max-gl-errors 0 --max-rss-growth-kb 1024
+  soak --frames ${SOAK_FRAMES} --warmup 100 --size 32x32 --scene-size 64x32 --max-gl-errors 0 --max-rss-growth-kb 1024
   --json ${OUT}/soak.json)
 unset(CLI_SCALE_FRAMES)
 # 20 s on llvmpipe; the ctest limit only catches a hang.

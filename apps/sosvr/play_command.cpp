@@ -116,6 +116,8 @@ void report(const PlayOptions& o, const gles::SequencePlayer& player, bool realt
   doc["content_frames_shown"] = counts.contentFramesShown;
   doc["held"] = counts.held;
   doc["dropped"] = counts.dropped;
+  doc["last_display_s"] = static_cast<double>(player.lastDisplayNs()) * 1e-9;  // the clock the content follows
+  doc["last_due_frame"] = player.lastDueFrame();
   addPercentiles("decode", times.decodeMs, doc);
   addPercentiles("upload", times.uploadMs, doc);
   addPercentiles("render", times.renderMs, doc);
@@ -262,7 +264,7 @@ Command addPlayCommand(CLI::App& parent) {
   sub->add_option("--frames", o->frames, "Display frames to play (at most; default the trajectory's or 90)")->check(CLI::Range(1, 10000000));
   sub->add_flag("--headless", o->headless, "Render offscreen (EGL surfaceless) instead of in a window");
   sub->add_option("--out", o->out, "Folder of display frames' eye images (replaced only when complete)");
-  sub->add_option("--json", o->json, "Counts and timings: display_frames, content_frames_shown, held, dropped, decode/upload/render_ms_p50/p99");
+  sub->add_option("--json", o->json, "Counts and timings: display_frames, content_frames_shown, held, dropped, last_display_s, last_due_frame, decode/upload/render_ms_p50/p99");
   sub->add_option("--size", o->size, "Eye image size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
   sub->add_option("--fov", o->fov, "Field of view L,R,U,D in degrees")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
   sub->add_option("--eye", o->eye, "Which eyes")->capture_default_str()->check(CLI::IsMember({"left", "right", "both"}));

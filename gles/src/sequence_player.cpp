@@ -66,6 +66,8 @@ void SequencePlayer::takeAndUpload(std::int64_t due) {
 
 PlaybackFrame SequencePlayer::step(std::int64_t displayNs, const std::function<void(SosRenderer&)>& draw) {
   const std::int64_t due = clock_.dueFrame(displayNs);
+  lastDisplayNs_ = displayNs;
+  lastDue_ = due;
   decoder_->skipBefore(due);  // frames before it can no longer be shown
   PlaybackFrame out;
   const std::int64_t before = newestUploaded_;

@@ -1,6 +1,8 @@
 // `sosvr play` in a window: the real tool on a private Xvfb plays a video sequence in real time along the head
 // motion (the synthetic sway, or a recorded headset's) until the motion ends, or until the viewer presses Escape or
 // closes the window, with its pacing counts.
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -63,19 +65,25 @@ test::XvfbServer* PlayWindow::server_ = nullptr;
 
 TEST_F(PlayWindow, PlaysInRealTimeUntilTheMotionEnds) {
   // 180 poses at 90 Hz: two seconds of wall-clock playback.
+  const auto started = std::chrono::steady_clock::now();
   const test::ToolRun run = startSynthetic("180")->wait(120);
+  const double ranSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("window 160x80"), std::string::npos) << run.out;
   const nlohmann::json doc = readJson(json());
   EXPECT_TRUE(doc["realtime"].get<bool>());
   EXPECT_GE(doc["display_frames"].get<int>(), 1);
   EXPECT_GE(doc["content_frames_shown"].get<int>(), 1);
-  // The content moved on with the wall clock, however few display frames llvmpipe managed: the frames shown and
-  // skipped are the 30 fps content frames due over the motion's 2 s (60), less those due after the last display
-  // frame began (54 measured at 17 display frames); 30 unless one frame took a whole second.
+  // The content followed the wall clock, however few display frames the driver managed (no speed assumed): each
+  // content frame due by the last display frame was shown or dropped, that frame is the one due at its time on the
+  // steady clock at 30 fps, and the 2 s of motion kept the player running for at least 2 s of the test's own clock.
   const int passed = doc["content_frames_shown"].get<int>() + doc["dropped"].get<int>();
-  EXPECT_GE(passed, 30) << doc.dump();
-  EXPECT_LE(passed, 61) << doc.dump();
+  const int lastDue = doc["last_due_frame"].get<int>();
+  const double lastAt = doc["last_display_s"].get<double>();
+  EXPECT_EQ(passed, lastDue + 1) << doc.dump();
+  EXPECT_EQ(lastDue, static_cast<int>(std::floor(lastAt * 30.0))) << doc.dump();
+  EXPECT_LE(lastAt, 2.0) << doc.dump();
+  EXPECT_GE(ranSeconds, 2.0);
 }
 
 // A recorded headset (the Rift DK2 capture of a head turn) drives the head, for the capture's length.

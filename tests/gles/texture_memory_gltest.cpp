@@ -29,6 +29,18 @@ double residentBytes() {
   return read == 2 ? static_cast<double>(resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) : -1.0;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 bool texturesLiveInProcessMemory() {
   const std::string renderer = probeCapabilities().renderer;
   return renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
@@ -47,6 +59,8 @@ double measuredBytesPerTexel(GLenum internalFormat, GLenum format, GLenum type, 
 
 TEST(TextureMemory, TheDatasetsReportedBytesAreWhatTheDriverHolds) {
   if (!texturesLiveInProcessMemory()) GTEST_SKIP() << "textures are in GPU memory on " << probeCapabilities().renderer;
+  // ASan's shadow memory grows with every allocation, the driver's included: resident growth is not storage there.
+  if (kAddressSanitizer) GTEST_SKIP() << "under AddressSanitizer resident memory counts its shadow too";
   // Each format as GpuSosDataset uploads it: sRGB8 colour, 16-bit inverse depth codes, float depth. Measured on
   // llvmpipe and softpipe (Mesa 22.3): 4.01, 2.00 and 4.00 bytes (sRGB8 is stored as RGBX).
   const double srgb8 = measuredBytesPerTexel(GL_SRGB8, GL_RGB, GL_UNSIGNED_BYTE, 3);

@@ -30,11 +30,14 @@ class Window : public testing::Test {
 };
 test::XvfbServer* Window::server_ = nullptr;
 
+// Polls until `count` events have arrived. X events take milliseconds; the 60 s limit is for a hang only (a loaded
+// machine or a sanitizer build can delay them past the fixed second this waited before).
 std::vector<WindowEvent> waitForEvents(X11Window& window, size_t count) {
   std::vector<WindowEvent> all;
-  for (int k = 0; k < 500 && all.size() < count; ++k) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (all.size() < count && std::chrono::steady_clock::now() < deadline) {
     for (const auto& e : window.pollEvents()) all.push_back(e);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (all.size() < count) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return all;
 }

@@ -211,47 +211,55 @@ int Scene::buildNode(std::vector<int>& items, int begin, int end) {
   return index;
 }
 
-std::optional<Hit> Scene::intersect(const dvec3& o, const dvec3& d, double tMin, double tMax) const {
-  Hit best, candidate;
+// Walks the hierarchy for hits in (tMin, tMax): the nearest into `best`, or with `anyHit` (best null) returns at the
+// first, which a shadow ray needs and which spares it the rest of the walk.
+bool Scene::walk(const dvec3& o, const dvec3& d, double tMin, double tMax, Hit* best) const {
+  Hit candidate;
   bool found = false;
+  const auto take = [&](const SceneObject& object) {
+    found = true;
+    if (!best) return;
+    *best = candidate;
+    best->material = object.material;
+    tMax = candidate.t;
+  };
   for (int i : unbounded_) {
-    if (hitShape(objects[static_cast<size_t>(i)].shape, o, d, tMin, tMax, candidate)) {
-      best = candidate;
-      best.material = objects[static_cast<size_t>(i)].material;
-      tMax = candidate.t;
-      found = true;
+    const SceneObject& object = objects[static_cast<size_t>(i)];
+    if (hitShape(object.shape, o, d, tMin, tMax, candidate)) {
+      take(object);
+      if (!best) return true;
     }
   }
-  if (!nodes_.empty()) {
-    const dvec3 invD = 1.0 / d;
-    int stack[64];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& node = nodes_[static_cast<size_t>(stack[--top])];
-      if (!hitAabb(node.lo, node.hi, o, invD, tMin, tMax)) continue;
-      if (node.left < 0) {
-        for (int k = node.first; k < node.first + node.count; ++k) {
-          const SceneObject& object = objects[static_cast<size_t>(leafObjects_[static_cast<size_t>(k)])];
-          if (hitShape(object.shape, o, d, tMin, tMax, candidate)) {
-            best = candidate;
-            best.material = object.material;
-            tMax = candidate.t;
-            found = true;
-          }
+  if (nodes_.empty()) return found;
+  const dvec3 invD = 1.0 / d;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[static_cast<size_t>(stack[--top])];
+    if (!hitAabb(node.lo, node.hi, o, invD, tMin, tMax)) continue;
+    if (node.left < 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const SceneObject& object = objects[static_cast<size_t>(leafObjects_[static_cast<size_t>(k)])];
+        if (hitShape(object.shape, o, d, tMin, tMax, candidate)) {
+          take(object);
+          if (!best) return true;
         }
-      } else {
-        stack[top++] = node.left;
-        stack[top++] = node.right;
       }
+    } else {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
     }
   }
-  if (!found) return std::nullopt;
+  return found;
+}
+
+std::optional<Hit> Scene::intersect(const dvec3& o, const dvec3& d, double tMin, double tMax) const {
+  Hit best;
+  if (!walk(o, d, tMin, tMax, &best)) return std::nullopt;
   return best;
 }
 
-bool Scene::occluded(const dvec3& o, const dvec3& d, double tMin, double tMax) const {
-  return intersect(o, d, tMin, tMax).has_value();
-}
+bool Scene::occluded(const dvec3& o, const dvec3& d, double tMin, double tMax) const { return walk(o, d, tMin, tMax, nullptr); }
 
 }  // namespace sosvr

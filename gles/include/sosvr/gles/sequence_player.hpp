@@ -63,6 +63,10 @@ class SequencePlayer {
 
   const PacingCounts& counts() const { return pacer_.counts(); }
   PlaybackTimes times() const;
+  /// The last step's display time and the content frame due then (−1 before the first step): what the counts add up
+  /// to, shown or dropped, is every frame due by then.
+  std::int64_t lastDisplayNs() const { return lastDisplayNs_; }
+  std::int64_t lastDueFrame() const { return lastDue_; }
 
  private:
   void uploadFrame(DecodedSosFrame&& frame);
@@ -75,6 +79,7 @@ class SequencePlayer {
   std::unique_ptr<SequenceUpload> upload_;
   std::unique_ptr<SosRenderer> renderer_;
   std::int64_t newestUploaded_ = -1;
+  std::int64_t lastDisplayNs_ = -1, lastDue_ = -1;
   DurationHistogram uploadMs_, renderMs_;
 };
 

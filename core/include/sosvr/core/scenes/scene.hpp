@@ -105,6 +105,7 @@ class Scene {
     int first = 0, count = 0;   ///< leaf: range in leafObjects_
   };
   int buildNode(std::vector<int>& items, int begin, int end);
+  bool walk(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax, Hit* best) const;
 
   std::vector<Node> nodes_;
   std::vector<int> leafObjects_;

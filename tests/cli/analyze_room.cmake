@@ -1,0 +1,35 @@
+# `sosvr analyze` of the room dataset (ARGS, writing JSON_FILE), held to what it claims rather than its format: the
+# room needs 6-DoF, the setting it picks is within the loss it allows and no setting within that loss is cheaper,
+# each point's loss is against the paper default, and the default's PSNR is the one measured here.
+include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+run_json_command(json ${JSON_FILE} ${COMMAND} ${ARGS})
+
+json_get(dof "${json}" degrees_of_freedom)
+expect(dof EQUAL 6 "the room's parallax needs 6-DoF, analyze says ${dof}")
+json_get(max_loss "${json}" max_loss_db)
+json_get(cheapest_name "${json}" cheapest name)
+json_get(cheapest_loss "${json}" cheapest loss_db)
+json_get(cheapest_ms "${json}" cheapest frame_ms)
+expect(NOT cheapest_loss GREATER max_loss "the cheapest setting '${cheapest_name}' loses ${cheapest_loss} dB, over ${max_loss}")
+
+json_get(first "${json}" points 0 name)
+json_get(first_loss "${json}" points 0 loss_db)
+json_get(default_psnr "${json}" points 0 psnr)
+expect(first STREQUAL "default" "the first point is '${first}', not the paper default the losses are against")
+expect(first_loss EQUAL 0 "the default's own loss is ${first_loss}")
+# Measured: 27.10 dB on llvmpipe, 27.07 on softpipe (a 32x32 eye of the 64x32 fixture against its 32x24 stored views); the
+# 0.6 dB margin covers another driver's rounding, while a lookup a texel off costs more than 1 dB here.
+expect(default_psnr GREATER 26.5 "the default's PSNR is ${default_psnr} dB, measured 27.10")
+
+string(JSON count LENGTH "${json}" points)
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  json_get(name "${json}" points ${i} name)
+  json_get(loss "${json}" points ${i} loss_db)
+  json_get(ms "${json}" points ${i} frame_ms)
+  if(NOT loss GREATER max_loss)
+    expect(NOT ms LESS cheapest_ms "'${name}' is within the loss (${loss} dB) at ${ms} ms, cheaper than the pick '${cheapest_name}' (${cheapest_ms} ms)")
+  endif()
+endforeach()

@@ -1,0 +1,35 @@
+# `sosvr bench --quick` (ARGS, writing JSON_FILE), held to what it claims rather than its format: knobs that only
+# save work leave every pixel as it was, the quality preset is no worse than the default, the default's PSNR is the
+# one measured here, and each run has a time.
+include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+run_json_command(json ${JSON_FILE} ${COMMAND} ${ARGS})
+
+string(JSON count LENGTH "${json}" runs)
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  json_get(name "${json}" runs ${i} name)
+  json_get(psnr "${json}" runs ${i} psnr)
+  json_get(ms "${json}" runs ${i} frame_ms)
+  string(MAKE_C_IDENTIFIER "${name}" key)
+  set(psnr_${key} ${psnr})
+  expect(ms GREATER 0 "'${name}' has no frame time (${ms} ms)")
+endforeach()
+foreach(run default packed_splat_targets no_closing_mask half_targets preset_quality)
+  if(NOT DEFINED psnr_${run})
+    message(FATAL_ERROR "bench ran no '${run}'")
+  endif()
+endforeach()
+# Measured: 14.85 dB on llvmpipe, 14.84 on softpipe (a 40x48 eye of a 128x64 SOS against 2x2-supersampled truth: coarse,
+# hence low); 0.5 dB below is a bound a real regression crosses (the fastest setting is 13.0).
+expect(psnr_default GREATER 14.35 "the default's PSNR is ${psnr_default} dB, measured 14.85")
+# Packed splat targets and the closing mask change where the work goes, never a pixel (README: the same PSNR).
+expect(psnr_packed_splat_targets EQUAL psnr_default "packed splat targets: ${psnr_packed_splat_targets} dB, the default ${psnr_default}")
+expect(psnr_no_closing_mask EQUAL psnr_default "without the closing mask: ${psnr_no_closing_mask} dB, the default ${psnr_default}")
+# Half-float targets keep 11 bits of distance: within 0.01 dB of the default (README).
+to_micro(half_micro ${psnr_half_targets})
+to_micro(default_micro ${psnr_default})
+math(EXPR half_off "${half_micro} - ${default_micro}")
+expect(half_off GREATER -10000 AND half_off LESS 10000 "half targets: ${psnr_half_targets} dB, the default ${psnr_default}: over 0.01 dB apart")
+expect(NOT psnr_preset_quality LESS psnr_default "the quality preset (${psnr_preset_quality} dB) is worse than the default (${psnr_default})")

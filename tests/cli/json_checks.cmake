@@ -1,0 +1,47 @@
+# Helpers for the CLI tests that hold a command's JSON to what it claims (include()d by those scripts). CMake compares
+# numbers as doubles in if(LESS/GREATER/EQUAL), which is all these checks need.
+
+# json_get(OUT JSON KEY...): the value at the path, failing the test with the path when it is missing.
+function(json_get out json)
+  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
+  if(error)
+    string(REPLACE ";" "." path "${ARGN}")
+    message(FATAL_ERROR "the JSON has no ${path}: ${error}")
+  endif()
+  set(${out} "${value}" PARENT_SCOPE)
+endfunction()
+
+# expect(CONDITION... MESSAGE): fails the test with MESSAGE unless if(CONDITION) holds. Every failure is reported
+# (not only the first): the test fails at the end (json_checks_done).
+macro(expect)
+  set(expect_args ${ARGN})
+  list(POP_BACK expect_args expect_message)
+  if(NOT (${expect_args}))
+    message(SEND_ERROR "${expect_message}")
+  endif()
+endmacro()
+
+# run_json_command(OUT_JSON FILE COMMAND...): runs the command (under EMULATOR when set), fails on a non-zero exit,
+# and reads FILE, which it wrote.
+function(run_json_command out file)
+  execute_process(COMMAND ${EMULATOR} ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "exit code ${code}\n${output}")
+  endif()
+  file(READ "${file}" json)
+  set(${out} "${json}" PARENT_SCOPE)
+endfunction()
+
+# to_micro(OUT VALUE): a decimal number as an integer count of millionths (truncated), for the differences that
+# if() cannot take; CMake's math() is integer only.
+function(to_micro out value)
+  if(NOT value MATCHES "^(-?)([0-9]+)(\\.([0-9]*))?$")
+    message(FATAL_ERROR "to_micro: '${value}' is not a plain decimal number")
+  endif()
+  set(sign "${CMAKE_MATCH_1}")
+  set(whole "${CMAKE_MATCH_2}")
+  string(SUBSTRING "${CMAKE_MATCH_4}000000" 0 6 fraction)
+  string(REGEX REPLACE "^0+([0-9])" "\\1" fraction "${fraction}")
+  math(EXPR micro "${whole} * 1000000 + ${fraction}")
+  set(${out} "${sign}${micro}" PARENT_SCOPE)
+endfunction()

@@ -23,9 +23,8 @@ expect(first_loss EQUAL 0 "the default's own loss is ${first_loss}")
 # 0.6 dB margin covers another driver's rounding, while a lookup a texel off costs more than 1 dB here.
 expect(default_psnr GREATER 26.5 "the default's PSNR is ${default_psnr} dB, measured 27.10")
 
-string(JSON count LENGTH "${json}" points)
-math(EXPR last "${count} - 1")
-foreach(i RANGE ${last})
+json_indices(indices "${json}" points)
+foreach(i IN LISTS indices)
   json_get(name "${json}" points ${i} name)
   json_get(loss "${json}" points ${i} loss_db)
   json_get(ms "${json}" points ${i} frame_ms)

@@ -1,14 +1,33 @@
 # Helpers for the CLI tests that hold a command's JSON to what it claims (include()d by those scripts). CMake compares
 # numbers as doubles in if(LESS/GREATER/EQUAL), which is all these checks need.
 
-# json_get(OUT JSON KEY...): the value at the path, failing the test with the path when it is missing.
-function(json_get out json)
-  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
+# json_query(OUT GET|LENGTH|TYPE JSON KEY...): string(JSON)'s answer at the path, failing the test naming the path when
+# it is missing. json_get(OUT JSON KEY...) is the value there.
+function(json_query out mode json)
+  string(JSON value ERROR_VARIABLE error ${mode} "${json}" ${ARGN})
   if(error)
     string(REPLACE ";" "." path "${ARGN}")
     message(FATAL_ERROR "the JSON has no ${path}: ${error}")
   endif()
   set(${out} "${value}" PARENT_SCOPE)
+endfunction()
+
+function(json_get out json)
+  json_query(value GET "${json}" ${ARGN})
+  set(${out} "${value}" PARENT_SCOPE)
+endfunction()
+
+# json_indices(OUT JSON KEY...): 0 to n-1 for the array at the path (an empty list for an empty array).
+function(json_indices out json)
+  json_query(count LENGTH "${json}" ${ARGN})
+  set(indices "")
+  if(count GREATER 0)
+    math(EXPR last "${count} - 1")
+    foreach(i RANGE ${last})
+      list(APPEND indices ${i})
+    endforeach()
+  endif()
+  set(${out} "${indices}" PARENT_SCOPE)
 endfunction()
 
 # expect(CONDITION... MESSAGE): fails the test with MESSAGE unless if(CONDITION) holds. Every failure is reported

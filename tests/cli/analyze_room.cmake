@@ -19,8 +19,8 @@ json_get(first_loss "${json}" points 0 loss_db)
 json_get(default_psnr "${json}" points 0 psnr)
 expect(first STREQUAL "default" "the first point is '${first}', not the paper default the losses are against")
 expect(first_loss EQUAL 0 "the default's own loss is ${first_loss}")
-# Measured: 27.10 dB on llvmpipe, 27.07 on softpipe (a 32x32 eye of the 64x32 fixture against its 32x24 stored views); the
-# 0.6 dB margin covers another driver's rounding, while a lookup a texel off costs more than 1 dB here.
+# Measured: 27.10 dB on llvmpipe, 27.07 on softpipe (a 32x32 eye of the 64x32 fixture against the room traced there); the
+# 0.6 dB margin is twenty times the two drivers' difference.
 expect(default_psnr GREATER 26.5 "the default's PSNR is ${default_psnr} dB, measured 27.10")
 
 json_indices(indices "${json}" points)

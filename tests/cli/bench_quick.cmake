@@ -21,7 +21,7 @@ foreach(run default packed_splat_targets no_closing_mask half_targets preset_qua
   endif()
 endforeach()
 # Measured: 14.85 dB on llvmpipe, 14.84 on softpipe (a 40x48 eye of a 128x64 SOS against 2x2-supersampled truth: coarse,
-# hence low); 0.5 dB below is a bound a real regression crosses (the fastest setting is 13.0).
+# hence low); the bound, 0.5 dB below, is still above the fastest setting's 13.0 dB: a default that fell to its quality fails.
 expect(psnr_default GREATER 14.35 "the default's PSNR is ${psnr_default} dB, measured 14.85")
 # Packed splat targets and the closing mask change where the work goes, never a pixel (README: the same PSNR).
 expect(psnr_packed_splat_targets EQUAL psnr_default "packed splat targets: ${psnr_packed_splat_targets} dB, the default ${psnr_default}")

@@ -81,6 +81,7 @@ struct Run {
   std::string name;
   RenderSettings settings;
   double frameMs = 0.0, psnr = 0.0;
+  double floorMs = 0.0;  ///< the mean of the floors measured just before and just after this run
   std::map<std::string, double> stagesMs;
   std::map<std::string, gles::StageWork> work;  ///< per stage, a stereo frame's (empty where the driver cannot count)
   std::size_t targetBytes = 0;  ///< render targets after this run's frames
@@ -246,6 +247,20 @@ int runBench(const BenchOptions& o) {
     return *rendererWithLevels;
   };
   const bool counting = gles::FragmentCounter::supported();
+  // The floor drifts with the machine's load over a sweep that takes minutes: it is measured before the first run and
+  // after every run, and each run is set against the mean of the two floors either side of it.
+  gles::FloorPass floor(gpu);
+  auto measureFloor = [&] {
+    std::vector<double> frames;
+    for (int rep = 0; rep < o.repeats + 1; ++rep) {
+      double f = 0.0;
+      for (const auto& eye : eyes) f += floor.render(eye);
+      if (rep > 0) frames.push_back(f);
+    }
+    return median(frames);
+  };
+  measureFloor();  // warm-up: the floor's program and the first touch of the textures
+  std::vector<double> floors{measureFloor()};
   {
     ProgressBar bar("bench");
     for (size_t r = 0; r < runs.size(); ++r) {
@@ -272,17 +287,13 @@ int runBench(const BenchOptions& o) {
       run.psnr = psnrSum / static_cast<double>(eyes.size());
       run.targetBytes = runRenderer.targetMemoryBytes();
       if (counting) run.work = countWork(runRenderer, eyes, run.settings);
+      floors.push_back(measureFloor());
+      run.floorMs = 0.5 * (floors[r] + floors[r + 1]);
       bar.update((r + 1.0) / runs.size());
     }
   }
-  std::vector<double> floors;
-  gles::FloorPass floor(gpu);
-  for (int rep = 0; rep < o.repeats + 1; ++rep) {
-    double f = 0.0;
-    for (const auto& eye : eyes) f += floor.render(eye);
-    if (rep > 0) floors.push_back(f);
-  }
   const double floorMs = median(floors);
+  const auto [lowestFloor, highestFloor] = std::minmax_element(floors.begin(), floors.end());
   // The point floor at the default's splat: as many one-pixel points as it rasterizes, reading nothing.
   const std::uint64_t defaultPoints = counting ? runs[0].work["splat"].points : 0;
   std::vector<double> pointFloors;
@@ -302,7 +313,7 @@ int runBench(const BenchOptions& o) {
   std::printf("| run | frame ms | x floor | PSNR dB | splat | closing | merge | holefill | resolve | targets MB | front |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& run : runs) {
-    std::printf("| %s | %.0f | %.1f | %.2f |", run.name.c_str(), run.frameMs, run.frameMs / floorMs, run.psnr);
+    std::printf("| %s | %.0f | %.1f | %.2f |", run.name.c_str(), run.frameMs, run.frameMs / run.floorMs, run.psnr);
     for (const gles::Stage s : gles::kStages) {
       const auto it = run.stagesMs.find(gles::stageName(s));
       std::printf(" %.0f |", it == run.stagesMs.end() ? 0.0 : it->second);
@@ -311,8 +322,9 @@ int runBench(const BenchOptions& o) {
   }
   if (counting) printWork(runs);
   else std::printf("work not counted: this driver lacks GL_EXT_float_blend\n");
-  std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame; stage times %s\n", floorMs,
-              renderer.timingMethod());
+  std::printf("floor (one sampling pass per panorama per eye): %.1f ms per stereo frame, the median of %zu measured around the runs "
+              "(%.1f to %.1f ms, a spread of %.0f%%: each run's x floor is against the two either side of it); stage times %s\n",
+              floorMs, floors.size(), *lowestFloor, *highestFloor, 100.0 * (*highestFloor - *lowestFloor) / floorMs, renderer.timingMethod());
   if (defaultPoints > 0)
     std::printf("point floor (the default's %.2f M rasterized splat points, one pixel each, reading nothing): %.1f ms per stereo frame, %.0f%% "
                 "of its splat, %.1fx the floor\n",
@@ -323,17 +335,19 @@ int runBench(const BenchOptions& o) {
   if (!o.json.empty()) {
     nlohmann::json doc;
     doc["floor_ms"] = floorMs;
+    doc["floors_ms"] = floors;  // before the first run, then after each
     if (defaultPoints > 0) doc["point_floor"] = {{"ms", pointFloorMs}, {"points", defaultPoints}};
-    doc["default"] = {{"frame_ms", runs[0].frameMs}, {"frame_over_floor", runs[0].frameMs / floorMs}, {"psnr", runs[0].psnr},
+    doc["default"] = {{"frame_ms", runs[0].frameMs}, {"frame_over_floor", runs[0].frameMs / runs[0].floorMs}, {"psnr", runs[0].psnr},
                       {"target_bytes", runs[0].targetBytes}};
     doc["presets"] = nlohmann::json::array();
     for (const auto& run : runs) {
       doc["runs"].push_back({{"name", run.name}, {"knobs", knobsJsonOf(run.settings)}, {"frame_ms", run.frameMs},
+                             {"floor_ms", run.floorMs}, {"frame_over_floor", run.frameMs / run.floorMs},
                              {"stages_ms", run.stagesMs}, {"psnr", run.psnr}, {"pareto", run.pareto},
                              {"target_bytes", run.targetBytes}, {"work", workJson(run.work)}});
       if (!run.preset.empty())
         doc["presets"].push_back({{"name", run.preset}, {"knobs", knobsJsonOf(run.settings)}, {"frame_ms", run.frameMs},
-                                  {"frame_over_floor", run.frameMs / floorMs}, {"psnr", run.psnr}, {"target_bytes", run.targetBytes}});
+                                  {"frame_over_floor", run.frameMs / run.floorMs}, {"psnr", run.psnr}, {"target_bytes", run.targetBytes}});
     }
     doc["renderer"] = caps.renderer;
     doc["startup_ms"] = {{"decode", startup.decodeMs}, {"convert", startup.convertMs}, {"upload", startup.uploadMs},

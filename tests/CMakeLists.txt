@@ -326,6 +326,13 @@ sosvr_add_cli_test(render_needs_a_source cpu 1 "exactly one of --sos DIR or --sc
 sosvr_add_cli_test(render_frame_of_a_traced_scene cpu 1 "frame 2 of a traced scene \\(it has frame 0 only" render --scene study --frame 2 --out ${OUT}/render_none.png)
 sosvr_add_cli_test(render_negative_frame cpu 2 "--frame" render --scene study --frame -1 --out ${OUT}/render_none.png)
 sosvr_add_cli_test(render_bad_knob cpu 2 "--depth-downsample" render --scene room --depth-downsample 3)
+sosvr_add_cli_test(render_settings_with_preset cpu 2 "--settings excludes --preset|--preset excludes --settings"
+  render --scene room --settings ${OUT}/s.json --preset fast --out ${OUT}/render_none.png)
+sosvr_add_cli_test(render_settings_missing cpu 1 "sosvr render: .*nowhere.json: " render --scene room --settings ${OUT}/nowhere.json
+  --out ${OUT}/render_none.png)
+file(WRITE ${CLI_INPUTS}/settings_bad_knob.json "{\"cheapest\": {\"knobs\": {\"eye_scale\": 9}}}\n")
+sosvr_add_cli_test(render_settings_bad_knob cpu 1 "sosvr render: .*settings_bad_knob.json: settings: eye_scale \\(--eye-scale\\) must be"
+  render --scene room --settings ${CLI_INPUTS}/settings_bad_knob.json --out ${OUT}/render_none.png)
 sosvr_add_cli_test(render_bad_eye_scale cpu 2 "--eye-scale: must be in .0, 1. or 2 to 4, not .0\\.01x" render --scene room --eye-scale 0.01x)
 sosvr_add_cli_test(render_bad_max_point_size cpu 2 "--max-point-size: must be 1 to 64, not .65" render --scene room --max-point-size 65)
 sosvr_add_cli_test(render_bad_hole_fill_source cpu 2 "--hole-fill-from: must be all or background, not .foreground" render --scene room --hole-fill-from foreground)

@@ -107,6 +107,9 @@ int runAnalyze(const AnalyzeOptions& o) {
     std::printf("cheapest within %.2f dB of the paper default: %s, %.0f ms per eye (%.1fx the default's speed), %.2f dB: %s\n",
                 o.maxLoss, best.point.name.c_str(), best.frameMs, measured.front().frameMs / best.frameMs, best.psnr,
                 describeKnobs(best.point.settings).c_str());
+    const std::string options = knobsCommandLine(best.point.settings);
+    std::printf("to render with it: sosvr render --sos %s%s%s%s\n", o.sos.c_str(), options.empty() ? "" : " ", options.c_str(),
+                o.json.empty() ? "" : (" (or --settings " + o.json + ")").c_str());
     doc["views"] = o.views;
     doc["max_loss_db"] = o.maxLoss;
     for (const auto& m : measured) doc["points"].push_back(measuredJson(m, reference));

@@ -1,21 +1,49 @@
 #include "render_knobs.hpp"
 
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/error.hpp"
 #include "sosvr/core/render/knob_table.hpp"
 #include "sosvr/core/render/render_presets.hpp"
 
 namespace sosvr::app {
 
+namespace {
+
+RenderSettings readSettingsFile(const std::string& path) {
+  const std::vector<std::byte> bytes = readFileBytes(path);
+  try {
+    return knobsFromSettingsJson(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  } catch (const Error& e) {
+    throw Error(path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
 RenderSettings RenderKnobs::settings() const {
-  RenderSettings s = preset.empty() ? RenderSettings{} : renderPreset(preset).settings;
+  RenderSettings s = !settingsFile.empty() ? readSettingsFile(settingsFile)
+                     : preset.empty()      ? RenderSettings{}
+                                           : renderPreset(preset).settings;
   for (const auto& [name, text] : given) setKnob(s, knobNamed(name), text);
   s.validate();
   return s;
 }
 
-std::string RenderKnobs::describe() const { return (preset.empty() ? "" : "preset " + preset + ": ") + describeKnobs(settings()); }
+std::string RenderKnobs::describe() const {
+  const std::string from = !settingsFile.empty() ? "settings " + settingsFile + ": " : preset.empty() ? "" : "preset " + preset + ": ";
+  return from + describeKnobs(settings());
+}
 
 void addRenderKnobs(CLI::App& app, RenderKnobs& k) {
-  app.add_option("--preset", k.preset, "Start from a measured point of the speed/accuracy front: quality (supersampled 3x with the footprint-aware lookup: silhouettes blended by coverage; a softer view-dependent blend; holes filled from the background), balanced or fast; knobs given as well apply over it")->check(CLI::IsMember({"quality", "balanced", "fast"}));
+  CLI::Option* preset = app.add_option("--preset", k.preset, "Start from a measured point of the speed/accuracy front: quality (supersampled 3x with the footprint-aware lookup: silhouettes blended by coverage; a softer view-dependent blend; holes filled from the background), balanced or fast; knobs given as well apply over it")->check(CLI::IsMember({"quality", "balanced", "fast"}));
+  app.add_option("--settings", k.settingsFile,
+                 "Start from the knobs in a JSON file: `sosvr analyze --json`'s output (its choice), a bench run or preset, or a knob "
+                 "object; knobs given as well apply over it")
+      ->excludes(preset);
   const RenderSettings defaults;
   for (const Knob& knob : knobTable()) {
     const std::string name(knob.name);

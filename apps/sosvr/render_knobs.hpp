@@ -1,6 +1,6 @@
 #pragma once
 // The renderer's knobs as command-line options, shared by `render`, `eval` and `bench`: one option per row of core's
-// knob table (flag, help, default and range from the row), plus --preset and --gpu-depth.
+// knob table (flag, help, default and range from the row), plus --preset or --settings, and --gpu-depth.
 #include <map>
 #include <string>
 
@@ -12,11 +12,12 @@ namespace sosvr::app {
 
 struct RenderKnobs {
   std::string preset;  ///< empty: each knob's default (the paper's algorithm)
+  std::string settingsFile;  ///< --settings: knobs from a JSON file (knobsFromSettingsJson), instead of a preset
   std::string gpuDepth = "u16";
   std::map<std::string, std::string, std::less<>> given;  ///< knob name -> the text given on the command line
 
-  /// The preset (when given) with the knobs given on the command line over it; throws sosvr::Error naming the knob
-  /// when a value is out of range.
+  /// The preset or the settings file (when given) with the knobs given on the command line over it; throws
+  /// sosvr::Error naming the knob when a value is out of range, or the file and what is wrong with it.
   RenderSettings settings() const;
   /// "preset fast: depth_downsample 2, binning integer, ..." (every knob's value).
   std::string describe() const;

@@ -1,6 +1,7 @@
 # `sosvr analyze` of the room dataset (ARGS, writing JSON_FILE), held to what it claims rather than its format: the
 # room needs 6-DoF, the setting it picks is within the loss it allows and no setting within that loss is cheaper,
-# each point's loss is against the paper default, and the default's PSNR is the one measured here.
+# each point's loss is against the paper default, the default's PSNR is the one measured here, and the choice runs:
+# the command line it prints and `render --settings` of its JSON render with the knobs it measured.
 include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -31,4 +32,22 @@ foreach(i IN LISTS indices)
   if(NOT loss GREATER max_loss)
     expect(NOT ms LESS cheapest_ms "'${name}' is within the loss (${loss} dB) at ${ms} ms, cheaper than the pick '${cheapest_name}' (${cheapest_ms} ms)")
   endif()
+endforeach()
+
+# What it recommends is runnable: the options it prints, and its JSON through --settings, give render its knobs.
+string(REGEX MATCH "cheapest within [0-9.]+ dB of the paper default: [^\n]*dB: ([^\n]*)" line "${json_printed}")
+set(described "${CMAKE_MATCH_1}")
+string(REGEX MATCH "to render with it: sosvr render --sos [^ \n]+([^\n(]*)" line "${json_printed}")
+string(STRIP "${CMAKE_MATCH_1}" options)
+expect(NOT described STREQUAL "" "analyze printed no choice:\n${json_printed}")
+list(FIND ARGS "--sos" at)
+math(EXPR at "${at} + 1")
+list(GET ARGS ${at} sos)
+separate_arguments(option_list UNIX_COMMAND "${options}")
+foreach(source "options;${option_list}" "settings;--settings;${JSON_FILE}")
+  list(POP_FRONT source how)
+  run_command(rendered ${COMMAND} render --sos ${sos} --size 16x16 --eye left ${source} --out ${WORK_DIR}/${how}.png)
+  string(FIND "${rendered}" "${described}" found)
+  string(REPLACE ";" "," shown "${rendered}")  # expect() takes its arguments as a list
+  expect(found GREATER -1 "render with analyze's ${how} did not use its choice '${described}':\n${shown}")
 endforeach()

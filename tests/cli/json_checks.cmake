@@ -30,7 +30,7 @@ function(json_indices out json)
   set(${out} "${indices}" PARENT_SCOPE)
 endfunction()
 
-# expect(CONDITION... MESSAGE): fails the test with MESSAGE unless if(CONDITION) holds. Every failure is reported
+# expect(CONDITION... MESSAGE): fails the test with MESSAGE (which must hold no ";") unless if(CONDITION) holds. Every failure is reported
 # (not only the first): the test fails at the end (json_checks_done).
 macro(expect)
   set(expect_args ${ARGN})
@@ -40,15 +40,23 @@ macro(expect)
   endif()
 endmacro()
 
-# run_json_command(OUT_JSON FILE COMMAND...): runs the command (under EMULATOR when set), fails on a non-zero exit,
-# and reads FILE, which it wrote.
-function(run_json_command out file)
+# run_command(OUT_TEXT COMMAND...): runs the command (under EMULATOR when set), fails on a non-zero exit, and gives
+# what it printed (stdout and stderr).
+function(run_command out)
   execute_process(COMMAND ${EMULATOR} ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE output ERROR_VARIABLE output)
   if(NOT code EQUAL 0)
-    message(FATAL_ERROR "exit code ${code}\n${output}")
+    message(FATAL_ERROR "exit code ${code} from ${ARGN}\n${output}")
   endif()
+  set(${out} "${output}" PARENT_SCOPE)
+endfunction()
+
+# run_json_command(OUT_JSON FILE COMMAND...): run_command, then reads FILE, which the command wrote. The printed text
+# is in OUT_JSON_printed.
+function(run_json_command out file)
+  run_command(output ${ARGN})
   file(READ "${file}" json)
   set(${out} "${json}" PARENT_SCOPE)
+  set(${out}_printed "${output}" PARENT_SCOPE)
 endfunction()
 
 # to_micro(OUT VALUE): a decimal number as an integer count of millionths (truncated), for the differences that

@@ -1,5 +1,6 @@
 // The knob table: every row parses its own text, validates, and round-trips through JSON at its default and at every
 // other value it allows; out-of-range values are named by knob and flag; presets are rows of it.
+#include <algorithm>
 #include <set>
 #include <string>
 #include <vector>
@@ -114,6 +115,47 @@ TEST(KnobTable, PresetsAreRowsOfTheTable) {
   EXPECT_EQ(quality.holeFillFrom, HoleFillFrom::Background);
   quality.holeFillFrom = HoleFillFrom::All;
   EXPECT_EQ(describeKnobs(quality), describeKnobs(RenderSettings{}));  // otherwise the paper's algorithm
+}
+
+// Settings back from a command line as knobsCommandLine writes it, through the table's flags alone (what CLI11 does
+// with them: a switch's flag turns it off).
+RenderSettings fromCommandLine(const std::string& line) {
+  RenderSettings s;
+  std::vector<std::string> words;
+  for (size_t at = 0; at < line.size();) {
+    const size_t end = std::min(line.find(' ', at), line.size());
+    words.push_back(line.substr(at, end - at));
+    at = end + 1;
+  }
+  for (size_t i = 0; i < words.size(); ++i) {
+    const Knob& knob = knobNamed(words[i]);
+    setKnob(s, knob, knob.kind == Knob::Kind::Switch ? "false" : words.at(++i));
+  }
+  return s;
+}
+
+TEST(KnobTable, TheCommandLineOfASettingGivesItBack) {
+  EXPECT_EQ(knobsCommandLine(RenderSettings{}), "");
+  for (const RenderPreset& p : renderPresets())
+    EXPECT_EQ(describeKnobs(fromCommandLine(knobsCommandLine(p.settings))), describeKnobs(p.settings)) << p.name;
+  RenderSettings s;
+  s.eyeScale = 0.5;
+  s.binning = Binning::Integer;
+  s.holeFill = false;
+  EXPECT_EQ(knobsCommandLine(s), "--binning integer --eye-scale 0.5 --no-hole-fill");  // the table's order
+}
+
+TEST(KnobTable, ASettingsFileIsAKnobObjectARunOrAnalyzesChoice) {
+  RenderSettings fast = renderPreset("fast").settings;
+  const std::string knobs = knobsJson(fast);
+  EXPECT_EQ(describeKnobs(knobsFromSettingsJson(knobs)), describeKnobs(fast));
+  EXPECT_EQ(describeKnobs(knobsFromSettingsJson(R"({"name": "fast", "frame_ms": 3.1, "knobs": )" + knobs + "}")), describeKnobs(fast));
+  const std::string analyzed = R"({"degrees_of_freedom": 6, "points": [], "cheapest": {"name": "x", "knobs": )" + knobs + "}}";
+  EXPECT_EQ(describeKnobs(knobsFromSettingsJson(analyzed)), describeKnobs(fast));
+  EXPECT_EQ(errorOf([] { knobsFromSettingsJson("[]"); }), "settings: expected a JSON object");
+  EXPECT_EQ(errorOf([] { knobsFromSettingsJson(R"({"knobs": 4})"); }), "settings: \"knobs\" is not a JSON object");
+  EXPECT_NE(errorOf([] { knobsFromSettingsJson("{"); }).find("settings: not JSON"), std::string::npos);
+  EXPECT_NE(errorOf([] { knobsFromSettingsJson(R"({"eyescale": 0.5})"); }).find("settings: unknown knob 'eyescale'"), std::string::npos);
 }
 
 }  // namespace

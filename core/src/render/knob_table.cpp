@@ -261,6 +261,38 @@ RenderSettings knobsFromJson(std::string_view json) {
   return s;
 }
 
+RenderSettings knobsFromSettingsJson(std::string_view json) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(json);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("settings: not JSON (") + e.what() + ")");
+  }
+  if (!doc.is_object()) throw Error("settings: expected a JSON object");
+  const nlohmann::json* knobs = &doc;
+  if (doc.contains("cheapest")) knobs = &doc["cheapest"];  // analyze's choice
+  if (knobs->is_object() && knobs->contains("knobs")) knobs = &(*knobs)["knobs"];
+  if (!knobs->is_object()) throw Error("settings: \"knobs\" is not a JSON object");
+  try {
+    return knobsFromJson(knobs->dump());
+  } catch (const Error& e) {
+    throw Error(std::string("settings: ") + e.what());
+  }
+}
+
+std::string knobsCommandLine(const RenderSettings& settings) {
+  const RenderSettings defaults;
+  std::string out;
+  for (const Knob& knob : knobRows()) {
+    const std::string value = knob.get(settings);
+    if (value == knob.get(defaults)) continue;
+    if (!out.empty()) out.push_back(' ');
+    out.append(knob.flag);
+    if (knob.kind != Kind::Switch) out.append(" ").append(value);
+  }
+  return out;
+}
+
 RenderSettings knobsFromPairs(std::span<const std::pair<std::string_view, std::string_view>> pairs) {
   RenderSettings s;
   for (const auto& [name, value] : pairs) setKnob(s, knobNamed(name), value);

@@ -54,6 +54,13 @@ std::string knobsJson(const RenderSettings& settings);
 /// Default settings with the knobs a JSON object names set (others keep their defaults); throws sosvr::Error naming
 /// an unknown key or a bad value.
 RenderSettings knobsFromJson(std::string_view json);
+/// The knobs a settings file holds (`--settings F.json`): a knob object as knobsJson writes it, an object whose "knobs"
+/// are one (a bench run or preset), or `sosvr analyze --json`'s output (its choice, "cheapest"). Throws sosvr::Error
+/// "settings: ..." naming what is wrong.
+RenderSettings knobsFromSettingsJson(std::string_view json);
+/// The options that give `settings` from the defaults, in the table's order: "--eye-scale 0.5 --binning integer"
+/// (only the knobs that differ; a switch that is off is its flag); empty for the defaults.
+std::string knobsCommandLine(const RenderSettings& settings);
 /// Default settings with name=value pairs applied in order (the presets' rows).
 RenderSettings knobsFromPairs(std::span<const std::pair<std::string_view, std::string_view>> pairs);
 

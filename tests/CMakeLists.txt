@@ -55,6 +55,7 @@ sosvr_add_test(core_dataset_test LABEL cpu SOURCES
   core/quality_summary_test.cpp
   core/rating_screen_test.cpp
   core/ray_tracer_test.cpp
+  core/scene_determinism_test.cpp
   core/reference_renderer_test.cpp
   core/hole_fill_test.cpp
   core/supersampling_test.cpp

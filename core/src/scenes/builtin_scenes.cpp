@@ -29,7 +29,13 @@ class Rng {
     const double a = uniform(-kPi, kPi);
     return {std::cos(a), 0.0, std::sin(a)};
   }
-  glm::dquat rotation() { return glm::normalize(glm::dquat(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))); }
+  // Draws that feed one call or operator are each their own statement: C++ leaves the order of a call's arguments
+  // and of an operator's operands unspecified (gcc and clang differ), so the scene would depend on the compiler. The
+  // order kept is the one gcc built the scenes with, so that every figure measured on them stands.
+  glm::dquat rotation() {
+    const double z = uniform(-1, 1), y = uniform(-1, 1), x = uniform(-1, 1), w = uniform(-1, 1);
+    return glm::normalize(glm::dquat(w, x, y, z));
+  }
 
  private:
   std::mt19937_64 engine_;
@@ -88,13 +94,15 @@ Scene study(std::uint64_t seed, MotionGroups& groups) {
   Rng rng(seed);
   std::vector<dvec3> centres;
   while (centres.size() < 150) {
-    const dvec3 c = rng.direction() * rng.uniform(1.0, 4.0);
+    const double distance = rng.uniform(1.0, 4.0);
+    const dvec3 c = rng.direction() * distance;
     bool clear = true;
     for (const dvec3& o : centres) clear = clear && glm::length(c - o) > 0.5;  // no two cubes intersect
     if (!clear) continue;
     centres.push_back(c);
     const auto kind = rng.uniform(0, 1) < 0.5 ? Texture::Kind::Checker : Texture::Kind::Noise;
-    const int m = s.addMaterial(lambert(kind, rng.color(), rng.color(), kind == Texture::Kind::Checker ? 0.06 : 0.08));
+    const dvec3 second = rng.color(), first = rng.color();
+    const int m = s.addMaterial(lambert(kind, first, second, kind == Texture::Kind::Checker ? 0.06 : 0.08));
     s.add(Box{c, dvec3(0.15), rng.rotation()}, m);
     moves(s, groups, s.objects.size() - 1, kFloating);
   }

@@ -280,7 +280,10 @@ if(broken_sampling STREQUAL sampling)
 endif()
 file(MAKE_DIRECTORY ${CLI_INPUTS}/selftest_broken_shaders)
 file(WRITE ${CLI_INPUTS}/selftest_broken_shaders/panorama_sampling.glsl "${broken_sampling}")
-sosvr_add_cli_test(selftest_fails_a_broken_shader gl 1 "FAIL  reference  study, default: .*sosvr selftest: [0-9]+ of [0-9]+ checks failed" selftest)
+# On one scene (`--scene study`): the check that catches it is the same on every scene, and the full run is cli.selftest's.
+sosvr_add_cli_test(selftest_fails_a_broken_shader gl 1 "FAIL  reference  study, default: .*sosvr selftest: [0-9]+ of [0-9]+ checks failed"
+  selftest --scene study)
+sosvr_add_cli_test(selftest_unknown_scene cpu 2 "--scene: moon not in" selftest --scene moon)
 set_tests_properties(cli.selftest_fails_a_broken_shader PROPERTIES ENVIRONMENT SOSVR_SHADER_DIR=${CLI_INPUTS}/selftest_broken_shaders)
 
 # sosvr make-scene

@@ -1,5 +1,6 @@
 #include "sosvr/gles/self_test.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -175,7 +176,7 @@ int SelfTestReport::failed() const {
   return n;
 }
 
-SelfTestReport runSelfTest(const std::function<void(const SelfTestCheck&)>& onCheck) {
+SelfTestReport runSelfTest(const std::function<void(const SelfTestCheck&)>& onCheck, const std::vector<std::string>& scenes) {
   const auto start = std::chrono::steady_clock::now();
   Run run(onCheck);
   takeGlErrors();
@@ -183,6 +184,7 @@ SelfTestReport runSelfTest(const std::function<void(const SelfTestCheck&)>& onCh
   checkBehaviours(run);
   for (const auto& info : builtinScenes()) {
     const std::string name(info.name);
+    if (!scenes.empty() && std::find(scenes.begin(), scenes.end(), name) == scenes.end()) continue;
     run.guarded("reference", name, "renders", [&] { checkScene(run, name); });
   }
   run.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,6 +26,8 @@ struct SelfTestReport {
 
 /// Runs every check with the current context, calling `onCheck` as each completes (for a line per check while the
 /// rest run). A check that throws (a shader that does not compile, a driver error) fails with the error as its figure.
-SelfTestReport runSelfTest(const std::function<void(const SelfTestCheck&)>& onCheck = {});
+/// `scenes`, when not empty, limits the scene checks to those built-in scenes (the capability and behaviour checks
+/// always run).
+SelfTestReport runSelfTest(const std::function<void(const SelfTestCheck&)>& onCheck = {}, const std::vector<std::string>& scenes = {});
 
 }  // namespace sosvr::gles

@@ -13,6 +13,7 @@ add_library(sos_core STATIC
   src/data/dataset_files.cpp
   src/data/depth_encoding.cpp
   src/data/exr_header_check.cpp
+  src/data/file_io.cpp
   src/data/frame_pattern.cpp
   src/data/image_io.cpp
   src/data/interruption.cpp
@@ -20,6 +21,7 @@ add_library(sos_core STATIC
   src/data/sos_dataset.cpp
   src/data/sos_manifest.cpp
   src/data/sos_texels.cpp
+  src/data/sos_texels_files.cpp
   src/data/srgb_image.cpp
   src/data/staging_directory.cpp
   src/data/trajectory.cpp

@@ -1,5 +1,7 @@
 add_library(sos_gles STATIC
   src/buffer.cpp
+  src/bench_report.cpp
+  src/bench_sweep.cpp
   src/capabilities.cpp
   src/closing_pass.cpp
   src/count_reduction.cpp
@@ -46,7 +48,7 @@ if(SOSVR_HAVE_OPENXR)
 endif()
 add_library(sosvr::gles ALIAS sos_gles)
 target_include_directories(sos_gles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 glm::glm PRIVATE sosvr_warnings)
+target_link_libraries(sos_gles PUBLIC sos_core sos_platform PkgConfig::GLESV2 glm::glm nlohmann_json::nlohmann_json PRIVATE sosvr_warnings)
 
 # Every file here is also validated offline as GLSL ES 3.00 (see tests/).
 set(SOSVR_SHADER_FILES

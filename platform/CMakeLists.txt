@@ -11,6 +11,7 @@ if(SOSVR_HAVE_OPENXR)
 endif()
 add_library(sos_platform STATIC
   src/egl_context.cpp
+  src/egl_devices.cpp
   src/egl_display.cpp
   src/egl_error.cpp
   src/headless_context.cpp

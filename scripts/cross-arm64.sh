@@ -3,9 +3,13 @@
 # packages beside the host's, cross-builds sosvr into build-arm64/, and runs the test suite on arm64 under qemu,
 # GL tests on arm64 llvmpipe included (less five image-quality measurements: see below). Runs as root or through
 # sudo.
+# With --fetch-only it only downloads the packages it would install (CI does that in the background while the native
+# stages build, then installs from apt's cache).
 set -eu
 cd "$(dirname "$0")/.."
 . scripts/lib/test-selections.sh
+fetch_only=0
+if [ "${1:-}" = "--fetch-only" ]; then fetch_only=1; shift; fi
 
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
 
@@ -32,9 +36,11 @@ if [ -n "$missing" ]; then
   # scripts/setup.sh swaps it back for native builds.
   $SUDO dpkg --add-architecture arm64
   $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  [ "$fetch_only" -eq 1 ] && download="--download-only" || download=""
   # shellcheck disable=SC2086
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $download $missing
 fi
+[ "$fetch_only" -eq 0 ] || exit 0
 
 cmake -S . -B build-arm64 -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_TOOLCHAIN_FILE="$PWD/toolchains/aarch64-linux-gnu.cmake" \

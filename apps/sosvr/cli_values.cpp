@@ -9,7 +9,7 @@
 #include <limits>
 #include <numbers>
 
-#include "sosvr/core/data/image_io.hpp"
+#include "sosvr/core/data/file_io.hpp"
 #include "sosvr/core/error.hpp"
 
 namespace sosvr::app {
@@ -70,23 +70,6 @@ void writeTextFile(const std::string& path, const std::string& text) {
     out << text;
     if (!out) throw Error(path + ": write failed");
   });
-}
-
-void warnImplausible(const SosParams& params, const std::string& where) {
-  for (const std::string& line : params.plausibilityWarnings())
-    std::fprintf(stderr, "sosvr: warning: %s: %s\n", where.c_str(), line.c_str());
-}
-
-SosDataset readSosDatasetWarning(const std::string& folder, SosReadTimes* times) {
-  SosDataset dataset = readSosDataset(folder, times);
-  warnImplausible(dataset.manifest.params, (std::filesystem::path(folder) / "sos.json").string());
-  return dataset;
-}
-
-SosTexels readSosTexelsWarning(const std::string& folder) {
-  SosTexels texels = readSosTexels(folder);
-  warnImplausible(texels.manifest.params, (std::filesystem::path(folder) / "sos.json").string());
-  return texels;
 }
 
 void requireWritableOutput(const std::string& path) {

@@ -7,8 +7,6 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "sosvr/core/data/sos_dataset.hpp"
-#include "sosvr/core/data/sos_texels.hpp"
 #include "sosvr/core/geometry/eye_camera.hpp"
 
 namespace sosvr::app {
@@ -19,14 +17,6 @@ std::pair<int, int> parseSize(const std::string& text);
 Fov parseFovDegrees(const std::string& text);
 /// A positive length in meters or "inf".
 double parseDistanceOrInf(const std::string& text);
-
-/// One warning line on stderr per implausible SOS length of `params` (SosParams::plausibilityWarnings), naming `where`.
-void warnImplausible(const SosParams& params, const std::string& where);
-/// readSosDataset, then one warning line on stderr per implausible SOS length (SosParams::plausibilityWarnings),
-/// naming the manifest: the dataset still loads.
-SosDataset readSosDatasetWarning(const std::string& folder, SosReadTimes* times = nullptr);
-/// The same for a dataset read for upload (readSosTexels).
-SosTexels readSosTexelsWarning(const std::string& folder);
 
 /// Checks before any work that `path` can be written: its folder exists and takes a new file there (one is created
 /// and removed). Throws sosvr::Error naming the path as given otherwise.

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_values.hpp"
+#include "dataset_warnings.hpp"
 #include "command.hpp"
 #include "progress_bar.hpp"
 #include "render_knobs.hpp"

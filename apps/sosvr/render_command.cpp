@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "cli_values.hpp"
+#include "dataset_warnings.hpp"
 #include "command.hpp"
 #include "head_source.hpp"
 #include "progress_bar.hpp"

@@ -10,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "cli_values.hpp"
+#include "dataset_warnings.hpp"
 #include "head_source.hpp"
 #include "headset_display.hpp"
 #include "sosvr/core/data/image_io.hpp"

@@ -93,20 +93,14 @@ EglDisplay EglDisplay::openHeadless() {
     failures.emplace_back("EGL_MESA_platform_surfaceless: not offered");
   }
 
-  auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  if (getPlatformDisplay && queryDevices && hasClientExtension("EGL_EXT_platform_device")) {
-    EGLDeviceEXT devices[16];
-    EGLint count = 0;
-    if (!queryDevices(16, devices, &count)) {
-      failures.push_back("eglQueryDevicesEXT failed: " + eglErrorName(eglGetError()));
-    }
-    for (EGLint i = 0; i < count; ++i) {
-      Attempt a = initialize(getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr),
-                             "EGL_EXT_platform_device", major, minor);
+  if (getPlatformDisplay && hasClientExtension("EGL_EXT_platform_device")) {
+    const std::vector<EGLDeviceEXT> devices = queryEglDevices();
+    for (EGLDeviceEXT device : devices) {
+      Attempt a = initialize(getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr), "EGL_EXT_platform_device", major, minor);
       if (a.display != EGL_NO_DISPLAY) return EglDisplay(a.display, DisplayKind::Device, major, minor);
       failures.push_back(a.failure);
     }
-    if (count == 0) failures.emplace_back("EGL_EXT_platform_device: no devices");
+    if (devices.empty()) failures.emplace_back("EGL_EXT_platform_device: no devices");
   } else {
     failures.emplace_back("EGL_EXT_platform_device: not offered");
   }
@@ -119,6 +113,34 @@ EglDisplay EglDisplay::openHeadless() {
   for (const auto& f : failures) message += "; " + f;
   message += " (on Debian, is libgl1-mesa-dri installed?)";
   throw EglError(message);
+}
+
+EglDisplay EglDisplay::openDevice(int index) {
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  const std::vector<EGLDeviceEXT> devices = queryEglDevices();
+  if (!getPlatformDisplay || !hasClientExtension("EGL_EXT_platform_device"))
+    throw EglError("EGL device " + std::to_string(index) + ": this EGL offers no EGL_EXT_platform_device");
+  if (index < 0 || index >= static_cast<int>(devices.size()))
+    throw EglError("EGL device " + std::to_string(index) + ": this EGL lists " + std::to_string(devices.size()) +
+                   (devices.size() == 1 ? " device" : " devices") +
+                   (devices.empty() ? "" : " (0 to " + std::to_string(static_cast<int>(devices.size()) - 1) + ")"));
+  int major = 0, minor = 0;
+  Attempt a = initialize(getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[index], nullptr),
+                         ("EGL device " + std::to_string(index)).c_str(), major, minor);
+  if (a.display == EGL_NO_DISPLAY) throw EglError(a.failure);
+  return EglDisplay(a.display, DisplayKind::Device, major, minor);
+}
+
+std::vector<EGLDeviceEXT> queryEglDevices() {
+  auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  if (!queryDevices || !hasClientExtension("EGL_EXT_device_enumeration")) return {};
+  EGLint count = 0;
+  if (!queryDevices(0, nullptr, &count) || count <= 0) return {};
+  std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
+  if (!queryDevices(count, devices.data(), &count)) return {};
+  devices.resize(static_cast<size_t>(count));
+  return devices;
 }
 
 EglDisplay EglDisplay::openX11(void* xDisplay) {

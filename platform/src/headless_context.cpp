@@ -6,7 +6,7 @@ namespace sosvr::platform {
 
 HeadlessContext HeadlessContext::create(const ContextOptions& options) {
   HeadlessContext out;
-  EglDisplay display = EglDisplay::openHeadless();
+  EglDisplay display = options.eglDevice >= 0 ? EglDisplay::openDevice(options.eglDevice) : EglDisplay::openHeadless();
   const bool surfaceless = display.hasExtension("EGL_KHR_surfaceless_context");
   const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_SURFACE_TYPE, surfaceless ? 0 : EGL_PBUFFER_BIT,
                                   EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_NONE};

@@ -9,6 +9,7 @@ SOFTPIPE_EXCLUDED="$SOFTPIPE_EXCLUDED|ViewsTranslateWithTheSimulatedHeadFromTheS
 SOFTPIPE_EXCLUDED="$SOFTPIPE_EXCLUDED|SrgbSwapchainKeepsAKnownGreyLevel|InterruptEndsTheSessionAndLeavesNothing)$"
 
 # The GL tests that run under qemu in the arm64 stage (with every CPU test): those that hold arm64 llvmpipe's shaders
-# and limits to the double-precision CPU reference and to what the renderer requires, and `sosvr selftest`.
+# and limits to the double-precision CPU reference and to what the renderer requires, `sosvr selftest`, and
+# sosvr-bench-gl (the program to copy onto a headset) listing its EGL devices and running a small sweep.
 ARM64_GL_TESTS='^(Profiles/GlslGeometry\.|SosRenderer\.MatchesTheCpuReferenceForEveryKnob$|SosRenderer\.BackgroundHoleFillMatchesTheCpuReference$'
-ARM64_GL_TESTS="$ARM64_GL_TESTS|Supersampling\\.MatchesTheCpuReferenceReduced$|Capabilities\\.|HeadlessContext\\.|cli\\.probe$|cli\\.selftest$)"
+ARM64_GL_TESTS="$ARM64_GL_TESTS|Supersampling\\.MatchesTheCpuReferenceReduced$|Capabilities\\.|HeadlessContext\\.|cli\\.probe$|cli\\.selftest$|cli\\.bench_gl_lists_devices$|cli\\.bench_gl_runs$)"

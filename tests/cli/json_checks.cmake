@@ -31,7 +31,7 @@ function(json_indices out json)
 endfunction()
 
 # expect(CONDITION... MESSAGE): fails the test with MESSAGE (which must hold no ";") unless if(CONDITION) holds. Every failure is reported
-# (not only the first): the test fails at the end (json_checks_done).
+# (not only the first): cmake -P then exits non-zero when the script ends.
 macro(expect)
   set(expect_args ${ARGN})
   list(POP_BACK expect_args expect_message)

@@ -8,11 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/render/depth_edges.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
+using test::kFloatInf;
 
 DepthImage filled(int w, int h, float d) {
   DepthImage image(w, h);
@@ -34,7 +35,7 @@ TEST(DepthEdges, SmoothSurfacesHaveNone) {
       ramp.values[static_cast<size_t>(y) * ramp.width + x] = 2.0f * std::pow(1.005f, static_cast<float>(y));
   // The seam joins columns 63 and 0, equal here.
   EXPECT_EQ(marked(depthEdges(ramp, 2)), 0);
-  EXPECT_EQ(marked(depthEdges(filled(64, 32, kInf), 4)), 0) << "all infinite: nothing to splat, no edge";
+  EXPECT_EQ(marked(depthEdges(filled(64, 32, kFloatInf), 4)), 0) << "all infinite: nothing to splat, no edge";
 }
 
 TEST(DepthEdges, AJumpMarksBothSidesGrownByOneSample) {
@@ -53,7 +54,7 @@ TEST(DepthEdges, AJumpMarksBothSidesGrownByOneSample) {
 }
 
 TEST(DepthEdges, FiniteNextToInfiniteIsAnEdgeAndTheJumpIsRelative) {
-  DepthImage d = filled(64, 64, kInf);
+  DepthImage d = filled(64, 64, kFloatInf);
   d.values[static_cast<size_t>(41) * 64 + 9] = 100.0f;  // one finite texel in the sky, its neighbours in sample (2, 10) too
   const DepthEdges e = depthEdges(d, 4);
   EXPECT_TRUE(e.at(2, 10));

@@ -9,11 +9,12 @@
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/eye_camera.hpp"
 #include "sosvr/core/geometry/sos_mapping.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 EyeCamera squareCamera() {
   EyeCamera eye;

@@ -10,11 +10,12 @@
 
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/render/hole_fill.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
+using test::kFloatInf;
 const glm::vec3 kOccluder(0.9f, 0.1f, 0.1f), kBackground(0.1f, 0.2f, 0.8f);
 
 // A disocclusion: an occluder at 1 m on the left, the background at `far` on the right, and between them a band of
@@ -50,7 +51,7 @@ double meanOccluderShare(const Disocclusion& d) {
 // against 2), but a pulled texel weighs 1e-3 against the real ones beside it, so the occluder's side of the pyramid
 // wins near the occluder. The background source keeps it out entirely.
 TEST(HoleFill, BackgroundFillsADisocclusionWithTheBackgroundAtAnyDepthRatio) {
-  for (const float far : {1.5f, 3.0f, 40.0f, kInf}) {
+  for (const float far : {1.5f, 3.0f, 40.0f, kFloatInf}) {
     Disocclusion background(far), all(far);
     fillHoles(background.color, background.holes, background.distance, HoleFillFrom::Background);
     fillHoles(all.color, all.holes, all.distance, HoleFillFrom::All);

@@ -6,11 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "sosvr/core/geometry/panorama_grid.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 TEST(PanoramaGrid, PixelCentresFollowTheDesignFormulas) {
   const PanoramaGrid grid{8, 4};

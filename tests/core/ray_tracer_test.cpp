@@ -13,12 +13,13 @@
 #include "sosvr/core/geometry/panorama_grid.hpp"
 #include "sosvr/core/scenes/builtin_scenes.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr {
 namespace {
 
 using glm::dvec3;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
 
 TraceOptions options(int samplesPerAxis, int threads = 0) {
   TraceOptions o;

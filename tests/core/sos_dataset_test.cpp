@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/dataset_test_util.hpp"
+#include "error_of.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/data/sos_dataset.hpp"
 #include "sosvr/core/data/sos_texels.hpp"
@@ -18,15 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchFolder;
 
-template <class Read>
-std::string errorOf(Read read) {
-  try {
-    read();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::errorOf;
 
 // readSosDataset's message; reading the same folder for upload (readSosTexels) must fail with the same line.
 std::string readError(const fs::path& folder) {

@@ -10,12 +10,13 @@
 #include "core/test_random.hpp"
 #include "sosvr/core/geometry/panorama_grid.hpp"
 #include "sosvr/core/geometry/sos_mapping.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
+using test::kPi;
 const PanoramaGrid kGrid{4096, 2048};
 constexpr double kRoundTripPixelBound = 1e-5;
 

@@ -10,11 +10,12 @@
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/render/knob_table.hpp"
 #include "sosvr/core/render/supersampling.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
+using test::kFloatInf;
 
 ColorImage ramp(int w, int h) {
   ColorImage c(w, h);
@@ -79,10 +80,10 @@ TEST(Supersampling, SilhouettesBlendByCoverage) {
   }
   EXPECT_NEAR(reduce(big, distance, 3).at(0, 0).r, 0.3, 1e-6);
   // Geometry beside the far field is a silhouette too; far field alone is not (it keeps the centre).
-  distance = flat(3, 3, kInf);
+  distance = flat(3, 3, kFloatInf);
   distance.values[0] = 1.0f;
   EXPECT_NEAR(reduce(big, distance, 3).at(0, 0).r, 0.3, 1e-6);
-  EXPECT_NEAR(reduce(big, flat(3, 3, kInf), 3).at(0, 0).r, 0.0, 1e-9);
+  EXPECT_NEAR(reduce(big, flat(3, 3, kFloatInf), 3).at(0, 0).r, 0.0, 1e-9);
   // A smaller step is one surface: the centre.
   distance = flat(3, 3, 10.0f);
   distance.values[0] = 10.4f;
@@ -120,7 +121,7 @@ TEST(Supersampling, HolesAreFilledAtTheOutputSize) {
     auto setHole = [&](int x, int y) {
       eye.holes[static_cast<size_t>(y) * eye.color.width + x] = 1;
       eye.color.set(x, y, glm::vec3(100.0f));  // an unfilled hole's colour must not leak
-      eye.distance.values[static_cast<size_t>(y) * eye.color.width + x] = kInf;
+      eye.distance.values[static_cast<size_t>(y) * eye.color.width + x] = kFloatInf;
     };
     // Output pixel (1, 1): every texel a hole. Output pixel (2, 2): one corner texel a hole, the centre covered.
     for (int y = factor; y < 2 * factor; ++y)

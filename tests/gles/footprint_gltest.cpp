@@ -14,13 +14,14 @@
 #include "sosvr/core/metrics/metrics.hpp"
 #include "sosvr/core/render/reference_renderer.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr::gles {
 namespace {
 
 using test::poseLooking;
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 RenderSettings withFootprint() {
   RenderSettings s;

@@ -41,7 +41,7 @@ struct ForeignImage {
 };
 
 // In sRGB codes, as the images are stored.
-int largestDifference(const ColorImage& a, const ColorImage& b) {
+int largestCodeDifference(const ColorImage& a, const ColorImage& b) {
   int d = 0;
   for (size_t i = 0; i < a.rgb.size(); ++i) d = std::max(d, std::abs(linearToSrgb8(a.rgb[i]) - linearToSrgb8(b.rgb[i])));
   return d;
@@ -87,12 +87,12 @@ TEST_F(OpenXrOutput, ForeignBottomUpImageHoldsTheSameImageMirrored) {
     EXPECT_NO_GL_ERROR();
     if (eyeScale != 0.5) {
       // Texel fetches at mirrored integer positions (the supersampled resolve's too): exact.
-      EXPECT_EQ(largestDifference(own, upright), 0) << "eye scale " << eyeScale;
-      EXPECT_EQ(largestDifference(own, raw), 0) << "eye scale " << eyeScale;
+      EXPECT_EQ(largestCodeDifference(own, upright), 0) << "eye scale " << eyeScale;
+      EXPECT_EQ(largestCodeDifference(own, raw), 0) << "eye scale " << eyeScale;
     } else {
       // The resolve's bilinear read at 1 − v: the weights may differ in their last bit, so one sRGB code at most.
-      EXPECT_LE(largestDifference(own, upright), 1) << "eye scale " << eyeScale;
-      EXPECT_LE(largestDifference(own, raw), 1) << "eye scale " << eyeScale;
+      EXPECT_LE(largestCodeDifference(own, upright), 1) << "eye scale " << eyeScale;
+      EXPECT_LE(largestCodeDifference(own, raw), 1) << "eye scale " << eyeScale;
     }
     EXPECT_THROW(renderer.renderEye(EyeCamera{eye().pose, eye().fov, 32, 32}, s, image.target, RowOrder::BottomUp), Error);
   }
@@ -216,7 +216,7 @@ TEST_F(OpenXrOutput, HiddenAreaIsNotShadedAndChangesNoOtherCoveredPixel) {
   // Off again: the frame is the plain one.
   renderer.setHiddenArea(nullptr);
   renderer.renderEye(camera, s);
-  EXPECT_EQ(largestDifference(renderer.readColor(), plain), 0);
+  EXPECT_EQ(largestCodeDifference(renderer.readColor(), plain), 0);
   EXPECT_THROW(HiddenArea(std::vector<glm::vec2>{{0, 0}, {1, 1}}), Error);
 }
 

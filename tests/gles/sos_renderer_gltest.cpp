@@ -22,13 +22,14 @@
 #include "sosvr/gles/conformance_bounds.hpp"
 #include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr::gles {
 namespace {
 
 using test::poseLooking;
 using test::testEye;
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 struct Rendered {
   ColorImage color;

@@ -19,13 +19,14 @@
 #include "sosvr/core/render/depth_edges.hpp"
 #include "sosvr/core/render/splat_tiles.hpp"
 #include "sosvr/gles/tile_culling.hpp"
+#include "test_numbers.hpp"
 
 namespace sosvr::gles {
 namespace {
 
 using test::poseLooking;
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 struct CullingCase {
   const char* what;

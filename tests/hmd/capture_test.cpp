@@ -55,7 +55,7 @@ TEST(CaptureFile, RoundTripsThroughTheWriter) {
   EXPECT_EQ(back.records[5].time_ns, 5'000'000);
 }
 
-std::string parseError(const std::vector<uint8_t>& bytes) {
+std::string captureParseError(const std::vector<uint8_t>& bytes) {
   try {
     parseCapture(bytes, "cap.soshid");
   } catch (const Error& e) {
@@ -72,32 +72,32 @@ TEST(CaptureFile, EveryCorruptionNamesItsByteOffset) {
   const size_t header = 14 + (good[10] | (good[11] << 8));
   const size_t firstRecord = header, secondRecord = header + 12 + 6;
 
-  EXPECT_EQ(parseError({}), "cap.soshid: byte 0: truncated header (0 of 14 bytes)");
+  EXPECT_EQ(captureParseError({}), "cap.soshid: byte 0: truncated header (0 of 14 bytes)");
   auto bad = good;
   bad[0] = 'X';
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte 0: not a sosvr HID capture (bad magic)");
+  EXPECT_EQ(captureParseError(bad), "cap.soshid: byte 0: not a sosvr HID capture (bad magic)");
   bad = good;
   bad[8] = 2;
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte 8: unsupported capture version 2");
+  EXPECT_EQ(captureParseError(bad), "cap.soshid: byte 8: unsupported capture version 2");
   bad = good;
   bad[14] = '[';
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte 14: device description is not a JSON object");
+  EXPECT_EQ(captureParseError(bad), "cap.soshid: byte 14: device description is not a JSON object");
   bad = good;
   bad[firstRecord] = 9;
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(firstRecord) + ": unknown record type 9");
+  EXPECT_EQ(captureParseError(bad), "cap.soshid: byte " + std::to_string(firstRecord) + ": unknown record type 9");
   bad = good;
   bad[secondRecord + 2] = 0xFF, bad[secondRecord + 3] = 0xFF;
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(secondRecord + 2) + ": record payload of 65535 bytes is over 4096");
+  EXPECT_EQ(captureParseError(bad), "cap.soshid: byte " + std::to_string(secondRecord + 2) + ": record payload of 65535 bytes is over 4096");
   bad = good;
   for (int k = 0; k < 8; ++k) bad[secondRecord + 4 + k] = 0;
   bad[firstRecord + 4] = 1;  // first record at 1 ns, second at 0
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(secondRecord + 4) + ": record time goes backwards");
+  EXPECT_EQ(captureParseError(bad), "cap.soshid: byte " + std::to_string(secondRecord + 4) + ": record time goes backwards");
   // Cut inside the last record: the offset is where that record starts.
   const size_t lastRecord = good.size() - 12 - 64;
   bad.assign(good.begin(), good.end() - 10);
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record (payload of 64 bytes, 54 left); the recording was cut short (--salvage keeps the records before it)");
+  EXPECT_EQ(captureParseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record (payload of 64 bytes, 54 left); the recording was cut short (--salvage keeps the records before it)");
   bad.assign(good.begin(), good.begin() + static_cast<long>(lastRecord) + 5);
-  EXPECT_EQ(parseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record header (5 of 12 bytes); the recording was cut short (--salvage keeps the records before it)");
+  EXPECT_EQ(captureParseError(bad), "cap.soshid: byte " + std::to_string(lastRecord) + ": truncated record header (5 of 12 bytes); the recording was cut short (--salvage keeps the records before it)");
   // Salvage keeps every complete record before a cut tail, and says how much it dropped.
   const Capture salvaged = parseCapture(bad, "cap.soshid", CaptureTail::Salvage);
   EXPECT_EQ(salvaged.records.size(), 5u);
@@ -107,7 +107,7 @@ TEST(CaptureFile, EveryCorruptionNamesItsByteOffset) {
   EXPECT_THROW(parseCapture(bad, "cap.soshid", CaptureTail::Salvage), Error);  // salvage forgives a cut, not corruption
   // Every prefix and every single-byte flip either parses or fails with a located message; none crashes.
   for (size_t n = 0; n < good.size(); ++n) {
-    const std::string e = parseError(std::vector<uint8_t>(good.begin(), good.begin() + static_cast<long>(n)));
+    const std::string e = captureParseError(std::vector<uint8_t>(good.begin(), good.begin() + static_cast<long>(n)));
     if (!e.empty()) {
       EXPECT_EQ(e.rfind("cap.soshid: byte ", 0), 0u) << e;
     }
@@ -118,7 +118,7 @@ TEST(CaptureFile, EveryCorruptionNamesItsByteOffset) {
   for (size_t i = 0; i < good.size(); ++i) {
     bad = good;
     bad[i] ^= 0xA5;
-    const std::string e = parseError(bad);
+    const std::string e = captureParseError(bad);
     if (!e.empty()) {
       EXPECT_EQ(e.rfind("cap.soshid: byte ", 0), 0u) << e;
     }
@@ -134,11 +134,11 @@ TEST(CaptureFile, DeviceIdsOutOfRangeAreRefused) {
     bytes.insert(bytes.end(), json.begin(), json.end());
     return bytes;
   };
-  EXPECT_EQ(parseError(capture(R"({"path": "/dev/hidraw0", "vendor_id": 10291, "product_id": 6.7e45})")),
+  EXPECT_EQ(captureParseError(capture(R"({"path": "/dev/hidraw0", "vendor_id": 10291, "product_id": 6.7e45})")),
             "cap.soshid: byte 14: device description: product_id must be an integer 0 to 65535");
-  EXPECT_EQ(parseError(capture(R"({"vendor_id": 70000})")), "cap.soshid: byte 14: device description: vendor_id must be an integer 0 to 65535");
-  EXPECT_EQ(parseError(capture(R"({"interface": -2})")), "cap.soshid: byte 14: device description: interface must be an integer -1 to 255");
-  EXPECT_EQ(parseError(capture(R"({"vendor_id": 10291, "product_id": 1, "usage_page": 65280, "interface": 0})")), "");
+  EXPECT_EQ(captureParseError(capture(R"({"vendor_id": 70000})")), "cap.soshid: byte 14: device description: vendor_id must be an integer 0 to 65535");
+  EXPECT_EQ(captureParseError(capture(R"({"interface": -2})")), "cap.soshid: byte 14: device description: interface must be an integer -1 to 255");
+  EXPECT_EQ(captureParseError(capture(R"({"vendor_id": 10291, "product_id": 1, "usage_page": 65280, "interface": 0})")), "");
 }
 
 TEST(DeviceClock, ReportTimestampsAtTheEndsOfInt64SaturateInsteadOfOverflowing) {

@@ -15,7 +15,8 @@
 namespace sosvr::hmd {
 namespace {
 
-constexpr double kYawRate = 0.5;  // rad/s about the vertical
+using test::kYawRate;
+using test::yawOf;
 constexpr uint32_t kWrapStartUs = 0xFFFFFFFFu - 1'500'000u;  // the µs counter wraps 1.5 s in
 
 /// A Rift turning at a constant rate for 5 s: reports of two 1 kHz samples at 500 Hz, the timestamp wrapping at
@@ -49,11 +50,6 @@ Capture turningRift() {
     test::addRecord(c, CaptureRecordType::InputReport, sampleNs + 2'000'000, test::riftReport(count, firstUs, {turning, turning}));
   }
   return c;
-}
-
-double yawOf(const glm::dquat& q) {
-  const glm::dvec3 forward = q * glm::dvec3(0.0, 0.0, -1.0);
-  return std::atan2(-forward.x, -forward.z);
 }
 
 struct Collect : SampleSink {

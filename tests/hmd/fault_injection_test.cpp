@@ -16,7 +16,8 @@
 namespace sosvr::hmd {
 namespace {
 
-constexpr double kYawRate = 0.5;  // rad/s
+using test::kYawRate;
+using test::yawOf;
 constexpr int64_t kMs = 1'000'000;
 
 /// A Rift turning steadily for 6 s: reports of two 1 kHz samples at 500 Hz.
@@ -28,11 +29,6 @@ Capture steadyTurn() {
     test::addRecord(c, CaptureRecordType::InputReport, int64_t{k + 1} * 2 * kMs,
                     test::riftReport(static_cast<uint16_t>(2 * (k + 1)), static_cast<uint32_t>(k) * 2000u, {turning, turning}));
   return c;
-}
-
-double yawOf(const glm::dquat& q) {
-  const glm::dvec3 forward = q * glm::dvec3(0.0, 0.0, -1.0);
-  return std::atan2(-forward.x, -forward.z);
 }
 
 TEST(FaultInjection, PoseSurvivesShortReadsGarbageAStallAndAVanishWithoutJumping) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "scratch_folder.hpp"
 #include "sosvr/hmd/drivers/rift_packet.hpp"
 #include "sosvr/hmd/transport/capture_file.hpp"
@@ -41,6 +43,15 @@ inline std::vector<uint8_t> riftReport(uint16_t totalCount, uint32_t timestampUs
     std::copy(gyro.begin(), gyro.end(), r.begin() + 20 + 16 * static_cast<long>(i));
   }
   return r;
+}
+
+/// The turning rate of the captures that turn a Rift about the vertical, rad/s.
+inline constexpr double kYawRate = 0.5;
+
+/// A pose's heading: the angle of its forward direction (−z) about the vertical, counterclockwise seen from above.
+inline double yawOf(const glm::dquat& q) {
+  const glm::dvec3 forward = q * glm::dvec3(0.0, 0.0, -1.0);
+  return std::atan2(-forward.x, -forward.z);
 }
 
 inline HidDeviceInfo riftDevice(const std::string& path = "/dev/hidraw3") {

@@ -80,7 +80,7 @@ std::string importError(const UsbmonSelection& selection) {
   return "";
 }
 
-std::string parseError(const std::vector<uint8_t>& bytes) {
+std::string usbmonParseError(const std::vector<uint8_t>& bytes) {
   try {
     parseUsbmonCapture(bytes, "cap.pcap");
   } catch (const Error& e) {
@@ -375,15 +375,15 @@ TEST(UsbmonCapture, EveryProblemNamesTheRecordAndItsByteOffset) {
   std::vector<uint8_t> pcap = pcapOf(records, false, 220);
   const std::vector<uint8_t> cut(pcap.begin(), pcap.end() - 10);
   const size_t lastAt = pcap.size() - 16 - records.back().packet.size();
-  EXPECT_EQ(parseError(cut), "cap.pcap: record 50 at byte " + std::to_string(lastAt) + ": record of " +
+  EXPECT_EQ(usbmonParseError(cut), "cap.pcap: record 50 at byte " + std::to_string(lastAt) + ": record of " +
                                  std::to_string(records.back().packet.size()) + " bytes, " +
                                  std::to_string(records.back().packet.size() - 10) + " left: the capture was cut short");
-  EXPECT_EQ(parseError(pcapOf(records, false, 1)), "cap.pcap: record 1 at byte 0: link type 1 is not a Linux usbmon capture (220 or 189)");
-  EXPECT_EQ(parseError({'G', 'I', 'F', '8', '9'}), "cap.pcap: byte 0: not a pcap or pcapng file (it starts with 0x38464947)");
+  EXPECT_EQ(usbmonParseError(pcapOf(records, false, 1)), "cap.pcap: record 1 at byte 0: link type 1 is not a Linux usbmon capture (220 or 189)");
+  EXPECT_EQ(usbmonParseError({'G', 'I', 'F', '8', '9'}), "cap.pcap: byte 0: not a pcap or pcapng file (it starts with 0x38464947)");
   // A usbmon header that does not fit its record.
   std::vector<PcapRecord> shortRecord = firstRecords(3);
   shortRecord[2].packet.resize(40);
-  const std::string shortHeader = parseError(pcapOf(shortRecord, false, 220));
+  const std::string shortHeader = usbmonParseError(pcapOf(shortRecord, false, 220));
   EXPECT_NE(shortHeader.find("record 3 at byte"), std::string::npos) << shortHeader;
   EXPECT_NE(shortHeader.find("usbmon header needs 64 bytes, the record holds 40"), std::string::npos) << shortHeader;
   // A report of the chosen device cut at the snapshot length: the import names it.

@@ -39,19 +39,6 @@ void writeWith(const std::filesystem::path& path, const OIIO::ImageSpec& spec, O
 
 }  // namespace
 
-std::vector<std::byte> readFileBytes(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error(path.string() + ": file not found");
-  if (std::filesystem::is_directory(path, ec)) throw Error(path.string() + ": is a directory, not a file");
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw Error(path.string() + ": cannot open for reading");
-  const std::streamsize size = in.tellg();
-  std::vector<std::byte> bytes(static_cast<size_t>(std::max<std::streamsize>(size, 0)));
-  in.seekg(0);
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) throw Error(path.string() + ": read failed");
-  return bytes;
-}
-
 namespace {
 
 // The extensions OpenImageIO reads ("format:ext,ext;format:ext"), asked once.
@@ -319,22 +306,6 @@ void writeFloatImage(const std::filesystem::path& path, const DepthImage& image)
   spec.channelnames = {"Z"};
   if (path.extension() == ".exr") spec.attribute("compression", "zip");
   writeWith(path, spec, OIIO::TypeDesc::FLOAT, image.values.data());
-}
-
-void writeFileAtomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write) {
-  const std::filesystem::path temporary = hiddenSibling(path, ".partial-", path.extension().string());
-  try {
-    write(temporary);
-    std::filesystem::rename(temporary, path);
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::error_code ec;
-    std::filesystem::remove(temporary, ec);
-    throw Error(path.string() + ": cannot write: " + e.code().message());
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(temporary, ec);
-    throw;
-  }
 }
 
 void writeU16Image(const std::filesystem::path& path, int width, int height, const std::vector<std::uint16_t>& values) {

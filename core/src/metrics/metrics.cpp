@@ -4,9 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/srgb.hpp"
 
@@ -28,25 +25,23 @@ void requireSameSize(const ColorImage& a, const ColorImage& b) {
 
 }  // namespace
 
+// The mean squared difference of the display values, summed in double precision (OpenImageIO's compare, which a test
+// holds this to, sums the same way); masked pixels are left out of the mean.
 double psnr(const ColorImage& a, const ColorImage& b, const std::vector<std::uint8_t>* mask) {
   requireSameSize(a, b);
-  std::vector<float> va = displayValues(a), vb = displayValues(b);
-  if (mask) {
-    for (size_t i = 0; i < mask->size(); ++i)
-      if ((*mask)[i]) va[i * 3] = vb[i * 3], va[i * 3 + 1] = vb[i * 3 + 1], va[i * 3 + 2] = vb[i * 3 + 2];
+  const std::vector<float> va = displayValues(a), vb = displayValues(b);
+  double sum = 0.0;
+  size_t kept = 0;
+  for (size_t i = 0, n = va.size() / 3; i < n; ++i) {
+    if (mask && (*mask)[i]) continue;
+    ++kept;
+    for (size_t c = 0; c < 3; ++c) {
+      const double d = static_cast<double>(va[i * 3 + c]) - static_cast<double>(vb[i * 3 + c]);
+      sum += d * d;
+    }
   }
-  const OIIO::ImageSpec spec(a.width, a.height, 3, OIIO::TypeDesc::FLOAT);
-  const OIIO::ImageBuf ia(spec, va.data()), ib(spec, vb.data());
-  const auto result = OIIO::ImageBufAlgo::compare(ia, ib, 1.0f, 1.0f);
-  if (result.error) throw Error("PSNR: OpenImageIO compare failed");
-  if (result.rms_error == 0.0) return std::numeric_limits<double>::infinity();
-  double rms = result.rms_error;
-  if (mask) {  // compare averaged over all pixels; rescale to the unmasked ones
-    const size_t kept = static_cast<size_t>(std::count(mask->begin(), mask->end(), 0));
-    if (kept == 0) return std::numeric_limits<double>::infinity();
-    rms *= std::sqrt(static_cast<double>(mask->size()) / static_cast<double>(kept));
-  }
-  return 20.0 * std::log10(1.0 / rms);
+  if (kept == 0 || sum == 0.0) return std::numeric_limits<double>::infinity();
+  return -10.0 * std::log10(sum / static_cast<double>(3 * kept));
 }
 
 ColorImage errorMap(const ColorImage& a, const ColorImage& b, double gain) {

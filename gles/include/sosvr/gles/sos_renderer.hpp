@@ -77,6 +77,7 @@ class SosRenderer {
 
   /// How stage times are measured ("timer queries" or "glFinish-bounded").
   const char* timingMethod() const { return timer_->method(); }
+  bool usesTimerQueries() const { return timer_->usesTimerQueries(); }
 
   /// Bytes held by render targets (besides the dataset's textures).
   std::size_t targetMemoryBytes() const;

@@ -10,6 +10,7 @@ namespace sosvr::platform {
 
 struct ContextOptions {
   bool debug = false;  ///< request a debug context (KHR_debug messages) where EGL 1.5 / EGL_KHR_create_context allow
+  int eglDevice = -1;  ///< headless only: ≥ 0 opens this EGL device (listEglDevices) instead of trying the headless paths
 };
 
 /// Move-only owner of a display, a GLES 3 context and its surface.

@@ -3,8 +3,10 @@
 // then the default display (which then needs a pbuffer). No environment variable is needed to reach llvmpipe.
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <EGL/egl.h>
+#include <EGL/eglext.h>
 
 namespace sosvr::platform {
 
@@ -27,6 +29,9 @@ class EglDisplay {
 
   /// Tries the headless paths in order; throws EglError listing every attempt's failure when none works.
   static EglDisplay openHeadless();
+  /// The display on EGL device `index` of eglQueryDevicesEXT's list (EGL_EXT_platform_device); throws EglError naming
+  /// the index and how many devices there are.
+  static EglDisplay openDevice(int index);
   /// The EGL display of an X11 connection (`xDisplay` is the Xlib Display*), for window surfaces; throws EglError.
   static EglDisplay openX11(void* xDisplay);
 
@@ -48,6 +53,9 @@ class EglDisplay {
   int major_ = 0;
   int minor_ = 0;
 };
+
+/// The EGL devices (EGL_EXT_device_enumeration) in eglQueryDevicesEXT's order; empty where EGL cannot enumerate them.
+std::vector<EGLDeviceEXT> queryEglDevices();
 
 /// Whether a space-separated extension list holds exactly `name`.
 bool extensionListHas(std::string_view list, std::string_view name);

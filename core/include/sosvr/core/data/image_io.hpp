@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sosvr/core/data/file_io.hpp"
 #include "sosvr/core/data/image.hpp"
 
 namespace sosvr {
@@ -45,9 +46,6 @@ enum class EightBitSamples { AsFloats, AsCodes };
 /// Throws sosvr::Error("<path>: cannot write this format …") unless the extension is one an image can be written as.
 void requireImageFormat(const std::filesystem::path& path);
 
-/// Reads a whole file; throws sosvr::Error("<path>: …") when it is missing or unreadable.
-std::vector<std::byte> readFileBytes(const std::filesystem::path& path);
-
 /// Decodes an image held in memory; `name` (a file name) picks the format and appears in every message.
 /// Throws sosvr::Error for an unknown format, a bad or truncated file, or an oversized header.
 DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits = {},
@@ -79,10 +77,6 @@ void writeColorImage(const std::filesystem::path& path, const ColorImage& image)
 
 /// Writes one float channel (EXR or TIFF), infinities preserved. Throws sosvr::Error on failure.
 void writeFloatImage(const std::filesystem::path& path, const DepthImage& image);
-
-/// Runs `write(temporaryPath)` for a hidden sibling of `path` with the same extension, then renames it over `path`:
-/// a failed or interrupted write never leaves a half-written file under the real name.
-void writeFileAtomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write);
 
 /// Writes one 16-bit channel (PNG). Throws sosvr::Error on failure.
 void writeU16Image(const std::filesystem::path& path, int width, int height, const std::vector<std::uint16_t>& values);

@@ -1,0 +1,26 @@
+# The shared libraries BINARY's dynamic section needs (readelf -d: what the loader must find on the target, for
+# the host's build or a cross build alike) are EGL, GLES and the C runtime's (libc, libm, the loader), and nothing
+# else: libstdc++ and libgcc are linked in, so the program runs where there is only a GL driver (a headset, a GPU machine).
+cmake_minimum_required(VERSION 3.25)
+execute_process(COMMAND ${READELF} -d ${BINARY} RESULT_VARIABLE code OUTPUT_VARIABLE dynamic ERROR_VARIABLE error)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "${READELF} -d ${BINARY} failed: ${error}")
+endif()
+string(REGEX MATCHALL "Shared library: \\[[^]]+\\]" lines "${dynamic}")
+set(needed "")
+foreach(line IN LISTS lines)
+  string(REGEX REPLACE "Shared library: \\[([^]]+)\\]" "\\1" library "${line}")
+  list(APPEND needed ${library})
+endforeach()
+set(allowed libEGL.so.1 libGLESv2.so.2 libm.so.6 libc.so.6)
+foreach(library IN LISTS needed)
+  if(NOT library IN_LIST allowed AND NOT library MATCHES "^ld-linux-[a-z0-9_-]+\\.so\\.[0-9]+$")  # the C runtime's loader
+    message(SEND_ERROR "${BINARY} needs ${library}: only EGL, GLES and the C runtime are allowed (needs: ${needed})")
+  endif()
+endforeach()
+foreach(library libEGL.so.1 libGLESv2.so.2 libc.so.6)
+  if(NOT library IN_LIST needed)
+    message(SEND_ERROR "${BINARY} does not need ${library} (needs: ${needed}): is this the program?")
+  endif()
+endforeach()
+message(STATUS "${BINARY} needs: ${needed}")

@@ -1,5 +1,6 @@
 add_library(sos_gles STATIC
   src/buffer.cpp
+  src/analysis_reference.cpp
   src/bench_report.cpp
   src/bench_sweep.cpp
   src/capabilities.cpp

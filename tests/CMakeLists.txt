@@ -423,11 +423,18 @@ sosvr_add_cli_check(analyze_room gl analyze_room ${OUT}/analyze.json
   analyze --sos ${CLI_FIXTURES}/room --size 32x32 --views 1 --json ${OUT}/analyze.json)
 sosvr_add_cli_test(analyze_unwritable_json cpu 1 "sosvr analyze: .*no_such_folder/a.json: cannot be written: folder .*no_such_folder does not exist"
   analyze --sos ${CLI_FIXTURES}/room --json ${OUT}/no_such_folder/a.json)
-set_tests_properties(cli.analyze_room cli.analyze_unwritable_json PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
+add_test(NAME cli.analyze_references
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DFIXTURE=${CLI_FIXTURES}/room
+          -DWORK_DIR=${CLI_OUT_ROOT}/analyze_references -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_references.cmake)
+set_tests_properties(cli.analyze_references PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
+sosvr_add_cli_test(analyze_bad_reference cpu 2 "--reference: truth not in" analyze --sos ${CLI_FIXTURES}/room --reference truth)
+set_tests_properties(cli.analyze_room cli.analyze_unwritable_json cli.analyze_references cli.analyze_bad_reference PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
 sosvr_add_cli_test(make_scene_without_ground_truth cpu 0 "wrote .*room_plain" make-scene --scene room --out ${CLI_FIXTURES}/room_plain --size 32x16 --samples 1)
 sosvr_add_cli_test(eval_stored_needs_ground_truth cpu 1 "room_plain: no ground_truth/ folder" eval --sos ${CLI_FIXTURES}/room_plain)
 set_tests_properties(cli.make_scene_without_ground_truth PROPERTIES FIXTURES_SETUP room_plain)
-set_tests_properties(cli.eval_stored_needs_ground_truth PROPERTIES FIXTURES_REQUIRED room_plain)
+sosvr_add_cli_test(analyze_stored_needs_ground_truth cpu 1 "^sosvr analyze: .*room_plain/ground_truth: not found \\(--reference stored scores against it"
+  analyze --sos ${CLI_FIXTURES}/room_plain --reference stored)
+set_tests_properties(cli.eval_stored_needs_ground_truth cli.analyze_stored_needs_ground_truth PROPERTIES FIXTURES_REQUIRED room_plain)
 sosvr_add_cli_test(eval_sos_excludes_scene cpu 2 "--scene excludes --sos|--sos excludes --scene" eval --sos ${OUT} --scene room)
 
 # sosvr import-blender (the Cycles comparison itself is tests/blender/)

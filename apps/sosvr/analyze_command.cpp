@@ -1,6 +1,7 @@
 // `sosvr analyze`: what a dataset requires at an eye resolution (near and far content, far-field share, parallax
 // across the viewing volume and so the degrees of freedom it needs), and the cheapest knob setting whose views stay
-// within --max-loss dB of the paper default's, measured on views inside the volume.
+// within --max-loss dB of the paper default's: against truth traced from its built-in scene, its stored ground
+// truth, or, where it has neither, the quality preset's render (gles/analysis_reference.hpp).
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -19,6 +20,8 @@
 #include "sosvr/core/scenes/ray_tracer.hpp"
 #include "sosvr/core/scenes/sos_source.hpp"
 #include "sosvr/core/scenes/viewpoints.hpp"
+#include "sosvr/core/scenes/ground_truth.hpp"
+#include "sosvr/gles/analysis_reference.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/knob_measurement.hpp"
@@ -37,7 +40,51 @@ struct AnalyzeOptions {
   std::uint64_t seed = 1;
   bool thorough = false;
   std::string json;
+  std::string reference = "auto";
 };
+
+// Where a dataset keeps the ground truth analyze can score against: a still's ground_truth/, a sequence's frame 0's.
+std::filesystem::path storedTruthFolder(const std::string& sos, const SosTexels& dataset) {
+  return groundTruthFolder(sos, dataset.manifest.sequence ? std::optional<std::int64_t>(0) : std::nullopt);
+}
+
+// --reference auto: truth traced from the built-in scene sos.json names, else the stored ground truth, else the
+// quality preset's render. A reference asked for by name that the dataset cannot give fails before any GL work.
+gles::ReferenceKind chooseReference(const AnalyzeOptions& o, const SosSource& source) {
+  std::error_code ec;
+  const std::filesystem::path stored = storedTruthFolder(o.sos, source.texels);
+  const bool hasStored = std::filesystem::is_directory(stored, ec);
+  if (o.reference == "scene" && !source.scene)
+    throw Error(o.sos + ": --reference scene needs a dataset made from a built-in scene (sos.json has no \"scene\")");
+  if (o.reference == "stored" && !hasStored)
+    throw Error(stored.string() + ": not found (--reference stored scores against it: make-scene --gt-random N or import-blender writes one)");
+  if (o.reference == "scene") return gles::ReferenceKind::Scene;
+  if (o.reference == "stored") return gles::ReferenceKind::Stored;
+  if (o.reference == "quality") return gles::ReferenceKind::Quality;
+  return source.scene ? gles::ReferenceKind::Scene : hasStored ? gles::ReferenceKind::Stored : gles::ReferenceKind::Quality;
+}
+
+// What the losses below are against, said plainly.
+void printReference(const gles::ReferenceViews& views, const AnalyzeOptions& o, const std::string& scene, double defaultPsnr) {
+  const size_t n = views.eyes.size();
+  const unsigned long long seed = o.seed;
+  switch (views.kind) {
+    case gles::ReferenceKind::Scene:
+      std::printf("\n%zu views inside the volume (seed %llu), one eye each, against truth traced from the built-in scene '%s':\n", n, seed,
+                  scene.c_str());
+      break;
+    case gles::ReferenceKind::Stored:
+      std::printf("\n%zu of the stored ground-truth views (%s), each at its own pose, %dx%d, against that truth:\n", n,
+                  "ground_truth/", views.eyes.front().width, views.eyes.front().height);
+      break;
+    case gles::ReferenceKind::Quality:
+      std::printf("\n%zu views inside the volume (seed %llu), one eye each, against the quality preset's render: the losses are against the "
+                  "renderer's best, not against the scene (%s), and the paper default itself scores %.2f dB against that reference:\n",
+                  n, seed, o.reference == "quality" ? "--reference quality" : "the dataset has no built-in scene and no ground_truth/",
+                  defaultPsnr);
+      break;
+  }
+}
 
 nlohmann::json measuredJson(const gles::MeasuredKnobPoint& m, double referencePsnr) {
   return {{"name", m.point.name}, {"knobs", nlohmann::json::parse(knobsJson(m.point.settings))}, {"frame_ms", m.frameMs},
@@ -52,6 +99,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   request.folder = o.sos;
   const SosSource source = openSosSource(request);
   const SosTexels& dataset = source.texels;
+  const gles::ReferenceKind referenceKind = chooseReference(o, source);
   warnImplausible(dataset.manifest.params, (std::filesystem::path(o.sos) / "sos.json").string());
   const SceneRequirements need = analyzeSceneRequirements(dataset, EyeCamera{Pose{}, fov, width, height});
   const SosParams& params = dataset.manifest.params;
@@ -74,49 +122,47 @@ int runAnalyze(const AnalyzeOptions& o) {
   doc["parallax_px"] = {{"horizontal", need.horizontalParallaxPixels}, {"vertical", need.verticalParallaxPixels}};
   doc["degrees_of_freedom"] = need.degreesOfFreedom;
 
-  if (!source.scene) {
-    std::printf("no ground truth (the dataset names no built-in scene): the cheapest setting within --max-loss is not measured\n");
-  } else {
-    const Scene& scene = *source.scene;
-    const platform::HeadlessContext context = platform::HeadlessContext::create();
-    const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-    const std::vector<KnobPoint> points = knobSweep(!o.thorough);
-    const gles::GpuSosDataset gpu(dataset, gles::colorLevelsFor(points));
-    gles::SosRenderer renderer(gpu);
-    std::vector<EyeCamera> eyes;
-    std::vector<ColorImage> truths;
-    {
-      ProgressBar bar("ground truth");
-      for (const Pose& pose : randomViewpoints(o.views, o.seed, params, ViewpointRegion::Volume)) {
-        eyes.push_back(EyeCamera{pose, fov, width, height});
-        TraceOptions trace;
-        trace.samplesPerAxis = 2;
-        truths.push_back(traceEyeView(scene, eyes.back(), trace).color);
-        bar.update(static_cast<double>(eyes.size()) / o.views);
-      }
-    }
-    std::vector<gles::MeasuredKnobPoint> measured;
-    {
-      ProgressBar bar("measuring");
-      measured = gles::measureKnobPoints(renderer, eyes, truths, points, [&](double f) { bar.update(f); });
-    }
-    const double reference = measured.front().psnr;
-    std::printf("\n%d views inside the volume (seed %llu), one eye each:\n", o.views, static_cast<unsigned long long>(o.seed));
-    std::printf("| setting | ms per eye | PSNR dB | loss dB |\n| --- | --- | --- | --- |\n");
-    for (const auto& m : measured) std::printf("| %s | %.0f | %.2f | %.2f |\n", m.point.name.c_str(), m.frameMs, m.psnr, reference - m.psnr);
-    const gles::MeasuredKnobPoint& best = gles::cheapestWithin(measured, o.maxLoss);
-    std::printf("cheapest within %.2f dB of the paper default: %s, %.0f ms per eye (%.1fx the default's speed), %.2f dB: %s\n",
-                o.maxLoss, best.point.name.c_str(), best.frameMs, measured.front().frameMs / best.frameMs, best.psnr,
-                describeKnobs(best.point.settings).c_str());
-    const std::string options = knobsCommandLine(best.point.settings);
-    std::printf("to render with it: sosvr render --sos %s%s%s%s\n", o.sos.c_str(), options.empty() ? "" : " ", options.c_str(),
-                o.json.empty() ? "" : (" (or --settings " + o.json + ")").c_str());
-    doc["views"] = o.views;
-    doc["max_loss_db"] = o.maxLoss;
-    for (const auto& m : measured) doc["points"].push_back(measuredJson(m, reference));
-    doc["cheapest"] = measuredJson(best, reference);
-    doc["renderer"] = caps.renderer;
+  const platform::HeadlessContext context = platform::HeadlessContext::create();
+  const gles::CapabilityReport caps = gles::requireRendererCapabilities();
+  const std::vector<KnobPoint> points = knobSweep(!o.thorough);
+  // The quality preset's footprint lookup reads the colour mip chain, whether or not a point of the sweep does.
+  const gles::GpuSosDataset gpu(dataset, referenceKind == gles::ReferenceKind::Quality ? gles::ColorLevels::MipChain : gles::colorLevelsFor(points));
+  gles::SosRenderer renderer(gpu);
+  std::vector<EyeCamera> inside;
+  if (referenceKind != gles::ReferenceKind::Stored)
+    for (const Pose& pose : randomViewpoints(o.views, o.seed, params, ViewpointRegion::Volume)) inside.push_back(EyeCamera{pose, fov, width, height});
+  gles::ReferenceViews views;
+  {
+    ProgressBar bar("reference views");
+    if (referenceKind == gles::ReferenceKind::Scene) views = gles::tracedReference(*source.scene, inside, [&](double f) { bar.update(f); });
+    if (referenceKind == gles::ReferenceKind::Stored) views = gles::storedReference(storedTruthFolder(o.sos, dataset), o.views);
+    if (referenceKind == gles::ReferenceKind::Quality) views = gles::qualityReference(renderer, inside);
   }
+  const std::vector<EyeCamera>& eyes = views.eyes;
+  const std::vector<ColorImage>& truths = views.truths;
+  std::vector<gles::MeasuredKnobPoint> measured;
+  {
+    ProgressBar bar("measuring");
+    measured = gles::measureKnobPoints(renderer, eyes, truths, points, [&](double f) { bar.update(f); });
+  }
+  const double defaultPsnr = measured.front().psnr;
+  printReference(views, o, dataset.manifest.scene, defaultPsnr);
+  std::printf("| setting | ms per eye | PSNR dB | loss dB |\n| --- | --- | --- | --- |\n");
+  for (const auto& m : measured) std::printf("| %s | %.0f | %.2f | %.2f |\n", m.point.name.c_str(), m.frameMs, m.psnr, defaultPsnr - m.psnr);
+  const gles::MeasuredKnobPoint& best = gles::cheapestWithin(measured, o.maxLoss);
+  const char* against = views.kind == gles::ReferenceKind::Quality ? "the quality reference" : "truth";
+  std::printf("cheapest within %.2f dB of the paper default: %s, %.0f ms per eye (%.1fx the default's speed), %.2f dB against %s: %s\n",
+              o.maxLoss, best.point.name.c_str(), best.frameMs, measured.front().frameMs / best.frameMs, best.psnr, against,
+              describeKnobs(best.point.settings).c_str());
+  const std::string options = knobsCommandLine(best.point.settings);
+  std::printf("to render with it: sosvr render --sos %s%s%s%s\n", o.sos.c_str(), options.empty() ? "" : " ", options.c_str(),
+              o.json.empty() ? "" : (" (or --settings " + o.json + ")").c_str());
+  doc["views"] = views.eyes.size();
+  doc["reference"] = gles::referenceKindName(views.kind);
+  doc["max_loss_db"] = o.maxLoss;
+  for (const auto& m : measured) doc["points"].push_back(measuredJson(m, defaultPsnr));
+  doc["cheapest"] = measuredJson(best, defaultPsnr);
+  doc["renderer"] = caps.renderer;
   if (!o.json.empty()) writeJsonFile(o.json, doc);
   return 0;
 }
@@ -130,7 +176,14 @@ Command addAnalyzeCommand(CLI::App& parent) {
   sub->add_option("--size", o->size, "Eye size WxH")->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
   sub->add_option("--fov", o->fov, "Field of view L,R,U,D in degrees (XrFovf order)")->capture_default_str()->check(validatorFrom(parseFovDegrees, "L,R,U,D"));
   sub->add_option("--max-loss", o->maxLoss, "PSNR the chosen setting may lose against the paper default (dB)")->capture_default_str()->check(CLI::Range(0.0, 60.0));
-  sub->add_option("--views", o->views, "Views inside the viewing volume to measure on")->capture_default_str()->check(CLI::Range(1, 64));
+  sub->add_option("--views", o->views, "Views to measure on: inside the viewing volume, or at most this many stored ones")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  sub->add_option("--reference", o->reference,
+                  "What to score against: scene (truth traced from sos.json's built-in scene), stored (ground_truth/), quality (the "
+                  "quality preset's render), auto (the first of these the dataset has)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "scene", "stored", "quality"}));
   sub->add_option("--seed", o->seed, "Seed of the views")->capture_default_str();
   sub->add_flag("--thorough", o->thorough, "Measure the knob combinations too (as bench without --quick)");
   sub->add_option("--json", o->json, "Also write the results as JSON");

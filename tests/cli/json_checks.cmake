@@ -30,7 +30,8 @@ function(json_indices out json)
   set(${out} "${indices}" PARENT_SCOPE)
 endfunction()
 
-# expect(CONDITION... MESSAGE): fails the test with MESSAGE (which must hold no ";") unless if(CONDITION) holds. Every failure is reported
+# expect(CONDITION... MESSAGE): fails the test with MESSAGE (which must hold no ";") unless if(CONDITION) holds (a regular
+# expression in CONDITION writes its literal brackets as [(] and [)]: a backslash escape is undone on the way). Every failure is reported
 # (not only the first): cmake -P then exits non-zero when the script ends.
 macro(expect)
   set(expect_args ${ARGN})

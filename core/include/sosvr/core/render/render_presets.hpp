@@ -1,6 +1,7 @@
 #pragma once
 // Named points of the measured speed/accuracy front (`sosvr bench` prints their rows; README "Speed" has the
-// numbers): `quality` is the paper's algorithm (RenderSettings{}), `balanced` and `fast` trade accuracy for time.
+// numbers): `quality` supersamples the paper's algorithm (offline renders, and analyze's reference where a dataset has no
+// truth), `balanced` and `fast` trade accuracy for time.
 #include <span>
 #include <string_view>
 

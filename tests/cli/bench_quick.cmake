@@ -49,12 +49,7 @@ expect(psnr_default GREATER 14.35 "the default's PSNR is ${psnr_default} dB, mea
 # blend in one RGBA32F target instead of two: the same to 0.01 dB (README; measured identical on llvmpipe and softpipe,
 # 1.1e-5 dB apart in the clang sanitizer build with the optional extensions masked).
 expect(psnr_no_closing_mask EQUAL psnr_default "without the closing mask: ${psnr_no_closing_mask} dB, the default ${psnr_default}")
-to_micro(packed_micro ${psnr_packed_splat_targets})
-to_micro(default_micro ${psnr_default})
-math(EXPR packed_off "${packed_micro} - ${default_micro}")
-expect(packed_off GREATER -10000 AND packed_off LESS 10000 "packed splat targets: ${psnr_packed_splat_targets} dB, the default ${psnr_default}: over 0.01 dB apart")
+expect_near(${psnr_packed_splat_targets} ${psnr_default} 0.01 "packed splat targets: ${psnr_packed_splat_targets} dB, the default ${psnr_default}: over 0.01 dB apart")
 # Half-float targets keep 11 bits of distance: within 0.01 dB of the default (README).
-to_micro(half_micro ${psnr_half_targets})
-math(EXPR half_off "${half_micro} - ${default_micro}")
-expect(half_off GREATER -10000 AND half_off LESS 10000 "half targets: ${psnr_half_targets} dB, the default ${psnr_default}: over 0.01 dB apart")
+expect_near(${psnr_half_targets} ${psnr_default} 0.01 "half targets: ${psnr_half_targets} dB, the default ${psnr_default}: over 0.01 dB apart")
 expect(NOT psnr_preset_quality LESS psnr_default "the quality preset (${psnr_preset_quality} dB) is worse than the default (${psnr_default})")

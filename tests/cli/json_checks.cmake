@@ -72,3 +72,15 @@ function(to_micro out value)
   math(EXPR micro "${whole} * 1000000 + ${fraction}")
   set(${out} "${sign}${micro}" PARENT_SCOPE)
 endfunction()
+
+# expect_near(A B MAX MESSAGE): expect() that the decimal numbers A and B are less than MAX apart (a decimal too),
+# compared in millionths.
+function(expect_near a b max message)
+  to_micro(a_micro ${a})
+  to_micro(b_micro ${b})
+  to_micro(max_micro ${max})
+  math(EXPR off "${a_micro} - ${b_micro}")
+  if(NOT (off GREATER -${max_micro} AND off LESS ${max_micro}))
+    message(SEND_ERROR "${message}")
+  endif()
+endfunction()

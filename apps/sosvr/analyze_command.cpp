@@ -41,31 +41,44 @@ struct AnalyzeOptions {
   bool thorough = false;
   std::string json;
   std::string reference = "auto";
+  int frames = 3;
 };
 
-// Where a dataset keeps the ground truth analyze can score against: a still's ground_truth/, a sequence's frame 0's.
-std::filesystem::path storedTruthFolder(const std::string& sos, const SosTexels& dataset) {
-  return groundTruthFolder(sos, dataset.manifest.sequence ? std::optional<std::int64_t>(0) : std::nullopt);
+// The frames analyzed: a still's one; --frames of a sequence's, evenly spaced from its first to its last.
+std::vector<std::int64_t> framesToAnalyze(const SosTexels& first, int count) {
+  if (!first.manifest.sequence) return {0};
+  const std::int64_t total = first.manifest.sequence->frames;
+  const std::int64_t n = std::min<std::int64_t>(count, total);
+  std::vector<std::int64_t> out;
+  for (std::int64_t i = 0; i < n; ++i) out.push_back(n == 1 ? 0 : i * (total - 1) / (n - 1));
+  return out;
 }
 
-// --reference auto: truth traced from the built-in scene sos.json names, else the stored ground truth, else the
-// quality preset's render. A reference asked for by name that the dataset cannot give fails before any GL work.
-gles::ReferenceKind chooseReference(const AnalyzeOptions& o, const SosSource& source) {
+// Where a dataset keeps the ground truth of a frame: a still's ground_truth/, a sequence frame's ground_truth/NNNNN/.
+std::filesystem::path storedTruthFolder(const std::string& sos, const SosTexels& dataset, std::int64_t frame) {
+  return groundTruthFolder(sos, dataset.manifest.sequence ? std::optional<std::int64_t>(frame) : std::nullopt);
+}
+
+// --reference auto: truth traced from the built-in scene sos.json names, else the stored ground truth (of every frame
+// analyzed), else the quality preset's render. A reference asked for by name that the dataset cannot give fails
+// before any GL work.
+gles::ReferenceKind chooseReference(const AnalyzeOptions& o, const SosSource& source, const std::vector<std::int64_t>& frames) {
   std::error_code ec;
-  const std::filesystem::path stored = storedTruthFolder(o.sos, source.texels);
-  const bool hasStored = std::filesystem::is_directory(stored, ec);
+  std::optional<std::filesystem::path> missing;
+  for (const std::int64_t k : frames)
+    if (!missing && !std::filesystem::is_directory(storedTruthFolder(o.sos, source.texels, k), ec)) missing = storedTruthFolder(o.sos, source.texels, k);
   if (o.reference == "scene" && !source.scene)
     throw Error(o.sos + ": --reference scene needs a dataset made from a built-in scene (sos.json has no \"scene\")");
-  if (o.reference == "stored" && !hasStored)
-    throw Error(stored.string() + ": not found (--reference stored scores against it: make-scene --gt-random N or import-blender writes one)");
+  if (o.reference == "stored" && missing)
+    throw Error(missing->string() + ": not found (--reference stored scores against it: make-scene --gt-random N or import-blender writes one)");
   if (o.reference == "scene") return gles::ReferenceKind::Scene;
   if (o.reference == "stored") return gles::ReferenceKind::Stored;
   if (o.reference == "quality") return gles::ReferenceKind::Quality;
-  return source.scene ? gles::ReferenceKind::Scene : hasStored ? gles::ReferenceKind::Stored : gles::ReferenceKind::Quality;
+  return source.scene ? gles::ReferenceKind::Scene : !missing ? gles::ReferenceKind::Stored : gles::ReferenceKind::Quality;
 }
 
 // What the losses below are against, said plainly.
-void printReference(const gles::ReferenceViews& views, const AnalyzeOptions& o, const std::string& scene, double defaultPsnr) {
+void printReference(const gles::ReferenceViews& views, const AnalyzeOptions& o, const std::string& scene, double defaultPsnr, bool sequence) {
   const size_t n = views.eyes.size();
   const unsigned long long seed = o.seed;
   switch (views.kind) {
@@ -75,7 +88,7 @@ void printReference(const gles::ReferenceViews& views, const AnalyzeOptions& o, 
       break;
     case gles::ReferenceKind::Stored:
       std::printf("\n%zu of the stored ground-truth views (%s), each at its own pose, %dx%d, against that truth:\n", n,
-                  "ground_truth/", views.eyes.front().width, views.eyes.front().height);
+                  sequence ? "each frame's ground_truth/NNNNN/" : "ground_truth/", views.eyes.front().width, views.eyes.front().height);
       break;
     case gles::ReferenceKind::Quality:
       std::printf("\n%zu views inside the volume (seed %llu), one eye each, against the quality preset's render: the losses are against the "
@@ -84,6 +97,15 @@ void printReference(const gles::ReferenceViews& views, const AnalyzeOptions& o, 
                   defaultPsnr);
       break;
   }
+}
+
+// A sequence's frames: which were analyzed, and each one's loss for the settings that lose most.
+void printFrames(const std::vector<std::int64_t>& frames, std::int64_t total, const std::vector<std::vector<gles::MeasuredKnobPoint>>& perFrame) {
+  std::printf("frames");
+  for (const std::int64_t k : frames) std::printf(" %lld", static_cast<long long>(k));
+  std::printf(" of %lld, each against its own reference; a setting's loss below is its worst frame's:\n", static_cast<long long>(total));
+  for (size_t f = 0; f < frames.size(); ++f)
+    std::printf("  frame %lld: the paper default %.2f dB\n", static_cast<long long>(frames[f]), perFrame[f].front().psnr);
 }
 
 nlohmann::json measuredJson(const gles::MeasuredKnobPoint& m, double referencePsnr) {
@@ -99,7 +121,8 @@ int runAnalyze(const AnalyzeOptions& o) {
   request.folder = o.sos;
   const SosSource source = openSosSource(request);
   const SosTexels& dataset = source.texels;
-  const gles::ReferenceKind referenceKind = chooseReference(o, source);
+  const std::vector<std::int64_t> frames = framesToAnalyze(dataset, o.frames);
+  const gles::ReferenceKind referenceKind = chooseReference(o, source, frames);
   warnImplausible(dataset.manifest.params, (std::filesystem::path(o.sos) / "sos.json").string());
   const SceneRequirements need = analyzeSceneRequirements(dataset, EyeCamera{Pose{}, fov, width, height});
   const SosParams& params = dataset.manifest.params;
@@ -126,27 +149,37 @@ int runAnalyze(const AnalyzeOptions& o) {
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
   const std::vector<KnobPoint> points = knobSweep(!o.thorough);
   // The quality preset's footprint lookup reads the colour mip chain, whether or not a point of the sweep does.
-  const gles::GpuSosDataset gpu(dataset, referenceKind == gles::ReferenceKind::Quality ? gles::ColorLevels::MipChain : gles::colorLevelsFor(points));
-  gles::SosRenderer renderer(gpu);
+  const gles::ColorLevels levels = referenceKind == gles::ReferenceKind::Quality ? gles::ColorLevels::MipChain : gles::colorLevelsFor(points);
   std::vector<EyeCamera> inside;
   if (referenceKind != gles::ReferenceKind::Stored)
     for (const Pose& pose : randomViewpoints(o.views, o.seed, params, ViewpointRegion::Volume)) inside.push_back(EyeCamera{pose, fov, width, height});
+  // Each frame on its own upload, scored against its own reference; the worst frame decides (worstOverFrames).
   gles::ReferenceViews views;
-  {
-    ProgressBar bar("reference views");
-    if (referenceKind == gles::ReferenceKind::Scene) views = gles::tracedReference(*source.scene, inside, [&](double f) { bar.update(f); });
-    if (referenceKind == gles::ReferenceKind::Stored) views = gles::storedReference(storedTruthFolder(o.sos, dataset), o.views);
-    if (referenceKind == gles::ReferenceKind::Quality) views = gles::qualityReference(renderer, inside);
+  std::vector<std::vector<gles::MeasuredKnobPoint>> perFrame;
+  for (const std::int64_t k : frames) {
+    std::optional<SosSource> later;
+    if (k != 0) {
+      SosSourceRequest frameRequest = request;
+      frameRequest.frame = k;
+      later = openSosSource(frameRequest);
+    }
+    const SosSource& frame = later ? *later : source;
+    const gles::GpuSosDataset gpu(frame.texels, levels);
+    gles::SosRenderer renderer(gpu);
+    const std::string label = frames.size() > 1 ? " (frame " + std::to_string(k) + ")" : "";
+    {
+      ProgressBar bar("reference views" + label);
+      if (referenceKind == gles::ReferenceKind::Scene) views = gles::tracedReference(*frame.scene, inside, [&](double f) { bar.update(f); });
+      if (referenceKind == gles::ReferenceKind::Stored) views = gles::storedReference(storedTruthFolder(o.sos, dataset, k), o.views);
+      if (referenceKind == gles::ReferenceKind::Quality) views = gles::qualityReference(renderer, inside);
+    }
+    ProgressBar bar("measuring" + label);
+    perFrame.push_back(gles::measureKnobPoints(renderer, views.eyes, views.truths, points, [&](double f) { bar.update(f); }));
   }
-  const std::vector<EyeCamera>& eyes = views.eyes;
-  const std::vector<ColorImage>& truths = views.truths;
-  std::vector<gles::MeasuredKnobPoint> measured;
-  {
-    ProgressBar bar("measuring");
-    measured = gles::measureKnobPoints(renderer, eyes, truths, points, [&](double f) { bar.update(f); });
-  }
+  const std::vector<gles::MeasuredKnobPoint> measured = perFrame.size() == 1 ? perFrame.front() : gles::worstOverFrames(perFrame);
   const double defaultPsnr = measured.front().psnr;
-  printReference(views, o, dataset.manifest.scene, defaultPsnr);
+  printReference(views, o, dataset.manifest.scene, defaultPsnr, dataset.manifest.sequence.has_value());
+  if (frames.size() > 1) printFrames(frames, dataset.manifest.sequence->frames, perFrame);
   std::printf("| setting | ms per eye | PSNR dB | loss dB |\n| --- | --- | --- | --- |\n");
   for (const auto& m : measured) std::printf("| %s | %.0f | %.2f | %.2f |\n", m.point.name.c_str(), m.frameMs, m.psnr, defaultPsnr - m.psnr);
   const gles::MeasuredKnobPoint& best = gles::cheapestWithin(measured, o.maxLoss);
@@ -159,6 +192,12 @@ int runAnalyze(const AnalyzeOptions& o) {
               o.json.empty() ? "" : (" (or --settings " + o.json + ")").c_str());
   doc["views"] = views.eyes.size();
   doc["reference"] = gles::referenceKindName(views.kind);
+  if (dataset.manifest.sequence)
+    for (size_t f = 0; f < frames.size(); ++f) {
+      nlohmann::json frameDoc{{"frame", frames[f]}};
+      for (const auto& m : perFrame[f]) frameDoc["points"].push_back(measuredJson(m, perFrame[f].front().psnr));
+      doc["frames"].push_back(frameDoc);
+    }
   doc["max_loss_db"] = o.maxLoss;
   for (const auto& m : measured) doc["points"].push_back(measuredJson(m, defaultPsnr));
   doc["cheapest"] = measuredJson(best, defaultPsnr);
@@ -185,6 +224,9 @@ Command addAnalyzeCommand(CLI::App& parent) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "scene", "stored", "quality"}));
   sub->add_option("--seed", o->seed, "Seed of the views")->capture_default_str();
+  sub->add_option("--frames", o->frames, "A sequence's frames to analyze, evenly spaced from its first to its last (the worst decides)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   sub->add_flag("--thorough", o->thorough, "Measure the knob combinations too (as bench without --quick)");
   sub->add_option("--json", o->json, "Also write the results as JSON");
   return {sub, [o] { return runAnalyze(*o); }};

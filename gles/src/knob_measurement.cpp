@@ -1,6 +1,7 @@
 #include "sosvr/gles/knob_measurement.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "sosvr/core/metrics/metrics.hpp"
 #include "sosvr/core/metrics/quality_summary.hpp"
@@ -25,6 +26,23 @@ std::vector<MeasuredKnobPoint> measureKnobPoints(SosRenderer& renderer, const st
     m.psnr = psnrSum / static_cast<double>(eyes.size());
     out.push_back(m);
     if (progress) progress((p + 1.0) / static_cast<double>(points.size()));
+  }
+  return out;
+}
+
+std::vector<MeasuredKnobPoint> worstOverFrames(const std::vector<std::vector<MeasuredKnobPoint>>& frames) {
+  std::vector<MeasuredKnobPoint> out = frames.front();
+  double referenceSum = 0.0;
+  for (const auto& frame : frames) referenceSum += frame.front().psnr;
+  const double reference = referenceSum / static_cast<double>(frames.size());
+  for (size_t p = 0; p < out.size(); ++p) {
+    double ms = 0.0, worstLoss = -std::numeric_limits<double>::infinity();
+    for (const auto& frame : frames) {
+      ms += frame[p].frameMs;
+      worstLoss = std::max(worstLoss, frame.front().psnr - frame[p].psnr);
+    }
+    out[p].frameMs = ms / static_cast<double>(frames.size());
+    out[p].psnr = reference - worstLoss;
   }
   return out;
 }

@@ -4,6 +4,8 @@
 #   - with ground_truth/ it scores against the stored views (all of them, at their own 32x24) and names a setting
 #     within the loss;
 #   - without, it scores against the quality preset's render and says so;
+#   - on a sequence with a ground_truth/NNNNN/ per frame (three frames, the scene's name removed), every frame is
+#     scored against its own views and a setting's loss is its worst frame's;
 #   - on a room it traces itself (256x128), the choice made against the quality reference loses at most --max-loss
 #     + 0.2 dB against the traced truth (measured: the quality reference picked a setting that loses 0.00 dB, the truth
 #     a faster one that loses 0.04: the reference is the stricter judge, since settings differ from a render of the
@@ -35,6 +37,40 @@ json_get(kind "${none_run}" reference)
 expect(kind STREQUAL "quality" "a dataset with no truth was scored against '${kind}'")
 expect(none_run_printed MATCHES "against the quality preset's render: the losses are against the renderer's best, not against the scene [(]the dataset has no built-in scene and no ground_truth/[)]"
        "analyze did not say its losses are against the quality reference")
+
+run_command(made ${COMMAND} make-scene --scene room --out ${WORK_DIR}/sequence --size 64x32 --samples 1 --frames 3 --fps 30
+            --gt-random 2 --gt-size 32x24)
+file(READ ${WORK_DIR}/sequence/sos.json manifest)
+string(JSON manifest REMOVE "${manifest}" scene)
+string(JSON manifest REMOVE "${manifest}" sequence scene_moves)  # a moving scene needs its name
+file(WRITE ${WORK_DIR}/sequence/sos.json "${manifest}")
+run_json_command(sequence_run ${WORK_DIR}/sequence.json ${COMMAND} analyze --sos ${WORK_DIR}/sequence --size 32x32 --json ${WORK_DIR}/sequence.json)
+json_get(kind "${sequence_run}" reference)
+json_query(frame_count LENGTH "${sequence_run}" frames)
+json_get(pick "${sequence_run}" cheapest name)
+json_get(pick_loss "${sequence_run}" cheapest loss_db)
+expect(kind STREQUAL "stored" "the sequence was scored against '${kind}'")
+expect(frame_count EQUAL 3 "${frame_count} frames analyzed of 3 (--frames 3)")
+expect(sequence_run_printed MATCHES "frames 0 1 2 of 3, each against its own reference" "analyze did not name the frames it analyzed")
+set(seen FALSE)
+foreach(f 0 1 2)
+  json_indices(indices "${sequence_run}" frames ${f} points)
+  foreach(i IN LISTS indices)
+    json_get(name "${sequence_run}" frames ${f} points ${i} name)
+    if(name STREQUAL pick)
+      json_get(loss "${sequence_run}" frames ${f} points ${i} loss_db)
+      if(NOT seen OR loss GREATER worst)
+        set(worst ${loss})
+      endif()
+      set(seen TRUE)
+    endif()
+  endforeach()
+endforeach()
+expect(seen "the pick '${pick}' is in no frame's points")
+if(seen)
+  expect_near(${worst} ${pick_loss} 0.000002 "the pick '${pick}' loses ${pick_loss} dB overall, its worst frame ${worst}")
+  expect(NOT pick_loss GREATER 0.5 "the pick '${pick}' loses ${pick_loss} dB in its worst frame, over the 0.5 allowed")
+endif()
 
 run_command(made ${COMMAND} make-scene --scene room --out ${WORK_DIR}/room --size 256x128 --samples 1)
 foreach(reference scene quality)

@@ -60,16 +60,25 @@ function(run_json_command out file)
   set(${out}_printed "${output}" PARENT_SCOPE)
 endfunction()
 
-# to_micro(OUT VALUE): a decimal number as an integer count of millionths (truncated), for the differences that
-# if() cannot take; CMake's math() is integer only.
+# to_micro(OUT VALUE): a decimal number (as JSON writes it: 14.85, -0.0316, 2.1e-05) as an integer count of millionths
+# (truncated), for the differences that if() cannot take; CMake's math() is integer only.
 function(to_micro out value)
-  if(NOT value MATCHES "^(-?)([0-9]+)(\\.([0-9]*))?$")
+  if(NOT value MATCHES "^(-?)([0-9]+)(\\.([0-9]*))?([eE]([-+]?[0-9]+))?$")
     message(FATAL_ERROR "to_micro: '${value}' is not a plain decimal number")
   endif()
   set(sign "${CMAKE_MATCH_1}")
   set(whole "${CMAKE_MATCH_2}")
-  string(SUBSTRING "${CMAKE_MATCH_4}000000" 0 6 fraction)  # math() reads leading zeros as decimal digits
-  math(EXPR micro "${whole} * 1000000 + ${fraction}")
+  set(digits "${CMAKE_MATCH_2}${CMAKE_MATCH_4}")
+  string(REPLACE "+" "" exponent "0${CMAKE_MATCH_6}")  # "0-5" reads as -5 below, "0" as none
+  string(LENGTH "${whole}" whole_length)
+  math(EXPR keep "${whole_length} + (${exponent}) + 6")  # the digits up to the millionths
+  if(keep LESS_EQUAL 0)
+    set(${out} 0 PARENT_SCOPE)
+    return()
+  endif()
+  string(REPEAT "0" ${keep} zeros)
+  string(SUBSTRING "${digits}${zeros}" 0 ${keep} kept)
+  math(EXPR micro "${kept}")  # math() reads leading zeros as decimal digits
   set(${out} "${sign}${micro}" PARENT_SCOPE)
 endfunction()
 

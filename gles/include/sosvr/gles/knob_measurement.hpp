@@ -22,6 +22,11 @@ std::vector<MeasuredKnobPoint> measureKnobPoints(SosRenderer& renderer, const st
                                                  const std::vector<ColorImage>& truths, const std::vector<KnobPoint>& points,
                                                  const std::function<void(double)>& progress = {});
 
+/// The measurements of several frames of a sequence combined (each element one frame's, the same points in the same
+/// order), so that the worst frame decides: per point the mean frame time, and as PSNR the first point's mean PSNR
+/// less the point's largest loss against the first point in any frame (what cheapestWithin compares).
+std::vector<MeasuredKnobPoint> worstOverFrames(const std::vector<std::vector<MeasuredKnobPoint>>& frames);
+
 /// The colour levels a sweep reads: the mip chain where any point's footprint lookup needs it.
 ColorLevels colorLevelsFor(const std::vector<KnobPoint>& points);
 

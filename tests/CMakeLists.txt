@@ -77,6 +77,7 @@ target_compile_definitions(core_dataset_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT
 
 sosvr_add_test(gles_cpu_test LABEL cpu SOURCES
   gles/handle_test.cpp
+  gles/knob_measurement_test.cpp
   gles/shader_sources_test.cpp
   gles/tile_culling_test.cpp)
 

@@ -128,8 +128,11 @@ Scene specular(std::uint64_t seed, MotionGroups& groups) {
         s.addMaterial(lambert(Texture::Kind::Checker, dvec3(0.8), dvec3(0.1, 0.1, 0.3), 0.25)));
   for (int k = 0; k < 8; ++k) {
     const double a = 2 * kPi * k / 8 + 0.3, r = rng.uniform(1.8, 3.0);
-    s.add(Box{dvec3(r * std::sin(a), -0.9 + 0.3, -r * std::cos(a)), dvec3(0.25, 0.3, 0.25), rng.rotation()},
-          s.addMaterial(lambert(Texture::Kind::Bricks, rng.color(0.3, 0.8), dvec3(0.85), 0.06)));
+    // The brick's colour is drawn before the box's turn: the order gcc gave the two arguments of one call, which
+    // clang reversed (SceneDeterminism).
+    const int bricks = s.addMaterial(lambert(Texture::Kind::Bricks, rng.color(0.3, 0.8), dvec3(0.85), 0.06));
+    const glm::dquat turn = rng.rotation();
+    s.add(Box{dvec3(r * std::sin(a), -0.9 + 0.3, -r * std::cos(a)), dvec3(0.25, 0.3, 0.25), turn}, bricks);
     moves(s, groups, s.objects.size() - 1, kGrounded);
   }
   return s;

@@ -54,13 +54,15 @@ double measuredBytesPerTexel(GLenum internalFormat, GLenum format, GLenum type, 
   Texture2D texture;
   texture.allocate(internalFormat, kWidth, kHeight).setImage(0, format, type, source.data());
   glFinish();
-  return (residentBytes() - before) / (static_cast<double>(kWidth) * kHeight);
+  // Under AddressSanitizer every byte the driver allocates also costs an eighth of a byte of shadow memory (measured:
+  // 4.51, 2.25 and 4.50 bytes per texel there, 9/8 of the plain build's), taken out here so the sanitizer stage checks
+  // the same storage.
+  const double shadow = kAddressSanitizer ? 9.0 / 8.0 : 1.0;
+  return (residentBytes() - before) / shadow / (static_cast<double>(kWidth) * kHeight);
 }
 
 TEST(TextureMemory, TheDatasetsReportedBytesAreWhatTheDriverHolds) {
   if (!texturesLiveInProcessMemory()) GTEST_SKIP() << "textures are in GPU memory on " << probeCapabilities().renderer;
-  // ASan's shadow memory grows with every allocation, the driver's included: resident growth is not storage there.
-  if (kAddressSanitizer) GTEST_SKIP() << "under AddressSanitizer resident memory counts its shadow too";
   // Each format as GpuSosDataset uploads it: sRGB8 colour, 16-bit inverse depth codes, float depth. Measured on
   // llvmpipe and softpipe (Mesa 22.3): 4.01, 2.00 and 4.00 bytes (sRGB8 is stored as RGBX).
   const double srgb8 = measuredBytesPerTexel(GL_SRGB8, GL_RGB, GL_UNSIGNED_BYTE, 3);

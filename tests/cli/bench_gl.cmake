@@ -13,8 +13,15 @@ json_get(version "${gl}" gl_version)
 json_get(timing "${gl}" timing)
 expect(version MATCHES "^OpenGL ES 3" "gl_version '${version}' is not OpenGL ES 3")
 expect(renderer MATCHES "llvmpipe|softpipe" "gl_renderer '${renderer}': the tests run on Mesa's software drivers")
-# The bench distrusts llvmpipe's timer queries (gles/stage_timer.hpp) and softpipe has none: glFinish-bounded.
-expect(timing STREQUAL "finish" "timing '${timing}' on ${renderer}, which has no trustworthy timer queries")
+# The same method as the bench's on the same driver; on llvmpipe, whose timer queries the bench distrusts
+# (gles/stage_timer.hpp), glFinish-bounded; elsewhere (softpipe) the driver's queries where it offers them.
+json_get(bench_timing "${bench}" timing)
+expect(timing STREQUAL bench_timing "timing '${timing}' in sosvr-bench-gl, '${bench_timing}' in sosvr bench")
+if(renderer MATCHES "llvmpipe")
+  expect(timing STREQUAL "finish" "timing '${timing}' on llvmpipe, whose timer queries miss deferred rasterization")
+else()
+  expect(timing MATCHES "^(queries|finish)$" "timing '${timing}' is neither queries nor finish")
+endif()
 json_query(size_count LENGTH "${gl}" sizes)
 expect(size_count EQUAL 1 "${size_count} sizes for the one --size given")
 foreach(key floor_ms floors_ms presets startup_ms default)

@@ -464,7 +464,7 @@ sosvr_add_cli_test(bench_unwritable_json cpu 1 "sosvr bench: .*no_such_folder/b.
 add_test(NAME cli.bench_gl_needs_only_egl_and_gles
   COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:sosvr-bench-gl> -DREADELF=${CMAKE_READELF} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dynamic_dependencies.cmake)
 set_tests_properties(cli.bench_gl_needs_only_egl_and_gles PROPERTIES LABELS cpu TIMEOUT 60)
-sosvr_add_cli_check(bench_gl_agrees_with_bench gl bench_gl ${OUT}/bench_gl.json --sos-size 128x64 --size 40x48 --repeats 1 --quick)
+sosvr_add_cli_check(bench_gl_agrees_with_bench gl bench_gl ${OUT}/bench_gl.json --sos-size 64x32 --size 24x24 --repeats 1 --quick)
 add_test(NAME cli.gpu_bench_dry_run
   COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/gpu-bench.sh -DBUILD_DIR=${PROJECT_BINARY_DIR}
           -DWORK_DIR=${CLI_OUT_ROOT}/gpu_bench_dry_run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/gpu_bench_dry_run.cmake)

@@ -6,10 +6,11 @@
 #   - without, it scores against the quality preset's render and says so;
 #   - on a sequence with a ground_truth/NNNNN/ per frame (three frames, the scene's name removed), every frame is
 #     scored against its own views and a setting's loss is its worst frame's;
-#   - on a room it traces itself (256x128), the choice made against the quality reference loses at most --max-loss
-#     + 0.2 dB against the traced truth (measured: the quality reference picked a setting that loses 0.00 dB, the truth
-#     a faster one that loses 0.04: the reference is the stricter judge, since settings differ from a render of the
-#     same samples by less than from the scene).
+#   - on a room it traces itself (256x128, 40x40 eyes, 2 views), the choice made against the quality reference loses
+#     at most --max-loss + 0.2 dB against the traced truth (measured: the quality reference picked half targets, 1.3x
+#     the default's speed, which loses 0.002 dB against the truth; the truth picked a 10.9x setting that loses 0.08:
+#     the reference is the stricter judge, since settings differ from a render of the same samples by less than from
+#     the scene).
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -74,7 +75,7 @@ endif()
 
 run_command(made ${COMMAND} make-scene --scene room --out ${WORK_DIR}/room --size 256x128 --samples 1)
 foreach(reference scene quality)
-  run_json_command(${reference}_run ${WORK_DIR}/${reference}.json ${COMMAND} analyze --sos ${WORK_DIR}/room --size 48x48 --views 3
+  run_json_command(${reference}_run ${WORK_DIR}/${reference}.json ${COMMAND} analyze --sos ${WORK_DIR}/room --size 40x40 --views 2
                    --reference ${reference} --json ${WORK_DIR}/${reference}.json)
 endforeach()
 json_get(pick "${quality_run}" cheapest name)

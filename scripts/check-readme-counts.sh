@@ -11,7 +11,8 @@ build=${1:-build}
 [ -f "$build/CTestTestfile.cmake" ] || { echo "check-readme-counts: $build has no tests: build it first" >&2; exit 1; }
 
 count() { (cd "$build" && ctest -N "$@" | sed -n 's/^Total Tests: //p'); }
-# stated FILE SED-REGEX: the number the regex's group captures in FILE, read as one line (a sentence may wrap).
+# stated FILE SED-REGEX: the number the regex's group captures in FILE, read as one line (a sentence may wrap). The
+# match is greedy from the left: a regex must not begin with its number (".*" would leave it only the last digit).
 stated() { tr '\n' ' ' < "$1" | tr -s ' ' | sed -n "s/.*$2.*/\1/p" | head -1; }
 status=0
 # check WHAT FILE SED-REGEX ACTUAL
@@ -28,7 +29,7 @@ check() {
 
 if grep -q '^CMAKE_TOOLCHAIN_FILE:' "$build/CMakeCache.txt"; then
   arm64=$(($(count -L cpu) + $(count -L gl -R "$ARM64_GL_TESTS")))
-  check "tests in the arm64 stage under qemu" README.md '\([0-9][0-9]*\) tests: [0-9.]* minutes of CPU tests' "$arm64"
+  check "tests in the arm64 stage under qemu" README.md ' \([0-9][0-9]*\) tests: [0-9.]* minutes of CPU tests' "$arm64"
 else
   check "tests in the suite" README.md 'runs everything: \([0-9][0-9]*\) tests (' "$(count)"
   check "CPU tests" README.md 'runs everything: [0-9]* tests (\([0-9][0-9]*\) CPU' "$(count -L cpu)"

@@ -133,7 +133,8 @@ TEST_F(ViewWindow, HoldingWForOneSecondMovesByTheSpeed) {
 }
 
 TEST_F(ViewWindow, ModeAndPresetKeysChangeTheTitleAndTheImage) {
-  auto tool = start();
+  // 160x120: the quality preset renders nine times the window's pixels on every frame (softpipe took 80 s at 320x240).
+  auto tool = start("160x120");
   unsigned long id = window("stereo-6dof mono, preset none");
   server_->sendKey(id, "w", false, 1000);
   server_->sendKey(id, "w", true, 1600);  // 15 cm forward: 6-DoF shows it, 3-DoF does not
@@ -151,7 +152,7 @@ TEST_F(ViewWindow, ModeAndPresetKeysChangeTheTitleAndTheImage) {
   server_->sendKey(id, "m");
   id = window("mono-3dof stereo");
   const ColorImage stereo = readPng(shoot(id, 3).string() + ".png");
-  EXPECT_EQ(stereo.width, 320);
+  EXPECT_EQ(stereo.width, 160);
   server_->sendKey(id, "f");  // the readout and the key list draw without trouble
   server_->sendKey(id, "h");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));

@@ -65,8 +65,10 @@ std::filesystem::path storedTruthFolder(const std::string& sos, const SosTexels&
 gles::ReferenceKind chooseReference(const AnalyzeOptions& o, const SosSource& source, const std::vector<std::int64_t>& frames) {
   std::error_code ec;
   std::optional<std::filesystem::path> missing;
-  for (const std::int64_t k : frames)
-    if (!missing && !std::filesystem::is_directory(storedTruthFolder(o.sos, source.texels, k), ec)) missing = storedTruthFolder(o.sos, source.texels, k);
+  for (const std::int64_t k : frames) {
+    const std::filesystem::path folder = storedTruthFolder(o.sos, source.texels, k);
+    if (!missing && !std::filesystem::is_directory(folder, ec)) missing = folder;
+  }
   if (o.reference == "scene" && !source.scene)
     throw Error(o.sos + ": --reference scene needs a dataset made from a built-in scene (sos.json has no \"scene\")");
   if (o.reference == "stored" && missing)

@@ -134,7 +134,8 @@ EglDisplay EglDisplay::openDevice(int index) {
 
 std::vector<EGLDeviceEXT> queryEglDevices() {
   auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  if (!queryDevices || !hasClientExtension("EGL_EXT_device_enumeration")) return {};
+  // EGL_EXT_device_base is enumeration and query in one; some drivers list only it.
+  if (!queryDevices || !(hasClientExtension("EGL_EXT_device_enumeration") || hasClientExtension("EGL_EXT_device_base"))) return {};
   EGLint count = 0;
   if (!queryDevices(0, nullptr, &count) || count <= 0) return {};
   std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));

@@ -54,7 +54,7 @@ class EglDisplay {
   int minor_ = 0;
 };
 
-/// The EGL devices (EGL_EXT_device_enumeration) in eglQueryDevicesEXT's order; empty where EGL cannot enumerate them.
+/// The EGL devices (EGL_EXT_device_enumeration or _base) in eglQueryDevicesEXT's order; empty where EGL cannot enumerate them.
 std::vector<EGLDeviceEXT> queryEglDevices();
 
 /// Whether a space-separated extension list holds exactly `name`.

@@ -12,6 +12,7 @@ add_executable(sosvr
   sosvr/head_source.cpp
   sosvr/headset_display.cpp
   sosvr/hmd_command.cpp
+  sosvr/lens_layout.cpp
   sosvr/import_blender_command.cpp
   sosvr/main.cpp
   sosvr/make_scene_command.cpp

@@ -39,6 +39,7 @@ add_library(sos_gles STATIC
   src/splat_pass.cpp
   src/sos_uniforms.cpp
   src/stage_timer.cpp
+  src/stereo_output.cpp
   src/stereo_screen.cpp
   src/texture.cpp
   src/tile_culling.cpp

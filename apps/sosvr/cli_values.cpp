@@ -55,6 +55,14 @@ Fov parseFovDegrees(const std::string& text) {
   return fov;
 }
 
+std::vector<int> eyesNamed(const std::string& eye) {
+  std::vector<int> eyes;
+  if (eye == "left" || eye == "both") eyes.push_back(0);
+  if (eye == "right" || eye == "both") eyes.push_back(1);
+  if (eyes.empty()) throw Error("--eye " + eye + ": left, right or both");
+  return eyes;
+}
+
 double parseDistanceOrInf(const std::string& text) {
   if (text == "inf") return std::numeric_limits<double>::infinity();
   char* end = nullptr;

@@ -2,6 +2,7 @@
 // Parsers for option values shared by the subcommands (sizes, angle lists) and CLI11 validators built on them, so a
 // malformed value is a usage error (exit 2) with one line naming the option.
 #include <string>
+#include <vector>
 #include <utility>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,8 @@ namespace sosvr::app {
 std::pair<int, int> parseSize(const std::string& text);
 /// "L,R,U,D" in degrees (XrFovf order, left and down negative) → a validated Fov; throws sosvr::Error otherwise.
 Fov parseFovDegrees(const std::string& text);
+/// --eye left, right or both as the eye indices (0 left, 1 right).
+std::vector<int> eyesNamed(const std::string& eye);
 /// A positive length in meters or "inf".
 double parseDistanceOrInf(const std::string& text);
 

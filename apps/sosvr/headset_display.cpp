@@ -1,10 +1,6 @@
 #include "headset_display.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include "sosvr/hmd/optics/distortion_mesh.hpp"
-#include "sosvr/hmd/optics/visibility_mask.hpp"
+#include "lens_layout.hpp"
 
 namespace sosvr::app {
 
@@ -16,66 +12,39 @@ platform::WindowOptions windowFor(const HeadsetDisplayOptions& o) {
   return w;
 }
 
+// Each eye buffer the size of its half of the window; through the lenses of a viewer profile, or a desktop window's
+// vertical angle.
+gles::StereoLayout layoutFor(const HeadsetDisplayOptions& o, int windowWidth, int windowHeight) {
+  if (!o.viewer) return gles::windowLayout(windowWidth, windowHeight, o.verticalFovDegrees, true);
+  return Lenses(*o.viewer, o.distortGrid).layout(windowWidth / 2, windowHeight, true);
+}
+
 }  // namespace
 
 HeadsetDisplay::HeadsetDisplay(const HeadsetDisplayOptions& options)
-    : context_(platform::WindowContext::create(windowFor(options))), viewer_(options.viewer) {
+    : context_(platform::WindowContext::create(windowFor(options))),
+      output_(layoutFor(options, context_.window().width(), context_.window().height())) {
   context_.setSwapInterval(options.vsync ? 1 : 0);
-  const int half = context_.window().width() / 2, height = context_.window().height();
-  eyeWidth_ = std::max(16, static_cast<int>(std::lround(half * options.eyeScale)));
-  eyeHeight_ = std::max(16, static_cast<int>(std::lround(height * options.eyeScale)));
-  for (int side = 0; side < 2; ++side) {
-    if (viewer_) {
-      const hmd::DistortionMesh& mesh = meshes_.emplace_back(
-          hmd::buildDistortionMesh(*viewer_, side == 0 ? hmd::Eye::Left : hmd::Eye::Right, options.distortGrid, options.distortGrid));
-      lensFov_[static_cast<size_t>(side)] = mesh.eye_fov;
-      screen_.setLensMesh(side, mesh.vertexFloats(), mesh.indices);
-    } else {  // a desktop window: the vertical angle given, the horizontal one from the eye's aspect
-      const double up = std::tan(options.verticalFovDegrees * M_PI / 360.0), right = up * half / height;
-      lensFov_[static_cast<size_t>(side)] = Fov{-std::atan(right), std::atan(right), std::atan(up), -std::atan(up)};
-    }
-  }
+  output_.setScreen(gles::ScreenTarget{nullptr, context_.window().width(), context_.window().height()});
 }
-
-EyeCamera HeadsetDisplay::eyeCamera(const Pose& eye, int side) const {
-  return EyeCamera{eye, lensFov_[static_cast<size_t>(side)], eyeWidth_, eyeHeight_};
-}
-
-const gles::HiddenArea* HeadsetDisplay::hiddenArea(int side, const RenderSettings& settings) {
-  if (meshes_.empty()) return nullptr;
-  const double margin = gles::hiddenAreaMarginPixels(settings);
-  auto [it, added] = hiddenAreas_.try_emplace(margin);
-  if (added)
-    for (size_t s = 0; s < 2; ++s) it->second[s] = gles::HiddenArea(hmd::visibilityMask(meshes_[s], eyeWidth_, eyeHeight_, margin).hiddenTriangles);
-  return &it->second[static_cast<size_t>(side)];
-}
-
-gles::ScreenTarget HeadsetDisplay::window() const { return {nullptr, context_.window().width(), context_.window().height()}; }
 
 double HeadsetDisplay::showStimulus(gles::SosRenderer& renderer, const Pose& head, RenderMode mode, const RenderSettings& settings) {
-  const auto eyes = eyePoses(head, mode);
-  double ms = 0.0;
-  for (int side = 0; side < 2; ++side) {
-    renderer.setHiddenArea(hiddenArea(side, settings));  // what the lens never shows is not shaded
-    ms += renderer.renderEye(eyeCamera(eyes[static_cast<size_t>(side)], side), settings).frameMs();
-    if (side == 0) screen_.clear(window(), glm::vec3(0.0f));
-    screen_.drawEye(window(), side, renderer.outputTexture());
-  }
+  const double ms = output_.render(renderer, head, mode, settings).frameMs();
   context_.swapBuffers();
   return ms;
 }
 
 void HeadsetDisplay::showBlank() {
-  screen_.clear(window(), glm::vec3(0.22f));  // a mid grey (sRGB code 56): no flash between stimuli
+  output_.clearScreen(glm::vec3(0.22f));  // a mid grey (sRGB code 56): no flash between stimuli
   context_.swapBuffers();
 }
 
 void HeadsetDisplay::showPanel(const Pose& head, const gles::WorldPanel& panel, const gles::Texture2D& image) {
-  const auto eyes = eyePoses(head, RenderMode::Stereo6Dof);
+  const std::vector<Pose> eyes = output_.eyePoses(head, RenderMode::Stereo6Dof);
+  output_.clearScreen(glm::vec3(0.0f));
   for (int side = 0; side < 2; ++side) {
-    panel_.render(eyeCamera(eyes[static_cast<size_t>(side)], side), panel, image, glm::vec3(0.02f, 0.02f, 0.025f));
-    if (side == 0) screen_.clear(window(), glm::vec3(0.0f));
-    screen_.drawEye(window(), side, panel_.outputTexture());
+    panel_.render(output_.camera(side, eyes[static_cast<size_t>(side)]), panel, image, glm::vec3(0.02f, 0.02f, 0.025f));
+    output_.drawOnScreen(side, panel_.outputTexture());
   }
   context_.swapBuffers();
 }

@@ -11,10 +11,9 @@
 #include "sosvr/core/geometry/eye_camera.hpp"
 #include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/core/render/render_settings.hpp"
-#include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/panel_pass.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/gles/stereo_screen.hpp"
+#include "sosvr/gles/stereo_output.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
 #include "sosvr/hmd/optics/viewer_profile.hpp"
 #include "sosvr/platform/window_context.hpp"
@@ -26,7 +25,6 @@ struct HeadsetDisplayOptions {
   std::optional<hmd::ViewerProfile> viewer;  ///< predistort for these lenses (the window takes the screen's size)
   int distortGrid = hmd::kDefaultDistortionGrid;
   double verticalFovDegrees = 90.0;  ///< without a viewer profile: each eye gets half the window, square pixels
-  double eyeScale = 1.0;                      ///< eye buffer size relative to its half of the window (speed knob)
   bool vsync = true;
 };
 
@@ -36,8 +34,9 @@ class HeadsetDisplay {
   /// or GlError naming what failed.
   explicit HeadsetDisplay(const HeadsetDisplayOptions& options);
 
-  /// Renders both eyes of `head` in `mode` with `renderer` and presents them; returns the frame's render time in
-  /// milliseconds.
+  /// Renders both eyes of `head` in `mode` with `renderer` (each eye buffer its half of the window, or the size the
+  /// viewer profile asks for; RenderSettings::eyeScale renders it smaller or larger inside) and presents them;
+  /// returns the frame's render time in milliseconds.
   double showStimulus(gles::SosRenderer& renderer, const Pose& head, RenderMode mode, const RenderSettings& settings);
   /// The rest between stimuli: a uniform grey.
   void showBlank();
@@ -46,22 +45,12 @@ class HeadsetDisplay {
 
   std::vector<platform::WindowEvent> events() { return context_.window().pollEvents(); }
   void setTitle(const std::string& title) const { context_.window().setTitle(title); }
-  int eyeWidth() const { return eyeWidth_; }
-  int eyeHeight() const { return eyeHeight_; }
+  int eyeWidth() const { return output_.eye(0).width; }
+  int eyeHeight() const { return output_.eye(0).height; }
 
  private:
-  EyeCamera eyeCamera(const Pose& eye, int side) const;
-  /// The lens's unseen part of eye `side` for these settings (built on first use), or nullptr without a viewer.
-  const gles::HiddenArea* hiddenArea(int side, const RenderSettings& settings);
-  gles::ScreenTarget window() const;
-
   platform::WindowContext context_;  // first: everything below needs its GL context
-  std::optional<hmd::ViewerProfile> viewer_;
-  std::array<Fov, 2> lensFov_{};
-  std::vector<hmd::DistortionMesh> meshes_;                       // per eye, with a viewer
-  std::map<double, std::array<gles::HiddenArea, 2>> hiddenAreas_;  // by margin (hiddenAreaMarginPixels)
-  int eyeWidth_ = 0, eyeHeight_ = 0;
-  gles::StereoScreen screen_;  // per eye: the lens mesh, or the pass-through quad
+  gles::StereoOutput output_;         // the window as its screen
   gles::PanelPass panel_;
 };
 

@@ -22,6 +22,7 @@
 #include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/sequence_player.hpp"
+#include "sosvr/gles/stereo_output.hpp"
 #include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
@@ -155,9 +156,7 @@ void printShown(bool everyFrame, size_t f, std::int64_t t, const gles::PlaybackF
 // the row's time. Real time: display time is the wall clock's (a slow frame moves the content on under it), the pose
 // the latest row at or before it, and playback lasts as long as the rows do.
 int playHeadless(const PlayOptions& o, const RenderSettings& settings, RenderMode mode) {
-  // Plain ints, not a structured binding: the draw lambda captures them (clang 14 cannot capture bindings).
-  const auto size = parseSize(o.size);
-  const int width = size.first, height = size.second;
+  const auto [width, height] = parseSize(o.size);
   const Fov fov = parseFovDegrees(o.fov);
   if (!o.poseSource.empty()) throw Error("--pose-source " + o.poseSource + " plays in a window: leave out --headless");
   const std::vector<TrajectorySample> rows = displayFrames(o);
@@ -169,9 +168,11 @@ int playHeadless(const PlayOptions& o, const RenderSettings& settings, RenderMod
   gles::SequencePlayer player(o.sos, settings, playbackOptions(o, o.realtime));
   printHeader(o, player, caps.renderer, std::to_string(rows.size()) + " display frames" + (o.realtime ? " (real time)" : ""),
               "eye " + std::to_string(width) + "x" + std::to_string(height));
-  std::vector<int> eyes;
-  if (o.eye == "left" || o.eye == "both") eyes.push_back(0);
-  if (o.eye == "right" || o.eye == "both") eyes.push_back(1);
+  gles::StereoLayout layout;
+  layout.eyes.assign(2, gles::DisplayEye{fov, width, height, {}, {}});
+  layout.ipd = o.ipd;
+  gles::StereoOutput output(layout);
+  const std::vector<int> eyes = eyesNamed(o.eye);
 
   const auto wallStart = std::chrono::steady_clock::now();
   const std::int64_t lastNs = displayNs(o, rows.back(), rows.size() - 1);
@@ -181,16 +182,13 @@ int playHeadless(const PlayOptions& o, const RenderSettings& settings, RenderMod
                                       : displayNs(o, rows[f], f);
     if (o.realtime && t > lastNs) break;
     if (player.ended(t)) break;
-    const auto poses = eyePoses(head.at(t), mode, o.ipd);
     const gles::PlaybackFrame shown = player.step(t, [&](gles::SosRenderer& renderer) {
-      for (int e : eyes) {
-        renderer.renderEye(EyeCamera{poses[static_cast<size_t>(e)], fov, width, height}, settings);
-        if (staging) {
-          char name[64];
-          std::snprintf(name, sizeof name, "frame_%05zu_%s.png", f, e == 0 ? "left" : "right");
-          writeColorImage(staging->path() / name, renderer.readColor());
-        }
-      }
+      output.render(renderer, head.at(t), mode, settings, eyes, [&](int side, const EyeCamera&, const gles::EyeStats&) {
+        if (!staging) return;
+        char name[64];
+        std::snprintf(name, sizeof name, "frame_%05zu_%s.png", f, side == 0 ? "left" : "right");
+        writeColorImage(staging->path() / name, renderer.readColor());
+      });
     });
     printShown(!o.realtime && rows.size() <= 20, f, t, shown);
   }

@@ -31,6 +31,7 @@
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
 #include "sosvr/hmd/optics/visibility_mask.hpp"
 #include "sosvr/platform/headless_context.hpp"
+#include "lens_layout.hpp"
 #include "render_knobs.hpp"
 
 namespace sosvr::app {
@@ -117,40 +118,121 @@ fs::path withSuffix(const fs::path& path, const std::string& suffix, const std::
   return path.parent_path() / (path.stem().string() + suffix + extension);
 }
 
-int runRender(const RenderOptions& o) {
-  // Everything the user typed is checked before any GL or tracing work.
-  const RenderSettings settings = o.knobs.settings();
-  const RenderMode mode = parseRenderMode(o.mode);
-  // Plain ints, not a structured binding: the eye-size lambda below captures them (clang 14 cannot capture bindings).
-  const auto size = parseSize(o.size);
-  const int width = size.first, height = size.second;
-  const Fov fov = parseFovDegrees(o.fov);
-  eyePoses(Pose{}, mode, o.ipd);  // validates the IPD
-  if (o.sos.empty() == o.scene.empty()) throw Error("give exactly one of --sos DIR or --scene NAME");
-  std::optional<hmd::ViewerProfile> viewer;
-  if (!o.distort.empty()) {
-    viewer = hmd::readViewerProfile(o.distort);
-    if (o.eye != "both") throw Error("--distort draws both eyes onto the headset's screen: leave --eye at both");
-  }
-  std::optional<HeadSource> headset;
-  if (!o.hmd.empty()) {
-    hmd::HmdSourceOptions hmdOptions;
-    hmdOptions.driver = o.hmdDriver;
-    headset = openHeadSource(o.hmd, hmdOptions);
-  }
-  const bool live = headset && headset->live();
-  const std::vector<Frame> frames = headset ? framesFromHmd(o, *headset) : framesFrom(o);
-  const bool series = frames.size() > 1 || !o.trajectory.empty() || headset;
-  // A frame folder is staged now (its parent created or refused before any tracing or GL work).
-  std::optional<StagingDirectory> staging;
-  if (!o.out.empty() && series) staging.emplace(o.out);
-  if (!o.out.empty() && !series) {
-    // One image (per eye): its folder and format are checked now, not after the render.
-    const fs::path out(o.out);
+// Where the images go: one image (per eye) at --out, checked before any work, or a folder of frames staged now
+// (its parent created or refused) and replaced only when complete.
+class OutputFiles {
+ public:
+  OutputFiles(const RenderOptions& o, bool series, bool bothEyes) : o_(o), series_(series), bothEyes_(bothEyes) {
+    if (o.out.empty()) return;
+    if (series) {
+      staging_.emplace(o.out);
+      return;
+    }
     requireWritableOutput(o.out);
-    if (!out.extension().empty()) requireImageFormat(out);
+    if (!fs::path(o.out).extension().empty()) requireImageFormat(o.out);
+  }
+  bool any() const { return !o_.out.empty(); }
+
+  /// Eye `side`'s colour, and its distance, hole mask and error map where asked.
+  void writeEye(const Frame& frame, int side, const ColorImage& color, const gles::SosRenderer& renderer, const ColorImage* error) const {
+    const std::string suffix = bothEyes_ || series_ ? std::string("_") + (side == 0 ? "left" : "right") : std::string();
+    const fs::path base = this->base(frame);
+    const std::string extension = series_ || base.extension().empty() ? ".png" : base.extension().string();
+    writeFileAtomically(withSuffix(base, suffix, extension), [&](const fs::path& p) { writeColorImage(p, color); });
+    std::optional<DepthImage> distance;
+    if (o_.depth || o_.holes) distance = renderer.readDistance();
+    if (o_.depth) writeFileAtomically(withSuffix(base, suffix + "_depth", ".exr"), [&](const fs::path& p) { writeFloatImage(p, *distance); });
+    if (error) writeFileAtomically(withSuffix(base, suffix + "_error", ".png"), [&](const fs::path& p) { writeColorImage(p, *error); });
+    if (o_.holes) {
+      const auto mask = renderer.readHoles();
+      ColorImage image(distance->width, distance->height);
+      for (size_t i = 0; i < mask.size(); ++i)
+        if (mask[i]) image.rgb[i * 3] = image.rgb[i * 3 + 1] = image.rgb[i * 3 + 2] = 1.0f;
+      writeFileAtomically(withSuffix(base, suffix + "_holes", ".png"), [&](const fs::path& p) { writeColorImage(p, image); });
+    }
+  }
+  /// The predistorted headset screen of a frame.
+  void writeScreen(const Frame& frame, const ColorImage& image) const {
+    const fs::path base = this->base(frame);
+    const fs::path path = series_ || base.extension().empty() ? withSuffix(base, "", ".png") : base;
+    writeFileAtomically(path, [&](const fs::path& p) { writeColorImage(p, image); });
+  }
+  void commit() {
+    if (staging_) staging_->commit();
   }
 
+ private:
+  fs::path base(const Frame& frame) const { return series_ ? staging_->path() / frame.name : fs::path(o_.out); }
+
+  const RenderOptions& o_;
+  bool series_, bothEyes_;
+  std::optional<StagingDirectory> staging_;
+};
+
+// Each eye's line (stage times, holes and, with --gt, its scores against the traced truth), its images, and the
+// run's summary.
+class EyeReport {
+ public:
+  EyeReport(const RenderOptions& o, const std::optional<Scene>& scene, gles::SosRenderer& renderer, const OutputFiles& files,
+            bool screen)
+      : o_(o), scene_(scene), renderer_(renderer), files_(files), screen_(screen) {}
+
+  void eye(const Frame& frame, bool stale, int side, const EyeCamera& eye, const gles::EyeStats& stats) {
+    holeFractions_.push_back(stats.holeFraction);
+    std::printf("%s%s%s:", frame.name.c_str(), frame.name.empty() ? "" : " ", side == 0 ? "left" : "right");
+    if (!stats.stagesAttributed) {
+      std::printf(" (stages not separated: the driver's timer was inconsistent, as on a first frame)");
+    } else {
+      for (const gles::Stage stage : gles::kStages) std::printf(" %s %.1f", gles::stageName(stage), stats.stageMsOf(stage));
+    }
+    std::printf(" = %.1f ms, holes %.4f%%%s", stats.frameMs(), 100.0 * stats.holeFraction, stale ? ", stale pose" : "");
+    const bool writeEye = files_.any() && !screen_;
+    std::optional<ColorImage> color;
+    if (writeEye || o_.gt) color = renderer_.readColor();
+    std::optional<ColorImage> error;
+    if (o_.gt) {
+      TraceOptions trace;
+      trace.samplesPerAxis = o_.gtSamples;
+      const EyeView truth = traceEyeView(*scene_, eye, trace);
+      const ViewQuality q = gles::evaluateRenderedView(renderer_, *color, truth, stats.holeFraction);
+      psnrs_.push_back(q.psnr), ssims_.push_back(q.ssim), ivpsnrs_.push_back(q.ivpsnr);
+      if (o_.errorMap && writeEye) error = errorMap(*color, truth.color);
+      std::printf(", PSNR %.2f dB, SSIM %.4f, IV-PSNR %.2f dB, edge PSNR %.2f dB", q.psnr, q.ssim, q.ivpsnr, q.edgePsnr);
+    }
+    std::printf("\n");
+    if (writeEye) files_.writeEye(frame, side, *color, renderer_, error ? &*error : nullptr);
+  }
+  void frame(double ms, bool stale) { frameMs_.push_back(ms), staleFrames_ += stale; }
+
+  void summary(bool headset, size_t eyes) const {
+    if (headset) std::printf("%d of %zu frames had a stale head pose (the device was silent)\n", staleFrames_, frameMs_.size());
+    // The first frame compiles shaders and warms caches; the median of the rest is the steady state.
+    std::vector<double> steady(frameMs_.size() > 1 ? frameMs_.begin() + 1 : frameMs_.begin(), frameMs_.end());
+    std::printf("%zu frame(s), %zu eye(s) each: median %.1f ms per frame (after the first), mean holes %.4f%%", frameMs_.size(), eyes,
+                median(steady), 100.0 * mean(holeFractions_));
+    if (!psnrs_.empty())
+      std::printf(", mean PSNR %.2f dB, mean SSIM %.4f, mean IV-PSNR %.2f dB against ground truth", mean(psnrs_), mean(ssims_), mean(ivpsnrs_));
+    std::printf("\n");
+    if (files_.any()) std::printf("wrote %s\n", o_.out.c_str());
+  }
+
+ private:
+  static double mean(const std::vector<double>& values) {
+    double sum = 0.0;
+    for (double v : values) sum += v / static_cast<double>(values.size());
+    return sum;
+  }
+
+  const RenderOptions& o_;
+  const std::optional<Scene>& scene_;
+  gles::SosRenderer& renderer_;
+  const OutputFiles& files_;
+  bool screen_;
+  std::vector<double> frameMs_, holeFractions_, psnrs_, ssims_, ivpsnrs_;
+  int staleFrames_ = 0;
+};
+
+SosSource openSource(const RenderOptions& o) {
   SosSourceRequest request;
   request.folder = o.sos;
   request.scene = o.scene;
@@ -160,159 +242,100 @@ int runRender(const RenderOptions& o) {
   request.trace.progress = [&](double f) { bar->update(f); };
   if (o.gt) request.needTruthFor = "--gt";
   request.frame = o.frame;
-  const SosSource source = openSosSource(request);
+  SosSource source = openSosSource(request);
   bar.reset();
   if (!source.traced) warnImplausible(source.texels.manifest.params, o.sos);
-  const SosTexels& dataset = source.texels;
-  const std::optional<Scene>& scene = source.scene;
+  return source;
+}
+
+// The eyes at --size and --fov, or through the lenses of --distort onto a texture standing for the headset's screen
+// (each eye at the FOV its lens shows; what the lens never shows is not shaded, save with --gt, which scores the
+// whole eye).
+gles::StereoOutput stereoOutput(const RenderOptions& o, const std::optional<Lenses>& lenses, int width, int height, const Fov& fov,
+                                const RenderSettings& settings) {
+  gles::StereoLayout layout;
+  if (lenses) layout = lenses->layout(width, height, o.visibilityMask && !o.gt);
+  else layout.eyes.assign(2, gles::DisplayEye{fov, width, height, {}, {}});
+  layout.ipd = o.ipd;
+  const bool masked = static_cast<bool>(layout.hidden);
+  gles::StereoOutput output(std::move(layout));
+  if (!lenses) return output;
+  const hmd::ViewerProfile& viewer = lenses->viewer();
+  output.useOffscreenScreen(viewer.screen_width_px, viewer.screen_height_px);
+  char hidden[96] = "";
+  if (masked)
+    std::snprintf(hidden, sizeof hidden, ", %.1f%% of each eye never shown and not shaded",
+                  100.0 * lenses->hiddenFraction(width, height, gles::hiddenAreaMarginPixels(settings)));
+  const Fov& lens = lenses->eyeFov(0);
+  const auto deg = [](double radians) { return radians * 180.0 / M_PI; };
+  std::printf("predistorting for %s: %dx%d screen, eye FOV L %.1f R %.1f U %.1f D %.1f degrees, %dx%d mesh%s\n", viewer.name.c_str(),
+              viewer.screen_width_px, viewer.screen_height_px, deg(lens.angleLeft), deg(lens.angleRight), deg(lens.angleUp),
+              deg(lens.angleDown), o.distortGrid, o.distortGrid, hidden);
+  return output;
+}
+
+int runRender(const RenderOptions& o) {
+  // Everything the user typed is checked before any GL or tracing work.
+  const RenderSettings settings = o.knobs.settings();
+  const RenderMode mode = parseRenderMode(o.mode);
+  // Plain ints, not a structured binding: the camera lambda below captures them (clang 14 cannot capture bindings).
+  const auto size = parseSize(o.size);
+  const int width = size.first, height = size.second;
+  const Fov fov = parseFovDegrees(o.fov);
+  eyePoses(Pose{}, mode, o.ipd);  // validates the IPD
+  const std::vector<int> sides = eyesNamed(o.eye);
+  if (o.sos.empty() == o.scene.empty()) throw Error("give exactly one of --sos DIR or --scene NAME");
+  std::optional<Lenses> lenses;
+  if (!o.distort.empty()) {
+    lenses.emplace(hmd::readViewerProfile(o.distort), o.distortGrid);
+    if (o.eye != "both") throw Error("--distort draws both eyes onto the headset's screen: leave --eye at both");
+  }
+  std::optional<HeadSource> headset;
+  if (!o.hmd.empty()) {
+    hmd::HmdSourceOptions hmdOptions;
+    hmdOptions.driver = o.hmdDriver;
+    headset = openHeadSource(o.hmd, hmdOptions);
+  }
+  const std::vector<Frame> frames = headset ? framesFromHmd(o, *headset) : framesFrom(o);
+  OutputFiles files(o, frames.size() > 1 || !o.trajectory.empty() || headset, sides.size() > 1);
+  const SosSource source = openSource(o);
 
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-  const gles::GpuSosDataset gpu(dataset, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16,
+  const gles::GpuSosDataset gpu(source.texels, o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16,
                                gles::colorLevelsFor(settings));
   gles::SosRenderer renderer(gpu, settings);
   if (headset) std::printf("head poses: %s, %zu frames at %.0f Hz\n", headset->description.c_str(), frames.size(), o.hmdRate);
-  // Predistortion: one mesh per eye, each eye rendered with the FOV its lens shows, both drawn onto the screen.
-  std::optional<gles::StereoScreen> distortion;
-  std::vector<hmd::DistortionMesh> meshes;
-  std::vector<gles::HiddenArea> masks;  // per eye, with --distort
-  double hiddenFraction = 0.0;
-  gles::Texture2D screen{gles::NoCreate};
-  gles::Framebuffer screenFramebuffer{gles::NoCreate};
-  if (viewer) {
-    distortion.emplace();
-    for (hmd::Eye side : {hmd::Eye::Left, hmd::Eye::Right}) {
-      const hmd::DistortionMesh& mesh = meshes.emplace_back(hmd::buildDistortionMesh(*viewer, side, o.distortGrid, o.distortGrid));
-      distortion->setLensMesh(side == hmd::Eye::Left ? 0 : 1, mesh.vertexFloats(), mesh.indices);
-      // What the lens never shows is not shaded (exact: every sampled pixel is the same); --gt scores the whole eye.
-      if (o.visibilityMask && !o.gt) {
-        const hmd::VisibilityMask mask = hmd::visibilityMask(mesh, width, height, gles::hiddenAreaMarginPixels(settings));
-        masks.emplace_back(mask.hiddenTriangles);
-        hiddenFraction += mask.hiddenFraction / 2.0;
-      }
-    }
-    screen = gles::Texture2D();
-    // sRGB8: the linear samples of the eye image are stored encoded, as the PNG written from it expects.
-    screen.allocate(GL_SRGB8_ALPHA8, viewer->screen_width_px, viewer->screen_height_px).setLabel("headset screen");
-    screenFramebuffer = gles::Framebuffer();
-    screenFramebuffer.attach(GL_COLOR_ATTACHMENT0, screen).requireComplete("headset screen");
-    char masked[96] = "";
-    if (!masks.empty()) std::snprintf(masked, sizeof masked, ", %.1f%% of each eye never shown and not shaded", 100.0 * hiddenFraction);
-    std::printf("predistorting for %s: %dx%d screen, eye FOV L %.1f R %.1f U %.1f D %.1f degrees, %dx%d mesh%s\n",
-                viewer->name.c_str(), viewer->screen_width_px, viewer->screen_height_px, meshes[0].eye_fov.angleLeft * 180 / M_PI,
-                meshes[0].eye_fov.angleRight * 180 / M_PI, meshes[0].eye_fov.angleUp * 180 / M_PI, meshes[0].eye_fov.angleDown * 180 / M_PI,
-                o.distortGrid, o.distortGrid, masked);
-  }
-  // A trajectory row's own camera (sosvr view's shots) unless --fov or --size says otherwise.
-  auto eyeFovOf = [&](const Frame& f) { return f.camera && !o.fovGiven ? f.camera->fov : fov; };
-  auto eyeSizeOf = [&](const Frame& f) {
-    return f.camera && !o.sizeGiven ? std::pair{f.camera->width, f.camera->height} : std::pair{width, height};
+  gles::StereoOutput output = stereoOutput(o, lenses, width, height, fov, settings);
+  // A trajectory row's own camera (sosvr view's shots) unless --fov or --size says otherwise; a lens keeps its FOV.
+  auto useCameraOf = [&](const Frame& f) {
+    const bool ownFov = f.camera && !o.fovGiven && !lenses, ownSize = f.camera && !o.sizeGiven;
+    for (int side = 0; side < 2; ++side)
+      output.setEye(side, ownFov ? f.camera->fov : output.eye(side).fov, ownSize ? f.camera->width : width, ownSize ? f.camera->height : height);
   };
+  useCameraOf(frames[0]);
   renderer.prepare(settings);  // its sample lists are GPU memory too
   std::printf("%s on %s; SOS %dx%d in %.1f MiB of GPU memory; mode %s, eye %dx%d, %s\n", o.sos.empty() ? o.scene.c_str() : o.sos.c_str(),
-              caps.renderer.c_str(), dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0,
-              std::string(renderModeName(mode)).c_str(), eyeSizeOf(frames[0]).first, eyeSizeOf(frames[0]).second,
-              o.knobs.describe().c_str());
+              caps.renderer.c_str(), source.texels.colorWidth(), source.texels.colorHeight(), gpu.memoryBytes() / 1048576.0,
+              std::string(renderModeName(mode)).c_str(), output.eye(0).width, output.eye(0).height, o.knobs.describe().c_str());
 
-  std::vector<int> eyes;
-  if (o.eye == "left" || o.eye == "both") eyes.push_back(0);
-  if (o.eye == "right" || o.eye == "both") eyes.push_back(1);
-
-  std::vector<double> frameMs, psnrs, ssims, ivpsnrs, holeFractions;
-  std::vector<ColorImage> errorMaps;
-  int staleFrames = 0;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    Pose head = frames[f].head;
-    bool stale = frames[f].stale;
-    if (live) {  // the pose at the moment this frame starts
+  EyeReport report(o, source.scene, renderer, files, lenses.has_value());
+  for (const Frame& planned : frames) {
+    Frame frame = planned;
+    if (headset && headset->live()) {  // the pose at the moment this frame starts
       const PoseEstimate e = headset->poses->estimate(headset->now());
-      head = e.pose, stale = e.stale;
+      frame.head = e.pose, frame.stale = e.stale;
     }
-    staleFrames += stale;
-    const auto poses = eyePoses(head, mode, o.ipd);
-    double frameTotal = 0.0;
-    const gles::ScreenTarget headsetScreen{&screenFramebuffer, viewer ? viewer->screen_width_px : 0, viewer ? viewer->screen_height_px : 0};
-    if (distortion) distortion->clear(headsetScreen, glm::vec3(0.0f));
-    for (int e : eyes) {
-      const auto [eyeWidth, eyeHeight] = eyeSizeOf(frames[f]);
-      const Fov eyeFov = distortion ? meshes[static_cast<size_t>(e)].eye_fov : eyeFovOf(frames[f]);
-      const EyeCamera eye{poses[static_cast<size_t>(e)], eyeFov, eyeWidth, eyeHeight};
-      // The masks are cut for --size; an eye of a trajectory row's own size is shaded whole.
-      const bool masked = !masks.empty() && eyeWidth == width && eyeHeight == height;
-      renderer.setHiddenArea(masked ? &masks[static_cast<size_t>(e)] : nullptr);
-      const gles::EyeStats stats = renderer.renderEye(eye, settings);
-      frameTotal += stats.frameMs();
-      holeFractions.push_back(stats.holeFraction);
-      const char* side = e == 0 ? "left" : "right";
-      std::printf("%s%s%s:", frames[f].name.c_str(), frames[f].name.empty() ? "" : " ", side);
-      if (!stats.stagesAttributed) {
-        std::printf(" (stages not separated: the driver's timer was inconsistent, as on a first frame)");
-      } else {
-        for (const gles::Stage stage : gles::kStages) std::printf(" %s %.1f", gles::stageName(stage), stats.stageMsOf(stage));
-      }
-      std::printf(" = %.1f ms, holes %.4f%%%s", stats.frameMs(), 100.0 * stats.holeFraction, stale ? ", stale pose" : "");
-      if (distortion) distortion->drawEye(headsetScreen, e, renderer.outputTexture());
-      std::optional<ColorImage> color;
-      if ((!o.out.empty() && !distortion) || o.gt) color = renderer.readColor();
-      if (o.gt) {
-        TraceOptions trace;
-        trace.samplesPerAxis = o.gtSamples;
-        const EyeView truth = traceEyeView(*scene, eye, trace);
-        const ViewQuality q = gles::evaluateRenderedView(renderer, *color, truth, stats.holeFraction);
-        psnrs.push_back(q.psnr);
-        ssims.push_back(q.ssim);
-        ivpsnrs.push_back(q.ivpsnr);
-        if (o.errorMap && !o.out.empty()) errorMaps.push_back(errorMap(*color, truth.color));
-        std::printf(", PSNR %.2f dB, SSIM %.4f, IV-PSNR %.2f dB, edge PSNR %.2f dB", q.psnr, q.ssim, q.ivpsnr, q.edgePsnr);
-      }
-      std::printf("\n");
-      if (!o.out.empty() && !distortion) {
-        const std::string suffix = eyes.size() > 1 || series ? std::string("_") + side : std::string();
-        const fs::path base = series ? staging->path() / frames[f].name : fs::path(o.out);
-        const std::string extension = series || base.extension().empty() ? ".png" : base.extension().string();
-        const fs::path colorPath = withSuffix(base, suffix, extension);
-        writeFileAtomically(colorPath, [&](const fs::path& p) { writeColorImage(p, *color); });
-        std::optional<DepthImage> distance;
-        if (o.depth || o.holes) distance = renderer.readDistance();
-        if (o.depth)
-          writeFileAtomically(withSuffix(base, suffix + "_depth", ".exr"), [&](const fs::path& p) { writeFloatImage(p, *distance); });
-        if (!errorMaps.empty()) {
-          writeFileAtomically(withSuffix(base, suffix + "_error", ".png"), [&](const fs::path& p) { writeColorImage(p, errorMaps.back()); });
-          errorMaps.clear();
-        }
-        if (o.holes) {
-          const auto mask = renderer.readHoles();
-          ColorImage image(distance->width, distance->height);
-          for (size_t i = 0; i < mask.size(); ++i)
-            if (mask[i]) image.rgb[i * 3] = image.rgb[i * 3 + 1] = image.rgb[i * 3 + 2] = 1.0f;
-          writeFileAtomically(withSuffix(base, suffix + "_holes", ".png"), [&](const fs::path& p) { writeColorImage(p, image); });
-        }
-      }
-    }
-    if (distortion && !o.out.empty()) {
-      const fs::path base = series ? staging->path() / frames[f].name : fs::path(o.out);
-      const fs::path path = series || base.extension().empty() ? withSuffix(base, "", ".png") : base;
-      const ColorImage image = gles::readSrgb8Color(screenFramebuffer, viewer->screen_width_px, viewer->screen_height_px);
-      writeFileAtomically(path, [&](const fs::path& p) { writeColorImage(p, image); });
-    }
-    frameMs.push_back(frameTotal);
+    useCameraOf(frame);
+    const gles::StereoFrame shown = output.render(renderer, frame.head, mode, settings, sides,
+                                                  [&](int side, const EyeCamera& eye, const gles::EyeStats& stats) {
+                                                    report.eye(frame, frame.stale, side, eye, stats);
+                                                  });
+    if (lenses && files.any()) files.writeScreen(frame, output.readOffscreenScreen());
+    report.frame(shown.frameMs(), frame.stale);
   }
-  if (staging) staging->commit();
-  if (headset) std::printf("%d of %zu frames had a stale head pose (the device was silent)\n", staleFrames, frames.size());
-  // The first frame compiles shaders and warms caches; the median of the rest is the steady state.
-  std::vector<double> steady(frameMs.size() > 1 ? frameMs.begin() + 1 : frameMs.begin(), frameMs.end());
-  double meanHoles = 0.0;
-  for (double h : holeFractions) meanHoles += h / static_cast<double>(holeFractions.size());
-  std::printf("%zu frame(s), %zu eye(s) each: median %.1f ms per frame (after the first), mean holes %.4f%%", frames.size(),
-              eyes.size(), median(steady), 100.0 * meanHoles);
-  if (!psnrs.empty()) {
-    double meanPsnr = 0.0, meanSsim = 0.0, meanIv = 0.0;
-    for (size_t i = 0; i < psnrs.size(); ++i)
-      meanPsnr += psnrs[i] / psnrs.size(), meanSsim += ssims[i] / ssims.size(), meanIv += ivpsnrs[i] / ivpsnrs.size();
-    std::printf(", mean PSNR %.2f dB, mean SSIM %.4f, mean IV-PSNR %.2f dB against ground truth", meanPsnr, meanSsim, meanIv);
-  }
-  std::printf("\n");
-  if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
+  files.commit();
+  report.summary(headset.has_value(), sides.size());
   return 0;
 }
 

@@ -185,10 +185,9 @@ Command addStudyCommand(CLI::App& parent) {
   r->add_option("--window", run.window, "Window size WxH without --monitor or --distort (each eye gets half)")
       ->capture_default_str()->check(validatorFrom(parseSize, "WxH"));
   r->add_option("--distort", run.distort, "Viewer profile JSON (profiles/): predistort for the headset's lenses")->check(CLI::ExistingFile);
-  r->add_option("--eye-scale", run.eyeScale, "Eye buffer size relative to the eye's half of the screen (speed knob)")
-      ->capture_default_str()->check(CLI::Range(0.1, 2.0));
   r->add_flag("!--no-vsync", run.vsync, "Do not wait for the display's refresh");
   r->add_option("--out", run.out, "Folder for ratings.csv and trajectories/ (replaced only when complete)");
+  addRenderKnobs(*r, run.knobs);  // --eye-scale renders smaller eye buffers inside, shown at the window's size
   return {study, [o, p, a, h, r] {
             if (r->parsed()) return runStudy(o->run);
             if (p->parsed()) return plan(*o);

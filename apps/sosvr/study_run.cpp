@@ -23,6 +23,7 @@
 #include "sosvr/core/study/rating_screen.hpp"
 #include "sosvr/core/study/study_session.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/stereo_output.hpp"
 #include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
@@ -71,6 +72,8 @@ int runStudy(const StudyRunOptions& o) {
   if (rater == "stdin" && interactive) throw Error("--rater stdin is for --headless sessions; in the headset use --rater keyboard");
   if (interactive && o.sos.empty()) throw Error("an interactive session shows the stimuli: give --sos DIR");
   if (o.out.empty()) throw Error("--out DIR is required");
+  const RenderSettings settings = o.knobs.settings();
+  const gles::GpuDepthFormat depthFormat = o.knobs.gpuDepth == "float" ? gles::GpuDepthFormat::Float : gles::GpuDepthFormat::InverseU16;
   std::vector<StudyTrial> trials;
   for (const auto& t : parseStudyPlanCsv(readFileBytes(o.plan), o.plan))
     if (t.subject == o.subject) trials.push_back(t);
@@ -133,16 +136,19 @@ int runStudy(const StudyRunOptions& o) {
     std::unique_ptr<platform::HeadlessContext> context;
     std::unique_ptr<gles::GpuSosDataset> gpu;
     std::unique_ptr<gles::SosRenderer> renderer;
+    gles::StereoLayout layout;
+    layout.eyes.assign(2, gles::DisplayEye{defaultEyeFov(), width, height, {}, {}});
+    std::unique_ptr<gles::StereoOutput> output;
     if (!o.sos.empty()) {
       const SosTexels dataset = readSosTexelsWarning(o.sos);
       context = std::make_unique<platform::HeadlessContext>(platform::HeadlessContext::create());
-      gpu = std::make_unique<gles::GpuSosDataset>(dataset);
-      renderer = std::make_unique<gles::SosRenderer>(*gpu);
+      gpu = std::make_unique<gles::GpuSosDataset>(dataset, depthFormat, gles::colorLevelsFor(settings));
+      renderer = std::make_unique<gles::SosRenderer>(*gpu, settings);
+      output = std::make_unique<gles::StereoOutput>(layout);
     }
     hooks.onFrame = [&](const StimulusRecord& record, int frame) {
       if (!renderer || frame % o.renderEvery != 0) return;
-      for (const Pose& eye : eyePoses(record.trajectory.back().pose, static_cast<RenderMode>(record.mode)))
-        renderMs += renderer->renderEye(EyeCamera{eye, defaultEyeFov(), width, height}, RenderSettings{}).frameMs();
+      renderMs += output->render(*renderer, record.trajectory.back().pose, static_cast<RenderMode>(record.mode), settings).frameMs();
       ++rendered;
     };
     runStudySession(trials, *poses, hooks, result);
@@ -150,12 +156,11 @@ int runStudy(const StudyRunOptions& o) {
     HeadsetDisplayOptions display;
     display.window = {windowWidth, windowHeight, "sosvr study", o.monitor, o.display};
     display.viewer = viewer;
-    display.eyeScale = o.eyeScale;
     display.vsync = o.vsync;
     const SosTexels dataset = readSosTexelsWarning(o.sos);  // a bad dataset fails before the window opens
     HeadsetDisplay headsetDisplay(display);
-    const gles::GpuSosDataset gpu(dataset);
-    gles::SosRenderer stimulusRenderer(gpu);
+    const gles::GpuSosDataset gpu(dataset, depthFormat, gles::colorLevelsFor(settings));
+    gles::SosRenderer stimulusRenderer(gpu, settings);
     auto title = [&](const StudyTrial& t, const char* what) {
       headsetDisplay.setTitle("sosvr study: subject " + std::to_string(o.subject) + ", trial " + std::to_string(t.trial) + " of " +
                               std::to_string(trials.size()) + ": " + what);
@@ -187,7 +192,7 @@ int runStudy(const StudyRunOptions& o) {
       if (frame == 0) title(record.trial, record.first ? "first stimulus" : "second stimulus");
       schedule.frame(frame, static_cast<int>(std::lround(record.trial.timing.stimulusSeconds * kTrajectoryRate)), now());
       if (schedule.onTime())
-        renderMs += headsetDisplay.showStimulus(stimulusRenderer, record.trajectory.back().pose, static_cast<RenderMode>(record.mode), RenderSettings{});
+        renderMs += headsetDisplay.showStimulus(stimulusRenderer, record.trajectory.back().pose, static_cast<RenderMode>(record.mode), settings);
       if (schedule.resting()) title(record.trial, "rest");  // the rest screen is up before the rating
     };
     hooks.rate = [&](const StudyTrial& t) {

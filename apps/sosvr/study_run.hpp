@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "render_knobs.hpp"
+
 namespace sosvr::app {
 
 struct StudyRunOptions {
@@ -23,8 +25,8 @@ struct StudyRunOptions {
   std::string monitor;           ///< fullscreen on this RandR monitor (the headset's, in extended mode)
   std::string window = "1280x720";
   std::string distort;           ///< viewer profile: predistort for the headset's lenses
-  double eyeScale = 1.0;
   bool vsync = true;
+  RenderKnobs knobs;  ///< how the stimuli are rendered (the paper's algorithm by default)
 };
 
 /// Exit code 0, or 1 when the operator stopped the session (the completed trials are written); throws sosvr::Error

@@ -1,24 +1,9 @@
 #include "viewer_window.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "sosvr/gles/panel_pass.hpp"
 #include "sosvr/gles/readback.hpp"
 
 namespace sosvr::app {
-
-double ViewerFrame::frameMs() const {
-  double ms = 0.0;
-  for (const auto& e : eyes) ms += e.frameMs();
-  return ms;
-}
-
-double ViewerFrame::holeFraction() const {
-  double sum = 0.0;
-  for (const auto& e : eyes) sum += e.holeFraction;
-  return eyes.empty() ? 0.0 : sum / static_cast<double>(eyes.size());
-}
 
 ViewerWindow::ViewerWindow(const platform::WindowOptions& window, const SosTexels& dataset, const RenderSettings& expected,
                            double verticalFovDegrees)
@@ -31,31 +16,20 @@ ViewerWindow::ViewerWindow(const platform::WindowOptions& window, const SosTexel
   renderer_.prepare(expected);  // the first frame takes no longer than the next
 }
 
-EyeCamera ViewerWindow::camera(const Pose& eye, int width, int height) const {
-  // The vertical angle given, the horizontal one from the eye's aspect: square pixels.
-  const double up = std::tan(verticalFovDegrees_ * M_PI / 360.0), right = up * width / height;
-  return EyeCamera{eye, Fov{-std::atan(right), std::atan(right), std::atan(up), -std::atan(up)}, width, height};
+gles::StereoOutput& ViewerWindow::output(bool stereo) {
+  std::optional<gles::StereoOutput>& output = stereo ? stereo_ : mono_;
+  const gles::ScreenTarget window{nullptr, width(), height()};
+  const int eyeWidth = stereo ? width() / 2 : width();
+  if (!output || output->eye(0).width != eyeWidth || output->eye(0).height != height()) {
+    output.emplace(gles::windowLayout(width(), height(), verticalFovDegrees_, stereo));
+    output->setScreen(window);
+  }
+  return *output;
 }
 
 ViewerFrame ViewerWindow::draw(const Pose& head, RenderMode mode, const RenderSettings& settings, bool stereo, bool markHoles) {
-  ViewerFrame frame;
   renderer_.setMarkHoles(markHoles);
-  screen_.clear(screen(), glm::vec3(0.0f));
-  if (!stereo) {
-    const EyeCamera eye = camera(eyePoses(head, mode, 0.0)[0], width(), height());
-    frame.eyes.push_back(renderer_.renderEye(eye, settings));
-    frame.cameras.push_back(eye);
-    screen_.drawImage(screen(), renderer_.outputTexture(), 0, 0, width(), height());
-    return frame;
-  }
-  const auto eyes = eyePoses(head, mode);
-  for (int side = 0; side < 2; ++side) {
-    const EyeCamera eye = camera(eyes[static_cast<size_t>(side)], width() / 2, height());
-    frame.eyes.push_back(renderer_.renderEye(eye, settings));
-    frame.cameras.push_back(eye);
-    screen_.drawEye(screen(), side, renderer_.outputTexture());
-  }
-  return frame;
+  return output(stereo).render(renderer_, head, mode, settings);
 }
 
 ColorImage ViewerWindow::readWindow() const { return gles::readSrgb8Color(nullptr, width(), height(), gles::RowOrder::BottomUp); }
@@ -64,8 +38,8 @@ ViewerWindow::Panel ViewerWindow::uploadPanel(const ColorImage& image) const {
   return {gles::uploadPanelImage(image), image.width, image.height};
 }
 
-void ViewerWindow::drawPanel(const Panel& panel, int x, int y) const {
-  if (panel.texture) screen_.drawImage(screen(), panel.texture, x, y, panel.width, panel.height);
+void ViewerWindow::drawPanel(const Panel& panel, int x, int y) {
+  if (panel.texture) output(false).drawImage(panel.texture, x, y, panel.width, panel.height);
 }
 
 }  // namespace sosvr::app

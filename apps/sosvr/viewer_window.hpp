@@ -12,17 +12,12 @@
 #include "sosvr/gles/eye_stats.hpp"
 #include "sosvr/gles/gpu_dataset.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
-#include "sosvr/gles/stereo_screen.hpp"
+#include "sosvr/gles/stereo_output.hpp"
 #include "sosvr/platform/window_context.hpp"
 
 namespace sosvr::app {
 
-struct ViewerFrame {
-  std::vector<gles::EyeStats> eyes;  ///< one (mono) or two (left, right)
-  std::vector<EyeCamera> cameras;    ///< what each was rendered with
-  double frameMs() const;            ///< the eyes' EyeStats::frameMs summed
-  double holeFraction() const;       ///< the eyes' mean
-};
+using ViewerFrame = gles::StereoFrame;
 
 class ViewerWindow {
  public:
@@ -40,7 +35,7 @@ class ViewerWindow {
     int width = 0, height = 0;
   };
   Panel uploadPanel(const ColorImage& image) const;
-  void drawPanel(const Panel& panel, int x, int y) const;
+  void drawPanel(const Panel& panel, int x, int y);
   void present() { context_.swapBuffers(); }
 
   std::vector<platform::WindowEvent> events() { return context_.window().pollEvents(); }
@@ -50,14 +45,14 @@ class ViewerWindow {
   const SosParams& params() const { return gpu_.params(); }
 
  private:
-  EyeCamera camera(const Pose& eye, int width, int height) const;
-  gles::ScreenTarget screen() const { return {nullptr, width(), height()}; }
+  /// The window's layout (mono or stereo) at its current size, made again when the size changed.
+  gles::StereoOutput& output(bool stereo);
 
   platform::WindowContext context_;  // first: everything below needs its GL context
   double verticalFovDegrees_;
   gles::GpuSosDataset gpu_;
   gles::SosRenderer renderer_;
-  gles::StereoScreen screen_;
+  std::optional<gles::StereoOutput> mono_, stereo_;
 };
 
 }  // namespace sosvr::app

@@ -14,6 +14,7 @@
 #include "sosvr/gles/gl_error.hpp"
 #include "sosvr/gles/openxr_poses.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/gles/stereo_output.hpp"
 #include "sosvr/platform/xr/openxr_swapchain.hpp"
 
 namespace sosvr::gles {
@@ -127,6 +128,12 @@ class FrameLoop {
       chain.depth = platform::OpenXrSwapchain(session.handle(), *depth, w, h, XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
       for (uint32_t image : chain.depth.images()) chain.depthTargets.push_back(foreignTarget(image, w, h, GL_DEPTH_ATTACHMENT));
     }
+    // Each view into its swapchain image, where the runtime puts it each frame (setEye); its hidden area the
+    // runtime's own triangles, exact for the image it composites (no margin: it samples nothing beyond them).
+    StereoLayout layout;
+    for (const ViewChain& chain : chains_) layout.eyes.push_back({Fov{}, chain.color.width(), chain.color.height(), {}, {}});
+    layout.hidden = [this](int side, int, int, double) { return hiddenTriangles_[static_cast<size_t>(side)]; };
+    output_.emplace(std::move(layout));
     loadVisibilityMasks();
     report_.lateMeasure = session.now() ? "submitted after the predicted display time (the runtime's clock)"
                                         : "the frame took longer than the predicted display period (no XR_KHR_convert_timespec_time)";
@@ -157,11 +164,12 @@ class FrameLoop {
   void loadVisibilityMasks() {
     report_.hiddenTriangles = 0;
     for (uint32_t v = 0; v < 2; ++v) {
-      std::vector<glm::vec2> triangles;
+      std::vector<glm::vec2>& triangles = hiddenTriangles_[v];
+      triangles.clear();
       for (const XrVector2f& p : session_.hiddenTriangles(v)) triangles.emplace_back(p.x, p.y);
-      masks_[v] = HiddenArea(triangles);
       report_.hiddenTriangles += static_cast<int>(triangles.size() / 3);
     }
+    output_->invalidateHiddenAreas();
   }
 
   // xrWaitFrame, the views rendered where the runtime wants them and tracks the head, xrEndFrame.
@@ -210,10 +218,11 @@ class FrameLoop {
   // One view into its swapchain image (and its distance into the depth image), released before xrEndFrame.
   EyeStats renderView(size_t v, const Pose& eyePose, const XrFovf& fov, XrTime displayTime, SubmittedView& out) {
     ViewChain& chain = chains_[v];
-    const EyeCamera eye{eyePose, fovFromXr(fov), chain.color.width(), chain.color.height()};
+    const int side = static_cast<int>(v);
+    output_->setEye(side, fovFromXr(fov), chain.color.width(), chain.color.height());
+    const EyeCamera eye = output_->camera(side, eyePose);
     const uint32_t image = chain.color.acquire();
-    renderer_.setHiddenArea(&masks_[v]);
-    const EyeStats stats = renderer_.renderEye(eye, options_.settings, chain.colorTargets[image], RowOrder::BottomUp);
+    const EyeStats stats = output_->renderEye(renderer_, side, eyePose, options_.settings, &chain.colorTargets[image], RowOrder::BottomUp);
     out.view.pose = poseToXr(eyePose);  // the pose rendered (after the mode's filter), so the runtime reprojects from it
     out.view.fov = fov;
     out.view.subImage = chain.color.subImage();
@@ -282,7 +291,8 @@ class FrameLoop {
   DurationHistogram periods_, renderMs_;  // fixed memory however long the session runs
   std::map<Stage, DurationHistogram> stageMs_;
   bool exitRequested_ = false;
-  std::array<HiddenArea, 2> masks_;  // each view's hidden triangles, uploaded when the runtime gives them
+  std::array<std::vector<glm::vec2>, 2> hiddenTriangles_;  // each view's, as the runtime last gave them
+  std::optional<StereoOutput> output_;                     // the two views (made once the swapchains are)
 };
 
 }  // namespace

@@ -22,6 +22,7 @@ add_library(sos_gles STATIC
   src/knob_measurement.cpp
   src/merge_pass.cpp
   src/panel_pass.cpp
+  src/pass_state.cpp
   src/point_checks.cpp
   src/point_draw.cpp
   src/point_raster.cpp

@@ -1,17 +1,9 @@
 #include "sosvr/gles/closing_pass.hpp"
 
 #include "sosvr/gles/no_distance.hpp"
+#include "sosvr/gles/pass_state.hpp"
 
 namespace sosvr::gles {
-
-namespace {
-
-// The stencil bit close_mask.frag raises for a slot's reduce (packed: slot -1 takes the first). Each slot has its
-// own, so that none needs clearing between slots; all lie between kFiniteClass and kHiddenBit.
-GLuint maskBit(int slot) { return 0x2u << (slot < 0 ? 0 : slot); }
-static_assert((0x2u << 3) < kHiddenBit);
-
-}  // namespace
 
 ClosingPass::ClosingPass(const RenderSettings& expected) {
   const auto d = defines(expected, expected.binFactor());
@@ -37,8 +29,6 @@ void ClosingPass::clear(EyeTargets& targets) const {
   targets.hypotheses.framebuffer.bind();
   const GLfloat empty[4] = {kNoDistance, kNoDistance, kNoDistance, kNoDistance};
   const GLint noClass = 0;
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glStencilMask(0xFF);
   glClearBufferfv(GL_COLOR, 0, empty);
   glClearBufferiv(GL_STENCIL, 0, &noClass);
 }
@@ -52,33 +42,33 @@ StageWork ClosingPass::draw(EyeTargets& targets, const RenderSettings& s, int sl
   const std::uint64_t splatTexel = bytesPerTexel(packed ? layout.distanceFormat() : layout.depthFormat());
   const std::uint64_t stencil = bytesPerTexel(GL_STENCIL_INDEX8);
   StageWork work;
-  glEnable(GL_STENCIL_TEST);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  // The lens's hidden pixels (HiddenAreaPass's bit) are left alone throughout.
-  const GLint reduceRef = mask ? static_cast<GLint>(maskBit(slot)) | kFiniteClass : kFiniteClass;
-  const GLuint reduceTest = mask ? maskBit(slot) | kHiddenBit : kHiddenBit;
-  if (mask) {
-    // The slot's bit, raised where the shared texel holds a distance; the reduce is drawn where it is up.
-    use(mask_.get(d), targets);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glStencilFunc(GL_EQUAL, static_cast<GLint>(maskBit(slot)), kHiddenBit);
-    glStencilMask(maskBit(slot));
-    drawFullscreenInto(targets.hypotheses);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    work += drawWork(pixels, stencil, splatTexel + stencil);
+  {  // the stencil and colour writes of the mask and the reduce
+    const ScopedPassState state(PassState::Stencil | PassState::ColorMask);
+    glEnable(GL_STENCIL_TEST);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    // The lens's hidden pixels (HiddenAreaPass's bit) are left alone throughout.
+    const GLint reduceRef = mask ? static_cast<GLint>(closingMaskBit(slot)) | kFiniteClass : kFiniteClass;
+    const GLuint reduceTest = mask ? closingMaskBit(slot) | kHiddenBit : kHiddenBit;
+    if (mask) {
+      // The slot's bit, raised where the shared texel holds a distance; the reduce is drawn where it is up.
+      use(mask_.get(d), targets);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glStencilFunc(GL_EQUAL, static_cast<GLint>(closingMaskBit(slot)), kHiddenBit);
+      glStencilMask(closingMaskBit(slot));
+      drawFullscreenInto(targets.hypotheses);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      work += drawWork(pixels, stencil, splatTexel + stencil);
   }
   use(reduce_.get(d), targets);
   if (slot >= 0) glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);
   glStencilFunc(GL_EQUAL, reduceRef, reduceTest);
   glStencilMask(kFiniteClass);
   drawFullscreenInto(targets.hypotheses);
-  glDisable(GL_STENCIL_TEST);
-  glStencilMask(0xFF);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
   // The reduce shades the pixels whose mask bit is up (counted from the stencil, where asked); unmasked, every pixel.
   const std::uint64_t reduced =
-      counter && reduction && mask ? counter->countStencil(targets.classes, layout.eyeWidth, layout.eyeHeight, static_cast<GLint>(maskBit(slot)),
-                                                           maskBit(slot) | kHiddenBit, *reduction)
+      counter && reduction && mask ? counter->countStencil(targets.classes, layout.eyeWidth, layout.eyeHeight, static_cast<GLint>(closingMaskBit(slot)),
+                                                           closingMaskBit(slot) | kHiddenBit, *reduction)
                                    : pixels;
   // Per shaded pixel: the (bin + 2r)² window of splat texels; out: the hypotheses' written channels and the stencil.
   const std::uint64_t span = static_cast<std::uint64_t>(layout.bin + 2 * s.closingRadius);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sosvr/gles/pass_state.hpp"
+
 namespace sosvr::gles {
 
 void DepthSubmitPass::draw(const Texture2D& distance, const RenderTarget& target, const Fov& fov, float nearZ, RowOrder order) {
@@ -12,12 +14,10 @@ void DepthSubmitPass::draw(const Texture2D& distance, const RenderTarget& target
   b.tangents.set(glm::vec4(std::tan(fov.angleLeft), std::tan(fov.angleRight), std::tan(fov.angleUp), std::tan(fov.angleDown)));
   b.size.set(glm::vec2(target.width, target.height));
   b.nearZ.set(nearZ);
+  const ScopedPassState state(PassState::Depth);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);
-  glDepthMask(GL_TRUE);
   drawFullscreenInto(target);
-  glDisable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
 }
 
 }  // namespace sosvr::gles

@@ -1,6 +1,7 @@
 #include "sosvr/gles/fragment_counter.hpp"
 
 #include "sosvr/gles/extensions.hpp"
+#include "sosvr/gles/pass_state.hpp"
 
 namespace sosvr::gles {
 
@@ -12,13 +13,14 @@ void FragmentCounter::begin(int width, int height) {
   glViewport(0, 0, width, height);
   const GLfloat zero[4] = {0, 0, 0, 0};
   glClearBufferfv(GL_COLOR, 0, zero);
+  blending_.emplace(PassState::Blend);  // until end()
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE);
   glBlendEquation(GL_FUNC_ADD);
 }
 
 std::uint64_t FragmentCounter::end(CountReduction& reduction) {
-  glDisable(GL_BLEND);
+  blending_.reset();
   return static_cast<std::uint64_t>(reduction.count(target_.texture, CountReduction::Source::Values));
 }
 
@@ -30,13 +32,13 @@ std::uint64_t FragmentCounter::countStencil(const Renderbuffer& stencil, int wid
   const GLfloat zero[4] = {0, 0, 0, 0};
   glClearBufferfv(GL_COLOR, 0, zero);
   fullscreen_.get().program.use();
-  glEnable(GL_STENCIL_TEST);
-  glStencilFunc(GL_EQUAL, ref, mask);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  glStencilMask(0x00);
-  drawFullscreenInto(stencilTarget_);
-  glStencilMask(0xFF);
-  glDisable(GL_STENCIL_TEST);
+  {
+    const ScopedPassState state(PassState::Stencil);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, ref, mask);
+    glStencilMask(0x00);
+    drawFullscreenInto(stencilTarget_);
+  }
   // Detached again (a Renderbuffer without a name is 0), so that a stencil the eye's targets free is freed.
   stencilTarget_.framebuffer.attach(GL_STENCIL_ATTACHMENT, Renderbuffer(NoCreate));
   return static_cast<std::uint64_t>(reduction.count(stencilTarget_.texture, CountReduction::Source::Values));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/gles/pass_state.hpp"
 
 namespace sosvr::gles {
 
@@ -36,15 +37,13 @@ void HiddenAreaPass::draw(const RenderTarget& target, const Fov& fov, const Hidd
 
 void HiddenAreaPass::markStencil(const EyeTargets& targets, const Fov& fov, const HiddenArea& area) {
   if (area.empty()) return;
+  const ScopedPassState state(PassState::Stencil | PassState::ColorMask);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_ALWAYS, static_cast<GLint>(kHiddenBit), 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glStencilMask(kHiddenBit);
   draw(targets.hypotheses, fov, area);
-  glDisable(GL_STENCIL_TEST);
-  glStencilMask(0xFF);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
 void HiddenAreaPass::fillMerge(const EyeTargets& targets, const Fov& fov, const HiddenArea& area) {

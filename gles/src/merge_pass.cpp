@@ -8,6 +8,7 @@
 
 #include "sosvr/gles/closing_pass.hpp"
 #include "sosvr/gles/no_distance.hpp"
+#include "sosvr/gles/pass_state.hpp"
 
 namespace sosvr::gles {
 
@@ -120,26 +121,19 @@ StageWork MergePass::draw(EyeTargets& targets, const EyeCamera& eye, const Rende
   const std::uint64_t allIn = stencil + bytesPerTexel(targets.layout.distanceFormat()) +
                               hyp * (static_cast<std::uint64_t>(std::max(4, 5 * s.refineIterations)) * depthTexel + taps);
   const std::uint64_t out = bytesPerTexel(GL_RGBA16F) + bytesPerTexel(GL_R32F);
-  if (!s.classifyPixels) {
-    glEnable(GL_STENCIL_TEST);  // only to leave the lens's hidden pixels alone
-    glStencilMask(0x00);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glStencilFunc(GL_EQUAL, 0, kHiddenBit);
-    drawClass("kClassAll");
-    glDisable(GL_STENCIL_TEST);
-    glStencilMask(0xFF);
-    return drawWork(shaded(0, kHiddenBit), out, allIn);
-  }
+  const ScopedPassState state(PassState::Stencil);
   glEnable(GL_STENCIL_TEST);
   glStencilMask(0x00);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  if (!s.classifyPixels) {  // the stencil only to leave the lens's hidden pixels alone
+    glStencilFunc(GL_EQUAL, 0, kHiddenBit);
+    drawClass("kClassAll");
+    return drawWork(shaded(0, kHiddenBit), out, allIn);
+  }
   // The class bits only: the closing's mask bits lie between them.
   glStencilFunc(GL_EQUAL, 0, kClassBits);
   drawClass("kClassFar");
   glStencilFunc(GL_EQUAL, kFiniteClass, kClassBits);
   drawClass("kClassAll");
-  glDisable(GL_STENCIL_TEST);
-  glStencilMask(0xFF);
   StageWork work = drawWork(shaded(0, kClassBits), out, farIn);
   work += drawWork(shaded(kFiniteClass, kClassBits), out, allIn);
   return work;

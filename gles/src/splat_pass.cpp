@@ -6,6 +6,7 @@
 
 #include "sosvr/core/geometry/render_geometry.hpp"
 #include "sosvr/gles/no_distance.hpp"
+#include "sosvr/gles/pass_state.hpp"
 #include "sosvr/gles/point_draw.hpp"
 #include "sosvr/gles/point_raster.hpp"
 
@@ -155,18 +156,16 @@ SplatPass::Result SplatPass::draw(EyeTargets& targets, const EyeCamera& eye, int
   glViewport(0, 0, binned.width, binned.height);
   if (packed && slot == 0) {
     const GLfloat none[4] = {kNoDistance, kNoDistance, kNoDistance, kNoDistance};
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glClearBufferfv(GL_COLOR, 0, none);
   }
-  if (packed) glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);
-  glDepthMask(GL_TRUE);
-  glClearDepthf(1.0f);
-  glClear(GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  drawTiles(prepare(splat_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance));
-  glDisable(GL_DEPTH_TEST);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  {
+    const ScopedPassState state(PassState::Depth | PassState::ColorMask);
+    if (packed) glColorMask(slot == 0, slot == 1, slot == 2, slot == 3);  // the slot's channel alone
+    glClearDepthf(1.0f);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    drawTiles(prepare(splat_, layout.splatTargets, binned, static_cast<float>(layout.guard), k, grid, s, farDistance));
+  }
 
   result.work.draws = result.tiles.runs.size() + result.edgeTiles.runs.size();
   result.work.vertices = points;

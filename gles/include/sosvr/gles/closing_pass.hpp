@@ -1,7 +1,7 @@
 #pragma once
 // 1b and the reduce: the closing's max filter over the splat target (its min filter was the splat's grown points)
 // and the nearest of each bin, into the eye-sized hypotheses: every channel at once from a packed splat target, or
-// one slot's channel from the depth buffer. Writes the stencil class 1 where any distance landed.
+// one slot's channel from the depth buffer. Raises kFiniteClass where any distance landed (stencil_bits.hpp).
 #include <string>
 #include <vector>
 
@@ -12,13 +12,9 @@
 #include "sosvr/gles/fragment_counter.hpp"
 #include "sosvr/gles/hidden_area_pass.hpp"
 #include "sosvr/gles/program_variants.hpp"
+#include "sosvr/gles/stencil_bits.hpp"
 
 namespace sosvr::gles {
-
-/// The stencil value of eye pixels where some hypothesis holds a distance (0 elsewhere: the far-field class). The
-/// merge's classes are the stencil's bits under kClassBits; the closing's masks use the bits between.
-inline constexpr GLint kFiniteClass = 1;
-inline constexpr GLuint kClassBits = static_cast<GLuint>(kFiniteClass) | kHiddenBit;
 
 class ClosingPass {
  public:

@@ -3,9 +3,11 @@
 // exact to 2^24 per texel, where 8-bit targets would saturate at the poles' overdraw), then a reduction sums it. For
 // bench's work tables, never inside a timed frame.
 #include <cstdint>
+#include <optional>
 
 #include "sosvr/gles/count_reduction.hpp"
 #include "sosvr/gles/framebuffer.hpp"
+#include "sosvr/gles/pass_state.hpp"
 #include "sosvr/gles/program_variants.hpp"
 #include "sosvr/gles/render_target.hpp"
 
@@ -32,6 +34,7 @@ class FragmentCounter {
   };
   RenderTarget target_;
   RenderTarget stencilTarget_;  // its framebuffer takes the stencil being counted
+  std::optional<ScopedPassState> blending_;  // from begin to end
   ProgramVariants<Bound> fullscreen_{"fullscreen.vert", "count_fragment.frag"};
 };
 

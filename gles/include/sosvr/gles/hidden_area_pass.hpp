@@ -1,7 +1,7 @@
 #pragma once
-// Pixels a headset's lens never shows are not shaded (OpenXR's hidden triangle mesh): the triangles raise a stencil
-// bit before the closing, which the closing and the merge then leave alone, and are filled covered black after the
-// merge. Every other pixel's closing and merge are the same as without them.
+// Pixels a headset's lens never shows are not shaded (OpenXR's hidden triangle mesh): the triangles raise the
+// stencil's kHiddenBit (stencil_bits.hpp) before the closing, which the closing and the merge then leave alone, and
+// are filled covered black after the merge. Every other pixel's closing and merge are the same as without them.
 #include <span>
 
 #include <glm/vec2.hpp>
@@ -11,12 +11,10 @@
 #include "sosvr/gles/buffer.hpp"
 #include "sosvr/gles/eye_targets.hpp"
 #include "sosvr/gles/program_variants.hpp"
+#include "sosvr/gles/stencil_bits.hpp"
 #include "sosvr/gles/vertex_array.hpp"
 
 namespace sosvr::gles {
-
-/// The stencil bit of a hidden pixel (the pixel classes use the low bits).
-inline constexpr GLuint kHiddenBit = 0x80;
 
 /// How far beyond the pixels a display samples the renderer must still shade the eye, in output pixels, so that no
 /// sampled pixel changes: the hole fill's first three pyramid levels (8 pixels) and, at an eye scale below 1, the

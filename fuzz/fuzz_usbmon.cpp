@@ -1,5 +1,5 @@
 // usbmon captures (pcap and pcapng) parsed, then imported for each way of choosing the device; the same bytes also go
-// through the inflater and the Vive configuration parsers (a compressed stream and its JSON).
+// through both inflaters and the Vive configuration parsers (a compressed stream, padded or not, and its JSON).
 #include <string_view>
 
 #include "fuzz_target.hpp"
@@ -22,6 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       sosvr::fuzz::expectOnlyErrors([&] { importUsbmon(capture, selection, "fuzz"); });
   });
   (void)inflateBytes(input, 1 << 20);
+  (void)inflateZlibStream(input, 1 << 20);
   (void)parseViveConfig(input);
   (void)parseViveConfigChunk(input);
   (void)parseViveConfigJson(std::string_view(reinterpret_cast<const char*>(data), size));

@@ -89,9 +89,12 @@ sosvr_add_test(hmd_test LABEL cpu SOURCES
   hmd/fault_injection_test.cpp
   hmd/fusion_test.cpp
   hmd/packet_test.cpp
-  hmd/usbmon_test.cpp)
+  hmd/usbmon_test.cpp
+  hmd/vive_config_test.cpp)
 target_compile_definitions(hmd_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(hmd_test PRIVATE nlohmann_json::nlohmann_json)
+# zlib: the configuration tests compress the streams they read.
+find_package(ZLIB REQUIRED)
+target_link_libraries(hmd_test PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # Blender's Cycles as an outside ground truth (tools/blender/): skipped, saying why, where blender is not installed.
 find_program(SOSVR_BLENDER_PROGRAM blender)
@@ -176,6 +179,7 @@ sosvr_add_test(renderer_gl_test LABEL gl SOURCES
   gles/sequence_playback_gltest.cpp
   gles/visibility_mask_gltest.cpp
   gles/sos_renderer_gltest.cpp
+  gles/stereo_output_gltest.cpp
   gles/supersampling_gltest.cpp
   gles/texture_memory_gltest.cpp
   gles/work_counting_gltest.cpp)
@@ -592,7 +596,7 @@ set_tests_properties(cli.hmd_import_usbmon PROPERTIES FIXTURES_SETUP vive_captur
 sosvr_add_cli_test(hmd_replay_imported_vive cpu 0
   "vive driver, 28de:2000 HTC Vive headset IMU, 22.66 s.*20569 reports .*22075 samples, 171 dropped, 0 malformed.*configuration of LHR-D8EC5307.*98[0-9]\\.[0-9] samples/s.*\\|a\\| 9\\.81"
   hmd replay ${CLI_FIXTURES}/vive.soshid --json ${OUT}/vive_replay.json)
-sosvr_add_cli_test(hmd_decode_vive_with_its_capture cpu 0 "\"scales\":\"ranges .*configuration of LHR-D8EC5307: accel scale"
+sosvr_add_cli_test(hmd_decode_vive_with_its_capture cpu 0 "\"scales\":\"ranges .*configuration of LHR-D8EC5307 [(]Vive MV[)]: accel scale"
   hmd decode --driver vive --capture ${CLI_FIXTURES}/vive.soshid ${VIVE_REPORT})
 set_tests_properties(cli.hmd_replay_imported_vive cli.hmd_decode_vive_with_its_capture PROPERTIES FIXTURES_REQUIRED vive_capture)
 sosvr_add_cli_test(hmd_decode_vive_default cpu 0 "\"scales\":\"ranges .*the default, 8192 counts per g at rest.*uncalibrated"

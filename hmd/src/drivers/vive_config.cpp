@@ -56,16 +56,22 @@ ParseResult<ViveConfig> parseViveConfigJson(std::string_view json) {
   const nlohmann::json doc = nlohmann::json::parse(json, nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) return R::fail("Vive configuration is not a JSON object");
   ViveConfig config;
+  // The later devices' calibration is in "imu" (its keys named imu.KEY in errors), the first ones' at the top.
+  const bool nested = doc.contains("imu");
+  if (nested && !doc["imu"].is_object()) return R::fail("Vive configuration: imu is not an object");
+  const nlohmann::json& block = nested ? doc["imu"] : doc;
   ViveImuCalibration imu;
   const char* keys[] = {"acc_scale", "acc_bias", "gyro_scale", "gyro_bias"};
   glm::dvec3* fields[] = {&imu.accel_scale, &imu.accel_bias, &imu.gyro_scale, &imu.gyro_bias};
   const double lows[] = {0.5, -5.0, 0.5, -1.0}, highs[] = {2.0, 5.0, 2.0, 1.0};
   bool any = false;
   for (int k = 0; k < 4; ++k) {
-    if (const auto why = readVector(doc, keys[k], lows[k], highs[k], *fields[k])) return R::fail("Vive configuration: " + *why);
-    any = any || doc.contains(keys[k]);
+    if (const auto why = readVector(block, keys[k], lows[k], highs[k], *fields[k]))
+      return R::fail("Vive configuration: " + std::string(nested ? "imu." : "") + *why);
+    any = any || block.contains(keys[k]);
   }
   if (any) config.imu = imu;
+  config.model_number = stringField(doc, "model_number");
   config.serial = stringField(doc, "device_serial_number");
   config.mainboard_serial = stringField(doc, "mb_serial_number");
   config.device_class = stringField(doc, "device_class");
@@ -77,9 +83,13 @@ ParseResult<ViveConfig> parseViveConfigJson(std::string_view json) {
 ParseResult<ViveConfig> parseViveConfig(std::span<const uint8_t> compressed) {
   if (compressed.size() > kViveConfigCompressedMax)
     return ParseResult<ViveConfig>::fail("Vive configuration of " + std::to_string(compressed.size()) + " bytes (at most 16 KiB)");
-  const auto json = inflateBytes(compressed, kViveConfigJsonMax);
+  const auto json = inflateZlibStream(compressed, kViveConfigJsonMax);
   if (!json) return ParseResult<ViveConfig>::fail("Vive configuration: " + json.error());
-  return parseViveConfigJson(std::string_view(reinterpret_cast<const char*>(json->data()), json->size()));
+  auto config = parseViveConfigJson(std::string_view(reinterpret_cast<const char*>(json->bytes.data()), json->bytes.size()));
+  if (!config) return config;
+  ViveConfig read = std::move(config).take();
+  read.trailing_bytes = json->trailing_bytes;
+  return ParseResult<ViveConfig>::ok(std::move(read));
 }
 
 }  // namespace sosvr::hmd

@@ -78,6 +78,9 @@ std::string ViveImuScales::describe() const {
   if (!asked) return out + "; uncalibrated (the device's calibration comes with --capture)";
   if (!config) return out + "; no configuration read (feature report 16 not answered): uncalibrated";
   out += "; configuration of " + (config->serial.empty() ? std::string("an unnamed device") : config->serial);
+  if (!config->model_number.empty()) out += " (" + config->model_number + ")";
+  if (config->trailing_bytes > 0)
+    out += ", " + std::to_string(config->trailing_bytes) + " bytes after its compressed stream's end ignored (as zlib reads it)";
   if (!config->imu) return out + " holds no IMU calibration: uncalibrated";
   const ViveImuCalibration& c = calibration;
   return out + ": accel scale " + vectorText(c.accel_scale) + ", bias " + vectorText(c.accel_bias) + " m/s²; gyro scale " +

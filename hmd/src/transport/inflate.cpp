@@ -9,13 +9,19 @@ namespace sosvr::hmd {
 
 bool isGzip(std::span<const uint8_t> bytes) { return bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b; }
 
-ParseResult<std::vector<uint8_t>> inflateBytes(std::span<const uint8_t> compressed, size_t maxBytes) {
-  using R = ParseResult<std::vector<uint8_t>>;
+namespace {
+
+enum class AfterTheEnd { Refuse, Count };
+
+// The inflate loop both readers share: gzip members joined; after a zlib stream's end, the bytes left are refused or
+// counted.
+ParseResult<InflatedStream> inflateStream(std::span<const uint8_t> compressed, size_t maxBytes, AfterTheEnd after) {
+  using R = ParseResult<InflatedStream>;
   if (compressed.empty()) return R::fail("compressed data is empty");
   const bool gzip = isGzip(compressed);
   z_stream z{};
   if (inflateInit2(&z, gzip ? 16 + MAX_WBITS : MAX_WBITS) != Z_OK) return R::fail("zlib could not start");
-  std::vector<uint8_t> out;
+  InflatedStream out;
   std::vector<uint8_t> block(64 * 1024);
   size_t consumed = 0;
   int status = Z_OK;
@@ -30,13 +36,17 @@ ParseResult<std::vector<uint8_t>> inflateBytes(std::span<const uint8_t> compress
     status = inflate(&z, Z_NO_FLUSH);
     consumed += offered - z.avail_in;
     const size_t produced = block.size() - z.avail_out;
-    if (out.size() + produced > maxBytes) {
+    if (out.bytes.size() + produced > maxBytes) {
       inflateEnd(&z);
       return R::fail("inflates to more than " + std::to_string(maxBytes) + " bytes");
     }
-    out.insert(out.end(), block.begin(), block.begin() + static_cast<std::ptrdiff_t>(produced));
+    out.bytes.insert(out.bytes.end(), block.begin(), block.begin() + static_cast<std::ptrdiff_t>(produced));
     if (status == Z_STREAM_END) {
       if (consumed == compressed.size()) break;
+      if (!gzip && after == AfterTheEnd::Count) {
+        out.trailing_bytes = compressed.size() - consumed;
+        break;
+      }
       // Another gzip member follows (gzip allows concatenation); a zlib stream must end the data.
       if (!gzip || !isGzip(compressed.subspan(consumed))) {
         inflateEnd(&z);
@@ -57,6 +67,19 @@ ParseResult<std::vector<uint8_t>> inflateBytes(std::span<const uint8_t> compress
   }
   inflateEnd(&z);
   return R::ok(std::move(out));
+}
+
+}  // namespace
+
+ParseResult<std::vector<uint8_t>> inflateBytes(std::span<const uint8_t> compressed, size_t maxBytes) {
+  auto inflated = inflateStream(compressed, maxBytes, AfterTheEnd::Refuse);
+  if (!inflated) return ParseResult<std::vector<uint8_t>>::fail(inflated.error());
+  return ParseResult<std::vector<uint8_t>>::ok(std::move(inflated).take().bytes);
+}
+
+ParseResult<InflatedStream> inflateZlibStream(std::span<const uint8_t> compressed, size_t maxBytes) {
+  if (isGzip(compressed)) return ParseResult<InflatedStream>::fail("a gzip stream where a zlib stream was expected");
+  return inflateStream(compressed, maxBytes, AfterTheEnd::Count);
 }
 
 }  // namespace sosvr::hmd

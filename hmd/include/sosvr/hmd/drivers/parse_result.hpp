@@ -17,6 +17,8 @@ class ParseResult {
   explicit operator bool() const { return value_.has_value(); }
   const T& value() const { return *value_; }
   const T* operator->() const { return &*value_; }
+  /// The value moved out (for a large one, as inflated bytes), from a result that holds one.
+  T take() && { return std::move(*value_); }
   const std::string& error() const { return error_; }
 
  private:

@@ -2,7 +2,10 @@
 // The configuration a Vive-family device keeps in flash, as Monado's and libsurvive's drivers read it: feature report
 // 0x10 starts the read, then each 0x11 report carries [0x11, n ≤ 62, n bytes] of a zlib stream until n is 0; the
 // stream inflates to JSON whose acc_scale, acc_bias, gyro_scale and gyro_bias calibrate the IMU (in its own axes;
-// biases in m/s² and rad/s), beside the serial numbers, the device class and the USB ids.
+// biases in m/s² and rad/s), beside the serial numbers, the model, the device class and the USB ids. The first
+// devices (Vive, Vive Pro, the Vive wand, the first tracker) keep the four at the top level; the later ones (Index,
+// its controllers, the 2018 tracker) in an "imu" object, where the Index controllers leave out gyro_scale (1). The
+// flash area can hold bytes after the stream's end, which zlib, and the devices' own drivers, never read.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -26,7 +29,9 @@ struct ViveConfig {
   std::string serial;                     ///< device_serial_number
   std::string mainboard_serial;           ///< mb_serial_number
   std::string device_class;               ///< "hmd", "controller", …
+  std::string model_number;               ///< "Utah MP", "Knuckles Right", "VIVE Tracker Pro MV", …
   std::optional<uint16_t> vendor_id, product_id;
+  size_t trailing_bytes = 0;              ///< in the compressed read, after the stream's end (not read)
 };
 
 /// The payload of one 0x11 report (empty: the last one). Fails on another id, a length over 62 or past the report.
@@ -36,7 +41,9 @@ ParseResult<std::vector<uint8_t>> parseViveConfigChunk(std::span<const uint8_t> 
 /// numbers, with a scale outside 0.5 … 2 or a bias beyond 5 m/s² (accelerometer) or 1 rad/s (gyro).
 ParseResult<ViveConfig> parseViveConfigJson(std::string_view json);
 
-/// The configuration from the chunks' concatenated zlib stream.
+/// The configuration from the chunks' concatenated zlib stream, and the bytes after its end counted (as zlib reads
+/// it: inflateZlibStream). Fails on a corrupt or truncated stream, a read over 16 KiB, or JSON parseViveConfigJson
+/// refuses.
 ParseResult<ViveConfig> parseViveConfig(std::span<const uint8_t> compressed);
 
 }  // namespace sosvr::hmd

@@ -16,4 +16,14 @@ bool isGzip(std::span<const uint8_t> bytes);
 /// corrupt or truncated stream, trailing bytes after a zlib stream, or output beyond `maxBytes`.
 ParseResult<std::vector<uint8_t>> inflateBytes(std::span<const uint8_t> compressed, size_t maxBytes);
 
+struct InflatedStream {
+  std::vector<uint8_t> bytes;
+  size_t trailing_bytes = 0;  ///< after the stream's end: not part of it
+};
+
+/// Inflates one zlib stream as zlib itself reads one (and Monado's and ouvrt's Vive drivers with it): the stream ends
+/// where zlib says it does (Z_STREAM_END), and whatever follows in `compressed` (the rest of a device's flash area) is
+/// counted, not read. Fails on a corrupt or truncated stream, a gzip one, or output beyond `maxBytes`.
+ParseResult<InflatedStream> inflateZlibStream(std::span<const uint8_t> compressed, size_t maxBytes);
+
 }  // namespace sosvr::hmd

@@ -1,5 +1,5 @@
 // The HID report parsers and their drivers: the input is a stream of reports (a length byte, then that many bytes),
-// fed to the Rift, Vive and tracker drivers in turn, as a device thread would. Parsers never throw.
+// fed to the Rift, Vive, tracker and watchman drivers in turn, as a device thread would. Parsers never throw.
 // The first report each driver's parser accepts is also decoded to JSON, and the decoder's rejection (an exception)
 // is taken once per input, on the whole input. The decoder only formats what the parser read; decoding every report
 // (a few dozen JSON documents per input, allocation-heavy under ASan) took 80% of the target's time, and a throw per
@@ -11,6 +11,7 @@
 #include "sosvr/hmd/drivers/driver.hpp"
 #include "sosvr/hmd/drivers/report_json.hpp"
 #include "sosvr/hmd/drivers/vive_packet.hpp"
+#include "sosvr/hmd/drivers/watchman_packet.hpp"
 
 namespace {
 
@@ -46,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::span<const uint8_t> input(data, size);
   NullDevice device;
   Sink sink;
-  for (const char* name : {"rift", "vive", "tracker"}) {
+  for (const char* name : {"rift", "vive", "tracker", "watchman"}) {
     auto driver = makeDriver(name);
     driver->onOpen(device, 0);
     size_t at = 0;
@@ -68,6 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     sosvr::fuzz::expectOnlyErrors([&] { decodeReportJson(name, input); });
   }
   (void)parseViveRangeModes(input);  // the driver reads its ranges from the device at open, not from the input
+  (void)parseWatchmanReport(input, WatchmanProtocol::V2);  // the drivers ran v1 (no configuration names a model)
   sosvr::fuzz::expectOnlyErrors([&] { parseHexBytes(std::string_view(reinterpret_cast<const char*>(data), size)); });
   return 0;
 }

@@ -24,6 +24,8 @@ add_library(sos_hmd STATIC
   src/drivers/vive_driver.cpp
   src/drivers/vive_packet.cpp
   src/drivers/vive_scales.cpp
+  src/drivers/watchman_driver.cpp
+  src/drivers/watchman_packet.cpp
   src/fusion/hmd_pose_source.cpp
   src/fusion/imu_fusion.cpp
   src/fusion/pose_sources.cpp

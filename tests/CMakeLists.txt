@@ -90,7 +90,8 @@ sosvr_add_test(hmd_test LABEL cpu SOURCES
   hmd/fusion_test.cpp
   hmd/packet_test.cpp
   hmd/usbmon_test.cpp
-  hmd/vive_config_test.cpp)
+  hmd/vive_config_test.cpp
+  hmd/watchman_packet_test.cpp)
 target_compile_definitions(hmd_test PRIVATE SOSVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # zlib: the configuration tests compress the streams they read.
 find_package(ZLIB REQUIRED)
@@ -599,6 +600,23 @@ sosvr_add_cli_test(hmd_replay_imported_vive cpu 0
 sosvr_add_cli_test(hmd_decode_vive_with_its_capture cpu 0 "\"scales\":\"ranges .*configuration of LHR-D8EC5307 [(]Vive MV[)]: accel scale"
   hmd decode --driver vive --capture ${CLI_FIXTURES}/vive.soshid ${VIVE_REPORT})
 set_tests_properties(cli.hmd_replay_imported_vive cli.hmd_decode_vive_with_its_capture PROPERTIES FIXTURES_REQUIRED vive_capture)
+# The controller in the same capture (device 61, reports 0x23 and 0x24 through its watchman dongle).
+set(WATCHMAN_REPORT "239a0f56e8b8ce020c05e9f0e2ffe8033c011912 2cc9fb01d80160f24f8a")
+sosvr_add_cli_test(hmd_import_usbmon_watchman cpu 0
+  "device 1:61 .*watchman dongle .*: the device whose reports the watchman driver decodes: 2971 of 2972.*wrote .*watchman.soshid: 3016 records, usbmon:1-61 28de:2101, 22.66 s"
+  hmd import-usbmon ${VIVE_PCAP} --driver watchman --out ${CLI_FIXTURES}/watchman.soshid)
+set_tests_properties(cli.hmd_import_usbmon_watchman PROPERTIES FIXTURES_SETUP watchman_capture)
+sosvr_add_cli_test(hmd_replay_imported_watchman cpu 0
+  "watchman driver, 28de:2101 .*2971 reports .*1556 samples, 56 dropped, 0 malformed.*ranges ±2000 °/s, ±8 g [(]feature report 1[)]; configuration of LHR-FFEFF945 [(]Vive Controller MV[)].*watchman protocol v1.*24[0-9]\\.[0-9] samples/s"
+  hmd replay ${CLI_FIXTURES}/watchman.soshid)
+sosvr_add_cli_test(hmd_decode_watchman_with_its_capture cpu 0 "\"samples\":[[]{\"accel\":[[].*\"scales\":\"ranges ±2000 °/s, ±8 g [(]feature report 1[)]; configuration of LHR-FFEFF945"
+  hmd decode --driver watchman --capture ${CLI_FIXTURES}/watchman.soshid ${WATCHMAN_REPORT})
+# The controller drives the head: the replayed pose stream renders (a few frames of it).
+sosvr_add_cli_test(render_watchman_replay gl 0 "head poses: watchman replay.*2 frame[(]s[)], 2 eye[(]s[)]"
+  render --scene room --scene-size 64x32 --size 32x32 --hmd replay:${CLI_FIXTURES}/watchman.soshid --hmd-rate 10 --hmd-seconds 0.1)
+set_tests_properties(cli.hmd_replay_imported_watchman cli.hmd_decode_watchman_with_its_capture cli.render_watchman_replay
+  PROPERTIES FIXTURES_REQUIRED watchman_capture)
+sosvr_add_cli_test(hmd_decode_watchman_short cpu 1 "watchman report 35 is 3 bytes, expected 30" hmd decode --driver watchman 239a03)
 sosvr_add_cli_test(hmd_decode_vive_default cpu 0 "\"scales\":\"ranges .*the default, 8192 counts per g at rest.*uncalibrated"
   hmd decode --driver vive ${VIVE_REPORT})
 sosvr_add_cli_test(hmd_import_usbmon_ambiguous cpu 1 "vive_cal.pcap.gz: 2 devices sent reports: choose with --device N, --vid-pid or --driver"

@@ -197,12 +197,15 @@ int pose(const HmdOptions& o) {
 // The Vive scales decode uses: a capture's feature answers (what the device said), else --vive-ranges, else the
 // default ranges (uncalibrated).
 ViveImuScales decodeScales(const HmdOptions& o) {
+  const ViveImuRanges defaults = o.driver == "watchman" ? watchmanDefaultRanges() : viveDefaultRanges();
   ViveImuScales scales;
+  scales.ranges = defaults;
   if (!o.scalesCapture.empty()) {
     ReplayTransport transport(readCaptureFile(o.scalesCapture));
     const auto device = transport.open(transport.recordedDevice().path);
     try {
-      scales = readViveImuScales(*device);
+      scales = readViveImuScales(*device, defaults);
+      if (o.driver == "watchman") scales.calibration = watchmanCalibration(scales.calibration);
     } catch (const HidError& e) {
       throw Error(o.scalesCapture + ": " + e.what());
     }
@@ -283,7 +286,7 @@ Command addHmdCommand(CLI::App& parent) {
   auto o = std::make_shared<HmdOptions>();
   CLI::App* sub = parent.add_subcommand("hmd", "HID headsets and trackers: list, record, import-usbmon, replay, pose, decode");
   sub->require_subcommand(1);
-  const auto drivers = CLI::IsMember({"rift", "vive", "tracker"});
+  const auto drivers = CLI::IsMember(driverNames());
 
   CLI::App* listCmd = sub->add_subcommand("list", "List connected headsets and trackers (hidapi)");
   listCmd->add_flag("--all", o->all, "Every HID device, supported or not");
@@ -318,9 +321,9 @@ Command addHmdCommand(CLI::App& parent) {
   poseCmd->add_flag("--salvage", o->salvage, "replay: read a recording cut short, keeping its complete records");
 
   CLI::App* decodeCmd = sub->add_subcommand("decode", "Decode one input report given as hex into JSON in SI units");
-  decodeCmd->add_option("--driver", o->driver, "rift, vive or tracker")->required()->check(drivers);
+  decodeCmd->add_option("--driver", o->driver, "rift, vive, tracker or watchman")->required()->check(drivers);
   decodeCmd->add_option("report", o->hex, "The report's bytes in hex, report id first (spaces, commas and 0x allowed)")->required();
-  decodeCmd->add_option("--capture", o->scalesCapture, "Vive: take the ranges and the calibration from what the device answered in this capture (.soshid)")->check(CLI::ExistingFile);
+  decodeCmd->add_option("--capture", o->scalesCapture, "Vive and watchman: take the ranges and the calibration from what the device answered in this capture (.soshid)")->check(CLI::ExistingFile);
   decodeCmd->add_option("--vive-ranges", o->viveRanges, "Vive gyro,accel range modes 0-4 (default 1,1: ±500 °/s, ±4 g, which a real headset at rest shows: 8192 counts per g)");
 
   return {sub, [o, listCmd, recordCmd, importCmd, replayCmd, poseCmd] {  // decode is what remains (require_subcommand)

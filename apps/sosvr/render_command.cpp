@@ -28,8 +28,8 @@
 #include "sosvr/gles/sos_renderer.hpp"
 #include "sosvr/gles/stereo_screen.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
+#include "sosvr/hmd/drivers/driver.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
-#include "sosvr/hmd/optics/visibility_mask.hpp"
 #include "sosvr/platform/headless_context.hpp"
 #include "lens_layout.hpp"
 #include "render_knobs.hpp"
@@ -364,7 +364,7 @@ Command addRenderCommand(CLI::App& parent) {
   sub->add_option("--gt-samples", o->gtSamples, "Ground truth: NxN samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
   sub->add_option("--hmd", o->hmd, "Head poses from a headset or tracker: replay:FILE, device or device:PATH, or openxr (the OpenXR runtime's head)")
       ->excludes(pose)->excludes(trajectory);
-  sub->add_option("--hmd-driver", o->hmdDriver, "Driver for --hmd when the VID/PID is not a known one")->check(CLI::IsMember({"rift", "vive", "tracker"}));
+  sub->add_option("--hmd-driver", o->hmdDriver, "Driver for --hmd when the VID/PID is not a known one")->check(CLI::IsMember(hmd::driverNames()));
   sub->add_option("--hmd-rate", o->hmdRate, "Frames per second of head poses taken from --hmd")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
   sub->add_option("--hmd-seconds", o->hmdSeconds, "How much of --hmd to render (default: a whole replay, 5 s live)")->check(CLI::Range(0.0, 86400.0));
   sub->add_option("--distort", o->distort, "Viewer profile JSON (profiles/): write the predistorted headset screen instead of eye images")->check(CLI::ExistingFile);

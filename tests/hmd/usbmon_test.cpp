@@ -1,7 +1,9 @@
 // usbmon capture import on real traffic (tests/data/hid/vive_cal.pcap.gz, a Vive headset at rest for 22 s: see its
 // README), the Vive driver's scales from the device's own configuration, and the pcap/pcapng parser's formats and
 // failures. Expected counts are the capture's own, counted by hand from its bytes (tests/data/hid/README.md).
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 
@@ -12,6 +14,7 @@
 #include "sosvr/core/error.hpp"
 #include "sosvr/hmd/drivers/vive_config.hpp"
 #include "sosvr/hmd/drivers/vive_scales.hpp"
+#include "sosvr/hmd/drivers/watchman_packet.hpp"
 #include "sosvr/hmd/fusion/imu_fusion.hpp"
 #include "sosvr/hmd/fusion/sample_statistics.hpp"
 #include "sosvr/hmd/transport/device_session.hpp"
@@ -431,6 +434,124 @@ TEST(ViveConfig, MalformedChunksAndFieldsAreRefused) {
   ASSERT_TRUE(bare);
   EXPECT_FALSE(bare->imu.has_value());  // no calibration in it: the samples stay uncalibrated, and describe() says so
   EXPECT_FALSE(parseViveConfig(std::vector<uint8_t>{0x78, 0x9c, 1, 2, 3}));
+}
+
+// The controller on device 61 (reports 0x23 and 0x24 through its watchman dongle), counted here from the pcap bytes
+// alone: the reports, and the times of the IMU samples its v1 packets carry (libsurvive's layout: a packet
+// [time MSB, size, time LSB, payload]; events 111xxxxx, an input's bytes by its bits, a battery byte before another
+// event, bit 3 an IMU sample of 13 bytes after the event).
+struct WatchmanCount {
+  size_t reports23 = 0, reports24 = 0;
+  std::vector<uint32_t> imuTicks;
+};
+WatchmanCount countWatchmanInPcap() {
+  WatchmanCount count;
+  for (const PcapRecord& r : firstRecords(SIZE_MAX)) {
+    if (r.packet[8] != 'C' || r.packet[10] != 0x81 || r.packet[11] != 61 || r.packet.size() <= 64) continue;
+    const uint8_t* report = r.packet.data() + 64;
+    if (report[0] != 0x23 && report[0] != 0x24) continue;
+    (report[0] == 0x23 ? count.reports23 : count.reports24)++;
+    for (const size_t at : report[0] == 0x23 ? std::vector<size_t>{1} : std::vector<size_t>{1, 30}) {
+      const uint8_t* packet = report + at;
+      const uint8_t* p = packet + 3;
+      const size_t n = packet[1] == 0 ? 0 : packet[1] - 1u;
+      size_t i = 0;
+      while (i < n && (p[i] >> 5) == 7 && p[i] != 0xe2) {
+        const uint8_t event = p[i++];
+        if ((event & 0x10) && (event & 0x07)) i += (event & 1) + ((event >> 2) & 1) + 4 * ((event >> 1) & 1);
+        else if (event & 0x10) i += 8;  // 0xa1 (grip and proximity): all this capture has
+        else if (event & 0x01) {
+          ++i;  // the battery, then another event
+          continue;
+        }
+        if ((event & 0x08) && i + 13 <= n) count.imuTicks.push_back(uint32_t{packet[0]} << 24 | uint32_t{packet[2]} << 16 | uint32_t{p[i]} << 8);
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+DriverStats replayWatchman(const Capture& capture, SampleSink& sink) {
+  ReplayTransport transport(capture);
+  DeviceSession session(transport, {capture.device.path}, makeDriver("watchman"), sink);
+  while (stepReplay(session)) {
+  }
+  EXPECT_EQ(session.stats().opens, 1u) << session.stats().last_error;
+  return session.driver().stats();
+}
+
+Capture importWatchman() {
+  const UsbmonImport imported = importUsbmon(realCapture(), selection({}, {}, "watchman"), "vive_cal.pcap");
+  EXPECT_EQ(imported.chosen.device, 61);
+  EXPECT_EQ(imported.capture.device.vendor_id, 0x28de);  // named by the driver: the watchman dongle
+  EXPECT_EQ(imported.capture.device.product_id, 0x2101);
+  return imported.capture;
+}
+
+TEST(WatchmanRealCapture, TheControllersSamplesComeOutOnceEachInTimeOrderAt250Hz) {
+  const WatchmanCount count = countWatchmanInPcap();
+  EXPECT_EQ(count.reports23, 2609u);
+  EXPECT_EQ(count.reports24, 362u);
+  ASSERT_EQ(count.imuTicks.size(), 1556u);
+  // Lost samples: the 4 ms steps the device clock skips (none repeats, none goes back).
+  uint64_t missing = 0;
+  for (size_t i = 1; i < count.imuTicks.size(); ++i) {
+    const uint32_t step = count.imuTicks[i] - count.imuTicks[i - 1];
+    ASSERT_GT(step, 0u) << i;
+    missing += static_cast<uint64_t>(std::lround(step / 192000.0)) - 1;
+  }
+  EXPECT_EQ(missing, 56u);
+  CollectingSink sink;
+  const DriverStats stats = replayWatchman(importWatchman(), sink);
+  EXPECT_EQ(stats.reports, count.reports23 + count.reports24);
+  EXPECT_EQ(stats.malformed, 0u) << stats.last_error;
+  EXPECT_EQ(stats.samples, count.imuTicks.size());
+  EXPECT_EQ(stats.dropped_samples, missing);
+  ASSERT_EQ(sink.samples.size(), count.imuTicks.size());
+  std::vector<double> intervalsMs;
+  for (size_t i = 1; i < sink.samples.size(); ++i) {
+    ASSERT_GT(sink.samples[i].timestamp_ns, sink.samples[i - 1].timestamp_ns) << i;
+    intervalsMs.push_back((sink.samples[i].timestamp_ns - sink.samples[i - 1].timestamp_ns) * 1e-6);
+  }
+  // 250 Hz: the median interval on the host clock is the device's 4 ms, and the samples with the lost ones fill the span.
+  std::nth_element(intervalsMs.begin(), intervalsMs.begin() + static_cast<long>(intervalsMs.size() / 2), intervalsMs.end());
+  EXPECT_NEAR(intervalsMs[intervalsMs.size() / 2], 4.0, 0.01);
+  const double span = (sink.samples.back().timestamp_ns - sink.samples.front().timestamp_ns) * 1e-9;
+  EXPECT_NEAR((sink.samples.size() + missing - 1) / span, 250.0, 0.5);
+}
+
+TEST(WatchmanRealCapture, ItsOwnCalibrationMakesGravityWhereItsGyroSaysItIsStill) {
+  const Capture capture = importWatchman();
+  ReplayTransport transport(capture);
+  const ViveImuScales scales = readViveImuScales(*transport.open(capture.device.path), watchmanDefaultRanges());
+  // The dongle answers feature report 1 with modes 3 and 2: ±2000 °/s, ±8 g.
+  EXPECT_EQ(scales.ranges_source, ViveImuScales::Source::Device);
+  EXPECT_NEAR(scales.ranges.accel_m_s2, 8 * 9.80665, 1e-9);
+  EXPECT_NEAR(scales.ranges.gyro_rad_s, 2000 * M_PI / 180, 1e-9);
+  ASSERT_TRUE(scales.config.has_value());
+  EXPECT_EQ(scales.config->serial, "LHR-FFEFF945");
+  EXPECT_EQ(scales.config->device_class, "controller");
+  EXPECT_EQ(scales.config->model_number, "Vive Controller MV");
+  EXPECT_EQ(watchmanProtocolFor(scales.config), WatchmanProtocol::V1);
+  CollectingSink sink;
+  replayWatchman(capture, sink);
+  // Still: 100 samples (0.4 s) in a row under 0.1 rad/s after the configuration's gyro bias.
+  constexpr size_t kWindow = 100;
+  std::vector<bool> still(sink.samples.size(), false);
+  for (size_t i = 0; i + kWindow <= sink.samples.size(); ++i) {
+    bool calm = true;
+    for (size_t j = i; j < i + kWindow && calm; ++j) calm = glm::length(sink.samples[j].gyro_rad_s) < 0.1;
+    if (calm) std::fill(still.begin() + static_cast<long>(i), still.begin() + static_cast<long>(i + kWindow), true);
+  }
+  glm::dvec3 sum(0.0);
+  size_t n = 0;
+  for (size_t i = 0; i < still.size(); ++i)
+    if (still[i]) sum += sink.samples[i].accel_m_s2, ++n;
+  ASSERT_GT(n, 1000u);  // 1230 samples, 4.9 s
+  const double gravity = glm::length(sum / static_cast<double>(n));
+  std::printf("watchman: |mean accel| %.4f m/s² over %zu still samples\n", gravity, n);
+  EXPECT_NEAR(gravity, 9.81, 0.02 * 9.81);
 }
 
 TEST(ReplayTransport, GivesOneIdsAnswersInTheirOrderAndAgainAfterAReconnect) {

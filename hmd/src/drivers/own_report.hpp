@@ -31,5 +31,6 @@ auto decodeOwnReport(std::span<const uint8_t> report, uint8_t id, Parse parse, D
 std::unique_ptr<Driver> makeRiftDriver();
 std::unique_ptr<Driver> makeViveDriver();
 std::unique_ptr<Driver> makeTrackerDriver();
+std::unique_ptr<Driver> makeWatchmanDriver();
 
 }  // namespace sosvr::hmd

@@ -6,8 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "sosvr/core/error.hpp"
+#include "sosvr/hmd/drivers/driver.hpp"
 #include "sosvr/hmd/drivers/rift_packet.hpp"
 #include "sosvr/hmd/drivers/tracker_packet.hpp"
+#include "sosvr/hmd/drivers/watchman_packet.hpp"
 
 namespace sosvr::hmd {
 
@@ -55,8 +57,23 @@ std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> r
            {"position_valid", (r.flags & kTrackerPositionValid) != 0}, {"orientation_valid", (r.flags & kTrackerOrientationValid) != 0},
            {"position", vec(r.pose.position)}, {"orientation", nlohmann::json::array({q.x, q.y, q.z, q.w})},
            {"samples", nlohmann::json::array()}};
+  } else if (driver == "watchman") {
+    const WatchmanReport r = orThrow(parseWatchmanReport(report, watchmanProtocolFor(vive.config)));
+    out = {{"report_id", r.report_id}, {"ranges", {{"gyro_rad_s", vive.ranges.gyro_rad_s}, {"accel_m_s2", vive.ranges.accel_m_s2}}},
+           {"scales", vive.describe()}, {"packets", nlohmann::json::array()}, {"samples", nlohmann::json::array()}};
+    for (const WatchmanPacket& p : r.packets) {
+      nlohmann::json packet = {{"imu", p.imu.has_value()}, {"input", p.input}, {"light", p.light}, {"undecoded", p.undecoded}};
+      if (p.battery) packet["battery_percent"] = *p.battery & 0x7f, packet["charging"] = (*p.battery & 0x80) != 0;
+      out["packets"].push_back(packet);
+      if (!p.imu) continue;
+      out["samples"].push_back({{"accel", vec(viveAccelToHead(p.imu->accel_raw, vive.ranges, vive.calibration))},
+                                {"gyro", vec(viveGyroToHead(p.imu->gyro_raw, vive.ranges, vive.calibration))},
+                                {"time_ticks", p.imu->time_ticks},
+                                {"timestamp_us", p.imu->time_ticks / 48.0}});
+    }
+    if (!out["samples"].empty()) out["timestamp_us"] = out["samples"][0]["timestamp_us"];
   } else {
-    throw Error("unknown driver '" + std::string(driver) + "' (choose rift, vive or tracker)");
+    throw Error("unknown driver '" + std::string(driver) + "' (" + driverChoices() + ")");
   }
   return out.dump();
 }

@@ -52,9 +52,22 @@ std::string vectorText(const glm::dvec3& v) {
 
 }  // namespace
 
-ViveImuScales readViveImuScales(HidDevice& device) {
+ViveImuRanges watchmanDefaultRanges() { return parseViveRangeModes(std::array<uint8_t, 3>{kViveRangeModesReportId, 3, 2}).value(); }
+
+ViveImuCalibration watchmanCalibration(const ViveImuCalibration& configured) {
+  ViveImuCalibration c = configured;
+  c.accel_bias *= kGravity / 1000.0;
+  return c;
+}
+
+WatchmanProtocol watchmanProtocolFor(const std::optional<ViveConfig>& config) {
+  return config && config->model_number.find("Knuckles") != std::string::npos ? WatchmanProtocol::V2 : WatchmanProtocol::V1;
+}
+
+ViveImuScales readViveImuScales(HidDevice& device, const ViveImuRanges& defaultRanges) {
   ViveImuScales scales;
   scales.asked = true;
+  scales.ranges = defaultRanges;
   if (const auto report = requestFeature(device, kViveRangeModesReportId)) {
     const auto ranges = parseViveRangeModes(*report);
     if (!ranges) malformed(device, ranges.error());
@@ -67,13 +80,14 @@ ViveImuScales readViveImuScales(HidDevice& device) {
 }
 
 std::string ViveImuScales::describe() const {
-  char text[160];
-  const char* rangesFrom = ranges_source == Source::Device  ? "feature report 1"
-                           : ranges_source == Source::Given ? "given"
-                           : asked                          ? "feature report 1 not answered: the default, 8192 counts per g at rest"
-                                                            : "the default, 8192 counts per g at rest";
+  char text[192], fallback[64];
+  std::snprintf(fallback, sizeof fallback, "the default, %.0f counts per g at rest", 32768.0 * kGravity / ranges.accel_m_s2);
+  const std::string rangesFrom = ranges_source == Source::Device  ? std::string("feature report 1")
+                                 : ranges_source == Source::Given ? std::string("given")
+                                 : asked                          ? "feature report 1 not answered: " + std::string(fallback)
+                                                                  : std::string(fallback);
   std::snprintf(text, sizeof text, "ranges ±%.0f °/s, ±%.0f g (%s)", ranges.gyro_rad_s * 180.0 / std::numbers::pi,
-                ranges.accel_m_s2 / kGravity, rangesFrom);
+                ranges.accel_m_s2 / kGravity, rangesFrom.c_str());
   std::string out = text;
   if (!asked) return out + "; uncalibrated (the device's calibration comes with --capture)";
   if (!config) return out + "; no configuration read (feature report 16 not answered): uncalibrated";

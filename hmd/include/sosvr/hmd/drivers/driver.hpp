@@ -1,7 +1,7 @@
 #pragma once
-// A device driver turns input reports into samples: a pure packet parser (rift_packet, vive_packet, tracker_packet)
-// plus the stateful part here (configuration at open, keep-alives, sequence and timestamp tracking). Drivers hold
-// no thread and no handle; DeviceSession calls them.
+// A device driver turns input reports into samples: a pure packet parser (rift_packet, vive_packet, tracker_packet,
+// watchman_packet) plus the stateful part here (configuration at open, keep-alives, sequence and timestamp
+// tracking). Drivers hold no thread and no handle; DeviceSession calls them.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -48,9 +48,11 @@ class Driver {
   DriverStats stats_;
 };
 
-/// "rift", "vive" or "tracker"; throws sosvr::Error naming the choices otherwise.
+/// "rift", "vive", "tracker" or "watchman"; throws sosvr::Error naming the choices otherwise.
 std::unique_ptr<Driver> makeDriver(std::string_view name);
 std::vector<std::string> driverNames();
+/// "choose rift, vive, tracker or watchman", for messages.
+std::string driverChoices();
 
 /// Whether `report` is one the named driver decodes (its id, size and fields): how a capture's device is recognised.
 bool driverAcceptsReport(std::string_view driver, std::span<const uint8_t> report);

@@ -49,6 +49,7 @@ add_library(sos_core STATIC
   src/render/knob_table.cpp
   src/render/parallel_rows.cpp
   src/render/reference_renderer.cpp
+  src/render/content_decisions.cpp
   src/render/depth_edges.cpp
   src/render/free_look.cpp
   src/render/hole_fill.cpp

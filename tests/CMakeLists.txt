@@ -41,6 +41,7 @@ sosvr_add_test(core_geometry_test LABEL cpu SOURCES
   core/knob_table_test.cpp
   core/render_presets_test.cpp
   core/scene_requirements_test.cpp
+  core/content_decisions_test.cpp
   core/sos_mapping_test.cpp
   core/sos_params_test.cpp
   core/srgb_test.cpp)
@@ -433,6 +434,10 @@ add_test(NAME cli.analyze_references
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DFIXTURE=${CLI_FIXTURES}/room
           -DWORK_DIR=${CLI_OUT_ROOT}/analyze_references -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_references.cmake)
 set_tests_properties(cli.analyze_references PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
+add_test(NAME cli.analyze_decisions
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+          -DWORK_DIR=${CLI_OUT_ROOT}/analyze_decisions -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_decisions.cmake)
+set_tests_properties(cli.analyze_decisions PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
 sosvr_add_cli_test(analyze_bad_reference cpu 2 "--reference: truth not in" analyze --sos ${CLI_FIXTURES}/room --reference truth)
 set_tests_properties(cli.analyze_room cli.analyze_unwritable_json cli.analyze_references cli.analyze_bad_reference PROPERTIES FIXTURES_REQUIRED room_with_ground_truth)
 sosvr_add_cli_test(make_scene_without_ground_truth cpu 0 "wrote .*room_plain" make-scene --scene room --out ${CLI_FIXTURES}/room_plain --size 32x16 --samples 1)

@@ -1,7 +1,9 @@
 // `sosvr analyze`: what a dataset requires at an eye resolution (near and far content, far-field share, parallax
 // across the viewing volume and so the degrees of freedom it needs), and the cheapest knob setting whose views stay
 // within --max-loss dB of the paper default's: against truth traced from its built-in scene, its stored ground
-// truth, or, where it has neither, the quality preset's render (gles/analysis_reference.hpp).
+// truth, or, where it has neither, the quality preset's render (gles/analysis_reference.hpp); and what the content
+// lets the renderer skip (far-field tiles, hypotheses: core's content_decisions), each measured.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -15,6 +17,7 @@
 #include "sosvr/core/data/sos_dataset.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/geometry/sos_mapping.hpp"
+#include "sosvr/core/render/content_decisions.hpp"
 #include "sosvr/core/render/knob_table.hpp"
 #include "sosvr/core/render/scene_requirements.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
@@ -112,7 +115,38 @@ void printFrames(const std::vector<std::int64_t>& frames, std::int64_t total, co
 
 nlohmann::json measuredJson(const gles::MeasuredKnobPoint& m, double referencePsnr) {
   return {{"name", m.point.name}, {"knobs", nlohmann::json::parse(knobsJson(m.point.settings))}, {"frame_ms", m.frameMs},
-          {"psnr", m.psnr}, {"loss_db", referencePsnr - m.psnr}};
+          {"psnr", m.psnr}, {"loss_db", referencePsnr - m.psnr}, {"far_tile_fraction", m.farTileFraction}};
+}
+
+// The sweep's points and, after them, each decision's setting the sweep does not already hold.
+std::vector<KnobPoint> pointsWithDecisions(std::vector<KnobPoint> points, const std::vector<ContentDecision>& decisions) {
+  for (const ContentDecision& d : decisions)
+    if (std::none_of(points.begin(), points.end(), [&](const KnobPoint& p) { return p.name == d.measured.name; })) points.push_back(d.measured);
+  return points;
+}
+
+// What the content lets the renderer skip, each with the measurement that shows it; into `doc` as "decisions".
+void reportDecisions(const std::vector<ContentDecision>& decisions, const std::vector<gles::MeasuredKnobPoint>& measured,
+                     nlohmann::json& doc) {
+  const gles::MeasuredKnobPoint& paper = measured.front();
+  std::printf("what the content lets the renderer skip:%s\n", decisions.empty() ? " nothing beyond what the paper default skips (the content "
+                                                                                  "needs 6-DoF, and no panorama is mostly far field)" : "");
+  doc["decisions"] = nlohmann::json::array();
+  for (const ContentDecision& d : decisions) {
+    const auto it = std::find_if(measured.begin(), measured.end(), [&](const gles::MeasuredKnobPoint& m) { return m.point.name == d.measured.name; });
+    if (it == measured.end()) throw Error("analyze: the decision '" + d.name + "' was not measured");
+    if (d.defaultSkips)
+      std::printf("  %s: %s: %s; the paper default does (%.1f%% of its tiles). Without the skip: %.1f ms per eye against %.1f (%.2fx), "
+                  "%.2f dB against %.2f\n",
+                  d.name.c_str(), d.because.c_str(), d.skips.c_str(), 100.0 * paper.farTileFraction, it->frameMs, paper.frameMs,
+                  it->frameMs / paper.frameMs, it->psnr, paper.psnr);
+    else
+      std::printf("  %s: %s: the renderer can skip %s (%s): %.1f ms per eye against %.1f (%.2fx the default's speed), loss %.2f dB\n",
+                  d.name.c_str(), d.because.c_str(), d.skips.c_str(), knobsCommandLine(d.measured.settings).c_str(), it->frameMs,
+                  paper.frameMs, paper.frameMs / it->frameMs, paper.psnr - it->psnr);
+    doc["decisions"].push_back({{"name", d.name}, {"because", d.because}, {"skips", d.skips}, {"default_skips", d.defaultSkips},
+                                {"default_far_tile_fraction", paper.farTileFraction}, {"measured", measuredJson(*it, paper.psnr)}});
+  }
 }
 
 int runAnalyze(const AnalyzeOptions& o) {
@@ -149,7 +183,8 @@ int runAnalyze(const AnalyzeOptions& o) {
 
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
-  const std::vector<KnobPoint> points = knobSweep(!o.thorough);
+  const std::vector<ContentDecision> decisions = contentDecisions(need);
+  const std::vector<KnobPoint> points = pointsWithDecisions(knobSweep(!o.thorough), decisions);
   // The quality preset's footprint lookup reads the colour mip chain, whether or not a point of the sweep does.
   const gles::ColorLevels levels = referenceKind == gles::ReferenceKind::Quality ? gles::ColorLevels::MipChain : gles::colorLevelsFor(points);
   std::vector<EyeCamera> inside;
@@ -184,6 +219,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   if (frames.size() > 1) printFrames(frames, dataset.manifest.sequence->frames, perFrame);
   std::printf("| setting | ms per eye | PSNR dB | loss dB |\n| --- | --- | --- | --- |\n");
   for (const auto& m : measured) std::printf("| %s | %.0f | %.2f | %.2f |\n", m.point.name.c_str(), m.frameMs, m.psnr, defaultPsnr - m.psnr);
+  reportDecisions(decisions, measured, doc);
   const gles::MeasuredKnobPoint& best = gles::cheapestWithin(measured, o.maxLoss);
   const char* against = views.kind == gles::ReferenceKind::Quality ? "the quality reference" : "truth";
   std::printf("cheapest within %.2f dB of the paper default: %s, %.0f ms per eye (%.1fx the default's speed), %.2f dB against %s: %s\n",

@@ -16,14 +16,18 @@ std::vector<MeasuredKnobPoint> measureKnobPoints(SosRenderer& renderer, const st
     MeasuredKnobPoint m{points[p]};
     renderer.renderEye(eyes.front(), m.point.settings);  // compiles this point's variants
     std::vector<double> times;
-    double psnrSum = 0.0;
+    double psnrSum = 0.0, farSum = 0.0;
     for (size_t e = 0; e < eyes.size(); ++e) {
-      times.push_back(renderer.renderEye(eyes[e], m.point.settings).frameMs());
+      const EyeStats stats = renderer.renderEye(eyes[e], m.point.settings);
+      times.push_back(stats.frameMs());
+      const int tiles = stats.tilesDrawn + stats.tilesCulled + stats.tilesFarField;
+      farSum += tiles > 0 ? static_cast<double>(stats.tilesFarField) / tiles : 0.0;
       psnrSum += psnr(renderer.readColor(), truths[e]);
       times.push_back(renderer.renderEye(eyes[e], m.point.settings).frameMs());  // twice: the machine is noisy
     }
     m.frameMs = median(times);
     m.psnr = psnrSum / static_cast<double>(eyes.size());
+    m.farTileFraction = farSum / static_cast<double>(eyes.size());
     out.push_back(m);
     if (progress) progress((p + 1.0) / static_cast<double>(points.size()));
   }
@@ -36,12 +40,14 @@ std::vector<MeasuredKnobPoint> worstOverFrames(const std::vector<std::vector<Mea
   for (const auto& frame : frames) referenceSum += frame.front().psnr;
   const double reference = referenceSum / static_cast<double>(frames.size());
   for (size_t p = 0; p < out.size(); ++p) {
-    double ms = 0.0, worstLoss = -std::numeric_limits<double>::infinity();
+    double ms = 0.0, far = 0.0, worstLoss = -std::numeric_limits<double>::infinity();
     for (const auto& frame : frames) {
       ms += frame[p].frameMs;
+      far += frame[p].farTileFraction;
       worstLoss = std::max(worstLoss, frame.front().psnr - frame[p].psnr);
     }
     out[p].frameMs = ms / static_cast<double>(frames.size());
+    out[p].farTileFraction = far / static_cast<double>(frames.size());
     out[p].psnr = reference - worstLoss;
   }
   return out;

@@ -9,6 +9,8 @@ run_json_command(json ${JSON_FILE} ${COMMAND} ${ARGS})
 
 json_get(dof "${json}" degrees_of_freedom)
 expect(dof EQUAL 6 "the room's parallax needs 6-DoF, analyze says ${dof}")
+json_query(decisions LENGTH "${json}" decisions)
+expect(decisions EQUAL 0 "the room (6-DoF, walls all round: no far field) gave ${decisions} things to skip")
 json_get(max_loss "${json}" max_loss_db)
 json_get(cheapest_name "${json}" cheapest name)
 json_get(cheapest_loss "${json}" cheapest loss_db)

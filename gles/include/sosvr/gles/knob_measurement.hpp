@@ -15,6 +15,7 @@ struct MeasuredKnobPoint {
   KnobPoint point;
   double frameMs = 0.0;  ///< median of one eye's frame time over the views, each rendered twice after a warm-up
   double psnr = 0.0;     ///< mean over the views, dB
+  double farTileFraction = 0.0;  ///< of the splat's tiles, resolved by direction alone (far field) instead of splatted
 };
 
 /// Renders every point at every eye (`truths[i]` is eye i's linear colour); `progress` gets the finished fraction.
@@ -23,7 +24,7 @@ std::vector<MeasuredKnobPoint> measureKnobPoints(SosRenderer& renderer, const st
                                                  const std::function<void(double)>& progress = {});
 
 /// The measurements of several frames of a sequence combined (each element one frame's, the same points in the same
-/// order), so that the worst frame decides: per point the mean frame time, and as PSNR the first point's mean PSNR
+/// order), so that the worst frame decides: per point the mean frame time and far-tile share, and as PSNR the first point's mean PSNR
 /// less the point's largest loss against the first point in any frame (what cheapestWithin compares).
 std::vector<MeasuredKnobPoint> worstOverFrames(const std::vector<std::vector<MeasuredKnobPoint>>& frames);
 

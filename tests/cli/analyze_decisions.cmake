@@ -1,0 +1,46 @@
+# `sosvr analyze` (COMMAND) states what the content lets the renderer skip, and measures it:
+#   - the study scene in a viewing volume of 2 mm radius: no parallax reaches half a pixel of a 32x32 eye (3-DoF)
+#     and every tile is far field. Analyze measures one hypothesis (the four panoramas agree: it may lose at most
+#     0.1 dB against truth; measured: it gains 0.04, one panorama's samples where the blend of four smears them) and
+#     the default without the far-field skip (every tile of the default resolved by direction, none without);
+#   - the room in a volume 1 mm high: the vertical parallax is under half a pixel, the horizontal 5 px (5-DoF), no
+#     far field: analyze measures the nearest two hypotheses.
+cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+run_command(made ${COMMAND} make-scene --scene study --out ${WORK_DIR}/point --size 128x64 --radius 0.002 --half-height 0.001)
+run_command(made ${COMMAND} make-scene --scene room --out ${WORK_DIR}/flat --size 128x64 --half-height 0.0005)
+
+run_json_command(point ${WORK_DIR}/point.json ${COMMAND} analyze --sos ${WORK_DIR}/point --size 32x32 --views 1 --json ${WORK_DIR}/point.json)
+json_get(dof "${point}" degrees_of_freedom)
+expect(dof EQUAL 3 "a 2 mm volume needs ${dof}-DoF, not 3")
+json_query(count LENGTH "${point}" decisions)
+expect(count EQUAL 2 "the 3-DoF study scene gave ${count} decisions, not the far field and 3-DoF")
+json_get(far_name "${point}" decisions 0 name)
+json_get(far_default "${point}" decisions 0 default_far_tile_fraction)
+json_get(far_without "${point}" decisions 0 measured far_tile_fraction)
+json_get(far_skip "${point}" decisions 0 measured knobs skip_far_field)
+expect(far_name STREQUAL "far field" "the first decision is '${far_name}'")
+expect(far_default GREATER 0.99 "the default resolved ${far_default} of its tiles by direction, where all are far field")
+expect(far_without EQUAL 0 "without the skip ${far_without} of the tiles were still skipped")
+expect(far_skip STREQUAL "OFF" "the far field is measured with skip_far_field ${far_skip}")
+json_get(dof_name "${point}" decisions 1 name)
+json_get(dof_hypotheses "${point}" decisions 1 measured knobs hypotheses)
+json_get(dof_loss "${point}" decisions 1 measured loss_db)
+expect(dof_name STREQUAL "3-DoF" "the second decision is '${dof_name}'")
+expect(dof_hypotheses EQUAL 1 "3-DoF content is measured with ${dof_hypotheses} hypotheses")
+expect_near(${dof_loss} 0 0.1 "one hypothesis of 3-DoF content loses ${dof_loss} dB against truth")
+string(REGEX MATCH "3-DoF: no parallax reaches half a pixel[^\n]*--hypotheses 1[)]: [0-9.]+ ms per eye against" stated "${point_printed}")
+string(LENGTH "${stated}" stated_length)
+expect(stated_length GREATER 0 "analyze did not state the 3-DoF decision with its measurement")
+
+run_json_command(flat ${WORK_DIR}/flat.json ${COMMAND} analyze --sos ${WORK_DIR}/flat --size 32x32 --views 1 --json ${WORK_DIR}/flat.json)
+json_get(dof "${flat}" degrees_of_freedom)
+expect(dof EQUAL 5 "a 1 mm high volume needs ${dof}-DoF, not 5")
+json_query(count LENGTH "${flat}" decisions)
+json_get(name "${flat}" decisions 0 name)
+json_get(hypotheses "${flat}" decisions 0 measured knobs hypotheses)
+expect(count EQUAL 1 "the flat room gave ${count} decisions, not 5-DoF alone")
+expect(name STREQUAL "5-DoF" "the flat room's decision is '${name}'")
+expect(hypotheses EQUAL 2 "5-DoF content is measured with ${hypotheses} hypotheses")

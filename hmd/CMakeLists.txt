@@ -32,6 +32,7 @@ add_library(sos_hmd STATIC
   src/fusion/sample_statistics.cpp
   src/optics/distortion_mesh.cpp
   src/optics/lens_model.cpp
+  src/optics/panel_truth.cpp
   src/optics/viewer_profile.cpp
   src/optics/visibility_mask.cpp
   src/transport/capture_file.cpp

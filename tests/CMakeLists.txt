@@ -90,6 +90,7 @@ sosvr_add_test(hmd_test LABEL cpu SOURCES
   hmd/fault_injection_test.cpp
   hmd/fusion_test.cpp
   hmd/packet_test.cpp
+  hmd/panel_truth_test.cpp
   hmd/usbmon_test.cpp
   hmd/vive_config_test.cpp
   hmd/watchman_packet_test.cpp)
@@ -655,6 +656,11 @@ unset(CLI_ABSENT)
 sosvr_add_cli_test(hmd_pose_replay cpu 0 "181 poses at 90 Hz, 1 stale, wrote"
   hmd pose --hmd replay:${HMD_DATA}/rift_turn.soshid --out ${OUT}/rift_pose.csv)
 set(CLI_ABSENT ${OUT}/hmd_frames)
+# --distort with --gt scores the predistorted panel against the truth traced through the lenses, over the pixels they
+# show (the CV1's optics on a 432x240 panel: measured 26.86 dB on llvmpipe and softpipe, 88.9% shown).
+sosvr_add_cli_test(render_distort_panel_gt gl 0
+  "panel: PSNR 2[6-9]\\.[0-9]+ dB, IV-PSNR [0-9.]+ dB, edge PSNR [0-9.]+ dB over the 8[5-9]\\.[0-9]% of the panel the lenses show.*on the panel, mean PSNR"
+  render --scene room --scene-size 256x128 --size 136x160 --distort ${HMD_DATA}/profiles/small_cv1.json --gt)
 sosvr_add_cli_test(render_hmd_bad_profile cpu 1 "rift_turn.soshid: invalid JSON"
   render --scene room --hmd replay:${HMD_DATA}/rift_turn.soshid --distort ${HMD_DATA}/rift_turn.soshid --out ${OUT}/hmd_frames)
 unset(CLI_ABSENT)

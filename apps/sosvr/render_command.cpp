@@ -18,6 +18,7 @@
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/metrics/metrics.hpp"
 #include "sosvr/core/metrics/quality_summary.hpp"
+#include "sosvr/core/metrics/view_quality.hpp"
 #include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
 #include "sosvr/core/scenes/sos_source.hpp"
@@ -30,6 +31,7 @@
 #include "sosvr/gles/view_evaluation.hpp"
 #include "sosvr/hmd/drivers/driver.hpp"
 #include "sosvr/hmd/optics/distortion_mesh.hpp"
+#include "sosvr/hmd/optics/panel_truth.hpp"
 #include "sosvr/platform/headless_context.hpp"
 #include "lens_layout.hpp"
 #include "render_knobs.hpp"
@@ -204,6 +206,18 @@ class EyeReport {
   }
   void frame(double ms, bool stale) { frameMs_.push_back(ms), staleFrames_ += stale; }
 
+  /// The predistorted screen against the truth on the panel (--distort with --gt): what the wearer sees.
+  void panel(const Frame& frame, const ColorImage& screen, const hmd::ViewerProfile& viewer, const std::vector<Pose>& eyes) {
+    TraceOptions trace;
+    trace.samplesPerAxis = o_.gtSamples;
+    const hmd::PanelTruth truth = hmd::tracePanelTruth(*scene_, viewer, {eyes[0], eyes[1]}, trace);
+    const ViewQuality q = shownQuality(screen, EyeView{truth.color, truth.distance}, truth.shown);
+    const double shown = static_cast<double>(std::count(truth.shown.begin(), truth.shown.end(), std::uint8_t{1})) / truth.shown.size();
+    panelPsnrs_.push_back(q.psnr), panelIvpsnrs_.push_back(q.ivpsnr);
+    std::printf("%s%spanel: PSNR %.2f dB, IV-PSNR %.2f dB, edge PSNR %.2f dB over the %.1f%% of the panel the lenses show\n",
+                frame.name.c_str(), frame.name.empty() ? "" : " ", q.psnr, q.ivpsnr, q.edgePsnr, 100.0 * shown);
+  }
+
   void summary(bool headset, size_t eyes) const {
     if (headset) std::printf("%d of %zu frames had a stale head pose (the device was silent)\n", staleFrames_, frameMs_.size());
     // The first frame compiles shaders and warms caches; the median of the rest is the steady state.
@@ -212,6 +226,8 @@ class EyeReport {
                 median(steady), 100.0 * mean(holeFractions_));
     if (!psnrs_.empty())
       std::printf(", mean PSNR %.2f dB, mean SSIM %.4f, mean IV-PSNR %.2f dB against ground truth", mean(psnrs_), mean(ssims_), mean(ivpsnrs_));
+    if (!panelPsnrs_.empty())
+      std::printf("; on the panel, mean PSNR %.2f dB, mean IV-PSNR %.2f dB", mean(panelPsnrs_), mean(panelIvpsnrs_));
     std::printf("\n");
     if (files_.any()) std::printf("wrote %s\n", o_.out.c_str());
   }
@@ -228,7 +244,7 @@ class EyeReport {
   gles::SosRenderer& renderer_;
   const OutputFiles& files_;
   bool screen_;
-  std::vector<double> frameMs_, holeFractions_, psnrs_, ssims_, ivpsnrs_;
+  std::vector<double> frameMs_, holeFractions_, psnrs_, ssims_, ivpsnrs_, panelPsnrs_, panelIvpsnrs_;
   int staleFrames_ = 0;
 };
 
@@ -331,7 +347,11 @@ int runRender(const RenderOptions& o) {
                                                   [&](int side, const EyeCamera& eye, const gles::EyeStats& stats) {
                                                     report.eye(frame, frame.stale, side, eye, stats);
                                                   });
-    if (lenses && files.any()) files.writeScreen(frame, output.readOffscreenScreen());
+    if (lenses && (files.any() || o.gt)) {
+      const ColorImage screen = output.readOffscreenScreen();
+      if (files.any()) files.writeScreen(frame, screen);
+      if (o.gt) report.panel(frame, screen, lenses->viewer(), output.eyePoses(frame.head, mode));
+    }
     report.frame(shown.frameMs(), frame.stale);
   }
   files.commit();

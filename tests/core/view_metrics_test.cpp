@@ -71,6 +71,28 @@ TEST(ViewMetrics, IvPsnrForgivesSmallShiftsAndOffsetsThatPsnrPunishes) {
   EXPECT_NEAR(planePsnr(ref, ref).y, 10.0 * std::log10(384.0 * 384.0 * 255.0 * 255.0), 1e-9);  // identical: SSE 1
 }
 
+// A headset panel's score (IV-PSNR over the pixels the lenses show): a mask of every pixel is the plain metric
+// exactly; pixels outside the mask neither count nor shift the colour offset, however wrong they are.
+TEST(ViewMetrics, MaskedIvPsnrScoresOnlyThePixelsItKeeps) {
+  const YuvImage ref = load("room0_gt.png");
+  YuvImage test = load("room0_sosvr.png");
+  const std::vector<std::uint8_t> all(static_cast<size_t>(ref.width) * ref.height, 1);
+  EXPECT_EQ(ivPsnr(ref, test, false, &all), ivPsnr(ref, test));
+  // The right half black in the test and left out: the score is the left half's alone.
+  std::vector<std::uint8_t> left(all.size(), 0);
+  YuvImage blacked = test;
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * ref.width + x;
+      left[i] = x < ref.width / 2;
+      if (!left[i]) blacked.planes[0][i] = 0, blacked.planes[1][i] = 128, blacked.planes[2][i] = 128;
+    }
+  EXPECT_EQ(ivPsnr(ref, blacked, false, &left), ivPsnr(ref, test, false, &left));
+  EXPECT_GT(ivPsnr(ref, blacked, false, &left), ivPsnr(ref, blacked) + 3.0);
+  const std::vector<std::uint8_t> wrongSize(3, 1);
+  EXPECT_THROW(ivPsnr(ref, test, false, &wrongSize), Error);
+}
+
 TEST(YuvImage, RawFramesParseIn444And420AndWrongSizesAreNamed) {
   const YuvImage ref = load("erp_ref.png");
   std::vector<std::byte> raw;

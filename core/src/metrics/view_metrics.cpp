@@ -58,12 +58,14 @@ std::vector<double> rowErrors(const YuvImage& a, const YuvImage& b, int plane) {
 
 // One direction of IV-PSNR: every pixel of `from`, offset by `shift`, matched to the closest pixel of `to` within the
 // window (first strict minimum in scan order; edges repeated); per-plane squared errors of the winners, by row.
-std::array<std::vector<double>, 3> correspondingErrors(const YuvImage& from, const YuvImage& to, const std::array<int, 3>& shift) {
+std::array<std::vector<double>, 3> correspondingErrors(const YuvImage& from, const YuvImage& to, const std::array<int, 3>& shift,
+                                                       const std::vector<std::uint8_t>* mask) {
   std::array<std::vector<double>, 3> rows;
   for (auto& r : rows) r.assign(static_cast<size_t>(from.height), 0.0);
   for (int y = 0; y < from.height; ++y) {
     std::array<std::int64_t, 3> sse{0, 0, 0};
     for (int x = 0; x < from.width; ++x) {
+      if (mask && !(*mask)[static_cast<size_t>(y) * from.width + x]) continue;
       std::array<int, 3> v{};
       for (int p = 0; p < 3; ++p) v[static_cast<size_t>(p)] = from.at(p, x, y) + shift[static_cast<size_t>(p)];
       int best = -1;
@@ -89,14 +91,31 @@ std::array<std::vector<double>, 3> correspondingErrors(const YuvImage& from, con
   return rows;
 }
 
-double directionScore(const std::array<std::vector<double>, 3>& rows, int width, int height, bool erp) {
+double directionScore(const std::array<std::vector<double>, 3>& rows, double pixels, int height, bool erp) {
   double score = 0.0;
   for (size_t p = 0; p < 3; ++p) {
     CompensatedSum sse;
     for (int j = 0; j < height; ++j) sse.add(rows[p][static_cast<size_t>(j)] * (erp ? rowWeight(j, height) : 1.0));
-    score += kPlaneWeights[p] * psnrOf(sse.value(), static_cast<double>(width) * height);
+    score += kPlaneWeights[p] * psnrOf(sse.value(), pixels);
   }
   return score / 6.0;
+}
+
+// The mean shift over the pixels `mask` keeps (all without one), rounded ties to even and clipped to ±1% of 255.
+std::array<int, 3> maskedColorShift(const YuvImage& reference, const YuvImage& test, const std::vector<std::uint8_t>* mask) {
+  const int limit = static_cast<int>(std::lround(0.01 * kPeak));
+  std::array<int, 3> shift{};
+  for (size_t p = 0; p < 3; ++p) {
+    std::int64_t sum = 0, count = 0;
+    for (size_t i = 0; i < reference.planes[p].size(); ++i) {
+      if (mask && !(*mask)[i]) continue;
+      sum += test.planes[p][i] - reference.planes[p][i];
+      ++count;
+    }
+    const double mean = count > 0 ? static_cast<double>(sum) / static_cast<double>(count) : 0.0;
+    shift[p] = std::clamp(static_cast<int>(std::nearbyint(mean)), -limit, limit);  // the FPU's rounding: ties to even
+  }
+  return shift;
 }
 
 }  // namespace
@@ -129,22 +148,18 @@ PlaneScores wsPsnr(const YuvImage& reference, const YuvImage& test) {
 
 std::array<int, 3> globalColorShift(const YuvImage& reference, const YuvImage& test) {
   requireSameSize(reference, test);
-  const int limit = static_cast<int>(std::lround(0.01 * kPeak));
-  std::array<int, 3> shift{};
-  for (size_t p = 0; p < 3; ++p) {
-    std::int64_t sum = 0;
-    for (size_t i = 0; i < reference.planes[p].size(); ++i) sum += test.planes[p][i] - reference.planes[p][i];
-    const double mean = static_cast<double>(sum) / static_cast<double>(reference.planes[p].size());
-    shift[p] = std::clamp(static_cast<int>(std::nearbyint(mean)), -limit, limit);  // the FPU's rounding: ties to even
-  }
-  return shift;
+  return maskedColorShift(reference, test, nullptr);
 }
 
-double ivPsnr(const YuvImage& reference, const YuvImage& test, bool erp) {
-  const std::array<int, 3> g = globalColorShift(reference, test);
+double ivPsnr(const YuvImage& reference, const YuvImage& test, bool erp, const std::vector<std::uint8_t>* mask) {
+  requireSameSize(reference, test);
+  if (mask && mask->size() != static_cast<size_t>(reference.width) * reference.height) throw Error("IV-PSNR: the mask is not the images' size");
+  const std::array<int, 3> g = maskedColorShift(reference, test, mask);
   const std::array<int, 3> minusG = {-g[0], -g[1], -g[2]};
-  const double r2t = directionScore(correspondingErrors(reference, test, g), reference.width, reference.height, erp);
-  const double t2r = directionScore(correspondingErrors(test, reference, minusG), reference.width, reference.height, erp);
+  const double pixels = mask ? static_cast<double>(std::count(mask->begin(), mask->end(), std::uint8_t{1}))
+                             : static_cast<double>(reference.width) * reference.height;
+  const double r2t = directionScore(correspondingErrors(reference, test, g, mask), pixels, reference.height, erp);
+  const double t2r = directionScore(correspondingErrors(test, reference, minusG, mask), pixels, reference.height, erp);
   return std::min(r2t, t2r);
 }
 

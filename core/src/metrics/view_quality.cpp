@@ -24,4 +24,25 @@ ViewQuality colorQuality(const ColorImage& rendered, const EyeView& truth) {
   return q;
 }
 
+ViewQuality shownQuality(const ColorImage& rendered, const EyeView& truth, const std::vector<std::uint8_t>& shown) {
+  ViewQuality q;
+  // psnr's mask marks the pixels left out.
+  std::vector<std::uint8_t> hidden(shown.size()), interiorOrHidden(shown.size()), edgeOrHidden(shown.size());
+  const std::vector<std::uint8_t> edges = depthEdgeMask(truth.distance);
+  std::ptrdiff_t edgeCount = 0, interiorCount = 0;
+  for (size_t i = 0; i < shown.size(); ++i) {
+    hidden[i] = !shown[i];
+    interiorOrHidden[i] = !shown[i] || !edges[i];
+    edgeOrHidden[i] = !shown[i] || edges[i];
+    edgeCount += shown[i] && edges[i];
+    interiorCount += shown[i] && !edges[i];
+  }
+  q.psnr = psnr(rendered, truth.color, &hidden);
+  q.ssim = NAN;
+  q.ivpsnr = ivPsnr(yuvFromColor(truth.color), yuvFromColor(rendered), false, &shown);
+  q.edgePsnr = edgeCount > 0 ? psnr(rendered, truth.color, &interiorOrHidden) : NAN;
+  q.interiorPsnr = interiorCount > 0 ? psnr(rendered, truth.color, &edgeOrHidden) : NAN;
+  return q;
+}
+
 }  // namespace sosvr

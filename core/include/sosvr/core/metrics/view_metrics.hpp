@@ -4,6 +4,9 @@
 // oracle): PSNR per plane, WS-PSNR for equirectangular images (cos-latitude row weights), and IV-PSNR (MPEG's metric
 // for synthesized views: each pixel matched within a 5×5 window, a global colour offset forgiven, both directions).
 // Peak 255; combined values weigh Y, Cb, Cr 4:1:1 in dB.
+#include <cstdint>
+#include <vector>
+
 #include "sosvr/core/data/yuv_image.hpp"
 
 namespace sosvr {
@@ -20,7 +23,9 @@ PlaneScores wsPsnr(const YuvImage& reference, const YuvImage& test);
 
 /// IV-PSNR (dB): the smaller of reference→test and test→reference. `erp`: each row's squared error weighed by cos of
 /// its latitude without renormalising, as the reference tool does with -erp (about 2 dB above the plain value).
-double ivPsnr(const YuvImage& reference, const YuvImage& test, bool erp = false);
+/// `mask` (one byte per pixel, row-major): only its pixels are scored and shift the colour offset (a headset panel's
+/// shown pixels); their matches are searched among all pixels.
+double ivPsnr(const YuvImage& reference, const YuvImage& test, bool erp = false, const std::vector<std::uint8_t>* mask = nullptr);
 
 /// The global colour offset IV-PSNR forgives, per plane: mean(test − reference) rounded (ties to even) and clipped to
 /// ±3 (1% of 255, rounded).

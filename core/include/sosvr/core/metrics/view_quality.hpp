@@ -10,4 +10,9 @@ namespace sosvr {
 /// The colour fields of ViewQuality (the hole and distance fields are the renderer's to fill).
 ViewQuality colorQuality(const ColorImage& rendered, const EyeView& truth);
 
+/// The same over the pixels `shown` marks (1: scored), as on a headset's panel, where the rest is black by design:
+/// PSNR, IV-PSNR (its matches searched among all pixels) and edge and interior PSNR; SSIM is NAN (its windows would
+/// straddle the border of what is shown).
+ViewQuality shownQuality(const ColorImage& rendered, const EyeView& truth, const std::vector<std::uint8_t>& shown);
+
 }  // namespace sosvr

@@ -374,6 +374,12 @@ set_tests_properties(cli.render_shader_compile_error PROPERTIES ENVIRONMENT SOSV
 sosvr_add_cli_test(eval_one_scene gl 0 "room .* overall .*viewpoints"
   eval --scene room --viewpoints 2 --size 32x32 --sos-size 128x64 --json ${OUT}/eval.json --lean ${OUT}/lean.svg
   --min-psnr 29.5 --max-distance-error 0.035)
+# --panel: both eyes predistorted onto the CV1's optics at 432x240, against the truth traced through its lenses
+# (measured: 29.86 dB over two room viewpoints, against 30.85 on the eye buffers).
+sosvr_add_cli_test(eval_panel gl 0 "on the panel of Oculus Rift CV1 optics .*: mean PSNR (2[89]|3[0-9])\\.[0-9]+ dB, IV-PSNR [0-9.]+ dB, edge PSNR"
+  eval --scene room --viewpoints 2 --size 136x160 --sos-size 256x128 --panel ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/small_cv1.json --json ${OUT}/eval_panel.json)
+sosvr_add_cli_test(eval_panel_needs_a_scene cpu 1 "--panel scores against the scene traced through the lenses: give --scene NAME or --all, not --sos"
+  eval --sos ${CMAKE_CURRENT_SOURCE_DIR}/data --panel ${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/small_cv1.json)
 sosvr_add_cli_test(eval_needs_a_scene cpu 1 "give --scene NAME, --all or --sos DIR" eval)
 # Stored ground truth (what make-scene --gt-* and import-blender write), with its bounds as exit codes.
 sosvr_add_cli_test(eval_stored_ground_truth gl 0 "view_0000 .* overall .*2 stored views of .*room, eye 32x24"

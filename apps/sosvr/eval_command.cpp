@@ -1,9 +1,10 @@
-// `sosvr eval`: quality against ground truth over many random viewpoints, per scene and overall, and (with --lean)
-// how quality falls off as the eye leaves the viewing cylinder.
+// `sosvr eval`: quality against ground truth over many random viewpoints, per scene and overall, (with --panel) on a
+// headset's panel as the wearer sees it, and (with --lean) how quality falls off as the eye leaves the viewing cylinder.
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -11,17 +12,22 @@
 #include "dataset_warnings.hpp"
 #include "command.hpp"
 #include "progress_bar.hpp"
+#include "lens_layout.hpp"
 #include "render_knobs.hpp"
 #include "sosvr/core/data/image_io.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/core/metrics/plot.hpp"
 #include "sosvr/core/metrics/quality_summary.hpp"
+#include "sosvr/core/metrics/view_quality.hpp"
+#include "sosvr/core/render/render_mode.hpp"
 #include "sosvr/core/scenes/builtin_scenes.hpp"
 #include "sosvr/core/scenes/ground_truth.hpp"
 #include "sosvr/core/scenes/ray_tracer.hpp"
 #include "sosvr/core/scenes/viewpoints.hpp"
 #include "sosvr/gles/capabilities.hpp"
+#include "sosvr/gles/stereo_output.hpp"
 #include "sosvr/gles/view_evaluation.hpp"
+#include "sosvr/hmd/optics/panel_truth.hpp"
 #include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
@@ -44,6 +50,7 @@ struct EvalOptions {
   std::string leanJson;
   double minPsnr = 0.0;
   double maxDistanceError = 0.0;
+  std::string panel;  ///< a viewer profile: also score both eyes predistorted, on its panel
   RenderKnobs knobs;
 };
 
@@ -154,6 +161,34 @@ int runEvalStored(const EvalOptions& o) {
   return checkBounds(o, overall);
 }
 
+// --panel: both eyes of a head at each viewpoint, rendered into eye buffers of --size through the profile's lenses and
+// predistorted, against the truth traced through them, over the panel pixels they show.
+class PanelScores {
+ public:
+  PanelScores(const Lenses& lenses, int eyeWidth, int eyeHeight, int gtSamples)
+      : lenses_(lenses), output_(lenses.layout(eyeWidth, eyeHeight, true)), gtSamples_(gtSamples) {
+    output_.useOffscreenScreen(lenses.viewer().screen_width_px, lenses.viewer().screen_height_px);
+  }
+  ViewQuality score(gles::SosRenderer& renderer, const Scene& scene, const Pose& head, const RenderSettings& settings) {
+    output_.render(renderer, head, RenderMode::Stereo6Dof, settings);
+    const std::vector<Pose> eyes = output_.eyePoses(head, RenderMode::Stereo6Dof);
+    TraceOptions trace;
+    trace.samplesPerAxis = gtSamples_;
+    const hmd::PanelTruth truth = hmd::tracePanelTruth(scene, lenses_.viewer(), {eyes[0], eyes[1]}, trace);
+    return shownQuality(output_.readOffscreenScreen(), EyeView{truth.color, truth.distance}, truth.shown);
+  }
+
+ private:
+  const Lenses& lenses_;
+  gles::StereoOutput output_;
+  int gtSamples_;
+};
+
+nlohmann::json panelJson(const std::vector<ViewQuality>& views) {
+  const QualitySummary s = summarize(views);
+  return {{"panel_psnr_mean", s.psnrMean}, {"panel_ivpsnr_mean", s.ivpsnrMean}, {"panel_edge_psnr_mean", s.edgePsnrMean}};
+}
+
 // Quality against the eye's horizontal distance from the SOS centre, from the centre to twice the rig radius.
 void lean(const EvalOptions& o, const std::vector<std::string>& scenes, const RenderSettings& settings, const EyeCamera& base,
           const SosParams& params, const std::vector<SosDataset>& datasets) {
@@ -209,6 +244,8 @@ int runEval(const EvalOptions& o) {
     requireWritableOutput(o.lean);
   }
   if (!o.leanJson.empty()) requireWritableOutput(o.leanJson);
+  if (!o.sos.empty() && !o.panel.empty())
+    throw Error("--panel scores against the scene traced through the lenses: give --scene NAME or --all, not --sos");
   if (!o.sos.empty()) return runEvalStored(o);
   if (o.all == !o.scene.empty()) throw Error("give --scene NAME, --all or --sos DIR");
   const RenderSettings settings = o.knobs.settings();
@@ -220,6 +257,8 @@ int runEval(const EvalOptions& o) {
   if (o.all) for (const auto& s : builtinScenes()) scenes.emplace_back(s.name);
   else scenes.push_back(o.scene);
   for (const auto& s : scenes) makeBuiltinScene(s);  // unknown names fail before any work
+  std::optional<Lenses> lenses;
+  if (!o.panel.empty()) lenses.emplace(hmd::readViewerProfile(o.panel), hmd::kDefaultDistortionGrid);
   // --all splits the viewpoints over the scenes (the paper: 1200 viewpoints over 6 scenes).
   const int perScene = o.all ? std::max(1, o.viewpoints / static_cast<int>(scenes.size())) : o.viewpoints;
 
@@ -228,7 +267,7 @@ int runEval(const EvalOptions& o) {
   const SosParams params;
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json doc;
-  std::vector<ViewQuality> everything;
+  std::vector<ViewQuality> everything, everyPanel;
   std::vector<std::pair<std::string, QualitySummary>> rows;
   std::vector<SosDataset> datasets;
   {
@@ -240,25 +279,37 @@ int runEval(const EvalOptions& o) {
       datasets.push_back(traceSos(scene, params, sw, sh, trace));
       const gles::GpuSosDataset gpu(datasets.back(), gles::colorLevelsFor(settings));
       gles::SosRenderer renderer(gpu, settings);
-      std::vector<ViewQuality> views;
+      std::vector<ViewQuality> views, panelViews;
+      std::optional<PanelScores> panel;
+      if (lenses) panel.emplace(*lenses, width, height, o.gtSamples);
       const auto poses = randomViewpoints(perScene, o.seed + si, params, region);
       for (size_t k = 0; k < poses.size(); ++k) {
         views.push_back(gles::evaluateView(renderer, scene, EyeCamera{poses[k], fov, width, height}, settings, o.gtSamples));
+        if (panel) panelViews.push_back(panel->score(renderer, scene, poses[k], settings));
         bar.update((si + (k + 1.0) / poses.size()) / scenes.size());
       }
       everything.insert(everything.end(), views.begin(), views.end());
+      everyPanel.insert(everyPanel.end(), panelViews.begin(), panelViews.end());
       rows.emplace_back(scenes[si], summarize(views));
       doc["scenes"][scenes[si]] = toJson(rows.back().second);
+      if (panel) doc["scenes"][scenes[si]].update(panelJson(panelViews));
     }
   }
   const QualitySummary overall = summarize(everything);
   doc["overall"] = toJson(overall);
+  if (lenses) doc["overall"].update(panelJson(everyPanel));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   printHeader();
   for (const auto& [name, s] : rows) printRow(name, s);
   printRow("overall", overall);
   std::printf("%d viewpoints (%s region, seed %llu), eye %dx%d, SOS %dx%d, %s, in %.0f s\n", overall.viewpoints, o.region.c_str(),
               static_cast<unsigned long long>(o.seed), width, height, sw, sh, o.knobs.describe().c_str(), seconds);
+  if (lenses) {
+    const QualitySummary p = summarize(everyPanel);
+    std::printf("on the panel of %s (both eyes at each viewpoint, %dx%d eye buffers through its lenses, over the pixels they show): "
+                "mean PSNR %.2f dB, IV-PSNR %.2f dB, edge PSNR %.2f dB\n",
+                lenses->viewer().name.c_str(), width, height, p.psnrMean, p.ivpsnrMean, p.edgePsnrMean);
+  }
   if (!o.json.empty()) writeJsonFile(o.json, doc);
   if (!o.lean.empty()) lean(o, scenes, settings, EyeCamera{Pose{}, fov, width, height}, params, datasets);
   return checkBounds(o, overall);
@@ -287,6 +338,8 @@ Command addEvalCommand(CLI::App& parent) {
   sub->add_option("--min-psnr", o->minPsnr, "Exit 1 when the mean PSNR is below this (dB)")->check(CLI::Range(0.0, 100.0));
   sub->add_option("--max-distance-error", o->maxDistanceError, "Exit 1 when the median relative distance error exceeds this (0.01 = 1%)")
       ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--panel", o->panel, "Viewer profile JSON (profiles/): also score what the wearer sees, both eyes predistorted onto its panel against the truth traced through its lenses")
+      ->check(CLI::ExistingFile);
   addRenderKnobs(*sub, o->knobs);
   return {sub, [o] { return runEval(*o); }};
 }

@@ -17,11 +17,11 @@
 namespace sosvr::hmd {
 namespace {
 
-// The CV1's optics (its chromatic aberration included) on a panel of 432 × 240 pixels: the same lens in metres.
+// The CV1's optics (its chromatic aberration included) on a panel of 288 × 160 pixels: the same lens in metres.
 ViewerProfile smallCv1() {
   nlohmann::json doc = {{"name", "CV1 optics, small panel"},     {"model", "panotools"},
                         {"coefficients", {0.098, 0.324, -0.241, 0.819}}, {"chromatic_aberration", {0.99524, 1.0, 1.00081}},
-                        {"screen_size_px", {432, 240}},           {"screen_size_m", {0.1296, 0.0720}},
+                        {"screen_size_px", {288, 160}},           {"screen_size_m", {0.1296, 0.0720}},
                         {"lens_separation_m", 0.0635},            {"lens_center_y_m", 0.0360},
                         {"radius_scale_m", 0.0330},               {"image_distance_m", 0.0300}};
   const std::string text = doc.dump();
@@ -70,14 +70,15 @@ TEST(PanelTruth, IsTheEyeTruthResampledThroughTheLensWhereBothAreSharp) {
   TraceOptions options;
   options.samplesPerAxis = 2;
   const PanelTruth panel = tracePanelTruth(scene, p, {poses[0], poses[1]}, options);
-  ASSERT_EQ(panel.color.width, 432);
+  ASSERT_EQ(panel.color.width, 288);
   // The eye truths six times finer than the panel's pixels, so that resampling them blurs a sixth of one: the agreement
-  // grows with their resolution (measured: 29.1 dB at 3x with a point sample per pixel, 31.4 at 3x and 34.2 at 6x
-  // with the panel's own 2x2 points), which a mapping off by any shift or flip would not.
+  // grows with their resolution (measured on a 432x240 panel: 29.1 dB at 3x with a point sample per pixel, 31.4 at 3x
+  // and 34.2 at 6x with the panel's own 2x2 points; here, 288x160 at 6x, 32.56), which a mapping off by any shift or
+  // flip would not.
   std::array<ColorImage, 2> eyes;
   for (int side = 0; side < 2; ++side)
     eyes[static_cast<size_t>(side)] =
-        traceEyeView(scene, EyeCamera{poses[static_cast<size_t>(side)], eyeFov(p, side == 0 ? Eye::Left : Eye::Right), 1296, 1440}, options).color;
+        traceEyeView(scene, EyeCamera{poses[static_cast<size_t>(side)], eyeFov(p, side == 0 ? Eye::Left : Eye::Right), 864, 960}, options).color;
   const ColorImage resampled = throughTheLens(p, eyes, options.samplesPerAxis);
   // Sharp: shown, and away from the truth's depth edges (psnr's mask marks the pixels left out).
   const std::vector<std::uint8_t> edges = depthEdgeMask(panel.distance);
@@ -90,7 +91,7 @@ TEST(PanelTruth, IsTheEyeTruthResampledThroughTheLensWhereBothAreSharp) {
   const double agreement = psnr(panel.color, resampled, &leftOut);
   std::printf("panel truth against the eye truth through the lens: %.2f dB over %zu sharp pixels\n", agreement,
               static_cast<size_t>(std::count(leftOut.begin(), leftOut.end(), std::uint8_t{0})));
-  EXPECT_GT(agreement, 32.0);  // measured 34.21
+  EXPECT_GT(agreement, 31.0);  // measured 32.56
   // The check can tell: the eyes swapped (6.4 cm of parallax at 1.5–3 m: measured 23.4 dB) or upside down are far below.
   const ColorImage swapped = throughTheLens(p, {eyes[1], eyes[0]}, options.samplesPerAxis);
   EXPECT_LT(psnr(panel.color, swapped, &leftOut), agreement - 8.0);

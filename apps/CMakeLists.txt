@@ -5,6 +5,7 @@ target_link_libraries(sosvr_cli PUBLIC sos_core CLI11::CLI11 nlohmann_json::nloh
 add_executable(sosvr
   sosvr/analyze_command.cpp
   sosvr/bench_command.cpp
+  sosvr/bench_headsets.cpp
   sosvr/compare_command.cpp
   sosvr/dataset_warnings.cpp
   sosvr/encode_command.cpp

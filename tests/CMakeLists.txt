@@ -441,6 +441,11 @@ add_test(NAME cli.analyze_references
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DFIXTURE=${CLI_FIXTURES}/room
           -DWORK_DIR=${CLI_OUT_ROOT}/analyze_references -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_references.cmake)
 set_tests_properties(cli.analyze_references PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
+add_test(NAME cli.bench_headsets
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+          -DPROFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/small_cv1.json
+          -DWORK_DIR=${CLI_OUT_ROOT}/bench_headsets -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_headsets.cmake)
+set_tests_properties(cli.bench_headsets PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
 add_test(NAME cli.analyze_decisions
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
           -DWORK_DIR=${CLI_OUT_ROOT}/analyze_decisions -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_decisions.cmake)

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_headsets.hpp"
 #include "cli_values.hpp"
 #include "dataset_warnings.hpp"
 #include "command.hpp"
@@ -28,6 +29,7 @@
 #include "sosvr/gles/bench_sweep.hpp"
 #include "sosvr/gles/capabilities.hpp"
 #include "sosvr/gles/sos_renderer.hpp"
+#include "sosvr/hmd/optics/viewer_profile.hpp"
 #include "sosvr/platform/headless_context.hpp"
 
 namespace sosvr::app {
@@ -44,6 +46,7 @@ struct BenchOptions {
   std::string json;
   std::vector<std::string> plots;
   std::string fromJson;
+  std::vector<std::string> profiles;  ///< viewer profiles: a headset row per profile and setting
 };
 
 // Launch to first frame, phase by phase (wall time, milliseconds).
@@ -107,6 +110,8 @@ int runBench(const BenchOptions& o) {
   if (!o.json.empty()) requireWritableOutput(o.json);
   const auto [width, height] = parseSize(o.size);
   if (o.sos.empty()) makeBuiltinScene(o.scene);  // an unknown name fails before any GL work
+  std::vector<hmd::ViewerProfile> profiles;
+  for (const std::string& path : o.profiles) profiles.push_back(hmd::readViewerProfile(path));
   const platform::HeadlessContext context = platform::HeadlessContext::create();
   const gles::CapabilityReport caps = gles::requireRendererCapabilities();
   // Start-up is measured as a launch sees it, from files: a traced SOS is written to a temporary folder first.
@@ -155,17 +160,24 @@ int runBench(const BenchOptions& o) {
     options.progress = [&](double f) { bar.update(f); };
     sweep = gles::measureBenchSweep(dataset, gpu, renderer, eyes, options);
   }
+  std::vector<HeadsetRun> headsets;
+  if (!profiles.empty()) {
+    ProgressBar bar("headsets");
+    headsets = measureHeadsets(profiles, truthScene, dataset, gpu, width, height, o.repeats, [&](double f) { bar.update(f); });
+  }
   std::printf("%s; SOS %dx%d (%.0f MiB), stereo %dx%d per eye; median of %d frames after warm-up\n", caps.renderer.c_str(),
               dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0, width, height, o.repeats);
   gles::printBenchSweep(sweep, renderer.timingMethod());
   std::printf("start-up from files: decode %.0f ms, convert %.0f ms, upload %.0f ms, compile %.0f ms, first stereo frame %.0f ms\n",
               startup.decodeMs, startup.convertMs, startup.uploadMs, startup.compileMs, startup.firstFrameMs);
+  if (!headsets.empty()) printHeadsets(headsets, width, height);
 
   if (!o.json.empty()) {
     nlohmann::json doc = gles::benchSweepJson(sweep);
     doc["renderer"] = caps.renderer;
     doc["startup_ms"] = {{"decode", startup.decodeMs}, {"convert", startup.convertMs}, {"upload", startup.uploadMs},
                          {"compile", startup.compileMs}, {"first_frame", startup.firstFrameMs}};
+    if (!headsets.empty()) doc["headset"] = headsetsJson(headsets);
     writeJsonFile(o.json, doc);
   }
   plotRuns(sweep.runs, sweep.floorMs, caps.renderer, o.plots);
@@ -213,6 +225,8 @@ Command addBenchCommand(CLI::App& parent) {
   sub->add_flag("--quick", o->quick, "Only the main knobs");
   sub->add_option("--json", o->json, "Also write the results as JSON");
   sub->add_option("--plot", o->plots, "Also plot them (.svg or .png; may repeat)");
+  sub->add_option("--profile", o->profiles, "Viewer profile JSON (profiles/; may repeat): also a headset row per profile at the default and each preset, scored on its panel")
+      ->check(CLI::ExistingFile);
   sub->add_option("--from-json", o->fromJson, "Plot the results saved by an earlier --json instead of measuring")->check(CLI::ExistingFile);
   return {sub, [o] { return runBench(*o); }};
 }

@@ -51,7 +51,9 @@ void measureRun(SosRenderer& renderer, const BenchEyes& eyes, int repeats, Bench
   run.targetBytes = renderer.targetMemoryBytes();
 }
 
-nlohmann::json workJson(const std::map<std::string, StageWork>& work) {
+}  // namespace
+
+nlohmann::json stageWorkJson(const std::map<std::string, StageWork>& work) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [stage, w] : work)
     out[stage] = {{"fragments", w.fragments}, {"draws", w.draws}, {"vertices", w.vertices}, {"points", w.points}, {"bytes_written", w.bytesWritten},
@@ -59,14 +61,16 @@ nlohmann::json workJson(const std::map<std::string, StageWork>& work) {
   return out;
 }
 
-}  // namespace
-
-BenchEyes benchEyes(const Scene& scene, int width, int height) {
+Pose benchHead() {
   Pose head;
   head.position = {0.05, 0.02, -0.03};
   head.orientation = glm::angleAxis(0.3, glm::dvec3(0, 1, 0));
+  return head;
+}
+
+BenchEyes benchEyes(const Scene& scene, int width, int height) {
   BenchEyes out;
-  for (const Pose& p : eyePoses(head, RenderMode::Stereo6Dof)) {
+  for (const Pose& p : eyePoses(benchHead(), RenderMode::Stereo6Dof)) {
     out.eyes.push_back(EyeCamera{p, defaultEyeFov(), width, height});
     TraceOptions trace;
     trace.samplesPerAxis = 2;
@@ -153,7 +157,7 @@ nlohmann::json benchSweepJson(const BenchSweep& sweep) {
     const nlohmann::json knobs = nlohmann::json::parse(knobsJson(run.settings));
     doc["runs"].push_back({{"name", run.name}, {"knobs", knobs}, {"frame_ms", run.frameMs}, {"floor_ms", run.floorMs},
                            {"frame_over_floor", run.frameMs / run.floorMs}, {"stages_ms", run.stagesMs}, {"psnr", run.psnr},
-                           {"pareto", run.pareto}, {"target_bytes", run.targetBytes}, {"work", workJson(run.work)}});
+                           {"pareto", run.pareto}, {"target_bytes", run.targetBytes}, {"work", stageWorkJson(run.work)}});
     if (!run.preset.empty())
       doc["presets"].push_back({{"name", run.preset}, {"knobs", knobs}, {"frame_ms", run.frameMs},
                                 {"frame_over_floor", run.frameMs / run.floorMs}, {"psnr", run.psnr}, {"target_bytes", run.targetBytes}});

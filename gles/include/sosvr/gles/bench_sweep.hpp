@@ -22,8 +22,11 @@
 
 namespace sosvr::gles {
 
-/// The bench's two eyes (a head off the centre and turned, so that parallax and the seam matter) at `width`×`height`,
-/// with each eye's truth traced from `scene` at 2×2 samples per pixel.
+/// The bench's head: off the centre and turned, so that parallax and the seam matter.
+Pose benchHead();
+
+/// The bench's two eyes (of benchHead) at `width`×`height`, with each eye's truth traced from `scene` at 2×2 samples
+/// per pixel.
 struct BenchEyes {
   std::vector<EyeCamera> eyes;
   std::vector<ColorImage> truth;
@@ -66,6 +69,9 @@ BenchSweep measureBenchSweep(const SosTexels& dataset, const GpuSosDataset& gpu,
 /// front; the work per stage of the default and the presets (where counted); the floors. `timingMethod`: the
 /// renderer's (SosRenderer::timingMethod).
 void printBenchSweep(const BenchSweep& sweep, const char* timingMethod);
+
+/// A stereo frame's counted work per stage, as the JSON's "work" (fragments, draws, vertices, points, bytes).
+nlohmann::json stageWorkJson(const std::map<std::string, StageWork>& work);
 
 /// floor_ms, floors_ms, point_floor, default, presets and runs, as `sosvr bench --json` writes them.
 nlohmann::json benchSweepJson(const BenchSweep& sweep);

@@ -45,8 +45,6 @@ class HeadsetDisplay {
 
   std::vector<platform::WindowEvent> events() { return context_.window().pollEvents(); }
   void setTitle(const std::string& title) const { context_.window().setTitle(title); }
-  int eyeWidth() const { return output_.eye(0).width; }
-  int eyeHeight() const { return output_.eye(0).height; }
 
  private:
   platform::WindowContext context_;  // first: everything below needs its GL context

@@ -161,7 +161,7 @@ TEST(HmdPoseSource, BadSpecsAndCapturesSayWhat) {
   const test::ScratchFolder scratch;
   const auto path = scratch.path() / "unknown.soshid";
   test::writeCapture(unknown, path);
-  EXPECT_EQ(openError("replay:" + path.string()), "no driver knows device 1234:5678 (give --driver rift, vive or tracker)");
+  EXPECT_EQ(openError("replay:" + path.string()), "no driver knows device 1234:5678 (give --driver rift, vive, tracker or watchman)");
   // A Vive capture whose range report is malformed: the device said something wrong, and the message says what.
   Capture vive = viveCapture();
   test::addRecord(vive, CaptureRecordType::FeatureGet, 0, {0x01, 5, 1});

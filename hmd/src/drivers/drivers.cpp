@@ -23,14 +23,14 @@ constexpr KnownDevice kKnownDevices[] = {
 
 std::vector<std::string> driverNames() { return {"rift", "vive", "tracker", "watchman"}; }
 
-std::string driverChoices() { return "choose rift, vive, tracker or watchman"; }
+std::string driverChoices() { return "rift, vive, tracker or watchman"; }
 
 std::unique_ptr<Driver> makeDriver(std::string_view name) {
   if (name == "rift") return makeRiftDriver();
   if (name == "vive") return makeViveDriver();
   if (name == "tracker") return makeTrackerDriver();
   if (name == "watchman") return makeWatchmanDriver();
-  throw Error("unknown driver '" + std::string(name) + "' (" + driverChoices() + ")");
+  throw Error("unknown driver '" + std::string(name) + "' (choose " + driverChoices() + ")");
 }
 
 bool driverAcceptsReport(std::string_view driver, std::span<const uint8_t> report) {
@@ -38,7 +38,7 @@ bool driverAcceptsReport(std::string_view driver, std::span<const uint8_t> repor
   if (driver == "vive") return static_cast<bool>(parseViveImuReport(report));
   if (driver == "tracker") return static_cast<bool>(parseTrackerReport(report));
   if (driver == "watchman") return static_cast<bool>(parseWatchmanReport(report, WatchmanProtocol::V1));
-  throw Error("unknown driver '" + std::string(driver) + "' (" + driverChoices() + ")");
+  throw Error("unknown driver '" + std::string(driver) + "' (choose " + driverChoices() + ")");
 }
 
 std::span<const KnownDevice> knownDevices() { return kKnownDevices; }

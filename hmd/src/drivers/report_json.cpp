@@ -73,7 +73,7 @@ std::string decodeReportJson(std::string_view driver, std::span<const uint8_t> r
     }
     if (!out["samples"].empty()) out["timestamp_us"] = out["samples"][0]["timestamp_us"];
   } else {
-    throw Error("unknown driver '" + std::string(driver) + "' (" + driverChoices() + ")");
+    throw Error("unknown driver '" + std::string(driver) + "' (choose " + driverChoices() + ")");
   }
   return out.dump();
 }

@@ -26,7 +26,7 @@ std::string driverFor(const HidDeviceInfo& device, const std::string& requested)
   }
   if (const KnownDevice* known = findKnownDevice(device.vendor_id, device.product_id)) return known->driver;
   throw Error("no driver knows device " + vidPidText(device.vendor_id, device.product_id) +
-              " (give --driver: " + driverChoices() + ")");
+              " (give --driver " + driverChoices() + ")");
 }
 
 HmdPoseSource::HmdPoseSource() : parts_(std::make_unique<Parts>()) {}

@@ -51,7 +51,7 @@ class Driver {
 /// "rift", "vive", "tracker" or "watchman"; throws sosvr::Error naming the choices otherwise.
 std::unique_ptr<Driver> makeDriver(std::string_view name);
 std::vector<std::string> driverNames();
-/// "choose rift, vive, tracker or watchman", for messages.
+/// "rift, vive, tracker or watchman", for messages.
 std::string driverChoices();
 
 /// Whether `report` is one the named driver decodes (its id, size and fields): how a capture's device is recognised.

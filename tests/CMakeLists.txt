@@ -446,6 +446,8 @@ add_test(NAME cli.bench_headsets
           -DPROFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/profiles/small_cv1.json
           -DWORK_DIR=${CLI_OUT_ROOT}/bench_headsets -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_headsets.cmake)
 set_tests_properties(cli.bench_headsets PROPERTIES LABELS gl TIMEOUT ${SOSVR_CLI_TIMEOUT})
+sosvr_add_cli_test(bench_headsets_only_needs_a_profile cpu 1 "--headsets-only measures the headset rows: give --profile P"
+  bench --headsets-only)
 add_test(NAME cli.analyze_decisions
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:sosvr> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
           -DWORK_DIR=${CLI_OUT_ROOT}/analyze_decisions -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_decisions.cmake)

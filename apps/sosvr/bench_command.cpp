@@ -47,6 +47,7 @@ struct BenchOptions {
   std::vector<std::string> plots;
   std::string fromJson;
   std::vector<std::string> profiles;  ///< viewer profiles: a headset row per profile and setting
+  bool headsetsOnly = false;          ///< the headset rows without the sweep
 };
 
 // Launch to first frame, phase by phase (wall time, milliseconds).
@@ -110,6 +111,8 @@ int runBench(const BenchOptions& o) {
   if (!o.json.empty()) requireWritableOutput(o.json);
   const auto [width, height] = parseSize(o.size);
   if (o.sos.empty()) makeBuiltinScene(o.scene);  // an unknown name fails before any GL work
+  if (o.headsetsOnly && o.profiles.empty()) throw Error("--headsets-only measures the headset rows: give --profile P");
+  if (o.headsetsOnly && !o.plots.empty()) throw Error("--plot draws the sweep, which --headsets-only leaves out");
   std::vector<hmd::ViewerProfile> profiles;
   for (const std::string& path : o.profiles) profiles.push_back(hmd::readViewerProfile(path));
   const platform::HeadlessContext context = platform::HeadlessContext::create();
@@ -145,6 +148,18 @@ int runBench(const BenchOptions& o) {
   startup.convertMs = readTimes.convertMs + gpu.uploadTimes().convertMs;
   startup.uploadMs = gpu.uploadTimes().uploadMs;
   startup.compileMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - compileStart).count();
+  std::vector<HeadsetRun> headsets;
+  if (!profiles.empty()) {
+    ProgressBar bar("headsets");
+    headsets = measureHeadsets(profiles, truthScene, dataset, gpu, width, height, o.repeats, [&](double f) { bar.update(f); });
+  }
+  if (o.headsetsOnly) {
+    std::printf("%s; SOS %dx%d (%.0f MiB), stereo %dx%d per eye; median of %d frames after warm-up; the headset rows alone\n",
+                caps.renderer.c_str(), dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0, width, height, o.repeats);
+    printHeadsets(headsets, width, height);
+    if (!o.json.empty()) writeJsonFile(o.json, {{"renderer", caps.renderer}, {"headset", headsetsJson(headsets)}});
+    return 0;
+  }
   const gles::BenchEyes eyes = gles::benchEyes(truthScene, width, height);
   {
     const auto start = std::chrono::steady_clock::now();
@@ -159,11 +174,6 @@ int runBench(const BenchOptions& o) {
     options.quick = o.quick;
     options.progress = [&](double f) { bar.update(f); };
     sweep = gles::measureBenchSweep(dataset, gpu, renderer, eyes, options);
-  }
-  std::vector<HeadsetRun> headsets;
-  if (!profiles.empty()) {
-    ProgressBar bar("headsets");
-    headsets = measureHeadsets(profiles, truthScene, dataset, gpu, width, height, o.repeats, [&](double f) { bar.update(f); });
   }
   std::printf("%s; SOS %dx%d (%.0f MiB), stereo %dx%d per eye; median of %d frames after warm-up\n", caps.renderer.c_str(),
               dataset.colorWidth(), dataset.colorHeight(), gpu.memoryBytes() / 1048576.0, width, height, o.repeats);
@@ -227,6 +237,7 @@ Command addBenchCommand(CLI::App& parent) {
   sub->add_option("--plot", o->plots, "Also plot them (.svg or .png; may repeat)");
   sub->add_option("--profile", o->profiles, "Viewer profile JSON (profiles/; may repeat): also a headset row per profile at the default and each preset, scored on its panel")
       ->check(CLI::ExistingFile);
+  sub->add_flag("--headsets-only", o->headsetsOnly, "With --profile: measure the headset rows alone, without the sweep");
   sub->add_option("--from-json", o->fromJson, "Plot the results saved by an earlier --json instead of measuring")->check(CLI::ExistingFile);
   return {sub, [o] { return runBench(*o); }};
 }

@@ -7,8 +7,8 @@ include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 run_command(made ${COMMAND} make-scene --scene room --out ${WORK_DIR}/sos --size 128x64)
-run_json_command(bench ${WORK_DIR}/bench.json ${COMMAND} bench --sos ${WORK_DIR}/sos --quick --size 48x56 --repeats 1
-                 --profile ${PROFILE} --json ${WORK_DIR}/bench.json)
+run_json_command(bench ${WORK_DIR}/bench.json ${COMMAND} bench --sos ${WORK_DIR}/sos --size 48x56 --repeats 1
+                 --profile ${PROFILE} --headsets-only --json ${WORK_DIR}/bench.json)
 json_query(rows LENGTH "${bench}" headset)
 expect(rows EQUAL 4 "bench --profile gave ${rows} headset rows, not the default and three presets")
 set(names "")

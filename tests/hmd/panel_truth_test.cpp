@@ -70,15 +70,17 @@ TEST(PanelTruth, IsTheEyeTruthResampledThroughTheLensWhereBothAreSharp) {
   TraceOptions options;
   options.samplesPerAxis = 2;
   const PanelTruth panel = tracePanelTruth(scene, p, {poses[0], poses[1]}, options);
+  TraceOptions centres;  // the eye truths at one sample per pixel: eight times finer, they need no more (qemu runs this)
+  centres.samplesPerAxis = 1;
   ASSERT_EQ(panel.color.width, 288);
-  // The eye truths six times finer than the panel's pixels, so that resampling them blurs a sixth of one: the agreement
-  // grows with their resolution (measured on a 432x240 panel: 29.1 dB at 3x with a point sample per pixel, 31.4 at 3x
-  // and 34.2 at 6x with the panel's own 2x2 points; here, 288x160 at 6x, 32.56), which a mapping off by any shift or
-  // flip would not.
+  // The eye truths eight times finer than the panel's pixels, so that resampling them blurs an eighth of one: the
+  // agreement grows with their resolution (measured on this 288x160 panel: 30.96 dB at 4x with 2x2 samples per eye
+  // pixel, 32.56 at 6x, 33.64 at 8x with one; on a 432x240 one, 31.4 at 3x and 34.2 at 6x), which a mapping off by
+  // any shift or flip would not.
   std::array<ColorImage, 2> eyes;
   for (int side = 0; side < 2; ++side)
     eyes[static_cast<size_t>(side)] =
-        traceEyeView(scene, EyeCamera{poses[static_cast<size_t>(side)], eyeFov(p, side == 0 ? Eye::Left : Eye::Right), 864, 960}, options).color;
+        traceEyeView(scene, EyeCamera{poses[static_cast<size_t>(side)], eyeFov(p, side == 0 ? Eye::Left : Eye::Right), 1152, 1280}, centres).color;
   const ColorImage resampled = throughTheLens(p, eyes, options.samplesPerAxis);
   // Sharp: shown, and away from the truth's depth edges (psnr's mask marks the pixels left out).
   const std::vector<std::uint8_t> edges = depthEdgeMask(panel.distance);
@@ -91,7 +93,7 @@ TEST(PanelTruth, IsTheEyeTruthResampledThroughTheLensWhereBothAreSharp) {
   const double agreement = psnr(panel.color, resampled, &leftOut);
   std::printf("panel truth against the eye truth through the lens: %.2f dB over %zu sharp pixels\n", agreement,
               static_cast<size_t>(std::count(leftOut.begin(), leftOut.end(), std::uint8_t{0})));
-  EXPECT_GT(agreement, 31.0);  // measured 32.56
+  EXPECT_GT(agreement, 31.0);  // measured 33.64
   // The check can tell: the eyes swapped (6.4 cm of parallax at 1.5–3 m: measured 23.4 dB) or upside down are far below.
   const ColorImage swapped = throughTheLens(p, {eyes[1], eyes[0]}, options.samplesPerAxis);
   EXPECT_LT(psnr(panel.color, swapped, &leftOut), agreement - 8.0);

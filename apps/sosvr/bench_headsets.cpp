@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "lens_layout.hpp"
 #include "sosvr/core/metrics/quality_summary.hpp"
@@ -40,6 +41,11 @@ std::vector<HeadsetRun> measureHeadsets(const std::vector<hmd::ViewerProfile>& p
   const std::vector<Setting> settings = headsetSettings();
   // The quality preset's footprint lookup reads a colour mip chain: its own upload, as in the sweep.
   const gles::GpuSosDataset withLevels(dataset, gles::ColorLevels::MipChain);
+  // One renderer per setting, built once for every profile (its programs compile once).
+  std::vector<std::unique_ptr<gles::SosRenderer>> renderers;
+  for (const Setting& setting : settings)
+    renderers.push_back(std::make_unique<gles::SosRenderer>(
+        gles::colorLevelsFor(setting.settings) == gles::ColorLevels::MipChain ? withLevels : gpu, setting.settings));
   gles::FloorPass floor(gpu);
   const bool counting = gles::FragmentCounter::supported();
   std::vector<HeadsetRun> runs;
@@ -63,7 +69,7 @@ std::vector<HeadsetRun> measureHeadsets(const std::vector<hmd::ViewerProfile>& p
     double before = measureFloor();
     for (size_t s = 0; s < settings.size(); ++s) {
       const RenderSettings& knobs = settings[s].settings;
-      gles::SosRenderer renderer(gles::colorLevelsFor(knobs) == gles::ColorLevels::MipChain ? withLevels : gpu, knobs);
+      gles::SosRenderer& renderer = *renderers[s];
       HeadsetRun run;
       run.profile = profiles[p].name;
       run.setting = settings[s].name;

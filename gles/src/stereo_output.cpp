@@ -100,7 +100,6 @@ StereoFrame StereoOutput::render(SosRenderer& renderer, const Pose& head, Render
   clearScreen(glm::vec3(0.0f));  // the screen's pixels no eye covers (beyond a lens's mesh) are black
   for (const int side : sides) {
     const Pose& pose = poses.at(static_cast<std::size_t>(side));
-    frame.sides.push_back(side);
     frame.cameras.push_back(camera(side, pose));
     frame.eyes.push_back(renderEye(renderer, side, pose, settings));
     if (afterEye) afterEye(side, frame.cameras.back(), frame.eyes.back());

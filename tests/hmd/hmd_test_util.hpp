@@ -1,5 +1,5 @@
 #pragma once
-// Builders for HID test data: Rift reports from SI values, captures in memory and on disk.
+// Builders for HID test data: Rift reports from SI values, captures in memory and on disk; a sink keeping samples.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -10,10 +10,17 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "scratch_folder.hpp"
+#include "sosvr/hmd/drivers/driver.hpp"
 #include "sosvr/hmd/drivers/rift_packet.hpp"
 #include "sosvr/hmd/transport/capture_file.hpp"
 
 namespace sosvr::hmd::test {
+
+/// Keeps every IMU sample a driver delivers.
+struct CollectingSink : SampleSink {
+  std::vector<ImuSample> samples;
+  void onImuSample(const ImuSample& s) override { samples.push_back(s); }
+};
 
 inline std::array<int32_t, 3> riftCounts(const glm::dvec3& v, double unit) {
   return {static_cast<int32_t>(std::lround(v.x / unit)), static_cast<int32_t>(std::lround(v.y / unit)),

@@ -11,6 +11,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
+#include "hmd/hmd_test_util.hpp"
 #include "sosvr/core/error.hpp"
 #include "sosvr/hmd/drivers/vive_config.hpp"
 #include "sosvr/hmd/drivers/vive_scales.hpp"
@@ -120,20 +121,17 @@ std::vector<RawSample> distinctSamples(const Capture& capture) {
   return out;
 }
 
-struct CollectingSink : SampleSink {
-  std::vector<ImuSample> samples;
-  void onImuSample(const ImuSample& s) override { samples.push_back(s); }
-};
-
-// The imported capture replayed through the Vive driver into `sink`; returns the driver's counts.
-DriverStats replayVive(const Capture& capture, SampleSink& sink) {
+// The imported capture replayed through the named driver into `sink`; returns the driver's counts.
+DriverStats replayThrough(const std::string& driver, const Capture& capture, SampleSink& sink) {
   ReplayTransport transport(capture);
-  DeviceSession session(transport, {capture.device.path}, makeDriver("vive"), sink);
+  DeviceSession session(transport, {capture.device.path}, makeDriver(driver), sink);
   while (stepReplay(session)) {
   }
   EXPECT_EQ(session.stats().opens, 1u) << session.stats().last_error;
   return session.driver().stats();
 }
+
+DriverStats replayVive(const Capture& capture, SampleSink& sink) { return replayThrough("vive", capture, sink); }
 
 TEST(UsbmonImport, KeepsEveryImuReportOfTheHeadsetInOrderWithItsCaptureTimes) {
   const UsbmonCapture& capture = realCapture();
@@ -198,7 +196,7 @@ TEST(ViveRealCapture, SamplesComeOutOnceEachInSequenceOrderAcrossTheWrap) {
   }
   EXPECT_EQ(missing, 171u);
   EXPECT_EQ(wraps, 87u);
-  CollectingSink sink;
+  test::CollectingSink sink;
   const DriverStats stats = replayVive(capture, sink);
   EXPECT_EQ(stats.reports, kImuReports);
   EXPECT_EQ(stats.samples, raw.size());  // none duplicated, none lost at a wrap
@@ -230,7 +228,7 @@ TEST(ViveRealCapture, TheDevicesOwnCalibrationMakesRestGravityAndStillness) {
   EXPECT_EQ(scales.calibration.accel_scale, glm::dvec3(1.001, 0.999, 0.9986));
   EXPECT_EQ(scales.calibration.gyro_bias, glm::dvec3(0.006062, -0.02049, -0.009264));
 
-  CollectingSink raw;
+  test::CollectingSink raw;
   ImuSampleStatistics stats(raw);
   const DriverStats driver = replayVive(capture, stats);
   EXPECT_NE(driver.calibration.find("configuration of LHR-D8EC5307"), std::string::npos) << driver.calibration;
@@ -262,7 +260,7 @@ TEST(ViveRealCapture, TheDevicesOwnCalibrationMakesRestGravityAndStillness) {
 }
 
 TEST(ViveRealCapture, FusionHoldsTheGravityDirectionStillOverTheWholeCapture) {
-  CollectingSink sink;
+  test::CollectingSink sink;
   replayVive(importVive().capture, sink);
   ImuFusion fusion;
   std::optional<glm::dvec3> firstUp;
@@ -472,14 +470,7 @@ WatchmanCount countWatchmanInPcap() {
   return count;
 }
 
-DriverStats replayWatchman(const Capture& capture, SampleSink& sink) {
-  ReplayTransport transport(capture);
-  DeviceSession session(transport, {capture.device.path}, makeDriver("watchman"), sink);
-  while (stepReplay(session)) {
-  }
-  EXPECT_EQ(session.stats().opens, 1u) << session.stats().last_error;
-  return session.driver().stats();
-}
+DriverStats replayWatchman(const Capture& capture, SampleSink& sink) { return replayThrough("watchman", capture, sink); }
 
 Capture importWatchman() {
   const UsbmonImport imported = importUsbmon(realCapture(), selection({}, {}, "watchman"), "vive_cal.pcap");
@@ -502,7 +493,7 @@ TEST(WatchmanRealCapture, TheControllersSamplesComeOutOnceEachInTimeOrderAt250Hz
     missing += static_cast<uint64_t>(std::lround(step / 192000.0)) - 1;
   }
   EXPECT_EQ(missing, 56u);
-  CollectingSink sink;
+  test::CollectingSink sink;
   const DriverStats stats = replayWatchman(importWatchman(), sink);
   EXPECT_EQ(stats.reports, count.reports23 + count.reports24);
   EXPECT_EQ(stats.malformed, 0u) << stats.last_error;
@@ -534,7 +525,7 @@ TEST(WatchmanRealCapture, ItsOwnCalibrationMakesGravityWhereItsGyroSaysItIsStill
   EXPECT_EQ(scales.config->device_class, "controller");
   EXPECT_EQ(scales.config->model_number, "Vive Controller MV");
   EXPECT_EQ(watchmanProtocolFor(scales.config), WatchmanProtocol::V1);
-  CollectingSink sink;
+  test::CollectingSink sink;
   replayWatchman(capture, sink);
   // Still: 100 samples (0.4 s) in a row under 0.1 rad/s after the configuration's gyro bias.
   constexpr size_t kWindow = 100;

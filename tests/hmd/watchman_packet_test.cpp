@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hmd/hmd_test_util.hpp"
 #include "sosvr/hmd/drivers/driver.hpp"
 #include "sosvr/hmd/drivers/watchman_packet.hpp"
 #include "sosvr/hmd/transport/replay_transport.hpp"
@@ -98,11 +99,6 @@ TEST(WatchmanPacket, MalformedReportsAreRefusedInOneLine) {
             "watchman packet 1: an IMU sample cut short by the packet's end");
 }
 
-struct WatchmanSamples : SampleSink {
-  std::vector<ImuSample> samples;
-  void onImuSample(const ImuSample& s) override { samples.push_back(s); }
-};
-
 TEST(WatchmanDriver, KeepsItsTimeAcrossTheClocksWrapAndSkipsARepeatedSample) {
   auto driver = makeDriver("watchman");
   Capture silent;  // a dongle that answers no feature request: the default ranges, uncalibrated
@@ -110,7 +106,7 @@ TEST(WatchmanDriver, KeepsItsTimeAcrossTheClocksWrapAndSkipsARepeatedSample) {
   ReplayTransport transport(silent);
   const auto device = transport.open(silent.device.path);
   driver->onOpen(*device, 0);
-  WatchmanSamples sink;
+  test::CollectingSink sink;
   // Four samples 4 ms apart across 2^32 ticks, the second sent twice, then one 8 ms later (one lost).
   const uint32_t start = 0xffffffffu - 2 * 192000 + 1;
   for (const uint32_t k : {0u, 1u, 1u, 2u, 3u, 5u}) {

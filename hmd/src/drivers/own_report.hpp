@@ -1,5 +1,7 @@
 #pragma once
 // What the device drivers share: a report of the driver's own kind, decoded and counted.
+#include <algorithm>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <span>
@@ -9,11 +11,11 @@
 
 namespace sosvr::hmd {
 
-/// The report if it is this driver's kind and parses; otherwise counted as another kind or as malformed.
+/// The report if it is this driver's kind (one of `ids`) and parses; otherwise counted as another kind or as malformed.
 template <class Parse>
-auto decodeOwnReport(std::span<const uint8_t> report, uint8_t id, Parse parse, DriverStats& stats)
+auto decodeOwnReport(std::span<const uint8_t> report, std::initializer_list<uint8_t> ids, Parse parse, DriverStats& stats)
     -> std::optional<std::decay_t<decltype(parse(report).value())>> {
-  if (report.empty() || report[0] != id) {
+  if (report.empty() || std::find(ids.begin(), ids.end(), report[0]) == ids.end()) {
     ++stats.other_reports;
     return std::nullopt;
   }
@@ -25,6 +27,11 @@ auto decodeOwnReport(std::span<const uint8_t> report, uint8_t id, Parse parse, D
   }
   ++stats.reports;
   return parsed.value();
+}
+
+template <class Parse>
+auto decodeOwnReport(std::span<const uint8_t> report, uint8_t id, Parse parse, DriverStats& stats) {
+  return decodeOwnReport(report, {id}, parse, stats);
 }
 
 // One per device, each in its own file.

@@ -43,8 +43,7 @@ class ViveDriver : public Driver {
     const int64_t offset = mapper_.toHostNs(deviceNs[fresh - 1], receivedNs) - deviceNs[fresh - 1];
     for (int k = 0; k < fresh; ++k) {
       const auto& s = parsed->samples[order[k]];
-      sink.onImuSample({deviceNs[k] + offset, viveAccelToHead(s.accel_raw, scales_.ranges, scales_.calibration),
-                        viveGyroToHead(s.gyro_raw, scales_.ranges, scales_.calibration)});
+      sink.onImuSample(scales_.sample(deviceNs[k] + offset, s.accel_raw, s.gyro_raw));
       ++stats_.samples;
     }
   }

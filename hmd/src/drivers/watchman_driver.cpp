@@ -2,8 +2,9 @@
 // in a packet at most, scaled by the device's own ranges and calibration (read through the dongle as the headset's
 // are), stamped on its 48 MHz clock mapped to the host's. The samples have no sequence number: a sample repeated is
 // one whose time does not advance, and samples lost are counted from the gaps in the 250 Hz time base.
+#include <array>
 #include <cmath>
-#include <vector>
+#include <utility>
 
 #include "sosvr/hmd/drivers/device_clock.hpp"
 #include "sosvr/hmd/drivers/vive_scales.hpp"
@@ -30,18 +31,12 @@ class WatchmanDriver : public Driver {
   }
 
   void onReport(std::span<const uint8_t> report, int64_t receivedNs, SampleSink& sink) override {
-    if (report.empty() || (report[0] != kWatchmanReportId && report[0] != kWatchmanDoubleReportId)) {
-      ++stats_.other_reports;
-      return;
-    }
-    const auto parsed = parseWatchmanReport(report, protocol_);
-    if (!parsed) {
-      ++stats_.malformed;
-      stats_.last_error = parsed.error();
-      return;
-    }
-    ++stats_.reports;
-    std::vector<std::pair<int64_t, const WatchmanImuSample*>> fresh;
+    const auto parsed = decodeOwnReport(report, {kWatchmanReportId, kWatchmanDoubleReportId},
+                                        [&](std::span<const uint8_t> r) { return parseWatchmanReport(r, protocol_); }, stats_);
+    if (!parsed) return;
+    // At most one sample a packet, two packets a report.
+    std::array<std::pair<int64_t, const WatchmanImuSample*>, 2> fresh{};
+    size_t count = 0;
     for (const WatchmanPacket& packet : parsed->packets) {
       if (!packet.imu) continue;
       const uint32_t ticks = packet.imu->time_ticks;
@@ -53,14 +48,14 @@ class WatchmanDriver : public Driver {
       }
       haveLast_ = true;
       lastTicks_ = ticks;
-      fresh.emplace_back(clock_.unwrapNs(ticks), &*packet.imu);
+      fresh[count++] = {clock_.unwrapNs(ticks), &*packet.imu};
     }
-    if (fresh.empty()) return;
+    if (count == 0) return;
     // One clock offset per report, from its newest sample, so that a 0x24's two samples keep their device spacing.
-    const int64_t offset = mapper_.toHostNs(fresh.back().first, receivedNs) - fresh.back().first;
-    for (const auto& [deviceNs, s] : fresh) {
-      sink.onImuSample({deviceNs + offset, viveAccelToHead(s->accel_raw, scales_.ranges, scales_.calibration),
-                        viveGyroToHead(s->gyro_raw, scales_.ranges, scales_.calibration)});
+    const int64_t newest = fresh[count - 1].first;
+    const int64_t offset = mapper_.toHostNs(newest, receivedNs) - newest;
+    for (size_t k = 0; k < count; ++k) {
+      sink.onImuSample(scales_.sample(fresh[k].first + offset, fresh[k].second->accel_raw, fresh[k].second->gyro_raw));
       ++stats_.samples;
     }
   }

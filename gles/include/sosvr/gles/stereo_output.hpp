@@ -54,8 +54,7 @@ StereoLayout windowLayout(int width, int height, double verticalFovDegrees, bool
 
 /// The eyes rendered in a frame.
 struct StereoFrame {
-  std::vector<int> sides;            ///< which eyes (0 left, 1 right; 0 alone for a mono layout)
-  std::vector<EyeCamera> cameras;    ///< each one's camera
+  std::vector<EyeCamera> cameras;    ///< each eye's camera, in the order rendered
   std::vector<EyeStats> eyes;        ///< and its statistics
   double frameMs() const;            ///< the eyes' EyeStats::frameMs summed
   double holeFraction() const;       ///< the eyes' mean

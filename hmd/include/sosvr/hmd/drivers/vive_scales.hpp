@@ -2,9 +2,11 @@
 // What turns a Vive's raw IMU counts into SI units, read from the device at open (live or from a capture's feature
 // answers): the full-scale ranges (feature report 0x01) and the calibration in its configuration (0x10, 0x11 …). Each
 // part the device does not answer keeps its default, and describe() says which came from where.
+#include <array>
 #include <optional>
 #include <string>
 
+#include "sosvr/hmd/drivers/samples.hpp"
 #include "sosvr/hmd/drivers/vive_config.hpp"
 #include "sosvr/hmd/drivers/vive_packet.hpp"
 #include "sosvr/hmd/drivers/watchman_packet.hpp"
@@ -22,6 +24,10 @@ struct ViveImuScales {
 
   /// One line: the ranges and the calibration, and where each came from.
   std::string describe() const;
+  /// A raw sample in SI units in the head frame (viveAccelToHead, viveGyroToHead), stamped `timestampNs`.
+  ImuSample sample(int64_t timestampNs, const std::array<int16_t, 3>& accelRaw, const std::array<int16_t, 3>& gyroRaw) const {
+    return {timestampNs, viveAccelToHead(accelRaw, ranges, calibration), viveGyroToHead(gyroRaw, ranges, calibration)};
+  }
 };
 
 /// Reads both from an open device. A request the device refuses (HidError other than Disconnected) leaves its part at
